@@ -1,0 +1,550 @@
+"""Read and validate aircraft description files (TOML) into :class:`AircraftDescription` objects.
+
+Every problem stops loading with one :class:`DescriptionError` that names the file, the field and
+what is allowed. A description may define named variants (``[variants.NAME]``) whose dotted keys
+replace parts of the base description; variant ``NAME`` of aircraft ``A`` is called ``A_NAME``.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import tomllib
+from importlib import resources
+from pathlib import Path
+from typing import Any, Iterable, Optional, Union
+
+from .expressions import ExpressionError, names_in, parse_expression
+from .model import (Actuator, AeroTerm, AircraftDescription, ElectricPropulsion, Geometry,
+                    GroundContact,
+                    InitialCondition, Location, MassProperties, Motor, Polynomial, Propeller, Scalar,
+                    Sensor, Sensors, Table1D, TermsAerodynamics, ThrottleLimits)
+
+__all__ = ["DescriptionError", "load_description", "builtin_names", "load_builtin",
+           "builtin_descriptions", "AERO_VARIABLES", "SURFACES"]
+
+#: Control surfaces the generator knows, in the UMN order, with their sign conventions.
+SURFACES = ("elevator", "rudder", "l_aileron", "r_aileron", "l_flap", "r_flap")
+#: Flight variables a regressor may use (angles rad, rates non-dimensional, airspeed m/s).
+AERO_VARIABLES = ("alpha", "beta", "phat", "qhat", "rhat", "airspeed") + SURFACES
+#: Constants every regressor may use: b, c, S (SI), AR = b^2/S, pi.
+GEOMETRY_CONSTANTS = ("b", "c", "S", "AR", "pi")
+
+_FORCE_COEFFICIENTS = {"wind": ("CL", "CD", "CY"), "body": ("CX", "CY", "CZ")}
+_MOMENT_COEFFICIENTS = ("Cl", "Cm", "Cn")
+_SENSOR_CHANNELS = ("p", "q", "r", "ax", "ay", "az", "ias", "h", "alpha", "beta", "hx", "hy", "hz",
+                    "Pd", "Ps")
+_IC_FIELDS = {"u": "m/s", "v": "m/s", "w": "m/s", "altitude": "m", "phi": "rad", "theta": "rad",
+              "psi": "rad", "latitude": "rad", "longitude": "rad", "elevator": "rad"}
+_DATA_PACKAGE = "uavtools.describe.data"
+
+
+class DescriptionError(ValueError):
+    """A description file is not valid. The message names the file, the field and what is allowed."""
+
+    def __init__(self, file: str, field: str, problem: str):
+        self.file, self.field, self.problem = file, field, problem
+        super().__init__(f"{file}: {field}: {problem}")
+
+
+class _Section:
+    """One table of the file; remembers which keys were read so that unknown ones can be named."""
+
+    def __init__(self, raw: Any, path: str, file: str):
+        self.file, self.path = file, path
+        if not isinstance(raw, dict):
+            self.fail("", f"must be a table, got {_kind(raw)}")
+        self.raw, self.used = raw, set()
+
+    def fail(self, key: str, problem: str):
+        raise DescriptionError(self.file, self.where(key), problem)
+
+    def where(self, key: str) -> str:
+        return ".".join(p for p in (self.path, key) if p)
+
+    def has(self, key: str) -> bool:
+        return key in self.raw
+
+    def get(self, key: str, default: Any = ...) -> Any:
+        if key not in self.raw:
+            if default is ...:
+                self.fail(key, "missing value")
+            return default
+        self.used.add(key)
+        return self.raw[key]
+
+    def section(self, key: str, default: Any = ...) -> "_Section":
+        return _Section(self.get(key, default), self.where(key), self.file)
+
+    def string(self, key: str, default: Any = ...) -> str:
+        value = self.get(key, default)
+        if not isinstance(value, str):
+            self.fail(key, f"must be a string, got {_kind(value)}")
+        return value
+
+    def number(self, key: str, *, minimum: Optional[float] = None, positive: bool = False,
+               default: Any = ...) -> float:
+        value = self.get(key, default)
+        return _number(value, self, key, minimum=minimum, positive=positive)
+
+    def quantity(self, key: str, unit: str, *, minimum: Optional[float] = None,
+                 positive: bool = False) -> Scalar:
+        """A ``{value, unit, source}`` table with the given SI unit."""
+        q = self.section(key)
+        value = q.number("value", minimum=minimum, positive=positive)
+        q.expect_unit(unit)
+        source = q.source()
+        q.finish()
+        return Scalar(value, unit, source)
+
+    def expect_unit(self, unit: str):
+        given = self.string("unit")
+        if given != unit:
+            self.fail("unit", f"must be {unit!r} (SI, angles in rad), got {given!r}")
+
+    def source(self) -> str:
+        source = self.string("source")
+        if not source.strip() or "\n" in source:
+            self.fail("source", "must be a one-line note naming where the number comes from")
+        return source
+
+    def vector3(self, key: str, unit: str) -> Location:
+        """A location ``{value = [x, y, z], unit, frame, source}``, returned in body axes."""
+        q = self.section(key)
+        value = q.get("value")
+        if not (isinstance(value, list) and len(value) == 3):
+            q.fail("value", f"must be a list of 3 numbers [x, y, z], got {value!r}")
+        xyz = [_number(v, q, f"value[{i}]") for i, v in enumerate(value)]
+        q.expect_unit(unit)
+        frame = q.string("frame")
+        if frame == "body":
+            body = tuple(xyz)
+        elif frame == "structural":
+            body = (-xyz[0], xyz[1], -xyz[2])
+        else:
+            q.fail("frame", f"must be 'body' (x fwd, y right, z down) or 'structural' "
+                            f"(JSBSim: x aft, y right, z up), got {frame!r}")
+        source = q.source()
+        q.finish()
+        return Location(body, source)
+
+    def curve(self, key: str, unit: str, x_name: str) -> Union[Polynomial, Table1D]:
+        """``{polynomial = [...]}`` (highest power first) or ``{table = {<x_name> = [...], value = [...]}}``."""
+        q = self.section(key)
+        q.expect_unit(unit)
+        source = q.source()
+        if q.has("polynomial") == q.has("table"):
+            q.fail("", "give exactly one of 'polynomial' (coefficients, highest power first) "
+                       f"or 'table' ({{{x_name} = [...], value = [...]}})")
+        if q.has("polynomial"):
+            coefficients = q.numbers("polynomial")
+            q.finish()
+            return Polynomial(tuple(coefficients), unit, source)
+        t = q.section("table")
+        x = t.numbers(x_name)
+        y = t.numbers("value")
+        t.finish()
+        q.finish()
+        if len(x) < 2:
+            t.fail(x_name, "needs at least 2 breakpoints")
+        if len(x) != len(y):
+            t.fail("value", f"has {len(y)} entries but {x_name} has {len(x)} breakpoints; "
+                            "the table must have one value per breakpoint")
+        for i in range(1, len(x)):
+            if not x[i] > x[i - 1]:
+                t.fail(x_name, f"breakpoints must be strictly increasing; entry {i} ({x[i]}) "
+                               f"is not greater than entry {i - 1} ({x[i - 1]})")
+        return Table1D(tuple(x), tuple(y), unit, source)
+
+    def numbers(self, key: str) -> list[float]:
+        value = self.get(key)
+        if not isinstance(value, list) or not value:
+            self.fail(key, f"must be a non-empty list of numbers, got {_kind(value)}")
+        return [_number(v, self, f"{key}[{i}]") for i, v in enumerate(value)]
+
+    def finish(self, allowed: Optional[Iterable[str]] = None):
+        """Fail on keys that were not read (unknown fields)."""
+        unknown = sorted(set(self.raw) - self.used)
+        if unknown:
+            names = sorted(allowed) if allowed is not None else sorted(self.used)
+            self.fail(unknown[0], f"unknown field; allowed here: {', '.join(names)}")
+
+
+def _kind(value: Any) -> str:
+    return type(value).__name__ if not isinstance(value, dict) else "table"
+
+
+def _number(value: Any, section: _Section, key: str, *, minimum: Optional[float] = None,
+            positive: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        section.fail(key, f"must be a number, got {_kind(value)} {value!r}")
+    value = float(value)
+    if not math.isfinite(value):
+        section.fail(key, f"must be a finite number, got {value}")
+    if positive and not value > 0:
+        section.fail(key, f"must be positive (> 0), got {value}")
+    if minimum is not None and value < minimum:
+        section.fail(key, f"must be >= {minimum}, got {value}")
+    return value
+
+
+# --------------------------------------------------------------------------------------------------
+# sections
+
+def _mass_properties(s: _Section) -> MassProperties:
+    m = MassProperties(
+        mass=s.quantity("mass", "kg", positive=True),
+        cg=s.vector3("cg", "m"),
+        Ixx=s.quantity("Ixx", "kg*m^2", positive=True),
+        Iyy=s.quantity("Iyy", "kg*m^2", positive=True),
+        Izz=s.quantity("Izz", "kg*m^2", positive=True),
+        Ixz=s.quantity("Ixz", "kg*m^2"),
+    )
+    s.finish()
+    ixx, iyy, izz = m.Ixx.value, m.Iyy.value, m.Izz.value
+    if not (ixx + iyy >= izz and iyy + izz >= ixx and izz + ixx >= iyy):
+        s.fail("Izz", "the principal moments violate the triangle inequality "
+                      "(Ixx + Iyy >= Izz etc.): no physical body has them")
+    if ixx * izz <= m.Ixz.value ** 2:
+        s.fail("Ixz", f"|Ixz| must be below sqrt(Ixx*Izz) = {math.sqrt(ixx * izz):.6g} "
+                      "for a positive-definite inertia tensor")
+    return m
+
+
+def _geometry(s: _Section) -> Geometry:
+    g = Geometry(chord=s.quantity("chord", "m", positive=True),
+                 span=s.quantity("span", "m", positive=True),
+                 area=s.quantity("area", "m^2", positive=True))
+    s.finish()
+    return g
+
+
+def _aerodynamics(s: _Section, geometry: Geometry) -> TermsAerodynamics:
+    kind = s.string("kind")
+    if kind != "terms":
+        s.fail("kind", f"must be 'terms' (coefficients as sums of value*regressor), got {kind!r}")
+    force_axes = s.string("force_axes")
+    if force_axes not in _FORCE_COEFFICIENTS:
+        s.fail("force_axes", f"must be one of {', '.join(_FORCE_COEFFICIENTS)}, got {force_axes!r}")
+    moment_axes = s.string("moment_axes")
+    if moment_axes != "body":
+        s.fail("moment_axes", f"must be 'body', got {moment_axes!r}")
+    reference_point = s.vector3("reference_point", "m")
+    note = s.string("note", "")
+    params_section = s.section("parameters", {})
+    parameters = {}
+    for name in list(params_section.raw):
+        p = params_section.section(name)
+        value = p.number("value")
+        unit = p.string("unit")
+        parameters[name] = Scalar(value, unit, p.source())
+        p.finish()
+    params_section.finish()
+    coefficient_names = _FORCE_COEFFICIENTS[force_axes] + _MOMENT_COEFFICIENTS
+    c = s.section("coefficients")
+    known = set(AERO_VARIABLES) | set(GEOMETRY_CONSTANTS) | set(parameters)
+    coefficients = {}
+    for name in coefficient_names:  # in this order: a coefficient may use the ones before it
+        terms_raw = c.get(name)
+        if not isinstance(terms_raw, list) or not terms_raw:
+            c.fail(name, "must be a non-empty list of terms {regressor, value, source}")
+        terms = []
+        for i, raw in enumerate(terms_raw):
+            t = _Section(raw, c.where(f"{name}[{i}]"), c.file)
+            text = t.string("regressor")
+            try:
+                expr = parse_expression(text)
+            except ExpressionError as exc:
+                t.fail("regressor", str(exc))
+            unknown = sorted(names_in(expr) - known)
+            if unknown:
+                t.fail("regressor", f"unknown name {unknown[0]!r}; allowed: flight variables "
+                       f"{', '.join(AERO_VARIABLES)}, constants {', '.join(GEOMETRY_CONSTANTS)}, "
+                       f"parameters {', '.join(sorted(parameters)) or '(none)'} and the "
+                       f"coefficients before this one ({', '.join(coefficients) or 'none'})")
+            terms.append(AeroTerm(text, expr, t.number("value"), t.source()))
+            t.finish()
+        coefficients[name] = tuple(terms)
+        known.add(name)
+    c.finish(coefficient_names)
+    s.finish()
+    return TermsAerodynamics(force_axes, moment_axes, reference_point, parameters, coefficients, note)
+
+
+def _propulsion(s: _Section) -> ElectricPropulsion:
+    kind = s.string("kind")
+    if kind != "electric_propeller":
+        s.fail("kind", f"must be 'electric_propeller', got {kind!r}")
+    note = s.string("note", "")
+    m = s.section("motor")
+    motor = Motor(
+        name=_identifier(m, "name"),
+        power=m.curve("power", "W", "throttle"),
+        power_min=m.quantity("power_min", "W", minimum=0.0),
+        power_max=m.quantity("power_max", "W", positive=True),
+        omega_min=m.quantity("omega_min", "rad/s", positive=True),
+        omega_max=m.quantity("omega_max", "rad/s", positive=True),
+        torque_max=m.quantity("torque_max", "N*m", positive=True),
+    )
+    m.finish()
+    if motor.power_max.value <= motor.power_min.value:
+        m.fail("power_max", f"must exceed power_min ({motor.power_min.value} W)")
+    if motor.omega_max.value <= motor.omega_min.value:
+        m.fail("omega_max", f"must exceed omega_min ({motor.omega_min.value} rad/s)")
+    p = s.section("propeller")
+    j_range = p.section("advance_ratio_range")
+    j_values = j_range.numbers("value")
+    j_range.expect_unit("1")
+    j_range.source()
+    j_range.finish()
+    if len(j_values) != 2 or not 0.0 <= j_values[0] < j_values[1]:
+        j_range.fail("value", f"must be [J_min, J_max] with 0 <= J_min < J_max, got {j_values}")
+    sign_section = p.section("reaction_torque_sign")
+    sign = sign_section.number("value")
+    sign_section.expect_unit("1")
+    sign_section.source()
+    sign_section.finish()
+    if sign not in (1.0, -1.0):
+        sign_section.fail("value", f"must be +1 or -1, got {sign}")
+    propeller = Propeller(
+        name=_identifier(p, "name"),
+        radius=p.quantity("radius", "m", positive=True),
+        inertia=p.quantity("inertia", "kg*m^2", positive=True),
+        thrust_coefficient=p.curve("thrust_coefficient", "1", "J"),
+        power_coefficient=p.curve("power_coefficient", "1", "J"),
+        advance_ratio_range=(j_values[0], j_values[1]),
+        location=p.vector3("location", "m"),
+        reaction_torque_sign=int(sign),
+    )
+    p.finish()
+    s.finish()
+    return ElectricPropulsion(motor, propeller, note)
+
+
+def _identifier(s: _Section, key: str) -> str:
+    value = s.string(key)
+    if not value.replace("_", "").replace("-", "").isalnum():
+        s.fail(key, f"must be letters, digits, '_' or '-' (it becomes a file name), got {value!r}")
+    return value
+
+
+def _actuators(s: _Section) -> tuple[dict[str, Actuator], ThrottleLimits]:
+    s.string("source_note", "")
+    actuators = {}
+    for name in SURFACES:
+        if not s.has(name):
+            continue
+        a = s.section(name)
+        actuator = Actuator(name, a.number("bandwidth", positive=True),
+                            a.number("rate_limit", positive=True),
+                            a.number("position_min"), a.number("position_max"), a.source())
+        a.finish()
+        if not actuator.position_min_rad < 0.0 < actuator.position_max_rad:
+            a.fail("position_max", "position limits must satisfy position_min < 0 < position_max "
+                                   f"(rad), got [{actuator.position_min_rad}, {actuator.position_max_rad}]")
+        actuators[name] = actuator
+    t = s.section("throttle")
+    throttle = ThrottleLimits(t.number("position_min"), t.number("position_max"), t.source())
+    t.finish()
+    if not 0.0 <= throttle.position_min < throttle.position_max <= 1.0:
+        t.fail("position_max", "throttle limits must satisfy 0 <= position_min < position_max <= 1")
+    s.finish(list(SURFACES) + ["throttle", "source_note"])
+    return actuators, throttle
+
+
+def _sensors(s: _Section) -> Sensors:
+    noise_on = s.quantity("noise_on", "1")
+    sample_time = s.quantity("sample_time", "s", positive=True)
+    note = s.string("note", "")
+    channels = {}
+    for name in _SENSOR_CHANNELS:
+        if not s.has(name):
+            continue
+        c = s.section(name)
+        seed = c.number("seed", minimum=0)
+        if seed != int(seed):
+            c.fail("seed", f"must be a whole number, got {seed}")
+        channels[name] = Sensor(name, c.number("noise_psd", minimum=0.0), c.number("bias"),
+                                c.number("scale_factor"), int(seed), c.string("unit"), c.source())
+        c.finish()
+    s.finish(list(_SENSOR_CHANNELS) + ["noise_on", "sample_time", "note"])
+    return Sensors(noise_on.value >= 0.5, sample_time.value, channels, note)
+
+
+def _ground_contacts(s: _Section) -> tuple[tuple[GroundContact, ...], str]:
+    note = s.string("note", "")
+    contacts = []
+    for name in [k for k in s.raw if k != "note"]:
+        c = s.section(name)
+        kind = c.string("kind")
+        if kind not in ("BOGEY", "STRUCTURE"):
+            c.fail("kind", f"must be 'BOGEY' or 'STRUCTURE', got {kind!r}")
+        xyz = c.get("location")
+        if not (isinstance(xyz, list) and len(xyz) == 3):
+            c.fail("location", f"must be [x, y, z] in body axes (m), got {xyz!r}")
+        body = tuple(_number(v, c, f"location[{i}]") for i, v in enumerate(xyz))
+        contact = GroundContact(name, kind, Location(body, c.source()),
+                                c.number("spring", positive=True), c.number("damping", minimum=0.0),
+                                c.number("static_friction", minimum=0.0),
+                                c.number("dynamic_friction", minimum=0.0),
+                                c.number("rolling_friction", minimum=0.0))
+        c.finish()
+        contacts.append(contact)
+    s.finish()
+    if not contacts:
+        s.fail("", "needs at least one contact point (JSBSim refuses an aircraft without one)")
+    return tuple(contacts), note
+
+
+def _initial_condition(s: _Section) -> InitialCondition:
+    note = s.string("note", "")
+    values = {}
+    for name, unit in _IC_FIELDS.items():
+        if s.has(name):
+            values[name] = s.quantity(name, unit)
+    s.finish(list(_IC_FIELDS) + ["note"])
+    for required in ("u", "altitude"):
+        if required not in values:
+            s.fail(required, "missing value")
+    return InitialCondition(values, note)
+
+
+# --------------------------------------------------------------------------------------------------
+# files and variants
+
+def _apply_variant(raw: dict, variant: str, file: str) -> tuple[dict, str]:
+    variants = raw.get("variants", {})
+    if variant not in variants:
+        raise DescriptionError(file, f"variants.{variant}",
+                               f"no such variant; defined: {', '.join(sorted(variants)) or '(none)'}")
+    merged = copy.deepcopy({k: v for k, v in raw.items() if k != "variants"})
+    overrides = dict(variants[variant])
+    for key in ("title", "data_version", "data_date"):
+        if key in overrides:
+            merged["aircraft"][key] = overrides.pop(key)
+    note = overrides.pop("note", "")
+    for dotted, value in overrides.items():
+        parts = dotted.split(".")
+        target = merged
+        for i, part in enumerate(parts[:-1]):
+            if not isinstance(target.get(part), dict):
+                raise DescriptionError(file, f"variants.{variant}.{dotted}",
+                                       f"replaces nothing: {'.'.join(parts[:i + 1])} is not a "
+                                       "table of the base description")
+            target = target[part]
+        if parts[-1] not in target:
+            raise DescriptionError(file, f"variants.{variant}.{dotted}",
+                                   "replaces nothing: the base description has no such field")
+        target[parts[-1]] = value
+    return merged, note
+
+
+def _from_raw(raw: dict, file: str, source_file: Optional[Path], variant: Optional[str]):
+    top = _Section(raw, "", file)
+    variant_note = ""
+    if variant is not None:
+        raw, variant_note = _apply_variant(raw, variant, file)
+        top = _Section(raw, "", file)
+    else:
+        top.get("variants", {})
+    a = top.section("aircraft")
+    name = _identifier(a, "name")
+    title = a.string("title")
+    data_version = a.string("data_version")
+    data_date = a.string("data_date")
+    description = a.string("description", "")
+    a.finish()
+    geometry = _geometry(top.section("geometry"))
+    mass = _mass_properties(top.section("mass_properties"))
+    aero = _aerodynamics(top.section("aerodynamics"), geometry)
+    propulsion = _propulsion(top.section("propulsion"))
+    actuators, throttle = _actuators(top.section("actuators"))
+    sensors = _sensors(top.section("sensors"))
+    contacts, contacts_note = _ground_contacts(top.section("ground_contacts"))
+    ic = _initial_condition(top.section("initial_condition"))
+    top.finish(["aircraft", "mass_properties", "geometry", "aerodynamics", "propulsion",
+                "actuators", "sensors", "ground_contacts", "initial_condition", "variants"])
+    if variant is not None:
+        name = f"{name}_{variant}"
+    return AircraftDescription(name, title, data_version, data_date, description, mass, geometry,
+                               aero, propulsion, actuators, throttle, sensors, ic, contacts,
+                               contacts_note, source_file, variant, variant_note)
+
+
+def load_description(path: Union[str, Path], variant: Optional[str] = None) -> AircraftDescription:
+    """Load and validate one description file.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A TOML description file.
+    variant : str, optional
+        Name of a ``[variants.NAME]`` table to apply; the aircraft is then called ``<name>_<variant>``.
+
+    Returns
+    -------
+    AircraftDescription
+
+    Raises
+    ------
+    DescriptionError
+        If the file cannot be read or any field is missing, unknown or out of range.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise DescriptionError(str(path), "(file)", f"cannot be read: {exc.strerror}") from None
+    return loads_description(text, file=str(path), variant=variant, source_file=path)
+
+
+def loads_description(text: str, file: str = "<string>", variant: Optional[str] = None,
+                      source_file: Optional[Path] = None) -> AircraftDescription:
+    """Like :func:`load_description`, from TOML text; ``file`` names it in error messages."""
+    try:
+        raw = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise DescriptionError(file, "(syntax)", f"not valid TOML: {exc}") from None
+    return _from_raw(raw, file, source_file, variant)
+
+
+def builtin_names() -> list[str]:
+    """Names of the description files shipped with uavtools (without variants)."""
+    data = resources.files(_DATA_PACKAGE)
+    return sorted(p.name[:-5] for p in data.iterdir() if p.name.endswith(".toml"))
+
+
+def _builtin_path(name: str) -> Path:
+    path = Path(str(resources.files(_DATA_PACKAGE).joinpath(f"{name}.toml")))
+    if not path.is_file():
+        raise DescriptionError(f"{name}.toml", "(file)",
+                               f"no built-in description {name!r}; built-in: {', '.join(builtin_names())}")
+    return path
+
+
+def load_builtin(name: str) -> AircraftDescription:
+    """Load a built-in aircraft by name; ``"<base>_<variant>"`` selects a variant."""
+    if name in builtin_names():
+        return load_description(_builtin_path(name))
+    for base in builtin_names():
+        if name.startswith(base + "_"):
+            return load_description(_builtin_path(base), variant=name[len(base) + 1:])
+    raise DescriptionError(f"{name}.toml", "(file)",
+                           f"no built-in aircraft {name!r}; built-in: {', '.join(builtin_descriptions_names())}")
+
+
+def builtin_descriptions() -> list[AircraftDescription]:
+    """Every built-in aircraft with each of its variants."""
+    result = []
+    for base in builtin_names():
+        path = _builtin_path(base)
+        result.append(load_description(path))
+        raw = tomllib.loads(path.read_text(encoding="utf-8"))
+        for variant in sorted(raw.get("variants", {})):
+            result.append(load_description(path, variant))
+    return result
+
+
+def builtin_descriptions_names() -> list[str]:
+    """Names of all built-in aircraft, variants included."""
+    return [d.name for d in builtin_descriptions()]

@@ -1,0 +1,278 @@
+"""Typed aircraft description: what an aircraft is, in SI units, with the source of every number.
+
+These classes are plain data. :mod:`uavtools.describe.loader` builds them from a description file and
+validates them; :mod:`uavtools.generate` turns them into JSBSim XML. Nothing here knows about JSBSim.
+
+Frames: locations are stored in **body axes** (x forward, y right, z down, metres from the description's
+reference origin), whatever frame the file used; :meth:`Location.structural_m` gives JSBSim's structural
+frame (x aft, y right, z up).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Mapping, Optional, Union
+
+import numpy as np
+
+from .expressions import Expr
+
+__all__ = [
+    "Scalar", "Location", "Polynomial", "Table1D", "Curve", "MassProperties", "Geometry", "AeroTerm",
+    "TermsAerodynamics", "Motor", "Propeller", "ElectricPropulsion", "Actuator", "ThrottleLimits",
+    "Sensor", "Sensors", "GroundContact", "InitialCondition", "AircraftDescription",
+]
+
+
+@dataclass(frozen=True)
+class Scalar:
+    """A number with its SI unit and source note."""
+
+    value: float
+    unit: str
+    source: str
+
+
+@dataclass(frozen=True)
+class Location:
+    """A point of the airframe, stored in body axes (x forward, y right, z down) in metres."""
+
+    body_m: tuple[float, float, float]
+    source: str
+
+    def structural_m(self) -> tuple[float, float, float]:
+        """The same point in JSBSim's structural frame (x aft, y right, z up), metres."""
+        x, y, z = self.body_m
+        return (-x, y, -z)
+
+    def relative_to(self, origin: "Location") -> np.ndarray:
+        """Body-axis vector from ``origin`` to this point, metres."""
+        return np.subtract(self.body_m, origin.body_m)
+
+
+@dataclass(frozen=True)
+class Polynomial:
+    """Polynomial, coefficients highest power first (MATLAB ``polyval`` order)."""
+
+    coefficients: tuple[float, ...]
+    unit: str
+    source: str
+
+    def __call__(self, x: Union[float, np.ndarray]) -> Union[float, np.ndarray]:
+        return np.polyval(self.coefficients, x)
+
+
+@dataclass(frozen=True)
+class Table1D:
+    """Piecewise-linear table, held constant beyond its end breakpoints."""
+
+    breakpoints: tuple[float, ...]
+    values: tuple[float, ...]
+    unit: str
+    source: str
+
+    def __call__(self, x: Union[float, np.ndarray]) -> Union[float, np.ndarray]:
+        return np.interp(x, self.breakpoints, self.values)
+
+
+Curve = Union[Polynomial, Table1D]
+
+
+@dataclass(frozen=True)
+class MassProperties:
+    """Rigid-body mass properties. ``Ixz`` is the product of inertia ∫xz dm in body axes, so the
+    inertia tensor is [[Ixx, 0, -Ixz], [0, Iyy, 0], [-Ixz, 0, Izz]] (Stevens & Lewis convention)."""
+
+    mass: Scalar
+    cg: Location
+    Ixx: Scalar
+    Iyy: Scalar
+    Izz: Scalar
+    Ixz: Scalar
+
+    def inertia_tensor_kgm2(self) -> np.ndarray:
+        """Body-axis inertia tensor about the CG, kg m^2."""
+        return np.array([[self.Ixx.value, 0.0, -self.Ixz.value],
+                         [0.0, self.Iyy.value, 0.0],
+                         [-self.Ixz.value, 0.0, self.Izz.value]])
+
+
+@dataclass(frozen=True)
+class Geometry:
+    """Reference geometry: mean aerodynamic chord c, span b, wing area S."""
+
+    chord: Scalar
+    span: Scalar
+    area: Scalar
+
+    @property
+    def aspect_ratio(self) -> float:
+        """b^2 / S."""
+        return self.span.value ** 2 / self.area.value
+
+
+@dataclass(frozen=True)
+class AeroTerm:
+    """One term ``value * regressor`` of an aerodynamic coefficient."""
+
+    regressor_text: str
+    regressor: Expr
+    value: float
+    source: str
+
+
+@dataclass(frozen=True)
+class TermsAerodynamics:
+    """Aerodynamic coefficients as sums of terms.
+
+    ``force_axes`` says where CL/CD/CY (``"wind"``: lift, drag, side force in wind axes) or CX/CY/CZ
+    (``"body"``) act; ``moment_axes`` where Cl/Cm/Cn act. The moments are taken about
+    ``reference_point`` and transferred to the CG by the simulation.
+    """
+
+    force_axes: str
+    moment_axes: str
+    reference_point: Location
+    parameters: Mapping[str, Scalar]
+    coefficients: Mapping[str, tuple[AeroTerm, ...]]
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Motor:
+    """Electric motor with its speed controller.
+
+    Shaft power P = clip(power(throttle), power_min, power_max); torque
+    tau = min(P / clip(omega, omega_min, omega_max), torque_max).
+    """
+
+    name: str
+    power: Curve
+    power_min: Scalar
+    power_max: Scalar
+    omega_min: Scalar
+    omega_max: Scalar
+    torque_max: Scalar
+
+    def shaft_power_W(self, throttle: float) -> float:
+        """Commanded shaft power for a throttle setting (clipped to 0..1), W."""
+        t = min(max(throttle, 0.0), 1.0)
+        return float(np.clip(self.power(t), self.power_min.value, self.power_max.value))
+
+    def torque_Nm(self, throttle: float, omega_rad_s: float) -> float:
+        """Motor torque at a throttle setting and shaft speed, N m."""
+        omega = min(max(omega_rad_s, self.omega_min.value), self.omega_max.value)
+        return min(self.shaft_power_W(throttle) / omega, self.torque_max.value)
+
+
+@dataclass(frozen=True)
+class Propeller:
+    """Fixed-pitch propeller: CT(J), CP(J) with J held inside ``advance_ratio_range``."""
+
+    name: str
+    radius: Scalar
+    inertia: Scalar
+    thrust_coefficient: Curve
+    power_coefficient: Curve
+    advance_ratio_range: tuple[float, float]
+    location: Location
+    reaction_torque_sign: int
+
+    @property
+    def diameter_m(self) -> float:
+        return 2.0 * self.radius.value
+
+
+@dataclass(frozen=True)
+class ElectricPropulsion:
+    motor: Motor
+    propeller: Propeller
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Actuator:
+    """Servo: first-order lag of bandwidth ``bandwidth_hz``, rate and position limits (rad)."""
+
+    name: str
+    bandwidth_hz: float
+    rate_limit_rad_s: float
+    position_min_rad: float
+    position_max_rad: float
+    source: str
+
+
+@dataclass(frozen=True)
+class ThrottleLimits:
+    position_min: float
+    position_max: float
+    source: str
+
+
+@dataclass(frozen=True)
+class Sensor:
+    """One sensor channel: y = scale_factor * x + bias + noise, noise of power ``noise_psd``."""
+
+    name: str
+    noise_psd: float
+    bias: float
+    scale_factor: float
+    seed: int
+    unit: str
+    source: str
+
+
+@dataclass(frozen=True)
+class Sensors:
+    noise_on: bool
+    sample_time_s: float
+    channels: Mapping[str, Sensor]
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class GroundContact:
+    """A JSBSim contact point (``BOGEY`` wheel or ``STRUCTURE``), spring N/m, damping N/(m/s)."""
+
+    name: str
+    kind: str
+    location: Location
+    spring_N_m: float
+    damping_N_s_m: float
+    static_friction: float
+    dynamic_friction: float
+    rolling_friction: float
+
+
+@dataclass(frozen=True)
+class InitialCondition:
+    """A flight condition to start CLI scripts from (not a trim)."""
+
+    values: Mapping[str, Scalar]
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class AircraftDescription:
+    """Everything uavtools knows about one aircraft (one variant of one description file)."""
+
+    name: str
+    title: str
+    data_version: str
+    data_date: str
+    description: str
+    mass_properties: MassProperties
+    geometry: Geometry
+    aerodynamics: TermsAerodynamics
+    propulsion: ElectricPropulsion
+    actuators: Mapping[str, Actuator]
+    throttle: ThrottleLimits
+    sensors: Sensors
+    initial_condition: InitialCondition
+    ground_contacts: tuple[GroundContact, ...] = ()
+    ground_contacts_note: str = ""
+    source_file: Optional[Path] = None
+    variant: Optional[str] = None
+    variant_note: str = ""
+    extra: Mapping[str, object] = field(default_factory=dict)

@@ -1,0 +1,96 @@
+"""Write the generated JSBSim tree (``aircraft_xml/``) for the built-in or given descriptions."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterable, Optional, Union
+
+from ..describe import AircraftDescription, builtin_descriptions
+from .aircraft import aircraft_files
+from .planet import planet_files
+
+__all__ = ["build", "generate_tree", "BuildReport", "write_atomic", "default_root"]
+
+
+def default_root() -> Path:
+    """The JSBSim root uavtools reads and writes by default.
+
+    ``$UAVTOOLS_ROOT`` if set; otherwise the project's committed ``aircraft_xml/`` when uavtools runs
+    from its source tree (a checkout or an editable install); otherwise ``./aircraft_xml``.
+    """
+    env = os.environ.get("UAVTOOLS_ROOT")
+    if env:
+        return Path(env)
+    checkout = Path(__file__).resolve().parents[2]
+    if (checkout / "pyproject.toml").is_file() and (checkout / "aircraft_xml").is_dir():
+        return checkout / "aircraft_xml"
+    return Path.cwd() / "aircraft_xml"
+
+
+@dataclass(frozen=True)
+class BuildReport:
+    """What :func:`build` wrote: the root and each file with its size."""
+
+    root: Path
+    aircraft: tuple[str, ...]
+    files: tuple[tuple[str, int], ...]
+    changed: tuple[str, ...]
+
+
+def generate_tree(descriptions: Optional[Iterable[AircraftDescription]] = None) -> dict[str, bytes]:
+    """Every generated file, keyed by its path relative to the JSBSim root."""
+    if descriptions is None:
+        descriptions = builtin_descriptions()
+    tree = dict(planet_files())
+    for d in descriptions:
+        tree.update(aircraft_files(d))
+    return dict(sorted(tree.items()))
+
+
+def write_atomic(path: Path, content: bytes) -> None:
+    """Write ``content`` to ``path`` through a temporary file in the same folder and a rename."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(content)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def build(out: Union[str, Path, None] = None,
+          descriptions: Optional[Iterable[AircraftDescription]] = None) -> BuildReport:
+    """Generate the JSBSim XML of the aircraft into ``out``.
+
+    Parameters
+    ----------
+    out : str or pathlib.Path, optional
+        The JSBSim root to write (``aircraft/<name>/...``, ``planets/...``). Default: the project's
+        ``aircraft_xml/``.
+    descriptions : iterable of AircraftDescription, optional
+        Default: every built-in aircraft and variant.
+
+    Returns
+    -------
+    BuildReport
+        The files written; unchanged files are not rewritten.
+    """
+    root = Path(out) if out is not None else default_root()
+    descriptions = list(builtin_descriptions() if descriptions is None else descriptions)
+    tree = generate_tree(descriptions)
+    changed = []
+    for rel, content in tree.items():
+        path = root / rel
+        if path.is_file() and path.read_bytes() == content:
+            continue
+        write_atomic(path, content)
+        changed.append(rel)
+    return BuildReport(root, tuple(d.name for d in descriptions),
+                       tuple((rel, len(content)) for rel, content in tree.items()), tuple(changed))
