@@ -21,6 +21,7 @@ from lxml import etree
 from ..describe.expressions import Binary, Call, Expr, Name, Number
 from ..describe.model import AircraftDescription, Curve, Polynomial, Table1D
 from ..fdm import properties as P
+from ..fdm.units import JSBSIM_W_PER_HP, KG_PER_LBM, KGM2_PER_SLUGFT2, W_PER_HP
 from .functions import expression_element, number_text, polynomial_expr
 from .xmltree import comment, location, serialize, sub
 
@@ -85,16 +86,18 @@ def _aircraft(d: AircraftDescription) -> etree._Element:
 
     mass = sub(root, "mass_balance", negated_crossproduct_inertia="true")
     comment(mass, "negated_crossproduct_inertia='true': <ixz> is the tensor element J13 = -int(xz dm)")
+    comment(mass, "written in slug ft^2 and lbm, converted exactly (JSBSim's own KG*M2 factor is "
+                  "off by 9e-5)")
     for key in ("Ixx", "Iyy", "Izz"):
         q = getattr(m, key)
-        comment(mass, f"{key}: {q.source}")
-        sub(mass, key.lower(), q.value, unit="KG*M2")
-    sub(mass, "ixy", 0.0, unit="KG*M2")
-    comment(mass, f"ixz = -Ixz: {m.Ixz.source}")
-    sub(mass, "ixz", -m.Ixz.value + 0.0, unit="KG*M2")
-    sub(mass, "iyz", 0.0, unit="KG*M2")
-    comment(mass, f"mass: {m.mass.source}")
-    sub(mass, "emptywt", m.mass.value, unit="KG")
+        comment(mass, f"{key} = {number_text(q.value)} kg m^2: {q.source}")
+        sub(mass, key.lower(), q.value / KGM2_PER_SLUGFT2, unit="SLUG*FT2")
+    sub(mass, "ixy", 0.0, unit="SLUG*FT2")
+    comment(mass, f"ixz = -Ixz = {number_text(-m.Ixz.value)} kg m^2: {m.Ixz.source}")
+    sub(mass, "ixz", -m.Ixz.value / KGM2_PER_SLUGFT2 + 0.0, unit="SLUG*FT2")
+    sub(mass, "iyz", 0.0, unit="SLUG*FT2")
+    comment(mass, f"mass = {number_text(m.mass.value)} kg: {m.mass.source}")
+    sub(mass, "emptywt", m.mass.value / KG_PER_LBM, unit="LBS")
     comment(mass, f"CG: {m.cg.source} (body {list(m.cg.body_m)} m)")
     location(mass, m.cg.structural_m(), name="CG")
 
@@ -233,8 +236,8 @@ def _sample(curve: Curve, j_min: float, j_max: float) -> tuple[np.ndarray, np.nd
 def _propeller(d: AircraftDescription) -> etree._Element:
     p = d.propulsion.propeller
     root = etree.Element("propeller", name=p.name, version="1.1")
-    comment(root, f"Ixx: {p.inertia.source}")
-    sub(root, "ixx", p.inertia.value, unit="KG*M2")
+    comment(root, f"Ixx = {number_text(p.inertia.value)} kg m^2: {p.inertia.source}")
+    sub(root, "ixx", p.inertia.value / KGM2_PER_SLUGFT2, unit="SLUG*FT2")
     comment(root, f"diameter = 2 R: {p.radius.source}")
     sub(root, "diameter", p.diameter_m, unit="M")
     sub(root, "numblades", 2)
@@ -425,7 +428,9 @@ def _motor(d: AircraftDescription) -> etree._Element:
     floor = sub(product, "max")
     sub(floor, "property", P.MOTOR_OMEGA_RAD_S)
     sub(floor, "value", JSBSIM_PROP_OMEGA_FLOOR_RAD_S)
-    sub(product, "value", 1.0 / motor.power_max.value)
+    comment(product, "x 745.7/745.69987: JSBSim turns watts into hp with 745.7, the propeller hp into "
+                     "ft lbf/s with 550; this makes the delivered power exact")
+    sub(product, "value", JSBSIM_W_PER_HP / W_PER_HP / motor.power_max.value)
     clip = sub(f, "clipto")
     sub(clip, "min", 0)
     sub(clip, "max", 1)

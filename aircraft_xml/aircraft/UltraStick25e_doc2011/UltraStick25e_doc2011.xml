@@ -33,18 +33,19 @@
   </metrics>
   <mass_balance negated_crossproduct_inertia="true">
     <!-- negated_crossproduct_inertia='true': <ixz> is the tensor element J13 = -int(xz dm) -->
-    <!-- Ixx: r765 AC.Inertia.Ixx (10/29/11) -->
-    <ixx unit="KG*M2">0.07151</ixx>
-    <!-- Iyy: r765 AC.Inertia.Iyy (10/29/11) -->
-    <iyy unit="KG*M2">0.08636</iyy>
-    <!-- Izz: r765 AC.Inertia.Izz (10/29/11) -->
-    <izz unit="KG*M2">0.15364</izz>
-    <ixy unit="KG*M2">0</ixy>
-    <!-- ixz = -Ixz: r765 AC.Inertia.Ixz: product of inertia int(x z dm); tensor element (1,3) = -Ixz -->
-    <ixz unit="KG*M2">-0.014</ixz>
-    <iyz unit="KG*M2">0</iyz>
-    <!-- mass: r765 AC.Mass ('Thor') -->
-    <emptywt unit="KG">1.959</emptywt>
+    <!-- written in slug ft^2 and lbm, converted exactly (JSBSim's own KG*M2 factor is off by 9e-5) -->
+    <!-- Ixx = 0.07151 kg m^2: r765 AC.Inertia.Ixx (10/29/11) -->
+    <ixx unit="SLUG*FT2">0.0527430685676716</ixx>
+    <!-- Iyy = 0.08636 kg m^2: r765 AC.Inertia.Iyy (10/29/11) -->
+    <iyy unit="SLUG*FT2">0.06369586633343756</iyy>
+    <!-- Izz = 0.15364 kg m^2: r765 AC.Inertia.Izz (10/29/11) -->
+    <izz unit="SLUG*FT2">0.11331904705267884</izz>
+    <ixy unit="SLUG*FT2">0</ixy>
+    <!-- ixz = -Ixz = -0.014 kg m^2: r765 AC.Inertia.Ixz: product of inertia int(x z dm); tensor element (1,3) = -Ixz -->
+    <ixz unit="SLUG*FT2">-0.010325869947523457</ixz>
+    <iyz unit="SLUG*FT2">0</iyz>
+    <!-- mass = 1.959 kg: r765 AC.Mass ('Thor') -->
+    <emptywt unit="LBS">4.318855716201751</emptywt>
     <!-- CG: r765 AC.Geometry.rCG (10/29/11) (body [0.222, 0.0, 0.046] m) -->
     <location name="CG" unit="M">
       <x>-0.222</x>

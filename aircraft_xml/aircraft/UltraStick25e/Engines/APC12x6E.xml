@@ -1,7 +1,7 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <propeller name="APC12x6E" version="1.1">
-  <!-- Ixx: r765 AC.Prop.Jmp, motor + propeller ('from experimental measurement') -->
-  <ixx unit="KG*M2">0.00012991</ixx>
+  <!-- Ixx = 0.00012991 kg m^2: r765 AC.Prop.Jmp, motor + propeller ('from experimental measurement') -->
+  <ixx unit="SLUG*FT2">9.58166974916266e-05</ixx>
   <!-- diameter = 2 R: r765 AC.Prop.Radius (12 in propeller) -->
   <diameter unit="M">0.3048</diameter>
   <numblades>2</numblades>

@@ -82,7 +82,8 @@
             <property>fcs/motor-omega-rad_sec</property>
             <value>0.01</value>
           </max>
-          <value>0.0025</value>
+          <!-- x 745.7/745.69987: JSBSim turns watts into hp with 745.7, the propeller hp into ft lbf/s with 550; this makes the delivered power exact -->
+          <value>0.002500000430527531</value>
         </product>
       </function>
       <clipto>
