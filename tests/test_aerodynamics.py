@@ -90,7 +90,7 @@ def jsbsim_forces_moments(fdm, uvw, pqr, turb, surf, euler, h):
         fdm.set_trim_status(False)
     F = np.array([fdm[f"forces/fb{a}-aero-lbs"] for a in "xyz"]) * LBF
     M = np.array([fdm[f"moments/{a}-aero-lbsft"] for a in "lmn"]) * LBF * FT
-    rho = fdm["atmosphere/rho-slugs_ft3"] * 14.593902937206364 / FT ** 3  # slug/ft^3 -> kg/m^3
+    rho = fdm["atmosphere/rho-slugs_ft3"] * 32.174049 * 0.45359237 / FT ** 3  # slug/ft^3 -> kg/m^3
     return F, M, rho
 
 

@@ -61,7 +61,7 @@ def expected(n, V, rho):
 
 
 def rho_of(fdm):
-    return fdm["atmosphere/rho-slugs_ft3"] * 14.593902937206364 / FT ** 3
+    return fdm["atmosphere/rho-slugs_ft3"] * 32.174049 * 0.45359237 / FT ** 3
 
 
 @pytest.mark.parametrize("airspeed, throttle", [(0.0, 1.0), (5.0, 0.8), (12.0, 0.7), (17.0, 0.6),

@@ -65,8 +65,8 @@ def check_aircraft(names: Optional[Sequence[str]] = None, root: Union[str, Path,
         session.fdm.run_ic()
         mb = session.fdm.get_mass_balance()
         mass_kg = session.fdm["inertia/mass-slugs"] * KG_PER_SLUG
-        cg = (np.asarray(mb.get_xyz_cg()) * 0.0254).tolist()  # structural frame, inches -> m
-        result = CheckResult(name, mass_kg, cg, (np.asarray(mb.get_J()) * KGM2_PER_SLUGFT2).tolist(),
+        cg = (np.array(mb.get_xyz_cg()) * 0.0254).tolist()  # structural frame, inches -> m
+        result = CheckResult(name, mass_kg, cg, (np.array(mb.get_J()) * KGM2_PER_SLUGFT2).tolist(),
                              session.log.problems())
         if schemas is not None:
             errors = []

@@ -27,9 +27,16 @@ def _nonrotating() -> etree._Element:
     root = etree.Element("planet", name="WGS84, not rotating")
     sub(root, "description", "WGS84 ellipsoid, gravity and J2 as JSBSim's default planet, rotation "
                              "rate 0: the non-rotating Earth the UMN model assumes")
+    comment(root, "JSBSim.xsd asks for every child of <planet> (xs:all), so the radii appear under "
+                  "both names and a marker property and function are declared")
+    sub(root, "property", "planet/uavtools-nonrotating", value="1")
+    function = sub(root, "function", name="planet/uavtools-rotation-rate-rad_sec")
+    sub(function, "value", 0.0)
     comment(root, "WGS84 defining parameters (NIMA TR8350.2)")
     sub(root, "semimajor_axis", WGS84_SEMIMAJOR_M, unit="M")
     sub(root, "semiminor_axis", WGS84_SEMIMINOR_M, unit="M")
+    sub(root, "equatorial_radius", WGS84_SEMIMAJOR_M, unit="M")
+    sub(root, "polar_radius", WGS84_SEMIMINOR_M, unit="M")
     sub(root, "rotation_rate", 0.0, unit="RAD/SEC")
     sub(root, "GM", WGS84_GM_M3_S2, unit="M3/SEC2")
     sub(root, "J2", JSBSIM_DEFAULT_J2)
