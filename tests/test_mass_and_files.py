@@ -115,3 +115,15 @@ def test_check_reports_description_values():
     results = check_aircraft(["UltraStick25e"], root=ROOT)
     assert results[0].ok
     assert results[0].mass_kg == pytest.approx(1.959, rel=1e-12)
+
+
+@pytest.mark.parametrize("planet, earth_rate", [("flat", False), ("wgs84", True)])
+def test_flat_planet_has_no_earth_rotation(planet, earth_rate):
+    session = open_fdm("UltraStick25e", root=ROOT, planet=planet)
+    fdm = session.fdm
+    fdm["ic/h-sl-ft"] = 300.0
+    fdm["ic/lat-geod-rad"] = 0.78
+    fdm["ic/u-fps"] = 50.0
+    fdm.run_ic()
+    inertial_minus_relative = abs(fdm["velocities/ri-rad_sec"] - fdm["velocities/r-rad_sec"])
+    assert (inertial_minus_relative > 1e-5) == earth_rate
