@@ -18,9 +18,9 @@ def mutate(old: str, new: str) -> str:
     return BASE.replace(old, new, 1)
 
 
-def error_of(text: str) -> DescriptionError:
+def error_of(text: str, variant=None) -> DescriptionError:
     with pytest.raises(DescriptionError) as info:
-        loads_description(text, file="bad.toml")
+        loads_description(text, file="bad.toml", variant=variant)
     return info.value
 
 
@@ -73,19 +73,14 @@ def test_non_positive_area_is_refused():
 
 
 def test_breakpoints_not_increasing_are_refused():
-    text = mutate('J = [0, 0.1, 0.2, 0.3,', 'J = [0, 0.1, 0.3, 0.2,')
-    with pytest.raises(DescriptionError) as info:
-        loads_description(text, file="bad.toml", variant="doc2011")
-    assert info.value.field.endswith("thrust_coefficient.table.J")
-    assert "strictly increasing" in info.value.problem
+    e = error_of(mutate('J = [0, 0.1, 0.2, 0.3,', 'J = [0, 0.1, 0.3, 0.2,'), variant="doc2011")
+    assert e.field.endswith("thrust_coefficient.table.J") and "strictly increasing" in e.problem
 
 
 def test_table_of_the_wrong_shape_is_refused():
-    text = mutate('value = [0.0947, 0.1, 0.0974,', 'value = [0.1, 0.0974,')
-    with pytest.raises(DescriptionError) as info:
-        loads_description(text, file="bad.toml", variant="doc2011")
-    assert info.value.field.endswith("thrust_coefficient.table.value")
-    assert "10 entries but J has 11 breakpoints" in info.value.problem
+    e = error_of(mutate('value = [0.0947, 0.1, 0.0974,', 'value = [0.1, 0.0974,'), variant="doc2011")
+    assert e.field.endswith("thrust_coefficient.table.value")
+    assert "10 entries but J has 11 breakpoints" in e.problem
 
 
 def test_wrong_unit_is_refused():

@@ -18,7 +18,7 @@ import math
 import numpy as np
 from lxml import etree
 
-from ..describe.expressions import Binary, Call, Expr, Name, Number
+from ..describe.expressions import Binary, Expr, Number, names_in, substitute
 from ..describe.model import AircraftDescription, Curve, Polynomial, Table1D
 from ..fdm import properties as P
 from ..fdm.units import JSBSIM_W_PER_HP, KG_PER_LBM, KGM2_PER_SLUGFT2, W_PER_HP
@@ -149,11 +149,6 @@ def _aero_property(d: AircraftDescription):
     return constants, variables
 
 
-def _substitute(expr: Expr, constants) -> Expr:
-    from ..describe.expressions import substitute
-    return substitute(expr, constants)
-
-
 def _aerodynamics(d: AircraftDescription) -> etree._Element:
     aero = d.aerodynamics
     constants, variables = _aero_property(d)
@@ -171,7 +166,7 @@ def _aerodynamics(d: AircraftDescription) -> etree._Element:
         s = sub(product, "sum")
         sub(s, "property", aero_rate)
         sub(s, "property", P.TURBULENCE_RATE_RAD_S[rate])
-    uses_airspeed = any("airspeed" in _names(t.regressor) for terms in aero.coefficients.values()
+    uses_airspeed = any("airspeed" in names_in(t.regressor) for terms in aero.coefficients.values()
                         for t in terms)
     if uses_airspeed:
         f = sub(el, "function", name=P.AIRSPEED_MPS)
@@ -184,7 +179,7 @@ def _aerodynamics(d: AircraftDescription) -> etree._Element:
         total = sub(f, "sum")
         for term in terms:
             comment(total, f"{number_text(term.value)} * {term.regressor_text}: {term.source}")
-            expr = _substitute(Binary("*", Number(term.value), term.regressor), constants)
+            expr = substitute(Binary("*", Number(term.value), term.regressor), constants)
             total.append(expression_element(expr, variables.__getitem__))
         if len(terms) == 1:  # JSBSim's <sum> takes two or more arguments
             sub(total, "value", 0.0)
@@ -205,11 +200,6 @@ def _aerodynamics(d: AircraftDescription) -> etree._Element:
         sub(product, "property", length)
         sub(product, "property", P.coefficient(coefficient))
     return el
-
-
-def _names(expr: Expr) -> set[str]:
-    from ..describe.expressions import names_in
-    return names_in(expr)
 
 
 # --------------------------------------------------------------------------------------------------

@@ -6,7 +6,7 @@ from typing import Callable, Mapping
 
 from lxml import etree
 
-from ..describe.expressions import Binary, Call, Expr, Name, Number, Unary, parse_expression
+from ..describe.expressions import Binary, Call, Expr, Name, Number, Unary
 
 __all__ = ["number_text", "function_element", "expression_element", "polynomial_expr"]
 
@@ -87,6 +87,3 @@ def polynomial_expr(coefficients, variable: str) -> Expr:
         expr = Binary("+", Binary("*", expr, Name(variable)), Number(float(c)))
     return expr
 
-
-def parse(text: str) -> Expr:
-    return parse_expression(text)
