@@ -8,12 +8,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 from typing import Optional, Sequence
 
 from . import __version__
 from .describe import DescriptionError, builtin_descriptions, load_description
+from .trim.target import TrimTargetError
 
 __all__ = ["main"]
 
@@ -62,10 +64,103 @@ def _cmd_check(args) -> int:
     return 0 if ok else 1
 
 
+_DEG_UNITS = {"deg": math.pi / 180.0, "deg/s": math.pi / 180.0, "rad": 1.0, "rad/s": 1.0}
+
+
+def _quantity(text: str) -> Optional[float]:
+    """A target value: a number in SI units/radians, ``<number>deg`` (or ``deg/s``), or ``none``."""
+    t = text.strip().lower()
+    if t in ("none", "free", "[]"):
+        return None
+    for suffix, factor in sorted(_DEG_UNITS.items(), key=lambda kv: -len(kv[0])):
+        if t.endswith(suffix):
+            try:
+                return float(t[: -len(suffix)]) * factor
+            except ValueError:
+                break
+    try:
+        return float(t)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is not a number (SI units, radians; '5deg', '20deg/s' or 'none' also work)") from None
+
+
+def _add_target_options(p: argparse.ArgumentParser) -> None:
+    from .state import UNITS
+    from .trim import TARGET_FIELDS
+    group = p.add_argument_group("trim target (UMN trim_UAV fields; SI units and radians, or "
+                                 "'5deg'; 'none' frees a defaulted field)")
+    for name in TARGET_FIELDS:
+        group.add_argument(f"--{name}", type=_quantity, default=argparse.SUPPRESS, metavar="X",
+                           help=f"{name} [{UNITS.get(name, '')}]")
+    p.add_argument("--root", default=None,
+                   help="JSBSim root (default: aircraft_xml/; 'jsbsim' = the data in the jsbsim wheel)")
+    p.add_argument("--planet", choices=("flat", "wgs84"), default="flat",
+                   help="flat: non-rotating WGS84 (UMN assumptions, default); wgs84: rotating Earth")
+
+
+def _target_from(args) -> dict:
+    from .trim import TARGET_FIELDS
+    return {name: getattr(args, name) for name in TARGET_FIELDS if hasattr(args, name)}
+
+
+def _cmd_trim(args) -> int:
+    from .trim import TrimError, trim
+    target = _target_from(args)
+    try:
+        result = trim(args.aircraft, target, root=args.root, planet=args.planet,
+                      tolerance=args.tolerance)
+    except TrimError as exc:
+        if args.json:
+            print(json.dumps({**exc.best.to_dict(), "error": str(exc)}))
+        print(f"uavtools: error: {exc}", file=sys.stderr)
+        return 3
+    if args.mat:
+        result.save_mat(args.mat)
+    if args.ic:
+        result.write_initial_condition(args.ic)
+    if args.json:
+        print(result.to_json())
+    else:
+        print(format_trim(result))
+    return 0
+
+
+def format_trim(result) -> str:
+    """A readable table of a trim result."""
+    units = result.units()
+    lines = [f"trim of {result.aircraft} ({result.planet} Earth): "
+             f"{'converged' if result.converged else 'NOT converged'} in {result.iterations} "
+             f"iterations, {result.evaluations} JSBSim evaluations, {result.wall_time_s * 1e3:.1f} ms",
+             "target: " + ", ".join(f"{k} = {v:.6g}" for k, v in result.target.items()),
+             "", "state:"]
+    for k, v in result.state.items():
+        extra = f"   ({math.degrees(v):.4f} deg)" if units.get(k) == "rad" and k not in (
+            "latitude", "longitude") else ""
+        extra = f"   ({v * 30 / math.pi:.1f} rpm)" if k == "engine_speed" else extra
+        lines.append(f"  {k:<13} {v:>16.9g} {units.get(k, ''):<7}{extra}")
+    lines.append("inputs:")
+    for k, v in result.inputs.items():
+        extra = f"   ({math.degrees(v):.4f} deg)" if units.get(k) == "rad" else ""
+        lines.append(f"  {k:<13} {v:>16.9g} {units.get(k, ''):<7}{extra}")
+    lines.append(f"residuals (max {result.max_residual:.2e}):")
+    for k, v in result.residuals.items():
+        lines.append(f"  {k:<16} {v:>12.3e}")
+    return "\n".join(lines)
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with a one-line error message (no usage dump) and exit status 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
+
+
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="uavtools", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="uavtools", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"uavtools {__version__}")
-    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
+                                     parser_class=_Parser)
 
     p = commands.add_parser("build", help="generate the JSBSim XML tree from the aircraft descriptions")
     p.add_argument("--out", type=Path, default=None,
@@ -86,6 +181,20 @@ def _parser() -> argparse.ArgumentParser:
                    help="flat: non-rotating WGS84 (UMN assumptions); wgs84: JSBSim's rotating Earth")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_check)
+
+    p = commands.add_parser("trim", help="trim an aircraft to a target (UMN trim_UAV fields)",
+                            description="Trim to a target: the state, inputs and residuals of every "
+                                        "steady-state equation. Exit 2 for a bad target, 3 if no "
+                                        "trim exists within the limits.")
+    p.add_argument("aircraft", nargs="?", default="UltraStick25e",
+                   help="aircraft name in the JSBSim root (default: UltraStick25e)")
+    _add_target_options(p)
+    p.add_argument("--tolerance", type=float, default=1e-9,
+                   help="largest residual accepted, SI (default 1e-9)")
+    p.add_argument("--mat", type=Path, help="also write the UMN TrimCondition struct to this .mat file")
+    p.add_argument("--ic", type=Path, help="also write a JSBSim initial-condition file here")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_trim)
     return parser
 
 
@@ -94,7 +203,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     args = _parser().parse_args(argv)
     try:
         return args.run(args)
-    except DescriptionError as exc:
+    except (DescriptionError, TrimTargetError) as exc:
         print(f"uavtools: error: {exc}", file=sys.stderr)
         return 2
     except (OSError, RuntimeError, ValueError) as exc:

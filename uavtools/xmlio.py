@@ -65,6 +65,9 @@ _UAVTOOLS_XSD = """<?xml version="1.0" encoding="UTF-8"?>
         <xs:element name="phi" type="uavtools-number-with-unit"/>
         <xs:element name="theta" type="uavtools-number-with-unit"/>
         <xs:element name="psi" type="uavtools-number-with-unit"/>
+        <xs:element name="p" type="uavtools-number-with-unit"/>
+        <xs:element name="q" type="uavtools-number-with-unit"/>
+        <xs:element name="r" type="uavtools-number-with-unit"/>
       </xs:choice>
       <xs:attribute name="name" type="xs:string"/>
     </xs:complexType>

@@ -104,6 +104,7 @@ IC = {
     "latitude_rad": "ic/lat-geod-rad",
     "longitude_rad": "ic/long-gc-rad",
     "altitude_ft": "ic/h-sl-ft",
+    "height_agl_ft": "ic/h-agl-ft",
     "phi_rad": "ic/phi-rad",
     "theta_rad": "ic/theta-rad",
     "psi_rad": "ic/psi-true-rad",
@@ -114,3 +115,48 @@ IC = {
     "q_rad_s": "ic/q-rad_sec",
     "r_rad_s": "ic/r-rad_sec",
 }
+
+
+def input_limit(name: str) -> tuple[str, str]:
+    """Properties a uavtools aircraft declares with the (min, max) of direct input ``name``.
+
+    Angles in rad, throttle 0..1: the trim reads its bounds from here, so any generated aircraft
+    (whatever its description) carries its own actuator limits.
+    """
+    return f"uavtools/limits/{name}-min", f"uavtools/limits/{name}-max"
+
+
+# --- state, rates and outputs the plant adapter reads ----------------------------------------------
+ATTITUDE_RAD = ("attitude/phi-rad", "attitude/theta-rad", "attitude/psi-rad")
+EULER_RATES_RAD_S = ("velocities/phidot-rad_sec", "velocities/thetadot-rad_sec",
+                     "velocities/psidot-rad_sec")
+BODY_RATES_RAD_S = ("velocities/p-rad_sec", "velocities/q-rad_sec", "velocities/r-rad_sec")
+BODY_VELOCITY_FPS = ("velocities/u-fps", "velocities/v-fps", "velocities/w-fps")
+ANGULAR_ACCEL_RAD_S2 = ("accelerations/pdot-rad_sec2", "accelerations/qdot-rad_sec2",
+                        "accelerations/rdot-rad_sec2")
+BODY_ACCEL_FPS2 = ("accelerations/udot-ft_sec2", "accelerations/vdot-ft_sec2",
+                   "accelerations/wdot-ft_sec2")
+VELOCITY_NED_FPS = ("velocities/v-north-fps", "velocities/v-east-fps", "velocities/v-down-fps")
+TOTAL_FORCE_LBS = ("forces/fbx-total-lbs", "forces/fby-total-lbs", "forces/fbz-total-lbs")
+GAMMA_RAD = "flight-path/gamma-rad"
+H_AGL_FT = "position/h-agl-ft"
+H_SL_FT = "position/h-sl-ft"
+LATITUDE_RAD = "position/lat-geod-rad"
+LONGITUDE_RAD = "position/long-gc-rad"
+MASS_SLUGS = "inertia/mass-slugs"
+SIM_TIME_S = "simulation/sim-time-sec"
+#: the four integrator selectors; 0 freezes the airframe while the propeller still integrates
+INTEGRATORS = ("simulation/integrator/rate/rotational", "simulation/integrator/rate/translational",
+               "simulation/integrator/position/rotational",
+               "simulation/integrator/position/translational")
+SET_RUNNING = "propulsion/set-running"
+MIXTURE_CMD = "fcs/mixture-cmd-norm"
+
+
+def engine(prop: str, index: int) -> str:
+    """The property ``prop`` (e.g. ``PROPELLER_RPM``) of engine ``index``."""
+    return prop.replace("propulsion/engine/", f"propulsion/engine[{index}]/", 1) if index else prop
+
+
+def throttle_cmd(index: int) -> str:
+    return f"{THROTTLE_CMD}[{index}]" if index else THROTTLE_CMD

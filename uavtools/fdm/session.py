@@ -84,6 +84,8 @@ class Session:
     aircraft: str
     root: Path
     planet: str
+    #: the aircraft's ``script_start`` initial condition once read (see uavtools.trim.result)
+    initial: Optional[dict] = None
 
 
 def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "flat",

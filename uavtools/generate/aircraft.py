@@ -263,7 +263,32 @@ def _external_inputs(d: AircraftDescription) -> etree._Element:
     for name, prop in P.DIRECT_INPUT_RAD.items():
         if _direct_input_used(d, name):
             sub(root, "property", prop, value="0")
+    comment(root, "input limits (min, max) the uavtools trim uses as bounds: actuator position limits "
+                  "in rad; the combined aileron (l = -a, r = +a) and flap within both sides' limits")
+    for name, (low, high) in _input_limits(d).items():
+        low_prop, high_prop = P.input_limit(name)
+        sub(root, "property", low_prop, value=number_text(low))
+        sub(root, "property", high_prop, value=number_text(high))
     return root
+
+
+def _input_limits(d: AircraftDescription) -> dict[str, tuple[float, float]]:
+    limits = {"throttle": (d.throttle.position_min, d.throttle.position_max)}
+    for name in P.DIRECT_INPUT_RAD:
+        if not _direct_input_used(d, name):
+            continue
+        if name == "aileron":
+            left, right = d.actuators["l_aileron"], d.actuators["r_aileron"]
+            limits[name] = (max(-left.position_max_rad, right.position_min_rad),
+                            min(-left.position_min_rad, right.position_max_rad))
+        elif name == "flap":
+            left, right = d.actuators["l_flap"], d.actuators["r_flap"]
+            limits[name] = (max(left.position_min_rad, right.position_min_rad),
+                            min(left.position_max_rad, right.position_max_rad))
+        else:
+            a = d.actuators[name]
+            limits[name] = (a.position_min_rad, a.position_max_rad)
+    return limits
 
 
 def _direct_input_used(d: AircraftDescription, name: str) -> bool:

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Optional, Union
 
 from ..describe import AircraftDescription, builtin_descriptions
+from ..files import write_atomic
 from .aircraft import aircraft_files
 from .planet import planet_files
 
@@ -48,21 +48,6 @@ def generate_tree(descriptions: Optional[Iterable[AircraftDescription]] = None) 
     for d in descriptions:
         tree.update(aircraft_files(d))
     return dict(sorted(tree.items()))
-
-
-def write_atomic(path: Path, content: bytes) -> None:
-    """Write ``content`` to ``path`` through a temporary file in the same folder and a rename."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(content)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def build(out: Union[str, Path, None] = None,

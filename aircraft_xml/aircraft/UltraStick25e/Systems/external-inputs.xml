@@ -12,4 +12,23 @@
   <property value="0">fcs/direct/flap-rad</property>
   <property value="0">fcs/direct/l-flap-rad</property>
   <property value="0">fcs/direct/r-flap-rad</property>
+  <!-- input limits (min, max) the uavtools trim uses as bounds: actuator position limits in rad; the combined aileron (l = -a, r = +a) and flap within both sides' limits -->
+  <property value="0">uavtools/limits/throttle-min</property>
+  <property value="1">uavtools/limits/throttle-max</property>
+  <property value="-0.4363323129985824">uavtools/limits/elevator-min</property>
+  <property value="0.4363323129985824">uavtools/limits/elevator-max</property>
+  <property value="-0.4363323129985824">uavtools/limits/rudder-min</property>
+  <property value="0.4363323129985824">uavtools/limits/rudder-max</property>
+  <property value="-0.4363323129985824">uavtools/limits/aileron-min</property>
+  <property value="0.4363323129985824">uavtools/limits/aileron-max</property>
+  <property value="-0.4363323129985824">uavtools/limits/l_aileron-min</property>
+  <property value="0.4363323129985824">uavtools/limits/l_aileron-max</property>
+  <property value="-0.4363323129985824">uavtools/limits/r_aileron-min</property>
+  <property value="0.4363323129985824">uavtools/limits/r_aileron-max</property>
+  <property value="-0.4363323129985824">uavtools/limits/flap-min</property>
+  <property value="0.4363323129985824">uavtools/limits/flap-max</property>
+  <property value="-0.4363323129985824">uavtools/limits/l_flap-min</property>
+  <property value="0.4363323129985824">uavtools/limits/l_flap-max</property>
+  <property value="-0.4363323129985824">uavtools/limits/r_flap-min</property>
+  <property value="0.4363323129985824">uavtools/limits/r_flap-max</property>
 </system>

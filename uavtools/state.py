@@ -1,0 +1,81 @@
+"""The flight state, inputs and outputs in the UMN order, SI units and radians.
+
+This is the vocabulary the numeric core (trim, linearization, simulation) shares. Nothing here knows
+about JSBSim; :mod:`uavtools.fdm.plant` maps it onto JSBSim properties.
+
+State vector (UMN ``UAV_NL`` order, Stevens & Lewis symbols)::
+
+    phi theta psi    Euler angles (3-2-1), rad
+    p q r            body angular rates relative to the Earth, rad/s
+    u v w            body velocity relative to the Earth, m/s (equal to the air-relative velocity in
+                     still air)
+    Xe Ye Ze         position north, east, down of the trim origin, m (Ze = -altitude)
+    engine_speed     propeller shaft speed Omega, rad/s (absent for aircraft without a propeller)
+
+Outputs (the 14 root outports of ``UAV_NL``)::
+
+    V_s beta alpha h phi theta psi p q r gamma ax ay az
+
+``ax ay az`` are the body-axis specific force of aerodynamics and propulsion, what an accelerometer at
+the centre of gravity reads (m/s^2); ``h`` is the height above the ground, ``gamma`` the flight-path
+angle of the velocity relative to the Earth.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Mapping
+
+import numpy as np
+
+__all__ = ["STATE_NAMES", "DERIVATIVE_NAMES", "OUTPUT_NAMES", "INPUT_NAMES", "UNITS", "velocity_body", "wind_axes",
+           "euler_rates", "state_vector"]
+
+STATE_NAMES = ("phi", "theta", "psi", "p", "q", "r", "u", "v", "w", "Xe", "Ye", "Ze", "engine_speed")
+DERIVATIVE_NAMES = ("phidot", "thetadot", "psidot", "pdot", "qdot", "rdot", "udot", "vdot", "wdot",
+                    "Xedot", "Yedot", "Zedot", "engine_speed_dot")
+OUTPUT_NAMES = ("V_s", "beta", "alpha", "h", "phi", "theta", "psi", "p", "q", "r", "gamma",
+                "ax", "ay", "az")
+#: every control input a uavtools aircraft can have, in the UMN linearization order plus the
+#: combined flap (UMN inputs: individual surfaces; ``aileron`` is the combined aileron l = -a, r = +a)
+INPUT_NAMES = ("throttle", "elevator", "rudder", "l_aileron", "r_aileron", "l_flap", "r_flap",
+               "aileron", "flap")
+
+UNITS: Mapping[str, str] = {
+    "phi": "rad", "theta": "rad", "psi": "rad", "p": "rad/s", "q": "rad/s", "r": "rad/s",
+    "u": "m/s", "v": "m/s", "w": "m/s", "Xe": "m", "Ye": "m", "Ze": "m", "engine_speed": "rad/s",
+    "V_s": "m/s", "alpha": "rad", "beta": "rad", "gamma": "rad", "h": "m",
+    "ax": "m/s^2", "ay": "m/s^2", "az": "m/s^2",
+    "phidot": "rad/s", "thetadot": "rad/s", "psidot": "rad/s",
+    "pdot": "rad/s^2", "qdot": "rad/s^2", "rdot": "rad/s^2",
+    "udot": "m/s^2", "vdot": "m/s^2", "wdot": "m/s^2",
+    "Xedot": "m/s", "Yedot": "m/s", "Zedot": "m/s", "engine_speed_dot": "rad/s^2",
+    "throttle": "1", "elevator": "rad", "rudder": "rad", "aileron": "rad", "l_aileron": "rad",
+    "r_aileron": "rad", "flap": "rad", "l_flap": "rad", "r_flap": "rad",
+}
+
+
+def velocity_body(V_s: float, alpha: float, beta: float) -> tuple[float, float, float]:
+    """Body velocity (u, v, w) from airspeed, angle of attack and sideslip.
+
+    ``alpha = atan2(w, u)`` and ``beta = asin(v / V)`` (Stevens & Lewis eq. 2.3-6).
+    """
+    return (V_s * math.cos(alpha) * math.cos(beta), V_s * math.sin(beta),
+            V_s * math.sin(alpha) * math.cos(beta))
+
+
+def wind_axes(u: float, v: float, w: float) -> tuple[float, float, float]:
+    """(V_s, alpha, beta) from the body velocity; the inverse of :func:`velocity_body`."""
+    V = math.sqrt(u * u + v * v + w * w)
+    return V, math.atan2(w, u), (math.asin(v / V) if V > 0 else 0.0)
+
+
+def euler_rates(phi: float, theta: float, p: float, q: float, r: float) -> tuple[float, float, float]:
+    """Euler-angle rates (phidot, thetadot, psidot) from body rates (Stevens & Lewis eq. 1.4-4)."""
+    s, c = math.sin(phi), math.cos(phi)
+    return (p + (q * s + r * c) * math.tan(theta), q * c - r * s, (q * s + r * c) / math.cos(theta))
+
+
+def state_vector(values: Mapping[str, float], names=STATE_NAMES) -> np.ndarray:
+    """Pack named state values into a vector in ``names`` order (missing names are 0)."""
+    return np.array([float(values.get(n, 0.0)) for n in names])

@@ -1,0 +1,12 @@
+"""Trim to arbitrary targets (UMN ``trim_UAV`` fields and rules) on JSBSim's own derivatives."""
+
+from .manoeuvres import (climb, climbing_turn, level_turn, pull_up, sideslip, skidding_turn,
+                         steady_roll, straight_and_level)
+from .result import TrimError, TrimResult
+from .solver import DEFAULT_TOLERANCE, trim, trim_plant
+from .target import INPUT_FIELDS, FLIGHT_FIELDS, TARGET_FIELDS, TrimTargetError, resolve_target
+
+__all__ = ["trim", "trim_plant", "TrimResult", "TrimError", "TrimTargetError", "resolve_target",
+           "DEFAULT_TOLERANCE", "TARGET_FIELDS", "FLIGHT_FIELDS", "INPUT_FIELDS",
+           "straight_and_level", "climb", "level_turn", "climbing_turn", "sideslip", "pull_up",
+           "steady_roll", "skidding_turn"]

@@ -1,0 +1,298 @@
+"""The trim result: state, inputs, residuals; JSON, MATLAB (UMN TrimCondition) and JSBSim IC output."""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Mapping, Optional, Union
+
+import numpy as np
+from lxml import etree
+
+from ..fdm import properties as P
+from ..fdm.session import Session
+from ..fdm.units import M_PER_FT
+from ..files import write_atomic, write_text_atomic
+from ..state import DERIVATIVE_NAMES, UNITS
+
+__all__ = ["TrimResult", "TrimError", "initial_condition_of", "DEFAULT_INITIAL"]
+
+#: where a trim holds heading and height, and starts its speed, for an aircraft without a
+#: ``script_start`` initial condition (UMN setup: h = 100 m)
+DEFAULT_INITIAL = {"latitude": 0.0, "longitude": 0.0, "h": 100.0, "psi": 0.0, "V_s": 20.0}
+_STATE_KEYS = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "alpha", "beta", "V_s", "gamma",
+               "h", "engine_speed", "Xe", "Ye", "Ze", "latitude", "longitude")
+_GUESS_KEYS = ("phi", "theta", "p", "q", "r", "V_s", "alpha", "beta", "engine_speed")
+
+
+def initial_condition_of(session: Session) -> dict:
+    """Heading, height, position and speed of the aircraft's ``script_start`` IC (else defaults).
+
+    Read through JSBSim's own IC loader; cached on the session.
+    """
+    cached = getattr(session, "initial", None)
+    if cached is not None:
+        return cached
+    values = dict(DEFAULT_INITIAL)
+    if (session.root / "aircraft" / session.aircraft / "script_start.xml").is_file():
+        f = session.fdm
+        if f.load_ic("script_start", True):
+            values = {"latitude": f["ic/lat-geod-rad"], "longitude": f["ic/long-gc-rad"],
+                      "h": f["ic/h-agl-ft"] * M_PER_FT, "psi": f["ic/psi-true-rad"],
+                      "V_s": f["ic/vt-fps"] * M_PER_FT}
+    session.initial = values
+    return values
+
+
+@dataclass
+class TrimResult:
+    """A trimmed (or best-found) flight condition.
+
+    Attributes
+    ----------
+    aircraft : str
+    planet : str
+    target : dict
+        The target as used (explicit values plus the defaults that applied).
+    freed : tuple of str
+        Defaulted fields freed with ``None``.
+    state : dict
+        ``u v w p q r phi theta psi alpha beta V_s gamma h engine_speed Xe Ye Ze latitude
+        longitude`` (SI, rad; engine_speed in rad/s).
+    inputs : dict
+        Every input of the aircraft as applied (rad; throttle 0..1).
+    surfaces : dict
+        Surface positions JSBSim reports for those inputs, rad.
+    outputs : dict
+        The 14 UMN outputs (``ax ay az`` specific force, m/s^2).
+    derivatives : dict
+        Every state derivative at the point.
+    residuals : dict
+        The steady-state equations the trim solved, equation -> residual (SI).
+    converged : bool
+    iterations : int
+        Solver iterations (Jacobian evaluations).
+    evaluations : int
+        Derivative evaluations by JSBSim.
+    wall_time_s : float
+    x, u : numpy.ndarray
+        State and input vectors in ``state_names`` / ``input_names`` order.
+    """
+
+    aircraft: str
+    planet: str
+    target: dict
+    freed: tuple
+    state: dict
+    inputs: dict
+    surfaces: dict
+    outputs: dict
+    derivatives: dict
+    residuals: dict
+    converged: bool
+    iterations: int
+    evaluations: int
+    wall_time_s: float
+    x: np.ndarray = field(repr=False)
+    u: np.ndarray = field(repr=False)
+    state_names: tuple = field(repr=False, default=())
+    input_names: tuple = field(repr=False, default=())
+    input_units: dict = field(repr=False, default_factory=dict)
+
+    @classmethod
+    def from_evaluation(cls, plant, problem, x, u, xdot, y, residuals, *, converged, iterations,
+                        evaluations, wall_time_s) -> "TrimResult":
+        names = dict(zip(plant.state_names, (float(a) for a in x)))
+        outputs = dict(zip(plant.output_names, (float(a) for a in y)))
+        lat, lon = plant.geodetic(names["Xe"], names["Ye"], -names["Ze"])
+        state = {k: names[k] for k in ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi")}
+        state.update(alpha=outputs["alpha"], beta=outputs["beta"], V_s=outputs["V_s"],
+                     gamma=outputs["gamma"], h=outputs["h"])
+        state["engine_speed"] = names.get("engine_speed", 0.0)
+        state.update(Xe=names["Xe"], Ye=names["Ye"], Ze=names["Ze"], latitude=lat, longitude=lon)
+        derivative_names = DERIVATIVE_NAMES[:len(plant.state_names)]
+        surfaces = {name: plant.fdm[prop] for name, prop in P.SURFACE_POSITION_RAD.items()
+                    if plant.fdm.get_property_manager().hasNode(prop)}
+        return cls(aircraft=plant.session.aircraft, planet=plant.session.planet,
+                   target=dict(problem.target), freed=tuple(problem.freed), state=state,
+                   inputs=dict(zip(plant.input_names, (float(a) for a in u))), surfaces=surfaces,
+                   outputs=outputs, derivatives=dict(zip(derivative_names, (float(a) for a in xdot))),
+                   residuals=residuals, converged=converged, iterations=int(iterations),
+                   evaluations=int(evaluations), wall_time_s=float(wall_time_s), x=np.array(x),
+                   u=np.array(u), state_names=tuple(plant.state_names),
+                   input_names=tuple(plant.input_names),
+                   input_units={k: c.unit for k, c in plant.inputs.items()})
+
+    # ---------------------------------------------------------------------------------------------
+    @property
+    def max_residual(self) -> float:
+        """Largest absolute residual of the equations solved, SI."""
+        return max((abs(v) for v in self.residuals.values()), default=0.0)
+
+    def initial_guess(self) -> dict:
+        """This point as an ``initial`` for another trim (also holds its psi and h)."""
+        guess = {k: self.state[k] for k in _GUESS_KEYS}
+        guess.update(self.inputs)
+        guess.update(psi=self.state["psi"], h=self.state["h"])
+        return guess
+
+    def to_dict(self) -> dict:
+        """The JSON object of ``uavtools trim --json`` (SI units, radians, engine_speed in rad/s)."""
+        return {"aircraft": self.aircraft, "planet": self.planet, "target": dict(self.target),
+                "freed": list(self.freed), "state": dict(self.state), "inputs": dict(self.inputs),
+                "surfaces": dict(self.surfaces), "outputs": dict(self.outputs),
+                "derivatives": dict(self.derivatives), "residuals": dict(self.residuals),
+                "converged": self.converged, "iterations": self.iterations,
+                "evaluations": self.evaluations, "wall_time_s": self.wall_time_s,
+                "units": self.units()}
+
+    def units(self) -> dict:
+        """Unit of every state and input field."""
+        units = {k: UNITS[k] for k in self.state if k in UNITS}
+        units.update(latitude="rad", longitude="rad")
+        units.update({k: self.input_units.get(k, UNITS.get(k, "")) for k in self.inputs})
+        return units
+
+    def to_json(self, **kwargs) -> str:
+        return json.dumps(_finite(self.to_dict()), **kwargs)
+
+    def save_json(self, path: Union[str, Path]) -> None:
+        """Write :meth:`to_json` to ``path`` atomically."""
+        write_text_atomic(path, self.to_json(indent=2) + "\n")
+
+    def to_trim_condition(self) -> dict:
+        """The UMN ``TrimCondition`` struct (trim_UAV's return) as nested dicts.
+
+        ``*Ini`` vectors as trim_UAV fills them, ``WindAxesIni = [V_s, alpha, beta]``, ``LLIni`` in
+        degrees; ``Inputs`` as in 2011: the combined aileron and flap spread onto the individual
+        surfaces (``l_aileron - aileron``, ``r_aileron + aileron``, flaps ``+ flap``) and then 0.
+        """
+        s, i = self.state, dict(self.inputs)
+        a, f = i.get("aileron", 0.0), i.get("flap", 0.0)
+        if "l_aileron" in i:
+            i["l_aileron"] = i["l_aileron"] - a
+            i["r_aileron"] = i["r_aileron"] + a
+            i["aileron"] = 0.0
+        if "l_flap" in i:
+            i["l_flap"] = i["l_flap"] + f
+            i["r_flap"] = i["r_flap"] + f
+            i["flap"] = 0.0
+        o = self.outputs
+        return {
+            "AttitudeIni": np.array([s["phi"], s["theta"], s["psi"]]),
+            "RatesIni": np.array([s["p"], s["q"], s["r"]]),
+            "VelocitiesIni": np.array([s["u"], s["v"], s["w"]]),
+            "InertialIni": np.array([s["Xe"], s["Ye"], s["Ze"]]),
+            "EngineSpeedIni": float(s["engine_speed"]),
+            "AccelsIni": np.array([o["ax"], o["ay"], o["az"]]),
+            "WindAxesIni": np.array([s["V_s"], s["alpha"], s["beta"]]),
+            "LLIni": np.array([math.degrees(s["latitude"]), math.degrees(s["longitude"])]),
+            "Inputs": {k: float(v) for k, v in i.items()},
+            "target": {k: float(v) for k, v in self.target.items()},
+            "converged": float(self.converged),
+            "residuals": {k: float(v) for k, v in self.residuals.items()},
+        }
+
+    def save_mat(self, path: Union[str, Path]) -> None:
+        """Write ``TrimCondition`` (see :meth:`to_trim_condition`) to a MATLAB .mat file, atomically."""
+        import io
+
+        from scipy.io import savemat
+        buffer = io.BytesIO()
+        savemat(buffer, {"TrimCondition": self.to_trim_condition()}, oned_as="column")
+        write_atomic(path, buffer.getvalue())
+
+    def initial_condition_xml(self, name: str = "trim") -> bytes:
+        """A JSBSim ``<initialize>`` file at this point (the inputs are listed in comments)."""
+        s = self.state
+        root = etree.Element("initialize", name=name)
+        root.append(etree.Comment(
+            f" uavtools trim of {self.aircraft}: V_s {s['V_s']:.6g} m/s, gamma {s['gamma']:.6g} rad, "
+            f"h {s['h']:.6g} m; converged {self.converged}, max residual {self.max_residual:.2e} "))
+        root.append(etree.Comment(
+            " JSBSim initial conditions hold no controls and no propeller speed: set these at t = 0 "
+            "in the script: " + ", ".join(f"{k} = {v!r}" for k, v in self.inputs.items())
+            + f"; engine_speed = {s['engine_speed']!r} rad/s ({s['engine_speed'] * 30 / math.pi:.6g} "
+              "rpm, reached by the motor within a fraction of a second) "))
+        for key, tag, unit in (("u", "ubody", "M/SEC"), ("v", "vbody", "M/SEC"),
+                               ("w", "wbody", "M/SEC"), ("latitude", "latitude", "RAD"),
+                               ("longitude", "longitude", "RAD"), ("h", "altitude", "M"),
+                               ("phi", "phi", "RAD"), ("theta", "theta", "RAD"), ("psi", "psi", "RAD"),
+                               ("p", "p", "RAD/SEC"), ("q", "q", "RAD/SEC"), ("r", "r", "RAD/SEC")):
+            element = etree.SubElement(root, tag, unit=unit)
+            if key == "latitude":
+                element.set("type", "geodetic")
+            element.text = repr(float(s[key]))
+        return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
+
+    def write_initial_condition(self, path: Union[str, Path], name: Optional[str] = None) -> None:
+        """Write :meth:`initial_condition_xml` to ``path`` atomically (name: the file stem)."""
+        path = Path(path)
+        write_atomic(path, self.initial_condition_xml(name or path.stem))
+
+
+class TrimError(RuntimeError):
+    """No trim within the bounds. ``best`` is the best point found, ``active_bounds`` the limits it
+    sits on as (field, "lower"|"upper", value) and ``residuals`` its residuals."""
+
+    def __init__(self, best: TrimResult, active_bounds, tolerance: float):
+        self.best = best
+        self.residuals = dict(best.residuals)
+        self.active_bounds = list(active_bounds)
+        self.tolerance = tolerance
+        super().__init__(self._message())
+
+    def _message(self) -> str:
+        b, t = self.best, self.best.target
+        condition = []
+        if "V_s" in t:
+            condition.append(f"{t['V_s']:g} m/s")
+        for name in ("gamma", "psidot", "beta", "phi", "phidot", "thetadot", "alpha"):
+            if t.get(name):
+                condition.append(f"{name} {math.degrees(t[name]):g} deg" +
+                                 ("/s" if name.endswith("dot") else ""))
+        what = " at ".join([", ".join(condition[:1]), ", ".join(condition[1:])]) \
+            if len(condition) > 1 else (condition[0] if condition else "this target")
+        worst = max(b.residuals, key=lambda k: abs(b.residuals[k])) if b.residuals else None
+        reasons = [_reason(name, side, value, what) for name, side, value in self.active_bounds]
+        text = f"no trim of {b.aircraft} for {what}"
+        if reasons:
+            text += ": " + "; ".join(reasons)
+        if worst is not None:
+            text += (f" (best point: {worst} residual {b.residuals[worst]:.3g} "
+                     f"{UNITS.get(worst, '')}, tolerance {self.tolerance:g})")
+        return text
+
+
+_CAUSES = {
+    ("throttle", "upper"): "{what} needs more thrust than available",
+    ("throttle", "lower"): "{what} needs less thrust than the motor gives at idle (descend steeper)",
+    ("elevator", "lower"): "the elevator cannot hold the pitch (below the speed it can trim, or "
+                           "beyond its authority)",
+    ("elevator", "upper"): "the elevator cannot hold the pitch (beyond its nose-down authority)",
+    ("phi", "upper"): "the turn needs a bank beyond 90 deg",
+    ("phi", "lower"): "the turn needs a bank beyond 90 deg",
+    ("alpha", "upper"): "the angle of attack would exceed 90 deg",
+    ("alpha", "lower"): "the angle of attack would exceed -90 deg",
+    ("engine_speed", "lower"): "the propeller would have to stop",
+}
+
+
+def _reason(name: str, side: str, value: float, what: str) -> str:
+    cause = _CAUSES.get((name, side))
+    if cause is None:
+        cause = f"{name} cannot go further {'up' if side == 'upper' else 'down'}"
+    return f"{name} at {value:g} ({side} limit): " + cause.format(what=what)
+
+
+def _finite(obj):
+    """NaN/inf -> None so that the JSON stays strict."""
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_finite(v) for v in obj]
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    return obj

@@ -1,0 +1,317 @@
+"""Trim: find the state and inputs at which JSBSim's state derivatives meet the target.
+
+The unknowns and equations come from :func:`uavtools.trim.target.resolve_target`. The residuals are
+the derivatives JSBSim computes for the imposed state and inputs (:class:`uavtools.fdm.plant.Plant`),
+so there is no second model of the aircraft here. They are driven to zero by
+``scipy.optimize.least_squares`` (trust-region reflective, bounds from the actuator limits, throttle
+0..1, attitude and flow angles within +/-90 deg, engine speed >= 0). The system is square, so a
+zero residual is the answer; a non-zero residual at the optimum means the target is infeasible, and
+the bounds that are active say why.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+from typing import Mapping, Optional, Union
+
+import numpy as np
+from scipy.optimize import brentq, least_squares, root
+
+from ..fdm.plant import Plant, PlantError
+from ..fdm.session import Session, open_fdm
+from ..state import velocity_body
+from .result import TrimError, TrimResult, initial_condition_of
+from .target import DYNAMIC_EQUATIONS, TrimProblem, resolve_target
+
+__all__ = ["trim", "DEFAULT_TOLERANCE", "trim_plant"]
+
+#: largest residual (SI: m/s^2, rad/s^2, rad/s, rad) accepted as converged
+DEFAULT_TOLERANCE = 1e-9
+_G = 9.80665
+_ANGLE_LIMIT = 0.5 * math.pi - 1e-6
+_BOUNDS = {"phi": (-_ANGLE_LIMIT, _ANGLE_LIMIT), "theta": (-_ANGLE_LIMIT, _ANGLE_LIMIT),
+           "alpha": (-_ANGLE_LIMIT, _ANGLE_LIMIT), "beta": (-_ANGLE_LIMIT, _ANGLE_LIMIT),
+           "V_s": (0.1, math.inf), "p": (-math.inf, math.inf), "q": (-math.inf, math.inf),
+           "r": (-math.inf, math.inf), "engine_speed": (0.0, math.inf)}
+_INDEX = {"pdot": 3, "qdot": 4, "rdot": 5, "udot": 6, "vdot": 7, "wdot": 8, "engine_speed_dot": 12,
+          "phidot": 0, "thetadot": 1, "psidot": 2}
+
+
+def trim(aircraft: Union[str, Session, Plant], target: Optional[Mapping[str, Optional[float]]] = None,
+         initial: Union[TrimResult, Mapping[str, float], None] = None, *,
+         root: Union[str, Path, None] = None, planet: str = "flat",
+         tolerance: float = DEFAULT_TOLERANCE, max_evaluations: int = 3000) -> TrimResult:
+    """Trim an aircraft to a target.
+
+    Parameters
+    ----------
+    aircraft : str, Session or Plant
+        Aircraft name in ``root`` (loaded afresh), or an already open session/plant to reuse.
+    target : mapping, optional
+        UMN ``trim_UAV`` fields (SI units, radians) -> value or ``None`` (see
+        :mod:`uavtools.trim.target`); default ``{}``: straight and level at the initial speed.
+    initial : TrimResult or mapping, optional
+        Initial guess: a previous result, or any of ``phi theta p q r V_s alpha beta engine_speed``
+        and input values. Heading, height and position default to the aircraft's ``script_start``
+        initial condition where it has one (UMN: psi and Ze held at their initial values).
+    root : str or pathlib.Path, optional
+        JSBSim root when ``aircraft`` is a name (``"jsbsim"``: the data in the jsbsim wheel).
+    planet : {"flat", "wgs84"}
+        Non-rotating (UMN) or rotating Earth, when ``aircraft`` is a name.
+    tolerance : float
+        Largest residual accepted, SI.
+    max_evaluations : int
+        Budget of derivative evaluations.
+
+    Returns
+    -------
+    TrimResult
+
+    Raises
+    ------
+    TrimTargetError
+        The target is malformed, out of range or not square (before any solving).
+    TrimError
+        No trim within the bounds: carries the best point, its residuals and the active bounds.
+    """
+    if not (isinstance(tolerance, (int, float)) and tolerance > 0):
+        raise ValueError(f"tolerance: must be a number > 0, not {tolerance!r}")
+    started = time.perf_counter()
+    plant = _plant(aircraft, root, planet)
+    return trim_plant(plant, target or {}, initial, tolerance=tolerance,
+                      max_evaluations=max_evaluations, started=started)
+
+
+def _plant(aircraft, root, planet) -> Plant:
+    if isinstance(aircraft, Plant):
+        return aircraft
+    session = aircraft if isinstance(aircraft, Session) else open_fdm(aircraft, root=root, planet=planet)
+    ic = initial_condition_of(session)
+    return Plant(session, ic["latitude"], ic["longitude"])
+
+
+def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
+               initial: Union[TrimResult, Mapping[str, float], None] = None, *,
+               tolerance: float = DEFAULT_TOLERANCE, max_evaluations: int = 3000,
+               started: Optional[float] = None) -> TrimResult:
+    """:func:`trim` on an open :class:`~uavtools.fdm.plant.Plant` (reused across trims)."""
+    started = time.perf_counter() if started is None else started
+    evaluations_before = plant.evaluations
+    ic = initial_condition_of(plant.session)
+    guess = dict(initial.initial_guess() if isinstance(initial, TrimResult) else (initial or {}))
+    problem = resolve_target(target, plant.input_names, psi=guess.pop("psi", ic["psi"]),
+                             h=guess.pop("h", ic["h"]), engine=bool(plant.n_engines),
+                             aircraft=plant.session.aircraft)
+    system = _System(plant, problem)
+    starts = [system.initial_vector(guess, ic)] + system.alternative_starts(guess, ic)
+    best = None
+    iterations = 0
+    for z0 in starts:
+        solution = system.solve(z0, tolerance, max_evaluations)
+        iterations += solution.iterations
+        if plant.has_engine_lags and system.converged(solution, tolerance):
+            solution, extra = system.settle_engine_lags(solution, tolerance, max_evaluations)
+            iterations += extra
+        if best is None or system.worst(solution) < system.worst(best):
+            best = solution
+        if system.converged(best, tolerance):
+            break
+    result = system.result(best.x, converged=system.converged(best, tolerance), iterations=iterations,
+                           evaluations=plant.evaluations - evaluations_before,
+                           wall_time_s=time.perf_counter() - started)
+    if not result.converged:
+        raise TrimError(result, system.active_bounds(best.x), tolerance)
+    return result
+
+
+class _System:
+    """The square system residual(z) = 0 of one trim problem."""
+
+    def __init__(self, plant: Plant, problem: TrimProblem):
+        self.plant = plant
+        self.problem = problem
+        self.unknowns = problem.unknowns
+        self.equations = problem.equations
+        low, high = [], []
+        for name in self.unknowns:
+            lo, hi = (_BOUNDS[name] if name in _BOUNDS else
+                      (plant.inputs[name].minimum, plant.inputs[name].maximum))
+            low.append(lo)
+            high.append(hi)
+        self.low, self.high = np.array(low), np.array(high)
+        self._rates = [(_INDEX[k], v) for k, v in problem.rate_targets.items()]
+        self._dynamic = [_INDEX[k] for k in DYNAMIC_EQUATIONS] + ([12] if problem.engine else [])
+
+    # --- z <-> (x, u) -----------------------------------------------------------------------------
+    def values(self, z) -> dict:
+        values = dict(self.problem.fixed_flight)
+        values.update(self.problem.fixed_inputs)
+        values.update(zip(self.unknowns, (float(a) for a in z)))
+        return values
+
+    def state_and_inputs(self, z) -> tuple[np.ndarray, np.ndarray]:
+        v = self.values(z)
+        u, vv, w = velocity_body(v["V_s"], v["alpha"], v["beta"])
+        x = [v["phi"], v["theta"], self.problem.psi, v["p"], v["q"], v["r"], u, vv, w,
+             0.0, 0.0, -self.problem.h]
+        if self.problem.engine:
+            x.append(v["engine_speed"])
+        return np.array(x), self.plant.input_vector(v)
+
+    def residual(self, z) -> np.ndarray:
+        x, u = self.state_and_inputs(z)
+        xdot, y = self.plant.evaluate(x, u)
+        r = [xdot[i] for i in self._dynamic]
+        r += [xdot[i] - value for i, value in self._rates]
+        if self.problem.gamma is not None:
+            r.append(y[10] - self.problem.gamma)
+        return np.array(r)
+
+    # --- starting points ---------------------------------------------------------------------------
+    def initial_vector(self, guess: Mapping[str, float], ic: Mapping[str, float],
+                       alpha: float = 0.05, throttle: float = 0.5) -> np.ndarray:
+        p = self.problem
+        v = dict(p.fixed_flight)
+        V = v.get("V_s", guess.get("V_s", ic["V_s"]))
+        a = v.get("alpha", guess.get("alpha", alpha))
+        gamma = p.gamma if p.gamma is not None else 0.0
+        psidot = p.rate_targets.get("psidot", 0.0)
+        phi = v.get("phi", guess.get("phi", max(-1.2, min(1.2, math.atan(V * psidot / _G)))))
+        theta = v.get("theta", guess.get("theta", a * math.cos(phi) + gamma))
+        rates = _body_rates(phi, theta, p.rate_targets)
+        start = {"V_s": V, "alpha": a, "beta": v.get("beta", guess.get("beta", 0.0)), "phi": phi,
+                 "theta": theta, "p": rates[0], "q": rates[1], "r": rates[2]}
+        start.update({k: guess[k] for k in ("p", "q", "r") if k in guess})
+        for name in p.free_inputs:
+            start[name] = guess.get(name, throttle if name == "throttle" else 0.0)
+        start.update(p.fixed_inputs)
+        if p.engine:
+            start["engine_speed"] = 0.0
+            z = np.array([start[n] for n in self.unknowns])
+            start["engine_speed"] = guess.get("engine_speed") or self._balanced_engine_speed(z)
+        z = np.array([start[n] for n in self.unknowns])
+        margin = 1e-9 * np.maximum(1.0, np.abs(z))
+        return np.clip(z, self.low + margin, self.high - margin)
+
+    def alternative_starts(self, guess, ic) -> list:
+        return [self.initial_vector(guess, ic, alpha=a, throttle=t)
+                for a, t in ((0.12, 0.8), (0.0, 0.25), (0.2, 1.0))]
+
+    def _balanced_engine_speed(self, z) -> float:
+        """Speed at which the engine torque balances the propeller at the starting point."""
+        k = self.unknowns.index("engine_speed")
+
+        def omega_dot(omega):
+            zz = z.copy()
+            zz[k] = omega
+            x, u = self.state_and_inputs(zz)
+            return self.plant.evaluate(x, u)[0][12]
+        try:
+            return brentq(omega_dot, 10.0, 10000.0, xtol=0.5, rtol=1e-3, maxiter=40)
+        except (ValueError, RuntimeError, PlantError):
+            return 500.0
+
+    # --- solving -----------------------------------------------------------------------------------
+    def solve(self, z0, tolerance, max_evaluations) -> "_Solution":
+        """Powell's hybrid method (MINPACK ``hybrd``) first; if it fails or leaves the bounds,
+        bounded least squares (``dogbox``), which also finds the best point of an infeasible target.
+        """
+        z0 = np.asarray(z0, dtype=float)
+        found = root(self._extended_residual, z0, method="hybr",
+                     options={"xtol": 1e-14, "maxfev": max_evaluations})
+        solution = _Solution(np.asarray(found.x, dtype=float), np.asarray(found.fun), found.nfev)
+        if self.inside(solution.x) and self.converged(solution, tolerance):
+            return solution
+        start = z0
+        if np.all(np.isfinite(found.x)):
+            clipped = self.clip(found.x)
+            if self.worst_at(clipped) < self.worst_at(z0):
+                start = clipped
+        bounded = least_squares(self.residual, start, bounds=(self.low, self.high), method="dogbox",
+                                x_scale="jac", ftol=1e-15, xtol=1e-15, gtol=1e-15,
+                                max_nfev=max_evaluations)
+        return _Solution(bounded.x, bounded.fun, solution.iterations + (bounded.njev or 0))
+
+    def clip(self, z) -> np.ndarray:
+        """``z`` moved strictly inside the bounds."""
+        margin = 1e-9 * np.maximum(1.0, np.abs(z))
+        return np.minimum(np.maximum(z, self.low + margin), self.high - margin)
+
+    def inside(self, z) -> bool:
+        return bool(np.all(np.isfinite(z)) and np.all(z >= self.low) and np.all(z <= self.high))
+
+    def _extended_residual(self, z) -> np.ndarray:
+        """The residual continued linearly outside the bounds, so the unbounded solver can probe
+        there without JSBSim ever seeing a negative engine speed or a bank past 90 deg."""
+        z = np.asarray(z, dtype=float)
+        if not np.all(np.isfinite(z)):
+            return np.full(len(self.equations), 1e10)
+        inner = np.minimum(np.maximum(z, self.low), self.high)
+        r = self.residual(inner)
+        outside = z - inner
+        if np.any(outside):
+            r = r + np.resize(np.abs(outside).sum() * 1e3, r.shape)
+        return r
+
+    def worst_at(self, z) -> float:
+        try:
+            return float(np.max(np.abs(self.residual(z))))
+        except PlantError:
+            return math.inf
+
+    def settle_engine_lags(self, solution, tolerance, max_evaluations):
+        """Piston engines: settle the manifold-pressure lag at the trim and re-trim, until steady."""
+        iterations = 0
+        for _ in range(8):
+            x, u = self.state_and_inputs(solution.x)
+            self.plant.settle_engine_lags(x, u)
+            again = self.solve(solution.x, tolerance, max_evaluations)
+            iterations += again.iterations
+            change = np.max(np.abs(again.x - solution.x) / np.maximum(1.0, np.abs(solution.x)))
+            solution = again
+            if change < 1e-12 and self.converged(solution, tolerance):
+                break
+        return solution, iterations
+
+    @staticmethod
+    def worst(solution) -> float:
+        return float(np.max(np.abs(solution.fun))) if solution.fun.size else 0.0
+
+    def converged(self, solution, tolerance) -> bool:
+        return bool(np.all(np.isfinite(solution.fun))) and self.worst(solution) <= tolerance
+
+    def active_bounds(self, z) -> list[tuple[str, str, float]]:
+        active = []
+        for name, value, lo, hi in zip(self.unknowns, z, self.low, self.high):
+            span = (hi - lo) if math.isfinite(hi - lo) else max(1.0, abs(value))
+            if value - lo <= 1e-6 * span:
+                active.append((name, "lower", float(lo)))
+            elif hi - value <= 1e-6 * span:
+                active.append((name, "upper", float(hi)))
+        return active
+
+    def result(self, z, *, converged, iterations, evaluations, wall_time_s) -> TrimResult:
+        x, u = self.state_and_inputs(z)
+        xdot, y = self.plant.evaluate(x, u)
+        residuals = dict(zip(self.equations, (float(a) for a in self.residual(z))))
+        return TrimResult.from_evaluation(self.plant, self.problem, x, u, xdot, y, residuals,
+                                          converged=converged, iterations=iterations,
+                                          evaluations=evaluations, wall_time_s=wall_time_s)
+
+
+class _Solution:
+    """Solver outcome: the unknowns, the residuals there, and the iterations it took."""
+
+    def __init__(self, x, fun, iterations):
+        self.x, self.fun, self.iterations = np.asarray(x, dtype=float), np.asarray(fun), int(iterations)
+
+
+def _body_rates(phi: float, theta: float, rates: Mapping[str, float]) -> tuple[float, float, float]:
+    """Body rates that give the Euler-angle rates ``rates`` (inverse of Stevens & Lewis 1.4-4)."""
+    phidot, thetadot, psidot = (rates.get(k, 0.0) for k in ("phidot", "thetadot", "psidot"))
+    s, c = math.sin(phi), math.cos(phi)
+    return (phidot - psidot * math.sin(theta),
+            thetadot * c + psidot * s * math.cos(theta),
+            -thetadot * s + psidot * c * math.cos(theta))

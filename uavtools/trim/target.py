@@ -1,0 +1,229 @@
+"""Trim targets with the UMN ``trim_UAV`` field names, defaults and rules, resolved into a problem.
+
+A target is a mapping of field name to value (SI units, radians) or ``None``. ``None`` frees a field
+that would otherwise take a default (the UMN ``[]``). The rules (``../shared/notes/umn-sim-model.md``
+section 9):
+
+* defaults ``beta = 0``, ``gamma = 0``, ``phidot = thetadot = psidot = 0`` and all flaps 0;
+* ailerons: if neither individual aileron is targeted both are held at 0 and the combined aileron
+  is free; if one is targeted the combined aileron is held at 0 and the other individual one is free;
+* forbidden: ``alpha + theta + gamma``, ``alpha + V_s + gamma`` (counting defaults) and the combined
+  aileron together with an individual aileron;
+* a ``p`` target replaces the ``phidot`` requirement, ``q`` replaces ``thetadot``, ``r`` and ``phi``
+  replace ``psidot`` (each unless that rate is targeted explicitly);
+* ``psi`` and ``h`` are held where the target or the initial condition puts them (UMN: psi and Ze
+  known).
+
+The unknowns are ``phi theta p q r V_s alpha beta`` (minus the targeted ones), the engine speed and
+every input not held; the equations are the six body accelerations, the engine-speed derivative,
+the Euler-rate requirements and the ``gamma`` target. A target that leaves more unknowns than
+equations, or fewer, is rejected before solving, naming the fields.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Mapping, Optional, Sequence
+
+__all__ = ["TrimTargetError", "TrimProblem", "resolve_target", "FLIGHT_FIELDS", "INPUT_FIELDS",
+           "TARGET_FIELDS", "DEFAULTS", "FLIGHT_VARIABLES", "DYNAMIC_EQUATIONS", "RATE_EQUATIONS"]
+
+FLIGHT_FIELDS = ("V_s", "alpha", "beta", "gamma", "phi", "theta", "psi", "phidot", "thetadot",
+                 "psidot", "p", "q", "r", "h")
+INPUT_FIELDS = ("throttle", "elevator", "aileron", "l_aileron", "r_aileron", "rudder", "flap",
+                "l_flap", "r_flap")
+TARGET_FIELDS = FLIGHT_FIELDS + INPUT_FIELDS
+DEFAULTS = {"beta": 0.0, "gamma": 0.0, "phidot": 0.0, "thetadot": 0.0, "psidot": 0.0,
+            "flap": 0.0, "l_flap": 0.0, "r_flap": 0.0}
+#: flight variables the solver may move (u, v, w enter through V_s, alpha, beta)
+FLIGHT_VARIABLES = ("phi", "theta", "p", "q", "r", "V_s", "alpha", "beta")
+DYNAMIC_EQUATIONS = ("pdot", "qdot", "rdot", "udot", "vdot", "wdot")
+RATE_EQUATIONS = ("phidot", "thetadot", "psidot")
+#: the body rate and the attitude target that each replace an Euler-rate requirement
+_RATE_REPLACED_BY = {"phidot": ("p",), "thetadot": ("q",), "psidot": ("r", "phi")}
+_HALF_PI = 0.5 * math.pi
+
+
+class TrimTargetError(ValueError):
+    """A trim target that cannot be solved as given; ``fields`` names the fields at fault."""
+
+    def __init__(self, fields: Sequence[str], problem: str):
+        self.fields = tuple(fields)
+        self.problem = problem
+        super().__init__(f"{', '.join(self.fields)}: {problem}" if self.fields else problem)
+
+
+@dataclass(frozen=True)
+class TrimProblem:
+    """A resolved target: what is held, what is free, which equations must vanish.
+
+    Attributes
+    ----------
+    target : dict
+        The target as used: explicit values and the defaults that apply (field -> value).
+    freed : tuple of str
+        Defaulted fields the caller freed with ``None``.
+    fixed_flight : dict
+        Flight variables (``FLIGHT_VARIABLES``) held at a target value.
+    fixed_inputs : dict
+        Inputs held at a value.
+    free_flight : tuple of str
+        Flight variables the solver moves.
+    free_inputs : tuple of str
+        Inputs the solver moves.
+    rate_targets : dict
+        Euler-rate requirements (``phidot`` etc. -> value).
+    gamma : float or None
+        Flight-path angle target.
+    psi, h : float
+        Heading and height held, rad and m.
+    """
+
+    target: dict
+    freed: tuple
+    fixed_flight: dict
+    fixed_inputs: dict
+    free_flight: tuple
+    free_inputs: tuple
+    rate_targets: dict
+    gamma: Optional[float]
+    psi: float
+    h: float
+    engine: bool = True
+    equations: tuple = field(default=())
+    unknowns: tuple = field(default=())
+
+
+def resolve_target(target: Mapping[str, Optional[float]], inputs: Sequence[str], *, psi: float,
+                   h: float, engine: bool = True, aircraft: str = "aircraft") -> TrimProblem:
+    """Apply the UMN rules to ``target`` and check that it determines a trim.
+
+    Parameters
+    ----------
+    target : mapping
+        Field -> value (SI, rad) or ``None``.
+    inputs : sequence of str
+        Control inputs the aircraft has (``Plant.input_names``).
+    psi, h : float
+        Heading (rad) and height (m) to hold when the target gives none.
+    engine : bool
+        Whether the aircraft has an engine-speed state.
+    aircraft : str
+        Name used in messages.
+
+    Returns
+    -------
+    TrimProblem
+
+    Raises
+    ------
+    TrimTargetError
+        Unknown field, non-finite value, value out of range, forbidden combination, an input the
+        aircraft lacks, or a target with more or fewer equations than unknowns.
+    """
+    if not isinstance(target, Mapping):
+        raise TrimTargetError([], f"target must be a mapping of field to value, not {type(target).__name__}")
+    unknown = [k for k in target if k not in TARGET_FIELDS]
+    if unknown:
+        raise TrimTargetError(unknown, f"unknown trim target field; allowed: {', '.join(TARGET_FIELDS)}")
+    explicit: dict[str, float] = {}
+    freed = []
+    for name, value in target.items():
+        if value is None:
+            freed.append(name)
+            continue
+        try:
+            number = float(value)
+        except (TypeError, ValueError):
+            raise TrimTargetError([name], f"must be a number (SI units, radians), not {value!r}") from None
+        if not math.isfinite(number):
+            raise TrimTargetError([name], f"must be a finite number, not {number}")
+        explicit[name] = number
+    _check_ranges(explicit)
+    missing = [n for n in explicit if n in INPUT_FIELDS and n not in inputs]
+    if missing:
+        raise TrimTargetError(missing, f"not an input of {aircraft}; its inputs: {', '.join(inputs)}")
+    freed_missing = [n for n in freed if n in INPUT_FIELDS and n not in inputs]
+    freed = [n for n in freed if n not in freed_missing]
+
+    individual = [n for n in ("l_aileron", "r_aileron") if n in explicit]
+    if "aileron" in explicit and individual:
+        raise TrimTargetError(["aileron"] + individual,
+                              "the combined aileron cannot be targeted together with an individual "
+                              "aileron (UMN trim_UAV rule); give either aileron or l_aileron/r_aileron")
+
+    resolved = {k: v for k, v in DEFAULTS.items()
+                if k not in freed and (k not in INPUT_FIELDS or k in inputs)}
+    if "l_aileron" in inputs and "r_aileron" in inputs:
+        if individual:
+            if "aileron" in inputs and "aileron" not in freed:
+                resolved["aileron"] = 0.0
+        else:
+            for side in ("l_aileron", "r_aileron"):
+                if side not in freed:
+                    resolved[side] = 0.0
+    # a body-rate or bank target replaces the default Euler-rate requirement
+    for rate, replacers in _RATE_REPLACED_BY.items():
+        if rate not in explicit and any(r in explicit for r in replacers):
+            resolved.pop(rate, None)
+    resolved.update(explicit)
+
+    for combo in (("alpha", "theta", "gamma"), ("alpha", "V_s", "gamma")):
+        if all(k in resolved for k in combo):
+            defaulted = [k for k in combo if k not in explicit]
+            hint = f" ({' and '.join(defaulted)} by default: set it to None to free it)" if defaulted else ""
+            raise TrimTargetError(list(combo), "this combination over-determines the trim (UMN "
+                                               f"trim_UAV rule){hint}")
+
+    fixed_flight = {k: resolved[k] for k in FLIGHT_VARIABLES if k in resolved}
+    fixed_inputs = {k: resolved[k] for k in inputs if k in resolved}
+    free_flight = tuple(k for k in FLIGHT_VARIABLES if k not in fixed_flight)
+    free_inputs = tuple(k for k in inputs if k not in fixed_inputs)
+    rate_targets = {k: resolved[k] for k in RATE_EQUATIONS if k in resolved}
+    gamma = resolved.get("gamma")
+    equations = DYNAMIC_EQUATIONS + (("engine_speed_dot",) if engine else ()) + tuple(rate_targets) \
+        + (("gamma",) if gamma is not None else ())
+    unknowns = free_flight + (("engine_speed",) if engine else ()) + free_inputs
+    problem = TrimProblem(target=resolved, freed=tuple(freed), fixed_flight=fixed_flight,
+                          fixed_inputs=fixed_inputs, free_flight=free_flight, free_inputs=free_inputs,
+                          rate_targets=rate_targets, gamma=gamma,
+                          psi=explicit.get("psi", psi), h=explicit.get("h", h), engine=engine,
+                          equations=equations, unknowns=unknowns)
+    _check_count(problem, explicit)
+    return problem
+
+
+def _check_ranges(explicit: Mapping[str, float]) -> None:
+    if "V_s" in explicit and explicit["V_s"] <= 0.0:
+        raise TrimTargetError(["V_s"], f"airspeed must be > 0 m/s, not {explicit['V_s']}")
+    if "h" in explicit and explicit["h"] <= 0.0:
+        raise TrimTargetError(["h"], f"height above ground must be > 0 m, not {explicit['h']}")
+    for name, what in (("phi", "bank"), ("theta", "pitch"), ("alpha", "angle of attack"),
+                       ("beta", "sideslip"), ("gamma", "flight-path angle")):
+        if name in explicit and abs(explicit[name]) >= _HALF_PI:
+            raise TrimTargetError([name], f"{what} beyond 90 deg: |{name}| must be < pi/2 rad "
+                                          f"(1.5708), not {explicit[name]}")
+    if "psi" in explicit and not -2 * math.pi <= explicit["psi"] <= 2 * math.pi:
+        raise TrimTargetError(["psi"], f"heading must be within -2 pi..2 pi rad, not {explicit['psi']}")
+
+
+def _check_count(problem: TrimProblem, explicit: Mapping[str, float]) -> None:
+    n_eq, n_unknown = len(problem.equations), len(problem.unknowns)
+    if n_eq == n_unknown:
+        return
+    targeted = [k for k in problem.target if k not in ("psi", "h")]
+    if n_eq > n_unknown:
+        raise TrimTargetError(
+            [k for k in targeted if k in explicit] or targeted,
+            f"over-determined: {n_eq} equations ({', '.join(problem.equations)}) for {n_unknown} "
+            f"unknowns ({', '.join(problem.unknowns)}); held: {_listing(problem.target)}. Remove a "
+            "target or free a defaulted field with None")
+    raise TrimTargetError(
+        list(problem.free_flight + problem.free_inputs),
+        f"under-determined: {n_unknown} unknowns ({', '.join(problem.unknowns)}) for {n_eq} equations "
+        f"({', '.join(problem.equations)}); hold {n_unknown - n_eq} more of the free fields")
+
+
+def _listing(values: Mapping[str, float]) -> str:
+    return ", ".join(f"{k}={v:g}" for k, v in values.items())
