@@ -16,6 +16,12 @@ way, once, from one such step.
 
 The engine-speed derivative is JSBSim's own ``Q_excess / I_prop``: the quantity FGPropeller
 integrates.
+
+Engines uavtools did not build (the piston engine of the stock ``c172x``) hold further lagged states
+that cannot be set either (FGPiston's manifold pressure, 1 s lag) and do not respond to a negative
+step. For those the plant treats the engine as **quasi-steady**: every evaluation marches the engine
+alone, airframe frozen, to its equilibrium at the evaluated state and inputs, and the state vector
+has no engine speed. This is the frozen-airframe spin-up of the JSBSim notes, run to convergence.
 """
 
 from __future__ import annotations
@@ -44,9 +50,11 @@ _OMEGA_FLOOR_RAD_S = 0.01          # FGPropeller divides by 1.0 below this speed
 #: step (its manifold-pressure lag), so it needs a few more (error x ~1e-3 per step).
 _PLACEMENT_TOLERANCE = 4.5e-16
 _PLACEMENT_STEPS = 12
-#: length of the frozen step that brings lagged engine states (the piston manifold pressure, 1 s
-#: lag in FGPiston) to their steady value
-ENGINE_LAG_SETTLE_S = 2.0
+#: quasi-steady engines: frozen-airframe step, and the settling test (relative change of speed and
+#: power per step, held for a few steps in a row), within a step budget
+QUASI_STEADY_STEP_S = 0.05
+_QUASI_STEADY_TOLERANCE = 1e-14
+_QUASI_STEADY_STEPS = 20000
 
 
 class PlantError(RuntimeError):
@@ -89,13 +97,17 @@ class Plant:
         if self.n_engines > 1:
             raise PlantError(f"aircraft: {session.aircraft} has {self.n_engines} engines; the plant "
                              "supports one propeller engine (or none)")
-        self.state_names = STATE_NAMES if self.n_engines else STATE_NAMES[:-1]
-        self.output_names = OUTPUT_NAMES
         self.uavtools_aircraft = is_uavtools_aircraft(self.fdm)
+        #: the engine speed is a state the plant sets (uavtools' electric motor)
+        self.engine_state = bool(self.n_engines) and self.uavtools_aircraft
+        #: the engine is marched to its equilibrium at every evaluation (other engines)
+        self.quasi_steady_engine = bool(self.n_engines) and not self.uavtools_aircraft
+        self.state_names = STATE_NAMES if self.engine_state else STATE_NAMES[:-1]
+        self.output_names = OUTPUT_NAMES
         self.evaluations = 0
         self._prop_inertia_slugft2: Optional[float] = None
         self._mass_slug = self.fdm[P.MASS_SLUGS]
-        if self.n_engines and not self.uavtools_aircraft:
+        if self.quasi_steady_engine:
             self._start_engines()
 
     # ---------------------------------------------------------------------------------------------
@@ -137,8 +149,10 @@ class Plant:
         self.evaluations += 1
         self._write_airframe(x)
         self._write_inputs(u)
-        if self.n_engines:
+        if self.engine_state:
             self._place_engine_speed(x[12], u)
+        elif self.quasi_steady_engine:
+            self._settle_engine()
         self._run_ic()
         return self._derivatives(), self._outputs()
 
@@ -196,7 +210,7 @@ class Plant:
         values += [f[n] for n in P.ANGULAR_ACCEL_RAD_S2]
         values += [f[n] * M_PER_FT for n in P.BODY_ACCEL_FPS2]
         values += [f[n] * M_PER_FT for n in P.VELOCITY_NED_FPS]
-        if self.n_engines:
+        if self.engine_state:
             values.append(self._excess_torque_ftlbf() / self._prop_inertia())
         return np.array(values)
 
@@ -242,12 +256,14 @@ class Plant:
             for n, value in zip(P.INTEGRATORS, saved):
                 f[n] = value
 
-    def _setter_throttle(self, u) -> list:
-        """Inputs for placing the speed: the throttle at an end, where the excess torque is large."""
+    def _setter_inputs(self, u, far_end: bool = True) -> list:
+        """Inputs for placing the speed: the throttle at the end far from the present throttle
+        (``far_end``) or at the near end, where the excess torque is large."""
         u = list(u)
         k = self.input_names.index("throttle")
         control = self.inputs["throttle"]
-        u[k] = control.maximum if u[k] < 0.5 * (control.minimum + control.maximum) else control.minimum
+        low_half = u[k] < 0.5 * (control.minimum + control.maximum)
+        u[k] = control.maximum if low_half == far_end else control.minimum
         return u
 
     def _measure_prop_inertia(self) -> None:
@@ -277,7 +293,7 @@ class Plant:
         target_rpm = omega_rad_s * _RPM_PER_RAD_S
         if f[P.PROPELLER_RPM] == target_rpm:
             return
-        setter = self._setter_throttle(u)
+        setter = self._setter_inputs(u)
         self._write_inputs(setter)
         try:
             self._run_ic()
@@ -293,11 +309,12 @@ class Plant:
                     self._run_ic()             # Q_excess at the speed reached
                 q = self._excess_torque_ftlbf()
                 if q == 0.0:
-                    setter = self._setter_throttle([1.0 - s if n == "throttle" else s
-                                                    for n, s in zip(self.input_names, setter)])
+                    setter = self._setter_inputs(u, far_end=False)
                     self._write_inputs(setter)
                     self._run_ic()
                     q = self._excess_torque_ftlbf()
+                if q == 0.0:
+                    raise PlantError("engine_speed: no excess torque to move the propeller with")
                 self._frozen_step(error_rad_s * inertia / q)
             else:
                 raise PlantError(f"engine_speed: could not place the propeller at {omega_rad_s} rad/s "
@@ -305,26 +322,24 @@ class Plant:
         finally:
             self._write_inputs(u)
 
-    @property
-    def has_engine_lags(self) -> bool:
-        """True if the engine may hold lagged internal states (any engine not built by uavtools)."""
-        return bool(self.n_engines) and not self.uavtools_aircraft
-
-    def settle_engine_lags(self, x: Sequence[float], u: Sequence[float]) -> None:
-        """Bring lagged engine states (piston manifold pressure) to their steady value at (x, u).
-
-        A frozen-airframe step of ``ENGINE_LAG_SETTLE_S`` completes FGPiston's manifold-pressure lag
-        in one go; the propeller speed is then placed back at ``x``'s value. At a trimmed point the
-        speed hardly moves during the step, so repeating this with a re-trim converges.
-        """
-        if not self.has_engine_lags:
-            return
-        self._write_airframe(x)
-        self._write_inputs(u)
+    def _settle_engine(self) -> None:
+        """Quasi-steady engine: frozen-airframe steps until speed and power stop changing."""
+        f = self.fdm
         self._run_ic()
-        self._frozen_step(ENGINE_LAG_SETTLE_S)
-        self._place_engine_speed(x[12], u)
-        self._run_ic()
+        previous = (f[P.PROPELLER_RPM], f[P.ENGINE_POWER_HP])
+        calm = 0
+        for _ in range(_QUASI_STEADY_STEPS):
+            self._frozen_step(QUASI_STEADY_STEP_S)
+            if not f[P.ENGINE_RUNNING]:
+                self._start_engines()
+            now = (f[P.PROPELLER_RPM], f[P.ENGINE_POWER_HP])
+            change = max(abs(a - b) / max(abs(a), 1.0) for a, b in zip(now, previous))
+            previous = now
+            calm = calm + 1 if change <= _QUASI_STEADY_TOLERANCE else 0
+            if calm >= 3:
+                return
+        raise PlantError("engine: no steady state within "
+                         f"{_QUASI_STEADY_STEPS * QUASI_STEADY_STEP_S:g} s of frozen-airframe running")
 
     def _start_engines(self) -> None:
         """Non-uavtools aircraft (piston, turbine): mixture rich and every engine running."""

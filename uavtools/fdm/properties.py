@@ -149,7 +149,8 @@ SIM_TIME_S = "simulation/sim-time-sec"
 INTEGRATORS = ("simulation/integrator/rate/rotational", "simulation/integrator/rate/translational",
                "simulation/integrator/position/rotational",
                "simulation/integrator/position/translational")
-SET_RUNNING = "propulsion/set-running"
+SET_RUNNING = "propulsion/set-running"          # write -1: start every engine
+ENGINE_RUNNING = "propulsion/engine/set-running"  # 1 while engine 0 runs
 MIXTURE_CMD = "fcs/mixture-cmd-norm"
 
 

@@ -110,7 +110,8 @@ class TrimResult:
         state = {k: names[k] for k in ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi")}
         state.update(alpha=outputs["alpha"], beta=outputs["beta"], V_s=outputs["V_s"],
                      gamma=outputs["gamma"], h=outputs["h"])
-        state["engine_speed"] = names.get("engine_speed", 0.0)
+        state["engine_speed"] = names.get("engine_speed", plant.engine_speed_rad_s()
+                                          if plant.n_engines else 0.0)
         state.update(Xe=names["Xe"], Ye=names["Ye"], Ze=names["Ze"], latitude=lat, longitude=lon)
         derivative_names = DERIVATIVE_NAMES[:len(plant.state_names)]
         surfaces = {name: plant.fdm[prop] for name, prop in P.SURFACE_POSITION_RAD.items()

@@ -102,7 +102,7 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
     ic = initial_condition_of(plant.session)
     guess = dict(initial.initial_guess() if isinstance(initial, TrimResult) else (initial or {}))
     problem = resolve_target(target, plant.input_names, psi=guess.pop("psi", ic["psi"]),
-                             h=guess.pop("h", ic["h"]), engine=bool(plant.n_engines),
+                             h=guess.pop("h", ic["h"]), engine=plant.engine_state,
                              aircraft=plant.session.aircraft)
     system = _System(plant, problem)
     starts = [system.initial_vector(guess, ic)] + system.alternative_starts(guess, ic)
@@ -111,9 +111,6 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
     for z0 in starts:
         solution = system.solve(z0, tolerance, max_evaluations)
         iterations += solution.iterations
-        if plant.has_engine_lags and system.converged(solution, tolerance):
-            solution, extra = system.settle_engine_lags(solution, tolerance, max_evaluations)
-            iterations += extra
         if best is None or system.worst(solution) < system.worst(best):
             best = solution
         if system.converged(best, tolerance):
@@ -200,7 +197,12 @@ class _System:
                 for a, t in ((0.12, 0.8), (0.0, 0.25), (0.2, 1.0))]
 
     def _balanced_engine_speed(self, z) -> float:
-        """Speed at which the engine torque balances the propeller at the starting point."""
+        """Speed at which the engine torque balances the propeller at the starting point.
+
+        Searched outwards from the propeller's present speed (JSBSim's own steady state for a
+        started piston engine; 500 rad/s for a propeller at rest) by factors of 1.3 until the
+        engine-speed derivative changes sign, then ``brentq`` in that bracket.
+        """
         k = self.unknowns.index("engine_speed")
 
         def omega_dot(omega):
@@ -208,10 +210,21 @@ class _System:
             zz[k] = omega
             x, u = self.state_and_inputs(zz)
             return self.plant.evaluate(x, u)[0][12]
+        present = self.plant.engine_speed_rad_s()
+        low = present if present > 10.0 else 500.0
         try:
-            return brentq(omega_dot, 10.0, 10000.0, xtol=0.5, rtol=1e-3, maxiter=40)
+            f_low = omega_dot(low)
+            factor = 1.3 if f_low > 0 else 1 / 1.3
+            for _ in range(30):
+                high = low * factor
+                f_high = omega_dot(high)
+                if f_high * f_low <= 0:
+                    a, b = sorted((low, high))
+                    return brentq(omega_dot, a, b, xtol=0.5, rtol=1e-3, maxiter=40)
+                low, f_low = high, f_high
         except (ValueError, RuntimeError, PlantError):
-            return 500.0
+            pass
+        return present if present > 10.0 else 500.0
 
     # --- solving -----------------------------------------------------------------------------------
     def solve(self, z0, tolerance, max_evaluations) -> "_Solution":
@@ -260,20 +273,6 @@ class _System:
             return float(np.max(np.abs(self.residual(z))))
         except PlantError:
             return math.inf
-
-    def settle_engine_lags(self, solution, tolerance, max_evaluations):
-        """Piston engines: settle the manifold-pressure lag at the trim and re-trim, until steady."""
-        iterations = 0
-        for _ in range(8):
-            x, u = self.state_and_inputs(solution.x)
-            self.plant.settle_engine_lags(x, u)
-            again = self.solve(solution.x, tolerance, max_evaluations)
-            iterations += again.iterations
-            change = np.max(np.abs(again.x - solution.x) / np.maximum(1.0, np.abs(solution.x)))
-            solution = again
-            if change < 1e-12 and self.converged(solution, tolerance):
-                break
-        return solution, iterations
 
     @staticmethod
     def worst(solution) -> float:
