@@ -109,6 +109,8 @@ class Plant:
         self._mass_slug = self.fdm[P.MASS_SLUGS]
         if self.quasi_steady_engine:
             self._start_engines()
+        if self.engine_state:
+            self._measure_prop_inertia()
 
     # ---------------------------------------------------------------------------------------------
     @property
@@ -267,8 +269,11 @@ class Plant:
         return u
 
     def _measure_prop_inertia(self) -> None:
-        """I_prop = Q_excess dt / dOmega from one frozen step (exact: the step is explicit Euler)."""
-        rpm_before = self.fdm[P.PROPELLER_RPM]
+        """I_prop = Q_excess dt / dOmega from one frozen step (exact: the step is explicit Euler).
+
+        Done once, when the plant is made, at full throttle from the loaded state (so the same
+        aircraft always gives the same value)."""
+        self._write_inputs(self._setter_inputs(self.input_vector({}), far_end=True))
         self._run_ic()
         dt = 1e-3
         for _ in range(8):
@@ -283,7 +288,6 @@ class Plant:
             self._run_ic()
         else:
             raise PlantError("could not measure the propeller inertia: no excess torque at this state")
-        del rpm_before
 
     def _place_engine_speed(self, omega_rad_s: float, u) -> None:
         omega_rad_s = float(omega_rad_s)
@@ -297,9 +301,6 @@ class Plant:
         self._write_inputs(setter)
         try:
             self._run_ic()
-            if self._prop_inertia_slugft2 is None:
-                self._measure_prop_inertia()
-                self._run_ic()
             inertia = self._prop_inertia_slugft2
             for step in range(_PLACEMENT_STEPS):
                 error_rad_s = omega_rad_s - self.engine_speed_rad_s()

@@ -217,15 +217,17 @@ class TrimResult:
             "in the script: " + ", ".join(f"{k} = {v!r}" for k, v in self.inputs.items())
             + f"; engine_speed = {s['engine_speed']!r} rad/s ({s['engine_speed'] * 30 / math.pi:.6g} "
               "rpm, reached by the motor within a fraction of a second) "))
-        for key, tag, unit in (("u", "ubody", "M/SEC"), ("v", "vbody", "M/SEC"),
-                               ("w", "wbody", "M/SEC"), ("latitude", "latitude", "RAD"),
-                               ("longitude", "longitude", "RAD"), ("h", "altitude", "M"),
-                               ("phi", "phi", "RAD"), ("theta", "theta", "RAD"), ("psi", "psi", "RAD"),
-                               ("p", "p", "RAD/SEC"), ("q", "q", "RAD/SEC"), ("r", "r", "RAD/SEC")):
+        root.append(etree.Comment(" ft and ft/s: JSBSim's metre factor has 9 digits; these are exact "))
+        for key, tag, unit, scale in (
+                ("u", "ubody", "FT/SEC", 1 / M_PER_FT), ("v", "vbody", "FT/SEC", 1 / M_PER_FT),
+                ("w", "wbody", "FT/SEC", 1 / M_PER_FT), ("latitude", "latitude", "RAD", 1.0),
+                ("longitude", "longitude", "RAD", 1.0), ("h", "altitude", "FT", 1 / M_PER_FT),
+                ("phi", "phi", "RAD", 1.0), ("theta", "theta", "RAD", 1.0), ("psi", "psi", "RAD", 1.0),
+                ("p", "p", "RAD/SEC", 1.0), ("q", "q", "RAD/SEC", 1.0), ("r", "r", "RAD/SEC", 1.0)):
             element = etree.SubElement(root, tag, unit=unit)
             if key == "latitude":
                 element.set("type", "geodetic")
-            element.text = repr(float(s[key]))
+            element.text = repr(float(s[key]) * scale)
         return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
 
     def write_initial_condition(self, path: Union[str, Path], name: Optional[str] = None) -> None:

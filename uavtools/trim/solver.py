@@ -30,6 +30,7 @@ __all__ = ["trim", "DEFAULT_TOLERANCE", "trim_plant"]
 #: largest residual (SI: m/s^2, rad/s^2, rad/s, rad) accepted as converged
 DEFAULT_TOLERANCE = 1e-9
 _G = 9.80665
+_ENGINE_SPEED_SEARCH_START = 500.0     # rad/s
 _ANGLE_LIMIT = 0.5 * math.pi - 1e-6
 _BOUNDS = {"phi": (-_ANGLE_LIMIT, _ANGLE_LIMIT), "theta": (-_ANGLE_LIMIT, _ANGLE_LIMIT),
            "alpha": (-_ANGLE_LIMIT, _ANGLE_LIMIT), "beta": (-_ANGLE_LIMIT, _ANGLE_LIMIT),
@@ -199,9 +200,9 @@ class _System:
     def _balanced_engine_speed(self, z) -> float:
         """Speed at which the engine torque balances the propeller at the starting point.
 
-        Searched outwards from the propeller's present speed (JSBSim's own steady state for a
-        started piston engine; 500 rad/s for a propeller at rest) by factors of 1.3 until the
-        engine-speed derivative changes sign, then ``brentq`` in that bracket.
+        Searched outwards from ``_ENGINE_SPEED_SEARCH_START`` by factors of 1.3 until the
+        engine-speed derivative changes sign, then ``brentq`` in that bracket (independent of the
+        plant's history, so that a trim is deterministic).
         """
         k = self.unknowns.index("engine_speed")
 
@@ -210,8 +211,7 @@ class _System:
             zz[k] = omega
             x, u = self.state_and_inputs(zz)
             return self.plant.evaluate(x, u)[0][12]
-        present = self.plant.engine_speed_rad_s()
-        low = present if present > 10.0 else 500.0
+        low = _ENGINE_SPEED_SEARCH_START
         try:
             f_low = omega_dot(low)
             factor = 1.3 if f_low > 0 else 1 / 1.3
@@ -224,7 +224,7 @@ class _System:
                 low, f_low = high, f_high
         except (ValueError, RuntimeError, PlantError):
             pass
-        return present if present > 10.0 else 500.0
+        return _ENGINE_SPEED_SEARCH_START
 
     # --- solving -----------------------------------------------------------------------------------
     def solve(self, z0, tolerance, max_evaluations) -> "_Solution":

@@ -1,0 +1,111 @@
+"""JSBSim's own trim (``FGTrim`` through ``simulation/do_simple_trim``), as an independent reference.
+
+Used by the tests and the trim benchmark to compare with :func:`uavtools.trim.trim`. JSBSim trims one
+axis at a time: alpha, throttle and pitch trim (longitudinal), plus phi, aileron and rudder (full),
+or with a turn rate g tan(phi) / V (turn mode). Its tolerances are 1e-3 ft/s^2 on the body
+accelerations and 1e-4 rad/s^2 on the angular ones (``../shared/notes/jsbsim-1.3.3-facts.md``).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Mapping
+
+import jsbsim
+
+from ..fdm import properties as P
+from ..fdm.controls import PISTON_MIXTURE, is_uavtools_aircraft
+from ..fdm.session import Session
+from ..fdm.units import M_PER_FT
+
+__all__ = ["JSBSimTrim", "jsbsim_trim", "JSBSIM_TRIM_TOLERANCE", "TRIM_MODE"]
+
+#: FGTrim's convergence tolerances in SI: body accelerations m/s^2, angular accelerations rad/s^2
+JSBSIM_TRIM_TOLERANCE = {"udot": 1e-3 * M_PER_FT, "vdot": 1e-3 * M_PER_FT, "wdot": 1e-3 * M_PER_FT,
+                         "pdot": 1e-4, "qdot": 1e-4, "rdot": 1e-4}
+TRIM_MODE = {"longitudinal": 0, "full": 1, "turn": 5}
+_G = 9.80665
+
+
+@dataclass(frozen=True)
+class JSBSimTrim:
+    """Outcome of one JSBSim trim.
+
+    Attributes
+    ----------
+    success : bool
+    wall_time_s : float
+    mode : str
+    values : dict
+        After a success: ``alpha beta phi theta V_s gamma engine_speed`` (rad, m/s, rad/s),
+        ``throttle`` (command), ``pitch_trim``/``elevator_norm`` (normalised command),
+        ``elevator_position`` (rad), ``aileron_norm``, ``rudder_norm`` and the accelerations
+        ``udot vdot wdot`` (m/s^2), ``pdot qdot rdot`` (rad/s^2).
+    message : str
+    """
+
+    success: bool
+    wall_time_s: float
+    mode: str
+    values: dict
+    message: str = ""
+
+
+def jsbsim_trim(session: Session, target: Mapping[str, float], *, latitude: float = 0.0,
+                longitude: float = 0.0) -> JSBSimTrim:
+    """Run JSBSim's trim on ``session`` for a target of ``V_s``, ``gamma``, ``h``, ``psi``, ``beta``
+    and ``psidot`` (other fields are not JSBSim trim options and raise ``ValueError``).
+
+    The mode is ``turn`` when ``psidot`` is non-zero (with the bank g tan(phi) / V = psidot as its
+    input), otherwise ``full``.
+    """
+    allowed = {"V_s", "gamma", "h", "psi", "beta", "psidot"}
+    extra = set(target) - allowed
+    if extra:
+        raise ValueError(f"{', '.join(sorted(extra))}: not a JSBSim trim option (allowed: "
+                         f"{', '.join(sorted(allowed))})")
+    f = session.fdm
+    V = float(target["V_s"])
+    psidot = float(target.get("psidot", 0.0))
+    mode = "turn" if psidot else "full"
+    f[P.IC["latitude_rad"]] = latitude
+    f[P.IC["longitude_rad"]] = longitude
+    f[P.IC["height_agl_ft"]] = float(target.get("h", 100.0)) / M_PER_FT
+    f[P.IC["psi_rad"]] = float(target.get("psi", 0.0))
+    f[P.IC["phi_rad"]] = math.atan(psidot * V / _G) if psidot else 0.0
+    f["ic/vt-fps"] = V / M_PER_FT
+    f["ic/beta-rad"] = float(target.get("beta", 0.0))
+    f["ic/gamma-rad"] = float(target.get("gamma", 0.0))
+    for name in ("p_rad_s", "q_rad_s", "r_rad_s"):
+        f[P.IC[name]] = 0.0
+    if not is_uavtools_aircraft(f) and f.get_propulsion().get_num_engines():
+        if f.get_property_manager().hasNode(P.MIXTURE_CMD):
+            f[P.MIXTURE_CMD] = PISTON_MIXTURE
+        f[P.SET_RUNNING] = -1
+    f.run_ic()
+    started = time.perf_counter()
+    try:
+        f["simulation/do_simple_trim"] = TRIM_MODE[mode]
+        success, message = True, ""
+    except jsbsim.TrimFailureError as exc:
+        success, message = False, str(exc) or "Trim Failed"
+    elapsed = time.perf_counter() - started
+    values = {}
+    if success:
+        values = {
+            "alpha": f[P.ALPHA_RAD], "beta": f[P.BETA_RAD], "phi": f[P.ATTITUDE_RAD[0]],
+            "theta": f[P.ATTITUDE_RAD[1]], "V_s": f[P.AIRSPEED_FPS] * M_PER_FT,
+            "gamma": f[P.GAMMA_RAD], "engine_speed": f[P.PROPELLER_RPM] * math.pi / 30.0,
+            "throttle": f[P.THROTTLE_CMD], "pitch_trim": f[P.NORM_COMMAND["pitch_trim"]],
+            "elevator_norm": f[P.NORM_COMMAND["pitch_trim"]] + f[P.NORM_COMMAND["elevator"]],
+            "elevator_position": f[P.SURFACE_POSITION_RAD["elevator"]],
+            "aileron_norm": f[P.NORM_COMMAND["roll_trim"]] + f[P.NORM_COMMAND["aileron"]],
+            "rudder_norm": f[P.NORM_COMMAND["yaw_trim"]] + f[P.NORM_COMMAND["rudder"]],
+        }
+        for name, prop in zip(("udot", "vdot", "wdot"), P.BODY_ACCEL_FPS2):
+            values[name] = f[prop] * M_PER_FT
+        for name, prop in zip(("pdot", "qdot", "rdot"), P.ANGULAR_ACCEL_RAD_S2):
+            values[name] = f[prop]
+    return JSBSimTrim(success, elapsed, mode, values, message)
