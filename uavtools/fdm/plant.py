@@ -52,7 +52,7 @@ _PLACEMENT_TOLERANCE = 4.5e-16
 _PLACEMENT_STEPS = 12
 #: quasi-steady engines: frozen-airframe step, and the settling test (relative change of speed and
 #: power per step, held for a few steps in a row), within a step budget
-QUASI_STEADY_STEP_S = 0.05
+QUASI_STEADY_STEP_S = 0.1
 _QUASI_STEADY_TOLERANCE = 1e-14
 _QUASI_STEADY_STEPS = 20000
 
@@ -324,7 +324,12 @@ class Plant:
             self._write_inputs(u)
 
     def _settle_engine(self) -> None:
-        """Quasi-steady engine: frozen-airframe steps until speed and power stop changing."""
+        """Quasi-steady engine: frozen-airframe steps until speed and power stop changing.
+
+        The steady state is the fixed point of the step whatever its length; the length,
+        ``QUASI_STEADY_STEP_S``, is a fifth of the 0.5 s JSBSim's own ``GetSteadyState`` uses, which
+        is stable for propellers of the stock aircraft's size.
+        """
         f = self.fdm
         self._run_ic()
         previous = (f[P.PROPELLER_RPM], f[P.ENGINE_POWER_HP])
@@ -340,7 +345,7 @@ class Plant:
             if calm >= 3:
                 return
         raise PlantError("engine: no steady state within "
-                         f"{_QUASI_STEADY_STEPS * QUASI_STEADY_STEP_S:g} s of frozen-airframe running")
+                         f"{_QUASI_STEADY_STEPS} frozen-airframe steps")
 
     def _start_engines(self) -> None:
         """Non-uavtools aircraft (piston, turbine): mixture rich and every engine running."""

@@ -17,7 +17,7 @@ from ..fdm.units import M_PER_FT
 from ..files import write_atomic, write_text_atomic
 from ..state import DERIVATIVE_NAMES, UNITS
 
-__all__ = ["TrimResult", "TrimError", "initial_condition_of", "DEFAULT_INITIAL"]
+__all__ = ["TrimResult", "TrimError", "LimitFinding", "initial_condition_of", "DEFAULT_INITIAL"]
 
 #: where a trim holds heading and height, and starts its speed, for an aircraft without a
 #: ``script_start`` initial condition (UMN setup: h = 100 m)
@@ -236,14 +236,41 @@ class TrimResult:
         write_atomic(path, self.initial_condition_xml(name or path.stem))
 
 
+@dataclass(frozen=True)
+class LimitFinding:
+    """A converged trim at an input limit showing a target out of reach: with ``input`` held at
+    ``limit`` and ``freed`` free, the most the aircraft reaches is ``reached`` (``sign`` +1: the
+    largest value, -1: the smallest), and the target ``wanted`` lies beyond it."""
+
+    input: str
+    limit: float
+    freed: str
+    reached: float
+    wanted: float
+    sign: int
+
+    def __str__(self) -> str:
+        if self.freed == "gamma":
+            what = "steepest climb" if self.sign > 0 else "steepest descent"
+            return (f"with the {self.input} at {self.limit:g} the {what} is gamma "
+                    f"{math.degrees(self.reached):.2f} deg (target {math.degrees(self.wanted):.2f} deg)")
+        what = "fastest" if self.sign > 0 else "slowest"
+        return (f"with the {self.input} at its {self.limit:g} stop the {what} trim is "
+                f"{self.reached:.2f} m/s (target {self.wanted:g} m/s)")
+
+
 class TrimError(RuntimeError):
     """No trim within the bounds. ``best`` is the best point found, ``active_bounds`` the limits it
     sits on as (field, "lower"|"upper", value) and ``residuals`` its residuals."""
 
-    def __init__(self, best: TrimResult, active_bounds, tolerance: float):
+    def __init__(self, best: TrimResult, active_bounds, tolerance: float, beyond=(), limits=()):
         self.best = best
         self.residuals = dict(best.residuals)
         self.active_bounds = list(active_bounds)
+        #: inputs a trim without surface limits needs beyond their stops: (name, value, limit)
+        self.beyond_limits = list(beyond)
+        #: what the trims at the input limits show (e.g. the steepest climb at full throttle)
+        self.limits = list(limits)
         self.tolerance = tolerance
         super().__init__(self._message())
 
@@ -259,10 +286,16 @@ class TrimError(RuntimeError):
         what = " at ".join([", ".join(condition[:1]), ", ".join(condition[1:])]) \
             if len(condition) > 1 else (condition[0] if condition else "this target")
         worst = max(b.residuals, key=lambda k: abs(b.residuals[k])) if b.residuals else None
-        reasons = [_reason(name, side, value, what) for name, side, value in self.active_bounds]
+        reasons = [f"{name} would have to reach {value:.4g} rad ({math.degrees(value):.1f} deg), past "
+                   f"its {limit:.4g} rad stop" for name, value, limit in self.beyond_limits]
+        named = {name for name, _, _ in self.beyond_limits}
+        reasons += [_reason(name, side, value, what) for name, side, value in self.active_bounds
+                    if name not in named]
         text = f"no trim of {b.aircraft} for {what}"
         if reasons:
             text += ": " + "; ".join(reasons)
+        if self.limits:
+            text += ("; " if reasons else ": ") + "; ".join(str(f) for f in self.limits)
         if worst is not None:
             text += (f" (best point: {worst} residual {b.residuals[worst]:.3g} "
                      f"{UNITS.get(worst, '')}, tolerance {self.tolerance:g})")

@@ -22,8 +22,8 @@ from scipy.optimize import brentq, least_squares, root
 from ..fdm.plant import Plant, PlantError
 from ..fdm.session import Session, open_fdm
 from ..state import velocity_body
-from .result import TrimError, TrimResult, initial_condition_of
-from .target import DYNAMIC_EQUATIONS, TrimProblem, resolve_target
+from .result import LimitFinding, TrimError, TrimResult, initial_condition_of
+from .target import DYNAMIC_EQUATIONS, TrimProblem, TrimTargetError, resolve_target
 
 __all__ = ["trim", "DEFAULT_TOLERANCE", "trim_plant"]
 
@@ -96,8 +96,11 @@ def _plant(aircraft, root, planet) -> Plant:
 def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
                initial: Union[TrimResult, Mapping[str, float], None] = None, *,
                tolerance: float = DEFAULT_TOLERANCE, max_evaluations: int = 3000,
-               started: Optional[float] = None) -> TrimResult:
-    """:func:`trim` on an open :class:`~uavtools.fdm.plant.Plant` (reused across trims)."""
+               started: Optional[float] = None, diagnose: bool = True) -> TrimResult:
+    """:func:`trim` on an open :class:`~uavtools.fdm.plant.Plant` (reused across trims).
+
+    ``diagnose``: on failure, find the limit that makes the target infeasible (a few more trims).
+    """
     started = time.perf_counter() if started is None else started
     evaluations_before = plant.evaluations
     ic = initial_condition_of(plant.session)
@@ -107,21 +110,61 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
                              aircraft=plant.session.aircraft)
     system = _System(plant, problem)
     starts = [system.initial_vector(guess, ic)] + system.alternative_starts(guess, ic)
-    best = None
-    iterations = 0
+    best, iterations, beyond = None, 0, []
     for z0 in starts:
-        solution = system.solve(z0, tolerance, max_evaluations)
+        solution = system.hybrid(z0, max_evaluations)
         iterations += solution.iterations
-        if best is None or system.worst(solution) < system.worst(best):
+        if system.inside(solution.x) and system.converged(solution, tolerance):
             best = solution
-        if system.converged(best, tolerance):
             break
-    result = system.result(best.x, converged=system.converged(best, tolerance), iterations=iterations,
+        candidate = system.clipped(solution)
+        if best is None or system.worst(candidate) < system.worst(best):
+            best = candidate
+    else:
+        # no trim inside the limits: would one exist with the surfaces unlimited?
+        free = system.hybrid(starts[0], max_evaluations, surfaces_limited=False)
+        iterations += free.iterations
+        if system.converged(free, tolerance):
+            beyond = system.beyond_limits(free.x)
+        bounded = system.bounded_least_squares(best.x, budget=30 * (len(system.unknowns) + 1))
+        iterations += bounded.iterations
+        if system.worst(bounded) < system.worst(best):
+            best = bounded
+    result = system.result(best.x, converged=system.converged(best, tolerance) and
+                           system.inside(best.x), iterations=iterations,
                            evaluations=plant.evaluations - evaluations_before,
                            wall_time_s=time.perf_counter() - started)
     if not result.converged:
-        raise TrimError(result, system.active_bounds(best.x), tolerance)
+        limits = _limit_analysis(plant, target, problem, tolerance) if diagnose else []
+        raise TrimError(result, system.active_bounds(best.x), tolerance, beyond=beyond,
+                        limits=limits)
     return result
+
+
+def _limit_analysis(plant: Plant, target, problem: TrimProblem, tolerance: float) -> list[LimitFinding]:
+    """Why a target has no trim: re-trim with the throttle at each end and the flight-path angle
+    freed (the steepest climb / descent there is), and with the elevator at each stop and the
+    airspeed freed (the speed range it can trim). Each finding is a trim that converged and shows
+    the target beyond what the aircraft can do."""
+    checks = []
+    if "throttle" in problem.free_inputs and problem.gamma is not None:
+        control = plant.inputs["throttle"]
+        checks += [("throttle", control.maximum, "gamma", +1), ("throttle", control.minimum, "gamma", -1)]
+    if "elevator" in problem.free_inputs and "V_s" in problem.fixed_flight:
+        control = plant.inputs["elevator"]
+        checks += [("elevator", control.minimum, "V_s", -1), ("elevator", control.maximum, "V_s", +1)]
+    found = []
+    for name, value, freed, sign in checks:
+        try:
+            edge = trim_plant(plant, {**target, name: value, freed: None}, tolerance=tolerance,
+                              diagnose=False)
+        except (TrimError, TrimTargetError, PlantError):
+            continue
+        wanted = problem.gamma if freed == "gamma" else problem.fixed_flight["V_s"]
+        reached = edge.state[freed]
+        if sign * (wanted - reached) > 0:
+            found.append(LimitFinding(name, value, freed, reached, wanted, sign))
+    return found
 
 
 class _System:
@@ -227,25 +270,52 @@ class _System:
         return _ENGINE_SPEED_SEARCH_START
 
     # --- solving -----------------------------------------------------------------------------------
-    def solve(self, z0, tolerance, max_evaluations) -> "_Solution":
-        """Powell's hybrid method (MINPACK ``hybrd``) first; if it fails or leaves the bounds,
-        bounded least squares (``dogbox``), which also finds the best point of an infeasible target.
+    def hybrid(self, z0, max_evaluations, surfaces_limited: bool = True) -> "_Solution":
+        """Powell's hybrid method (MINPACK ``hybrd``) on the residual continued outside the bounds.
+
+        With ``surfaces_limited=False`` the control surfaces may go past their stops (JSBSim's
+        aerodynamics continues linearly there), which tells how far a surface would have to go.
         """
-        z0 = np.asarray(z0, dtype=float)
-        found = root(self._extended_residual, z0, method="hybr",
-                     options={"xtol": 1e-14, "maxfev": max_evaluations})
-        solution = _Solution(np.asarray(found.x, dtype=float), np.asarray(found.fun), found.nfev)
-        if self.inside(solution.x) and self.converged(solution, tolerance):
-            return solution
-        start = z0
-        if np.all(np.isfinite(found.x)):
-            clipped = self.clip(found.x)
-            if self.worst_at(clipped) < self.worst_at(z0):
-                start = clipped
-        bounded = least_squares(self.residual, start, bounds=(self.low, self.high), method="dogbox",
-                                x_scale="jac", ftol=1e-15, xtol=1e-15, gtol=1e-15,
-                                max_nfev=max_evaluations)
-        return _Solution(bounded.x, bounded.fun, solution.iterations + (bounded.njev or 0))
+        low, high = self.low, self.high
+        if not surfaces_limited:
+            low, high = low.copy(), high.copy()
+            for i, name in enumerate(self.unknowns):
+                if name in self.plant.inputs and name != "throttle":
+                    low[i], high[i] = -math.inf, math.inf
+        found = root(self._extended_residual, np.asarray(z0, dtype=float), args=(low, high),
+                     method="hybr", options={"xtol": 1e-14, "maxfev": max_evaluations})
+        return _Solution(found.x, found.fun, found.nfev)
+
+    def clipped(self, solution) -> "_Solution":
+        """The solution moved inside the bounds, with its residual there."""
+        if not np.all(np.isfinite(solution.x)):
+            return _Solution(solution.x, np.full(len(self.equations), np.inf), solution.iterations)
+        z = self.clip(solution.x)
+        try:
+            return _Solution(z, self.residual(z), solution.iterations)
+        except PlantError:
+            return _Solution(z, np.full(len(self.equations), np.inf), solution.iterations)
+
+    def bounded_least_squares(self, z0, budget: int) -> "_Solution":
+        """Least squares inside the bounds (``dogbox``), residuals weighted to comparable sizes:
+        the best point of an infeasible target and the limits it runs into."""
+        weights = self._weights()
+        found = least_squares(lambda z: self.residual(z) * weights, self.clip(z0),
+                              bounds=(self.low, self.high), method="dogbox", x_scale="jac",
+                              ftol=1e-15, xtol=1e-15, gtol=1e-15, max_nfev=budget)
+        return _Solution(found.x, found.fun / weights, found.njev or 0)
+
+    def _weights(self) -> np.ndarray:
+        scale = {"udot": 1 / _G, "vdot": 1 / _G, "wdot": 1 / _G, "engine_speed_dot": 1e-3}
+        return np.array([scale.get(eq, 1.0) for eq in self.equations])
+
+    def beyond_limits(self, z) -> list[tuple[str, float, float]]:
+        """Inputs outside their limits at ``z``: (name, value needed, limit passed)."""
+        out = []
+        for name, value, lo, hi in zip(self.unknowns, z, self.low, self.high):
+            if name in self.plant.inputs and (value < lo or value > hi):
+                out.append((name, float(value), float(lo if value < lo else hi)))
+        return out
 
     def clip(self, z) -> np.ndarray:
         """``z`` moved strictly inside the bounds."""
@@ -255,13 +325,13 @@ class _System:
     def inside(self, z) -> bool:
         return bool(np.all(np.isfinite(z)) and np.all(z >= self.low) and np.all(z <= self.high))
 
-    def _extended_residual(self, z) -> np.ndarray:
+    def _extended_residual(self, z, low, high) -> np.ndarray:
         """The residual continued linearly outside the bounds, so the unbounded solver can probe
         there without JSBSim ever seeing a negative engine speed or a bank past 90 deg."""
         z = np.asarray(z, dtype=float)
         if not np.all(np.isfinite(z)):
             return np.full(len(self.equations), 1e10)
-        inner = np.minimum(np.maximum(z, self.low), self.high)
+        inner = np.minimum(np.maximum(z, low), high)
         r = self.residual(inner)
         outside = z - inner
         if np.any(outside):

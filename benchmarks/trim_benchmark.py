@@ -1,0 +1,142 @@
+"""Trim benchmark: uavtools' trim against JSBSim's own trim on the same XML, over a grid.
+
+Grid (Ultra Stick 25e): V_s 12..30 m/s step 2, gamma -6..+6 deg step 3, psidot 0/10/20/30 deg/s
+(200 points), plus beta 5 and 10 deg at level flight for every V_s (20 points). A failed point counts
+as *infeasible* only with a certificate (``TrimError.limits``): a converged trim with the throttle at
+an end and gamma freed, or the elevator at a stop and V_s freed, that reaches less than the target
+(the steepest climb there is, the slowest speed the elevator can hold). Every other failure is a
+solver failure.
+
+Baseline, measured in the same run: JSBSim's ``do_simple_trim`` (full mode, turn mode with the
+equivalent bank for psidot) on the same grid, and on a c172x grid where JSBSim's trim works.
+Times are reported as medians and ratios, not enforced.
+
+Run:  python benchmarks/trim_benchmark.py [--json] [--quick]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import statistics
+import sys
+import time
+
+import numpy as np
+
+from uavtools.fdm.session import open_fdm
+from uavtools.trim import TrimError, trim
+from uavtools.trim.jsbsim_trim import jsbsim_trim
+from uavtools.trim.result import initial_condition_of
+from uavtools.trim.solver import _plant
+
+DEG = math.pi / 180.0
+
+
+def grid(quick: bool = False):
+    speeds = range(12, 31, 2) if not quick else (12, 20, 30)
+    points = [{"V_s": float(V), "gamma": g * DEG, "psidot": w * DEG}
+              for V in speeds for g in (-6, -3, 0, 3, 6) for w in (0, 10, 20, 30)]
+    points += [{"V_s": float(V), "gamma": 0.0, "beta": b * DEG} for V in speeds for b in (5, 10)]
+    return points
+
+
+def run_uavtools(points, plant):
+    rows = []
+    for target in points:
+        started = time.perf_counter()
+        try:
+            result = trim(plant, target)
+            rows.append({"target": target, "ok": True, "time_s": result.wall_time_s,
+                         "max_residual": result.max_residual, "evaluations": result.evaluations})
+        except TrimError as error:
+            elapsed = time.perf_counter() - started
+            rows.append({"target": target, "ok": False, "time_s": elapsed,
+                         "infeasible": "; ".join(str(f) for f in error.limits) or None,
+                         "reason": str(error)})
+    return rows
+
+
+def run_jsbsim(points, session, ic):
+    rows = []
+    for target in points:
+        outcome = jsbsim_trim(session, {**target, "h": ic["h"], "psi": ic["psi"]},
+                              latitude=ic["latitude"], longitude=ic["longitude"])
+        rows.append({"target": target, "ok": outcome.success, "time_s": outcome.wall_time_s})
+    return rows
+
+
+def percentile(values, q):
+    return float(np.percentile(values, q)) if values else float("nan")
+
+
+def summary(ours, theirs):
+    feasible = [r for r in ours if r["ok"] or not r.get("infeasible")]
+    solved = [r for r in ours if r["ok"]]
+    times = [r["time_s"] for r in solved]
+    jsb_ok = [r for r in theirs if r["ok"]]
+    jsb_times = [r["time_s"] for r in theirs]
+    jsb_on_feasible = [t for t, o in zip(theirs, ours) if o["ok"]]
+    return {
+        "points": len(ours),
+        "certified_infeasible": len(ours) - len(feasible),
+        "feasible": len(feasible),
+        "uavtools_success_rate": len(solved) / len(feasible) if feasible else float("nan"),
+        "uavtools_median_s": statistics.median(times) if times else float("nan"),
+        "uavtools_p95_s": percentile(times, 95),
+        "uavtools_max_residual": max((r["max_residual"] for r in solved), default=float("nan")),
+        "uavtools_median_evaluations": statistics.median([r["evaluations"] for r in solved])
+        if solved else float("nan"),
+        "jsbsim_success_rate": len(jsb_ok) / len(theirs) if theirs else float("nan"),
+        "jsbsim_success_rate_on_feasible": (sum(t["ok"] for t in jsb_on_feasible) / len(jsb_on_feasible))
+        if jsb_on_feasible else float("nan"),
+        "jsbsim_median_s": statistics.median(jsb_times) if jsb_times else float("nan"),
+        "time_ratio_uavtools_to_jsbsim": (statistics.median(times) / statistics.median(jsb_times))
+        if times and jsb_times else float("nan"),
+        "solver_failures": [r["target"] for r in ours if not r["ok"] and not r.get("infeasible")],
+    }
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--quick", action="store_true", help="a smaller grid (for a smoke run)")
+    args = parser.parse_args(argv)
+
+    plant = _plant("UltraStick25e", None, "flat")
+    points = grid(args.quick)
+    ours = run_uavtools(points, plant)
+    ic = initial_condition_of(plant.session)
+    theirs = run_jsbsim(points, open_fdm("UltraStick25e"), ic)
+    ultrastick = summary(ours, theirs)
+
+    c172_points = [{"V_s": float(V), "gamma": g * DEG} for V in (35, 40, 45, 50, 55)
+                   for g in (-3, 0, 3)][: 3 if args.quick else None]
+    c172_plant = _plant("c172x", "jsbsim", "flat")
+    c172_ours = run_uavtools([{**p, "h": 1000.0} for p in c172_points], c172_plant)
+    c172_theirs = run_jsbsim(c172_points, open_fdm("c172x", root="jsbsim"),
+                             {"h": 1000.0, "psi": 0.0, "latitude": 0.0, "longitude": 0.0})
+    c172 = summary(c172_ours, c172_theirs)
+    report = {"UltraStick25e": ultrastick, "c172x": c172}
+    if args.json:
+        print(json.dumps(report))
+        return 0
+    for name, s in report.items():
+        print(f"{name}: {s['points']} points, {s['certified_infeasible']} certified infeasible, "
+              f"{s['feasible']} feasible")
+        print(f"  uavtools: success {100 * s['uavtools_success_rate']:.1f} % of feasible, median "
+              f"{1e3 * s['uavtools_median_s']:.1f} ms, 95th percentile {1e3 * s['uavtools_p95_s']:.1f} ms, "
+              f"max residual {s['uavtools_max_residual']:.1e}, median "
+              f"{s['uavtools_median_evaluations']:.0f} JSBSim evaluations")
+        print(f"  JSBSim do_trim: success {100 * s['jsbsim_success_rate']:.1f} % of all points "
+              f"({100 * s['jsbsim_success_rate_on_feasible']:.1f} % of those uavtools trims), median "
+              f"{1e3 * s['jsbsim_median_s']:.1f} ms")
+        print(f"  time ratio uavtools / JSBSim (medians): {s['time_ratio_uavtools_to_jsbsim']:.2f}")
+        for target in s["solver_failures"]:
+            print(f"  solver failure: {target}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
