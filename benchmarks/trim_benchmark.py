@@ -26,10 +26,10 @@ import time
 import numpy as np
 
 from uavtools.fdm.session import open_fdm
-from uavtools.trim import TrimError, trim
-from uavtools.trim.jsbsim_trim import jsbsim_trim
-from uavtools.trim.result import initial_condition_of
-from uavtools.trim.solver import _plant
+from uavtools.trimming import TrimError, trim
+from uavtools.trimming.jsbsim_trim import jsbsim_trim
+from uavtools.trimming.result import initial_condition_of
+from uavtools.trimming.solver import _plant
 
 DEG = math.pi / 180.0
 

@@ -13,11 +13,11 @@ import pytest
 from scipy.io import loadmat
 
 from uavtools.fdm.session import DEFAULT_DT_S, open_fdm
-from uavtools.trim import (TrimError, TrimTargetError, climb, climbing_turn, level_turn, pull_up,
+from uavtools.trimming import (TrimError, TrimTargetError, climb, climbing_turn, level_turn, pull_up,
                            sideslip, skidding_turn, steady_roll, straight_and_level, trim)
-from uavtools.trim.jsbsim_trim import JSBSIM_TRIM_TOLERANCE, jsbsim_trim
-from uavtools.trim.solver import _plant, _System
-from uavtools.trim.target import resolve_target
+from uavtools.trimming.jsbsim_trim import JSBSIM_TRIM_TOLERANCE, jsbsim_trim
+from uavtools.trimming.solver import _plant, _System
+from uavtools.trimming.target import resolve_target
 
 from conftest import ROOT
 

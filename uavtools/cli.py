@@ -15,7 +15,7 @@ from typing import Optional, Sequence
 
 from . import __version__
 from .describe import DescriptionError, builtin_descriptions, load_description
-from .trim.target import TrimTargetError
+from .trimming.target import TrimTargetError
 
 __all__ = ["main"]
 
@@ -87,7 +87,7 @@ def _quantity(text: str) -> Optional[float]:
 
 def _add_target_options(p: argparse.ArgumentParser) -> None:
     from .state import UNITS
-    from .trim import TARGET_FIELDS
+    from .trimming import TARGET_FIELDS
     group = p.add_argument_group("trim target (UMN trim_UAV fields; SI units and radians, or "
                                  "'5deg'; 'none' frees a defaulted field)")
     for name in TARGET_FIELDS:
@@ -100,12 +100,12 @@ def _add_target_options(p: argparse.ArgumentParser) -> None:
 
 
 def _target_from(args) -> dict:
-    from .trim import TARGET_FIELDS
+    from .trimming import TARGET_FIELDS
     return {name: getattr(args, name) for name in TARGET_FIELDS if hasattr(args, name)}
 
 
 def _cmd_trim(args) -> int:
-    from .trim import TrimError, trim
+    from .trimming import TrimError, trim
     target = _target_from(args)
     try:
         result = trim(args.aircraft, target, root=args.root, planet=args.planet,

@@ -159,7 +159,15 @@ class Plant:
         return self._derivatives(), self._outputs()
 
     def apply(self, x: Sequence[float], u: Sequence[float]) -> None:
-        """Leave the FDM at state ``x`` with inputs ``u`` (also in ``ic/*``), ready to run from."""
+        """Leave the FDM at a state with its inputs (also in ``ic/*``), ready to run from.
+
+        Parameters
+        ----------
+        x : sequence of float
+            State in ``state_names`` order, SI.
+        u : sequence of float
+            Inputs in ``input_names`` order.
+        """
         self.evaluate(x, u)
 
     # ---------------------------------------------------------------------------------------------

@@ -84,7 +84,7 @@ class Session:
     aircraft: str
     root: Path
     planet: str
-    #: the aircraft's ``script_start`` initial condition once read (see uavtools.trim.result)
+    #: the aircraft's ``script_start`` initial condition once read (see uavtools.trimming.result)
     initial: Optional[dict] = None
 
 

@@ -160,7 +160,13 @@ class TrimResult:
         return json.dumps(_finite(self.to_dict()), **kwargs)
 
     def save_json(self, path: Union[str, Path]) -> None:
-        """Write :meth:`to_json` to ``path`` atomically."""
+        """Write :meth:`to_json` to a file atomically.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            File to write.
+        """
         write_text_atomic(path, self.to_json(indent=2) + "\n")
 
     def to_trim_condition(self) -> dict:
@@ -197,7 +203,13 @@ class TrimResult:
         }
 
     def save_mat(self, path: Union[str, Path]) -> None:
-        """Write ``TrimCondition`` (see :meth:`to_trim_condition`) to a MATLAB .mat file, atomically."""
+        """Write ``TrimCondition`` (see :meth:`to_trim_condition`) to a MATLAB .mat file, atomically.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            File to write.
+        """
         import io
 
         from scipy.io import savemat
@@ -206,7 +218,17 @@ class TrimResult:
         write_atomic(path, buffer.getvalue())
 
     def initial_condition_xml(self, name: str = "trim") -> bytes:
-        """A JSBSim ``<initialize>`` file at this point (the inputs are listed in comments)."""
+        """A JSBSim ``<initialize>`` file at this point (the inputs are listed in comments).
+
+        Parameters
+        ----------
+        name : str
+            The ``name`` attribute of ``<initialize>``.
+
+        Returns
+        -------
+        bytes
+        """
         s = self.state
         root = etree.Element("initialize", name=name)
         root.append(etree.Comment(
@@ -231,7 +253,15 @@ class TrimResult:
         return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
 
     def write_initial_condition(self, path: Union[str, Path], name: Optional[str] = None) -> None:
-        """Write :meth:`initial_condition_xml` to ``path`` atomically (name: the file stem)."""
+        """Write :meth:`initial_condition_xml` to a file atomically.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            File to write (JSBSim finds ``<aircraft>/<stem>.xml`` by the stem).
+        name : str, optional
+            ``<initialize name>``; default the file stem.
+        """
         path = Path(path)
         write_atomic(path, self.initial_condition_xml(name or path.stem))
 

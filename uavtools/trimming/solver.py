@@ -1,6 +1,6 @@
 """Trim: find the state and inputs at which JSBSim's state derivatives meet the target.
 
-The unknowns and equations come from :func:`uavtools.trim.target.resolve_target`. The residuals are
+The unknowns and equations come from :func:`uavtools.trimming.target.resolve_target`. The residuals are
 the derivatives JSBSim computes for the imposed state and inputs (:class:`uavtools.fdm.plant.Plant`),
 so there is no second model of the aircraft here. They are driven to zero by
 ``scipy.optimize.least_squares`` (trust-region reflective, bounds from the actuator limits, throttle
@@ -52,7 +52,7 @@ def trim(aircraft: Union[str, Session, Plant], target: Optional[Mapping[str, Opt
         Aircraft name in ``root`` (loaded afresh), or an already open session/plant to reuse.
     target : mapping, optional
         UMN ``trim_UAV`` fields (SI units, radians) -> value or ``None`` (see
-        :mod:`uavtools.trim.target`); default ``{}``: straight and level at the initial speed.
+        :mod:`uavtools.trimming.target`); default ``{}``: straight and level at the initial speed.
     initial : TrimResult or mapping, optional
         Initial guess: a previous result, or any of ``phi theta p q r V_s alpha beta engine_speed``
         and input values. Heading, height and position default to the aircraft's ``script_start``
@@ -99,7 +99,26 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
                started: Optional[float] = None, diagnose: bool = True) -> TrimResult:
     """:func:`trim` on an open :class:`~uavtools.fdm.plant.Plant` (reused across trims).
 
-    ``diagnose``: on failure, find the limit that makes the target infeasible (a few more trims).
+    Parameters
+    ----------
+    plant : Plant
+        The aircraft to trim.
+    target : mapping
+        Trim target (see :func:`trim`).
+    initial : TrimResult or mapping, optional
+        Initial guess (see :func:`trim`).
+    tolerance : float
+        Largest residual accepted, SI.
+    max_evaluations : int
+        Budget of derivative evaluations per solver run.
+    started : float, optional
+        ``time.perf_counter()`` the wall time counts from (default: now).
+    diagnose : bool
+        On failure, find the limit that makes the target infeasible (a few more trims).
+
+    Returns
+    -------
+    TrimResult
     """
     started = time.perf_counter() if started is None else started
     evaluations_before = plant.evaluations

@@ -1,6 +1,6 @@
 """JSBSim's own trim (``FGTrim`` through ``simulation/do_simple_trim``), as an independent reference.
 
-Used by the tests and the trim benchmark to compare with :func:`uavtools.trim.trim`. JSBSim trims one
+Used by the tests and the trim benchmark to compare with :func:`uavtools.trim`. JSBSim trims one
 axis at a time: alpha, throttle and pitch trim (longitudinal), plus phi, aileron and rudder (full),
 or with a turn rate g tan(phi) / V (turn mode). Its tolerances are 1e-3 ft/s^2 on the body
 accelerations and 1e-4 rad/s^2 on the angular ones (``../shared/notes/jsbsim-1.3.3-facts.md``).
@@ -55,11 +55,24 @@ class JSBSimTrim:
 
 def jsbsim_trim(session: Session, target: Mapping[str, float], *, latitude: float = 0.0,
                 longitude: float = 0.0) -> JSBSimTrim:
-    """Run JSBSim's trim on ``session`` for a target of ``V_s``, ``gamma``, ``h``, ``psi``, ``beta``
-    and ``psidot`` (other fields are not JSBSim trim options and raise ``ValueError``).
+    """Run JSBSim's trim on ``session``.
 
     The mode is ``turn`` when ``psidot`` is non-zero (with the bank g tan(phi) / V = psidot as its
     input), otherwise ``full``.
+
+    Parameters
+    ----------
+    session : Session
+        An open FDM; its state is changed.
+    target : mapping
+        ``V_s`` (required), ``gamma``, ``h``, ``psi``, ``beta``, ``psidot`` (SI, rad); other fields
+        are not JSBSim trim options and raise ``ValueError``.
+    latitude, longitude : float
+        Geodetic position, rad.
+
+    Returns
+    -------
+    JSBSimTrim
     """
     allowed = {"V_s", "gamma", "h", "psi", "beta", "psidot"}
     extra = set(target) - allowed

@@ -1,0 +1,34 @@
+"""Every argument of the public API is documented (the python-control convention)."""
+
+import inspect
+import re
+
+import pytest
+
+import uavtools.trimming as trim_api
+from uavtools.fdm.plant import Plant
+from uavtools.fdm.session import open_fdm
+from uavtools.trimming.jsbsim_trim import jsbsim_trim
+from uavtools.trimming.result import TrimResult
+
+PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.straight_and_level,
+          trim_api.climb, trim_api.level_turn, trim_api.climbing_turn, trim_api.sideslip,
+          trim_api.pull_up, trim_api.steady_roll, trim_api.skidding_turn, open_fdm, Plant,
+          Plant.evaluate, Plant.apply, jsbsim_trim, TrimResult.save_mat, TrimResult.save_json,
+          TrimResult.write_initial_condition, TrimResult.initial_condition_xml]
+
+
+@pytest.mark.parametrize("function", PUBLIC, ids=lambda f: f.__qualname__)
+def test_every_argument_is_documented(function):
+    doc = inspect.getdoc(function) or ""
+    assert "Parameters\n----------" in doc, f"{function.__qualname__}: no numpydoc Parameters section"
+    section = doc.split("Parameters\n----------", 1)[1]
+    documented = set()
+    for line in section.splitlines():
+        match = re.match(r"^(\*{0,2}\w+(?:, \*{0,2}\w+)*) :", line)
+        if match:
+            documented.update(n.strip("*") for n in match.group(1).split(", "))
+    target = function.__init__ if inspect.isclass(function) else function
+    missing = [name for name, parameter in inspect.signature(target).parameters.items()
+               if name != "self" and name not in documented]
+    assert not missing, f"{function.__qualname__}: undocumented {missing}"
