@@ -96,7 +96,8 @@ def test_manoeuvre_residuals_and_kinematics(plant, name):
     else:
         assert thetadot == pytest.approx(target.get("thetadot", 0.0), abs=KINEMATIC_LIMIT)
     assert psidot == pytest.approx(target.get("psidot", 0.0), abs=KINEMATIC_LIMIT)
-    assert s["h"] == pytest.approx(100.0, abs=1e-9)
+    # held height: JSBSim keeps the position in ECEF metres-of-6.4e6, resolution ~1e-9 m
+    assert s["h"] == pytest.approx(100.0, abs=1e-8)
     assert s["psi"] == 2.7053
     # the engine is in torque balance at a real speed, and the inputs are inside their limits
     assert 100.0 < s["engine_speed"] < 1256.0

@@ -34,6 +34,7 @@ import numpy as np
 from ..state import OUTPUT_NAMES, STATE_NAMES
 from . import properties as P
 from .controls import PISTON_MIXTURE, ControlInput, control_inputs, is_uavtools_aircraft
+from ..generate.planet import SPHERE_RADIUS_M
 from .session import Session
 from .units import KG_PER_SLUG, KGM2_PER_SLUGFT2, M_PER_FT, N_PER_LBF
 
@@ -205,13 +206,16 @@ class Plant:
             f.set_trim_status(False)
 
     def geodetic(self, north_m: float, east_m: float, h_m: float) -> tuple[float, float]:
-        """Latitude and longitude of a point ``north_m``, ``east_m`` from the origin (WGS84 radii)."""
+        """Latitude and longitude of a point ``north_m``, ``east_m`` from the origin (the planet's
+        radii of curvature: the sphere for ``flat``, WGS84 for ``wgs84``)."""
         lat0 = self.origin_latitude_rad
         if north_m == 0.0 and east_m == 0.0:
             return lat0, self.origin_longitude_rad
+        e2 = _E2 if self.session.planet == "wgs84" else 0.0
+        radius = WGS84_A_M if self.session.planet == "wgs84" else SPHERE_RADIUS_M
         s2 = math.sin(lat0) ** 2
-        meridian = WGS84_A_M * (1 - _E2) / (1 - _E2 * s2) ** 1.5 + h_m
-        normal = WGS84_A_M / math.sqrt(1 - _E2 * s2) + h_m
+        meridian = radius * (1 - e2) / (1 - e2 * s2) ** 1.5 + h_m
+        normal = radius / math.sqrt(1 - e2 * s2) + h_m
         return lat0 + north_m / meridian, self.origin_longitude_rad + east_m / (normal * math.cos(lat0))
 
     def _derivatives(self) -> np.ndarray:

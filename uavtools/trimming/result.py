@@ -100,6 +100,8 @@ class TrimResult:
     state_names: tuple = field(repr=False, default=())
     input_names: tuple = field(repr=False, default=())
     input_units: dict = field(repr=False, default_factory=dict)
+    #: the plant the trim ran on (reused by :func:`uavtools.linearize`; not serialised)
+    plant: object = field(repr=False, compare=False, default=None)
 
     @classmethod
     def from_evaluation(cls, plant, problem, x, u, xdot, y, residuals, *, converged, iterations,
@@ -124,7 +126,7 @@ class TrimResult:
                    evaluations=int(evaluations), wall_time_s=float(wall_time_s), x=np.array(x),
                    u=np.array(u), state_names=tuple(plant.state_names),
                    input_names=tuple(plant.input_names),
-                   input_units={k: c.unit for k, c in plant.inputs.items()})
+                   input_units={k: c.unit for k, c in plant.inputs.items()}, plant=plant)
 
     # ---------------------------------------------------------------------------------------------
     @property

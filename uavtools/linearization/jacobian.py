@@ -1,0 +1,106 @@
+"""Central-difference Jacobians of JSBSim's state derivatives and outputs about a trim.
+
+``A = d xdot / d x``, ``B = d xdot / d u``, ``C = d y / d x``, ``D = d y / d u``, each column from
+``(f(z + h e_j) - f(z - h e_j)) / (2 h)`` on :meth:`uavtools.fdm.plant.Plant.evaluate`, the same
+evaluation the trim solves. The engine speed is perturbed like any state (the plant places the
+propeller exactly). Where a central step would cross an input limit (the throttle saturates at 1
+inside the motor system) the difference is one-sided, away from the limit.
+
+Step sizes: ``relative_step`` times a scale per variable - 1 rad for angles, 1 rad/s for rates, the
+airspeed for velocities, the height for positions, the trim speed for the engine, 1 for inputs.
+With ``relative_step = 1e-5`` the truncation error (h^2) and the round-off (eps / h) of a central
+difference are both near 1e-10 relative.
+"""
+
+from __future__ import annotations
+
+from typing import Optional, Sequence
+
+import numpy as np
+
+__all__ = ["jacobians", "step_sizes", "DEFAULT_RELATIVE_STEP"]
+
+DEFAULT_RELATIVE_STEP = 1e-5
+_ANGLES = {"phi", "theta", "psi"}
+_RATES = {"p", "q", "r"}
+_VELOCITIES = {"u", "v", "w"}
+_POSITIONS = {"Xe", "Ye", "Ze"}
+
+
+def step_sizes(state_names: Sequence[str], x0: np.ndarray, input_names: Sequence[str],
+               relative_step: float = DEFAULT_RELATIVE_STEP) -> tuple[np.ndarray, np.ndarray]:
+    """Perturbation of every state and input (see the module notes)."""
+    speed = float(np.linalg.norm([x0[list(state_names).index(n)] for n in ("u", "v", "w")]))
+    height = max(10.0, abs(float(x0[list(state_names).index("Ze")])))
+    scale = []
+    for name, value in zip(state_names, x0):
+        if name in _ANGLES or name in _RATES:
+            scale.append(1.0)
+        elif name in _VELOCITIES:
+            scale.append(max(speed, 1.0))
+        elif name in _POSITIONS:
+            scale.append(height)
+        else:  # engine speed
+            scale.append(max(abs(float(value)), 1.0))
+    return relative_step * np.array(scale), relative_step * np.ones(len(input_names))
+
+
+def jacobians(plant, x0: Sequence[float], u0: Sequence[float],
+              relative_step: float = DEFAULT_RELATIVE_STEP,
+              input_names: Optional[Sequence[str]] = None):
+    """A, B, C, D of ``plant`` about (x0, u0).
+
+    Parameters
+    ----------
+    plant : Plant
+        The aircraft (:class:`uavtools.fdm.plant.Plant`).
+    x0, u0 : sequence of float
+        Operating point, in ``plant.state_names`` / ``plant.input_names`` order.
+    relative_step : float
+        Step size relative to each variable's scale.
+    input_names : sequence of str, optional
+        Inputs to differentiate with respect to (default all of the plant's), in this order.
+
+    Returns
+    -------
+    A, B, C, D : numpy.ndarray
+        ``B`` and ``D`` have one column per name in ``input_names``.
+    """
+    x0 = np.asarray(x0, dtype=float)
+    u0 = np.asarray(u0, dtype=float)
+    names = list(plant.input_names)
+    chosen = list(input_names) if input_names is not None else names
+    hx, hu_all = step_sizes(plant.state_names, x0, names, relative_step)
+    hu = {n: h for n, h in zip(names, hu_all)}
+
+    def column(perturb):
+        (fp, yp), (fm, ym), span = perturb
+        return (fp - fm) / span, (yp - ym) / span
+
+    A_cols, C_cols = [], []
+    for j, h in enumerate(hx):
+        xp, xm = x0.copy(), x0.copy()
+        xp[j] += h
+        xm[j] -= h
+        a, c = column((plant.evaluate(xp, u0), plant.evaluate(xm, u0), 2 * h))
+        A_cols.append(a)
+        C_cols.append(c)
+    B_cols, D_cols = [], []
+    for name in chosen:
+        k = names.index(name)
+        h = hu[name]
+        control = plant.inputs[name]
+        up, um = u0.copy(), u0.copy()
+        high, low = u0[k] + h, u0[k] - h
+        if high > control.maximum:          # one-sided, away from the limit
+            up[k], um[k] = u0[k], u0[k] - h
+        elif low < control.minimum:
+            up[k], um[k] = u0[k] + h, u0[k]
+        else:
+            up[k], um[k] = high, low
+        b, d = column((plant.evaluate(x0, up), plant.evaluate(x0, um), up[k] - um[k]))
+        B_cols.append(b)
+        D_cols.append(d)
+    plant.evaluate(x0, u0)                  # leave the FDM at the operating point
+    return (np.column_stack(A_cols), np.column_stack(B_cols), np.column_stack(C_cols),
+            np.column_stack(D_cols))

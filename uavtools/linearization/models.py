@@ -1,0 +1,213 @@
+"""The linear models of one trim: full, longitudinal, short period, lateral-directional.
+
+The reduced models are cut out of the full one by plain truncation, as UMN ``linearize_UAV`` does
+(``modred`` 'Truncate': the other states are dropped, not residualised):
+
+=================  ==================================  ==================  ==========================
+model              states                              inputs              outputs
+=================  ==================================  ==================  ==========================
+``longitudinal``   u w q theta Ze engine_speed         elevator throttle   V_s alpha q theta h ax az
+``short_period``   q w                                 elevator            alpha q az
+``lateral``        v p r phi psi                       aileron rudder      beta p r phi psi
+=================  ==================================  ==================  ==========================
+
+(``engine_speed`` only where the aircraft has one as a state.)
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Mapping, Optional, Union
+
+import control
+import numpy as np
+
+from ..files import write_atomic, write_text_atomic
+from ..state import UNITS
+from .modes import Mode, format_modes, identify_modes
+
+__all__ = ["LinearModels", "REDUCED_MODELS", "TRANSFER_FUNCTIONS", "MAT_NAMES"]
+
+REDUCED_MODELS = {
+    "longitudinal": (("u", "w", "q", "theta", "Ze", "engine_speed"), ("elevator", "throttle"),
+                     ("V_s", "alpha", "q", "theta", "h", "ax", "az")),
+    "short_period": (("q", "w"), ("elevator",), ("alpha", "q", "az")),
+    "lateral": (("v", "p", "r", "phi", "psi"), ("aileron", "rudder"), ("beta", "p", "r", "phi", "psi")),
+}
+#: transfer functions users ask for first: key -> (model, output, input)
+TRANSFER_FUNCTIONS = {
+    "theta/elevator": ("longitudinal", "theta", "elevator"),
+    "q/elevator": ("longitudinal", "q", "elevator"),
+    "alpha/elevator": ("longitudinal", "alpha", "elevator"),
+    "h/elevator": ("longitudinal", "h", "elevator"),
+    "az/elevator": ("longitudinal", "az", "elevator"),
+    "V_s/throttle": ("longitudinal", "V_s", "throttle"),
+    "phi/aileron": ("lateral", "phi", "aileron"),
+    "p/aileron": ("lateral", "p", "aileron"),
+    "beta/aileron": ("lateral", "beta", "aileron"),
+    "beta/rudder": ("lateral", "beta", "rudder"),
+    "r/rudder": ("lateral", "r", "rudder"),
+    "psi/rudder": ("lateral", "psi", "rudder"),
+}
+#: names of the models in the UMN MATLAB workspace
+MAT_NAMES = {"full": "linmodel", "longitudinal": "longmod", "short_period": "spmod", "lateral": "latmod"}
+
+
+@dataclass
+class LinearModels:
+    """Linear models about a trim, as python-control ``StateSpace`` objects with named signals.
+
+    Attributes
+    ----------
+    trim : TrimResult
+        The operating point.
+    full, longitudinal, short_period, lateral : control.StateSpace
+        The models (``lateral``/``longitudinal`` absent, None, if the aircraft lacks their inputs).
+    units : dict
+        Unit of every state, input and output name.
+    relative_step : float
+        The finite-difference step used.
+    wall_time_s : float
+        Time the linearization took (without the trim).
+    """
+
+    trim: object
+    full: control.StateSpace
+    longitudinal: Optional[control.StateSpace]
+    short_period: Optional[control.StateSpace]
+    lateral: Optional[control.StateSpace]
+    units: dict
+    relative_step: float
+    wall_time_s: float = 0.0
+    _modes: Optional[list] = field(default=None, repr=False)
+
+    # ---------------------------------------------------------------------------------------------
+    @classmethod
+    def from_full(cls, trim, A, B, C, D, state_names, input_names, output_names, *,
+                  relative_step: float, wall_time_s: float = 0.0,
+                  input_units: Optional[Mapping[str, str]] = None) -> "LinearModels":
+        full = control.ss(A, B, C, D, states=list(state_names), inputs=list(input_names),
+                          outputs=list(output_names), name="full")
+        reduced = {name: _truncate(full, name, *spec) for name, spec in REDUCED_MODELS.items()}
+        units = {n: UNITS.get(n, "") for n in list(state_names) + list(output_names)}
+        units.update({n: (input_units or {}).get(n, UNITS.get(n, "")) for n in input_names})
+        return cls(trim, full, reduced["longitudinal"], reduced["short_period"], reduced["lateral"],
+                   units, relative_step, wall_time_s)
+
+    @property
+    def models(self) -> dict:
+        """The models that exist, by name (``full``, ``longitudinal``, ``short_period``, ``lateral``)."""
+        return {name: model for name, model in (("full", self.full), ("longitudinal", self.longitudinal),
+                                                ("short_period", self.short_period),
+                                                ("lateral", self.lateral)) if model is not None}
+
+    def modes(self) -> list[Mode]:
+        """The mode table of every model (see :mod:`uavtools.linearization.modes`)."""
+        if self._modes is None:
+            table = []
+            for name, model in self.models.items():
+                table += identify_modes(model.A, _names(model, "state"), model=name)
+            self._modes = table
+        return list(self._modes)
+
+    def transfer_functions(self) -> dict[str, control.TransferFunction]:
+        """The usual SISO transfer functions from the reduced models, keyed ``"output/input"``."""
+        out = {}
+        for key, (model_name, output, input_) in TRANSFER_FUNCTIONS.items():
+            model = self.models.get(model_name)
+            if model is None or input_ not in _names(model, "input"):
+                continue
+            siso = model[_names(model, "output").index(output), _names(model, "input").index(input_)]
+            tf = control.ss2tf(siso)
+            tf.name = key
+            out[key] = tf
+        return out
+
+    # ---------------------------------------------------------------------------------------------
+    def to_dict(self) -> dict:
+        """The JSON object of ``uavtools linearize --json``."""
+        models = {}
+        for name, model in self.models.items():
+            models[name] = {"states": _names(model, "state"), "inputs": _names(model, "input"),
+                            "outputs": _names(model, "output"), "A": np.asarray(model.A).tolist(),
+                            "B": np.asarray(model.B).tolist(), "C": np.asarray(model.C).tolist(),
+                            "D": np.asarray(model.D).tolist()}
+        return {"trim": self.trim.to_dict(), "models": models,
+                "modes": [_finite(m.as_dict()) for m in self.modes()], "units": dict(self.units),
+                "relative_step": self.relative_step, "wall_time_s": self.wall_time_s}
+
+    def to_json(self, **kwargs) -> str:
+        return json.dumps(self.to_dict(), **kwargs)
+
+    def save_json(self, path: Union[str, Path]) -> None:
+        """Write :meth:`to_json` to a file atomically.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            File to write.
+        """
+        write_text_atomic(path, self.to_json(indent=1) + "\n")
+
+    def save_mat(self, path: Union[str, Path]) -> None:
+        """Write ``linmodel``, ``longmod``, ``spmod``, ``latmod`` (and ``TrimCondition``) to a .mat file.
+
+        Each model is a struct with ``A B C D`` and the cell arrays ``StateName``, ``InputName``,
+        ``OutputName`` (the MATLAB ``ss`` property names UMN scripts use) plus ``StateUnit``,
+        ``InputUnit``, ``OutputUnit``. Written atomically.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            File to write.
+        """
+        from scipy.io import savemat
+        content = {"TrimCondition": self.trim.to_trim_condition()}
+        for name, model in self.models.items():
+            entry = {"A": np.asarray(model.A), "B": np.asarray(model.B), "C": np.asarray(model.C),
+                     "D": np.asarray(model.D)}
+            for kind, key in (("state", "State"), ("input", "Input"), ("output", "Output")):
+                names = _names(model, kind)
+                entry[f"{key}Name"] = np.array(names, dtype=object).reshape(-1, 1)
+                entry[f"{key}Unit"] = np.array([self.units.get(n, "") for n in names],
+                                               dtype=object).reshape(-1, 1)
+            content[MAT_NAMES[name]] = entry
+        buffer = io.BytesIO()
+        savemat(buffer, content, oned_as="column")
+        write_atomic(path, buffer.getvalue())
+
+    def format(self) -> str:
+        """Readable summary: the models' sizes and the mode table."""
+        lines = [f"linear models of {self.trim.aircraft} at V_s {self.trim.state['V_s']:.4g} m/s, "
+                 f"gamma {math.degrees(self.trim.state['gamma']):.3g} deg "
+                 f"(relative step {self.relative_step:g}, {self.wall_time_s * 1e3:.1f} ms)"]
+        for name, model in self.models.items():
+            lines.append(f"  {name:<13} states {', '.join(_names(model, 'state'))}; inputs "
+                         f"{', '.join(_names(model, 'input'))}")
+        lines += ["", format_modes(self.modes())]
+        return "\n".join(lines)
+
+
+def _names(model: control.StateSpace, kind: str) -> list[str]:
+    return list(getattr(model, f"{kind}_labels"))
+
+
+def _truncate(full: control.StateSpace, name: str, states, inputs, outputs) -> Optional[control.StateSpace]:
+    all_states, all_inputs, all_outputs = (_names(full, k) for k in ("state", "input", "output"))
+    states = [s for s in states if s in all_states]
+    if not all(i in all_inputs for i in inputs):
+        return None
+    si = [all_states.index(s) for s in states]
+    ii = [all_inputs.index(i) for i in inputs]
+    oi = [all_outputs.index(o) for o in outputs]
+    A, B, C, D = (np.asarray(m) for m in (full.A, full.B, full.C, full.D))
+    return control.ss(A[np.ix_(si, si)], B[np.ix_(si, ii)], C[np.ix_(oi, si)], D[np.ix_(oi, ii)],
+                      states=states, inputs=list(inputs), outputs=list(outputs), name=name)
+
+
+def _finite(d: dict) -> dict:
+    return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in d.items()}

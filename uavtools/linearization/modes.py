@@ -1,0 +1,159 @@
+"""Mode tables: eigenvalue parameters (UMN ``eigpara``) and mode names from eigenvector content.
+
+For an eigenvalue ``lambda = a + j b``: damped frequency ``|b|``, period ``2 pi / |b|``, natural
+frequency ``wn = |lambda|``, damping ``zeta = -a / wn``; a real mode also has the time constant
+``-1 / a`` (negative: the time to grow by e).
+
+Names come from which states take part in each mode, never from the order of frequencies: the
+participation factor of state k in mode i, ``|w_ik v_ki|`` normalised over k (``v`` the right and
+``w`` the left eigenvectors), which does not depend on the states' units. Then:
+
+* engine speed dominant -> ``motor``; height -> ``altitude``; heading -> ``heading``;
+  north / east position -> ``north position`` / ``east position``;
+* longitudinal states (u w q theta) dominant: speed and pitch attitude (u, theta) over angle of
+  attack and pitch rate (w, q) -> ``phugoid``, else ``short period``;
+* lateral states (v p r phi) dominant: roll rate ahead of the others -> ``roll subsidence``;
+  sideslip and yaw rate (v, r) over bank and roll rate -> ``Dutch roll``; else ``spiral``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+from typing import Optional, Sequence
+
+import numpy as np
+
+__all__ = ["Mode", "eigpara", "identify_modes", "format_modes", "participation_factors"]
+
+_LONGITUDINAL = ("u", "w", "q", "theta")
+_LATERAL = ("v", "p", "r", "phi")
+_SOLO = {"engine_speed": "motor", "Ze": "altitude", "psi": "heading", "Xe": "north position",
+         "Ye": "east position"}
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One mode (a real eigenvalue, or one of a complex pair with imag > 0).
+
+    Attributes
+    ----------
+    model : str
+        The model it belongs to (``full``, ``longitudinal``, ...).
+    name : str
+    real, imag : float
+        Eigenvalue, 1/s.
+    wn : float
+        Natural frequency, rad/s.
+    zeta : float
+        Damping ratio.
+    wd : float
+        Damped frequency, rad/s (0 for a real mode).
+    period : float or None
+        2 pi / wd, s (None for a real mode).
+    time_constant : float or None
+        -1 / real for a real mode, s (None for an oscillatory one or a zero eigenvalue).
+    """
+
+    model: str
+    name: str
+    real: float
+    imag: float
+    wn: float
+    zeta: float
+    wd: float
+    period: Optional[float]
+    time_constant: Optional[float]
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def eigpara(eigenvalue: complex) -> tuple[float, Optional[float], float, float]:
+    """UMN ``eigpara``: (damped frequency, period, natural frequency, damping ratio)."""
+    a, b = float(np.real(eigenvalue)), float(np.imag(eigenvalue))
+    wd = abs(b)
+    wn = math.hypot(a, b)
+    zeta = -a / wn if wn > 0 else float("nan")
+    return wd, (2 * math.pi / wd if wd > 0 else None), wn, zeta
+
+
+def identify_modes(A: np.ndarray, state_names: Sequence[str], model: str = "full",
+                   imag_tolerance: float = 1e-9) -> list[Mode]:
+    """Eigenvalues of ``A`` with their parameters and names (see the module notes).
+
+    Parameters
+    ----------
+    A : numpy.ndarray
+        State matrix.
+    state_names : sequence of str
+        Its states (UMN names).
+    model : str
+        Name of the model, carried into each :class:`Mode`.
+    imag_tolerance : float
+        Imaginary parts below this (relative to |lambda|) count as real.
+
+    Returns
+    -------
+    list of Mode
+        Sorted by natural frequency.
+    """
+    names = list(state_names)
+    eigenvalues, vectors = np.linalg.eig(np.asarray(A, dtype=float))
+    participation = _participation(vectors)
+    modes = []
+    for lam, share in zip(eigenvalues, participation):
+        if lam.imag < -imag_tolerance * max(abs(lam), 1e-12):
+            continue                                     # keep one of each conjugate pair
+        oscillatory = abs(lam.imag) > imag_tolerance * max(abs(lam), 1e-12)
+        name = _name(dict(zip(names, share)))
+        wd, period, wn, zeta = eigpara(lam if oscillatory else complex(lam.real, 0.0))
+        time_constant = (-1.0 / lam.real) if (not oscillatory and lam.real != 0.0) else None
+        modes.append(Mode(model, name, float(lam.real), float(lam.imag) if oscillatory else 0.0,
+                          wn, zeta, wd, period, time_constant))
+    modes.sort(key=lambda m: (m.wn, m.name))
+    return modes
+
+
+def participation_factors(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Eigenvalues of ``A`` and the participation factors, row i = mode i, column k = state k."""
+    eigenvalues, vectors = np.linalg.eig(np.asarray(A, dtype=float))
+    return eigenvalues, _participation(vectors)
+
+
+def _participation(vectors: np.ndarray) -> np.ndarray:
+    try:
+        left = np.linalg.inv(vectors)                   # rows: left eigenvectors
+    except np.linalg.LinAlgError:
+        left = np.linalg.pinv(vectors)
+    share = np.abs(left * vectors.T)
+    return share / np.maximum(share.sum(axis=1, keepdims=True), 1e-300)
+
+
+def _name(share: dict) -> str:
+    groups = {"longitudinal": sum(share.get(n, 0.0) for n in _LONGITUDINAL),
+              "lateral": sum(share.get(n, 0.0) for n in _LATERAL)}
+    groups.update({state: share.get(state, 0.0) for state in _SOLO})
+    winner = max(groups, key=groups.get)
+    if winner in _SOLO:
+        return _SOLO[winner]
+    if winner == "longitudinal":
+        slow = share.get("u", 0.0) + share.get("theta", 0.0)
+        return "phugoid" if slow > share.get("w", 0.0) + share.get("q", 0.0) else "short period"
+    p, r, v, phi = (share.get(n, 0.0) for n in ("p", "r", "v", "phi"))
+    if p > max(r, v, phi):
+        return "roll subsidence"
+    return "Dutch roll" if v + r > p + phi else "spiral"
+
+
+def format_modes(modes: Sequence[Mode]) -> str:
+    """A table like MATLAB's ``damp``, with the mode names, period and time constant."""
+    lines = [f"{'model':<14}{'mode':<17}{'eigenvalue':>28}{'damping':>11}{'wn rad/s':>11}"
+             f"{'period s':>10}{'T s':>10}"]
+    for m in modes:
+        eig = f"{m.real:+.4e}" + (f" {m.imag:+.4e}j" if m.imag else "")
+        period = f"{m.period:.3f}" if m.period else "-"
+        tau = f"{m.time_constant:.3f}" if m.time_constant is not None else "-"
+        lines.append(f"{m.model:<14}{m.name:<17}{eig:>28}{m.zeta:>11.4f}{m.wn:>11.4f}"
+                     f"{period:>10}{tau:>10}")
+    return "\n".join(lines)
