@@ -126,6 +126,31 @@ def _cmd_trim(args) -> int:
     return 0
 
 
+def _cmd_linearize(args) -> int:
+    from .linearization import linearize
+    from .trimming import TrimError, trim
+    target = _target_from(args)
+    try:
+        result = trim(args.aircraft, target, root=args.root, planet=args.planet,
+                      tolerance=args.tolerance)
+    except TrimError as exc:
+        print(f"uavtools: error: {exc}", file=sys.stderr)
+        return 3
+    models = linearize(result, relative_step=args.step)
+    if args.mat:
+        models.save_mat(args.mat)
+    if args.plot:
+        from .linearization.plots import write_plots
+        write_plots(models, args.plot)
+    if args.json:
+        print(models.to_json())
+    else:
+        print(format_trim(result))
+        print()
+        print(models.format())
+    return 0
+
+
 def format_trim(result) -> str:
     """A readable table of a trim result."""
     units = result.units()
@@ -195,6 +220,22 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--ic", type=Path, help="also write a JSBSim initial-condition file here")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_trim)
+
+    p = commands.add_parser("linearize", help="trim, then linear models, transfer functions and modes",
+                            description="Trim to a target, then linearize by central differences on "
+                                        "JSBSim's derivatives: the full UMN model, the truncated "
+                                        "longitudinal, short-period and lateral models, and the mode "
+                                        "table. Exit 2 for a bad target, 3 if it cannot be trimmed.")
+    p.add_argument("aircraft", nargs="?", default="UltraStick25e",
+                   help="aircraft name in the JSBSim root (default: UltraStick25e)")
+    _add_target_options(p)
+    p.add_argument("--tolerance", type=float, default=1e-9, help="trim tolerance, SI (default 1e-9)")
+    p.add_argument("--step", type=float, default=1e-5,
+                   help="finite-difference step relative to each variable's scale (default 1e-5)")
+    p.add_argument("--mat", type=Path, help="also write linmodel, longmod, spmod, latmod to this .mat")
+    p.add_argument("--plot", type=Path, metavar="DIR", help="write a pole map and Bode plots (PNG) here")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_linearize)
     return parser
 
 

@@ -6,10 +6,14 @@ evaluation the trim solves. The engine speed is perturbed like any state (the pl
 propeller exactly). Where a central step would cross an input limit (the throttle saturates at 1
 inside the motor system) the difference is one-sided, away from the limit.
 
-Step sizes: ``relative_step`` times a scale per variable - 1 rad for angles, 1 rad/s for rates, the
-airspeed for velocities, the height for positions, the trim speed for the engine, 1 for inputs.
+Step sizes: ``relative_step`` times a scale per variable - 1 rad for phi and theta, 1 rad/s for
+rates, the airspeed for velocities, the height for Ze, the trim speed for the engine, 1 for inputs.
 With ``relative_step = 1e-5`` the truncation error (h^2) and the round-off (eps / h) of a central
-difference are both near 1e-10 relative.
+difference are both near 1e-10 relative. Heading and horizontal position change nothing in the
+dynamics over a non-rotating sphere: their columns are pure round-off, ``eps |f| / h``, and they
+take large steps (scales 1000 rad and 1e6 m, so 0.01 rad and 10 m) to keep that round-off near
+1e-13. Round-off there is not harmless: those columns belong to zero eigenvalues, and a
+perturbation eps of a zero-eigenvalue cluster moves the slow modes coupled to it by sqrt(eps).
 """
 
 from __future__ import annotations
@@ -25,6 +29,8 @@ _ANGLES = {"phi", "theta", "psi"}
 _RATES = {"p", "q", "r"}
 _VELOCITIES = {"u", "v", "w"}
 _POSITIONS = {"Xe", "Ye", "Ze"}
+#: states the dynamics do not depend on (flat-Earth symmetry), with their large step scales
+_NEUTRAL = {"psi": 1e3, "Xe": 1e6, "Ye": 1e6}
 
 
 def step_sizes(state_names: Sequence[str], x0: np.ndarray, input_names: Sequence[str],
@@ -34,7 +40,9 @@ def step_sizes(state_names: Sequence[str], x0: np.ndarray, input_names: Sequence
     height = max(10.0, abs(float(x0[list(state_names).index("Ze")])))
     scale = []
     for name, value in zip(state_names, x0):
-        if name in _ANGLES or name in _RATES:
+        if name in _NEUTRAL:
+            scale.append(_NEUTRAL[name])
+        elif name in _ANGLES or name in _RATES:
             scale.append(1.0)
         elif name in _VELOCITIES:
             scale.append(max(speed, 1.0))

@@ -8,8 +8,9 @@ Names come from which states take part in each mode, never from the order of fre
 participation factor of state k in mode i, ``|w_ik v_ki|`` normalised over k (``v`` the right and
 ``w`` the left eigenvectors), which does not depend on the states' units. Then:
 
-* engine speed dominant -> ``motor``; height -> ``altitude``; heading -> ``heading``;
-  north / east position -> ``north position`` / ``east position``;
+* engine speed dominant -> ``motor``; height, heading or a horizontal position with more than 60 %
+  of the participation (or with no dynamic group above 25 %) -> ``altitude``, ``heading``,
+  ``north position``, ``east position`` (degenerate zero modes take distinct ones);
 * longitudinal states (u w q theta) dominant: speed and pitch attitude (u, theta) over angle of
   attack and pitch rate (w, q) -> ``phugoid``, else ``short period``;
 * lateral states (v p r phi) dominant: roll rate ahead of the others -> ``roll subsidence``;
@@ -30,6 +31,11 @@ _LONGITUDINAL = ("u", "w", "q", "theta")
 _LATERAL = ("v", "p", "r", "phi")
 _SOLO = {"engine_speed": "motor", "Ze": "altitude", "psi": "heading", "Xe": "north position",
          "Ye": "east position"}
+_KINEMATIC = ("Ze", "psi", "Xe", "Ye")
+#: a kinematic state names a mode when its share exceeds this, or when no dynamic group reaches
+#: _DYNAMIC_MINIMUM (slow aerodynamic modes couple with the height, e.g. the full model's spiral)
+_KINEMATIC_ALONE = 0.6
+_DYNAMIC_MINIMUM = 0.25
 
 
 @dataclass(frozen=True)
@@ -91,7 +97,7 @@ def identify_modes(A: np.ndarray, state_names: Sequence[str], model: str = "full
     model : str
         Name of the model, carried into each :class:`Mode`.
     imag_tolerance : float
-        Imaginary parts below this (relative to |lambda|) count as real.
+        Imaginary parts below this times |lambda| (plus 1e-12) count as real.
 
     Returns
     -------
@@ -102,11 +108,12 @@ def identify_modes(A: np.ndarray, state_names: Sequence[str], model: str = "full
     eigenvalues, vectors = np.linalg.eig(np.asarray(A, dtype=float))
     participation = _participation(vectors)
     modes = []
+    taken: set = set()
     for lam, share in zip(eigenvalues, participation):
-        if lam.imag < -imag_tolerance * max(abs(lam), 1e-12):
+        oscillatory = abs(lam.imag) > imag_tolerance * abs(lam) + 1e-12
+        if oscillatory and lam.imag < 0:
             continue                                     # keep one of each conjugate pair
-        oscillatory = abs(lam.imag) > imag_tolerance * max(abs(lam), 1e-12)
-        name = _name(dict(zip(names, share)))
+        name = _name(dict(zip(names, share)), taken)
         wd, period, wn, zeta = eigpara(lam if oscillatory else complex(lam.real, 0.0))
         time_constant = (-1.0 / lam.real) if (not oscillatory and lam.real != 0.0) else None
         modes.append(Mode(model, name, float(lam.real), float(lam.imag) if oscillatory else 0.0,
@@ -130,13 +137,22 @@ def _participation(vectors: np.ndarray) -> np.ndarray:
     return share / np.maximum(share.sum(axis=1, keepdims=True), 1e-300)
 
 
-def _name(share: dict) -> str:
-    groups = {"longitudinal": sum(share.get(n, 0.0) for n in _LONGITUDINAL),
-              "lateral": sum(share.get(n, 0.0) for n in _LATERAL)}
-    groups.update({state: share.get(state, 0.0) for state in _SOLO})
-    winner = max(groups, key=groups.get)
-    if winner in _SOLO:
-        return _SOLO[winner]
+def _name(share: dict, taken: set) -> str:
+    dynamic = {"longitudinal": sum(share.get(n, 0.0) for n in _LONGITUDINAL),
+               "lateral": sum(share.get(n, 0.0) for n in _LATERAL),
+               "engine_speed": share.get("engine_speed", 0.0)}
+    kinematic = {state: share.get(state, 0.0) for state in _KINEMATIC}
+    best_kinematic = max(kinematic.values())
+    winner = max(dynamic, key=dynamic.get)
+    if best_kinematic > _KINEMATIC_ALONE or dynamic[winner] < _DYNAMIC_MINIMUM:
+        # a zero-eigenvalue mode of position or heading; degenerate ones share these states, so
+        # each takes the largest one not named yet
+        for state in sorted(kinematic, key=kinematic.get, reverse=True):
+            if _SOLO[state] not in taken or state == min(kinematic, key=kinematic.get):
+                taken.add(_SOLO[state])
+                return _SOLO[state]
+    if winner == "engine_speed":
+        return "motor"
     if winner == "longitudinal":
         slow = share.get("u", 0.0) + share.get("theta", 0.0)
         return "phugoid" if slow > share.get("w", 0.0) + share.get("q", 0.0) else "short period"
@@ -149,11 +165,11 @@ def _name(share: dict) -> str:
 def format_modes(modes: Sequence[Mode]) -> str:
     """A table like MATLAB's ``damp``, with the mode names, period and time constant."""
     lines = [f"{'model':<14}{'mode':<17}{'eigenvalue':>28}{'damping':>11}{'wn rad/s':>11}"
-             f"{'period s':>10}{'T s':>10}"]
+             f"{'period s':>11}{'T s':>11}"]
     for m in modes:
         eig = f"{m.real:+.4e}" + (f" {m.imag:+.4e}j" if m.imag else "")
-        period = f"{m.period:.3f}" if m.period else "-"
-        tau = f"{m.time_constant:.3f}" if m.time_constant is not None else "-"
+        period = f"{m.period:.4g}" if m.period else "-"
+        tau = f"{m.time_constant:.4g}" if m.time_constant is not None else "-"
         lines.append(f"{m.model:<14}{m.name:<17}{eig:>28}{m.zeta:>11.4f}{m.wn:>11.4f}"
-                     f"{period:>10}{tau:>10}")
+                     f"{period:>11}{tau:>11}")
     return "\n".join(lines)
