@@ -10,12 +10,16 @@ from uavtools.fdm.plant import Plant
 from uavtools.fdm.session import open_fdm
 from uavtools.trimming.jsbsim_trim import jsbsim_trim
 from uavtools.trimming.result import TrimResult
+from uavtools.linearization import LinearModels, identify_modes, jacobians, linearize, step_sizes
+from uavtools.linearization.plots import write_plots
 
 PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.straight_and_level,
           trim_api.climb, trim_api.level_turn, trim_api.climbing_turn, trim_api.sideslip,
           trim_api.pull_up, trim_api.steady_roll, trim_api.skidding_turn, open_fdm, Plant,
           Plant.evaluate, Plant.apply, jsbsim_trim, TrimResult.save_mat, TrimResult.save_json,
-          TrimResult.write_initial_condition, TrimResult.initial_condition_xml]
+          TrimResult.write_initial_condition, TrimResult.initial_condition_xml, linearize,
+          LinearModels.save_mat, LinearModels.save_json, write_plots, identify_modes, jacobians,
+          step_sizes]
 
 
 @pytest.mark.parametrize("function", PUBLIC, ids=lambda f: f.__qualname__)

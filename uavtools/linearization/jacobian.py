@@ -35,7 +35,23 @@ _NEUTRAL = {"psi": 1e3, "Xe": 1e6, "Ye": 1e6}
 
 def step_sizes(state_names: Sequence[str], x0: np.ndarray, input_names: Sequence[str],
                relative_step: float = DEFAULT_RELATIVE_STEP) -> tuple[np.ndarray, np.ndarray]:
-    """Perturbation of every state and input (see the module notes)."""
+    """Perturbation of every state and input (see the module notes).
+
+    Parameters
+    ----------
+    state_names : sequence of str
+        The states, UMN names.
+    x0 : numpy.ndarray
+        The operating point (for the airspeed, height and engine-speed scales).
+    input_names : sequence of str
+        The inputs.
+    relative_step : float
+        Step relative to each scale.
+
+    Returns
+    -------
+    state_steps, input_steps : numpy.ndarray
+    """
     speed = float(np.linalg.norm([x0[list(state_names).index(n)] for n in ("u", "v", "w")]))
     height = max(10.0, abs(float(x0[list(state_names).index("Ze")])))
     scale = []
