@@ -32,6 +32,7 @@ _LATERAL = ("v", "p", "r", "phi")
 _SOLO = {"engine_speed": "motor", "Ze": "altitude", "psi": "heading", "Xe": "north position",
          "Ye": "east position"}
 _KINEMATIC = ("Ze", "psi", "Xe", "Ye")
+_ZERO_FREQUENCY = 1e-6
 #: a kinematic state names a mode when its share exceeds this, or when no dynamic group reaches
 #: _DYNAMIC_MINIMUM (slow aerodynamic modes couple with the height, e.g. the full model's spiral)
 _KINEMATIC_ALONE = 0.6
@@ -97,7 +98,8 @@ def identify_modes(A: np.ndarray, state_names: Sequence[str], model: str = "full
     model : str
         Name of the model, carried into each :class:`Mode`.
     imag_tolerance : float
-        Imaginary parts below this times |lambda| (plus 1e-12) count as real.
+        Imaginary parts below this times |lambda| (plus 1e-6 rad/s, a period of 72 days: round-off
+        in a cluster of zero eigenvalues) count as real.
 
     Returns
     -------
@@ -110,7 +112,7 @@ def identify_modes(A: np.ndarray, state_names: Sequence[str], model: str = "full
     modes = []
     taken: set = set()
     for lam, share in zip(eigenvalues, participation):
-        oscillatory = abs(lam.imag) > imag_tolerance * abs(lam) + 1e-12
+        oscillatory = abs(lam.imag) > imag_tolerance * abs(lam) + _ZERO_FREQUENCY
         if oscillatory and lam.imag < 0:
             continue                                     # keep one of each conjugate pair
         name = _name(dict(zip(names, share)), taken)
