@@ -15,11 +15,22 @@ import jsbsim
 from ..generate.build import default_root
 from ..generate.planet import planet_path
 
-__all__ = ["MessageLog", "LoadError", "Session", "open_fdm", "resolve_root", "DEFAULT_DT_S", "LEVEL_NAMES"]
+__all__ = ["MessageLog", "LoadError", "Session", "open_fdm", "resolve_root", "DEFAULT_DT_S", "DEFAULT_INTEGRATORS",
+           "LEVEL_NAMES"]
 
-#: JSBSim integration step uavtools uses by default: 200 Hz, four steps per 50 Hz UMN frame
-#: (the UMN sample time 0.02 s is a whole number of steps, unlike JSBSim's default 1/120 s).
-DEFAULT_DT_S = 1.0 / 200.0
+#: JSBSim integration step uavtools uses by default: 100 Hz, two steps per 50 Hz UMN frame (the UMN
+#: sample time 0.02 s is a whole number of steps, unlike JSBSim's default 1/120 s), with
+#: second-order Adams-Bashforth for all four integrators (DEFAULT_INTEGRATORS). Measured on a
+#: doublet against a 4 kHz solution: within 2.2 % of the response at 100 Hz (0.4 % at 200 Hz), where
+#: JSBSim's default integrators (explicit Euler for the rates) are 8.9 % off at 100 Hz and 4 % at
+#: 200 Hz. AB2 is stable for |lambda| dt < 1; the fastest Ultra Stick mode (roll, 16/s) has 0.16.
+DEFAULT_DT_S = 1.0 / 100.0
+#: JSBSim integrator selectors: rate rotational, rate translational, position rotational, position
+#: translational; 3 = Adams-Bashforth 2
+DEFAULT_INTEGRATORS = {"simulation/integrator/rate/rotational": 3,
+                       "simulation/integrator/rate/translational": 3,
+                       "simulation/integrator/position/rotational": 3,
+                       "simulation/integrator/position/translational": 3}
 LEVEL_NAMES = {0: "BULK", 1: "DEBUG", 2: "INFO", 3: "WARN", 4: "ERROR", 5: "FATAL", 6: "STDOUT"}
 
 
@@ -102,7 +113,7 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
         ``"flat"`` loads the non-rotating WGS84 planet (the UMN assumptions); ``"wgs84"`` keeps
         JSBSim's rotating Earth.
     dt_s : float
-        Integration step, s.
+        Integration step, s (the integrators are set to ``DEFAULT_INTEGRATORS``).
     log : MessageLog, optional
         Receives JSBSim's messages (a fresh one is made otherwise).
 
@@ -139,4 +150,6 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
         raise LoadError(f"aircraft: JSBSim could not load {aircraft!r}: {details}")
     fdm.disable_output()
     fdm.set_dt(dt_s)
+    for name, value in DEFAULT_INTEGRATORS.items():
+        fdm[name] = value
     return Session(fdm, log, aircraft, root_path, planet)

@@ -1,0 +1,96 @@
+"""The simulation log: named, unit-labelled signals over time; CSV and NPZ output (atomic)."""
+
+from __future__ import annotations
+
+import io
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Union
+
+import numpy as np
+
+from ..files import write_atomic
+
+__all__ = ["SimulationLog"]
+
+
+@dataclass
+class SimulationLog:
+    """Signals of one run, every array one value per frame.
+
+    Attributes
+    ----------
+    time : numpy.ndarray
+        Frame times, s.
+    signals : dict of str to numpy.ndarray
+    units : dict of str to str
+    descriptions : dict of str to str
+    status : str
+        ``"completed"`` or ``"diverged"``.
+    message : str
+        Why a run stopped early.
+    metadata : dict
+        Aircraft, seed, rates, environment settings.
+    """
+
+    time: np.ndarray
+    signals: dict
+    units: dict
+    descriptions: dict
+    status: str = "completed"
+    message: str = ""
+    metadata: dict = field(default_factory=dict)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        if name == "time":
+            return self.time
+        try:
+            return self.signals[name]
+        except KeyError:
+            raise KeyError(f"log has no signal {name!r}; signals: {', '.join(self.signals)}") from None
+
+    @property
+    def names(self) -> list[str]:
+        return ["time"] + list(self.signals)
+
+    def __len__(self) -> int:
+        return len(self.time)
+
+    def to_structured(self) -> np.ndarray:
+        """The log as a numpy structured array (one field per signal)."""
+        names = self.names
+        out = np.empty(len(self), dtype=[(n, float) for n in names])
+        for n in names:
+            out[n] = self[n]
+        return out
+
+    def save_csv(self, path: Union[str, Path]) -> None:
+        """Write the log as CSV (header ``name [unit]``), atomically.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            File to write.
+        """
+        names = self.names
+        header = ",".join(f"{n} [{self.units.get(n, 's' if n == 'time' else '')}]" for n in names)
+        data = np.column_stack([self[n] for n in names]) if len(self) else np.zeros((0, len(names)))
+        buffer = io.StringIO()
+        np.savetxt(buffer, data, delimiter=",", header=header, comments="", fmt="%.10g")
+        write_atomic(path, buffer.getvalue().encode())
+
+    def save_npz(self, path: Union[str, Path]) -> None:
+        """Write every signal as an array plus ``_units``, ``_descriptions``, ``_meta`` (JSON), atomically.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            File to write.
+        """
+        buffer = io.BytesIO()
+        meta = {"status": self.status, "message": self.message, **self.metadata}
+        np.savez_compressed(buffer, time=self.time, **self.signals,
+                            _units=json.dumps(self.units), _descriptions=json.dumps(self.descriptions),
+                            _meta=json.dumps(meta, default=str))
+        write_atomic(path, buffer.getvalue())

@@ -1,0 +1,119 @@
+"""Input signals added to the trim inputs: doublet, step, 3-2-1-1, and sums of them.
+
+Each signal acts on one control input (UMN names, rad; throttle 0..1) and is sampled at the frame
+times. The doublet is the UMN flight-code one (``systemid_functions.c``): +A for the first half of
+``duration``, -A for the second half.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+__all__ = ["Signal", "Doublet", "Step", "ThreeTwoOneOne", "Sum", "sample"]
+
+
+class Signal:
+    """Base class: ``values(times) -> {input: array}``; ``a + b`` sums signals."""
+
+    def values(self, times: np.ndarray) -> dict:
+        raise NotImplementedError
+
+    def __add__(self, other: "Signal") -> "Sum":
+        return Sum((self, other))
+
+
+def _check(name, input_, **numbers):
+    if not isinstance(input_, str) or not input_:
+        raise ValueError(f"{name} input: must be a control input name, not {input_!r}")
+    for key, value in numbers.items():
+        if not (isinstance(value, (int, float)) and math.isfinite(value)):
+            raise ValueError(f"{name} {key}: must be a finite number, not {value!r}")
+        if key in ("duration", "unit_duration") and value <= 0:
+            raise ValueError(f"{name} {key}: must be > 0, not {value}")
+
+
+@dataclass(frozen=True)
+class Doublet(Signal):
+    """+amplitude for ``duration/2`` from ``start``, then -amplitude for ``duration/2``."""
+
+    input: str
+    start: float
+    duration: float
+    amplitude: float
+
+    def __post_init__(self):
+        _check("doublet", self.input, start=self.start, duration=self.duration, amplitude=self.amplitude)
+
+    def values(self, times):
+        t = np.asarray(times) - self.start
+        half = self.duration / 2
+        out = np.where((t >= 0) & (t < half), self.amplitude, 0.0)
+        out = np.where((t >= half) & (t < self.duration), -self.amplitude, out)
+        return {self.input: out}
+
+
+@dataclass(frozen=True)
+class Step(Signal):
+    """``amplitude`` from ``start`` on."""
+
+    input: str
+    start: float
+    amplitude: float
+
+    def __post_init__(self):
+        _check("step", self.input, start=self.start, amplitude=self.amplitude)
+
+    def values(self, times):
+        return {self.input: np.where(np.asarray(times) >= self.start, self.amplitude, 0.0)}
+
+
+@dataclass(frozen=True)
+class ThreeTwoOneOne(Signal):
+    """The 3-2-1-1 multistep: +A for 3 units, -A for 2, +A for 1, -A for 1 (unit ``unit_duration``)."""
+
+    input: str
+    start: float
+    unit_duration: float
+    amplitude: float
+
+    def __post_init__(self):
+        _check("3-2-1-1", self.input, start=self.start, unit_duration=self.unit_duration,
+               amplitude=self.amplitude)
+
+    def values(self, times):
+        units = (np.asarray(times) - self.start) / self.unit_duration
+        out = np.zeros_like(units, dtype=float)
+        for lo, hi, sign in ((0, 3, 1), (3, 5, -1), (5, 6, 1), (6, 7, -1)):
+            out = np.where((units >= lo) & (units < hi), sign * self.amplitude, out)
+        return {self.input: out}
+
+
+@dataclass(frozen=True)
+class Sum(Signal):
+    """The sum of several signals (on the same or different inputs)."""
+
+    parts: Sequence[Signal]
+
+    def values(self, times):
+        out: dict = {}
+        for part in self.parts:
+            for name, v in part.values(times).items():
+                out[name] = out.get(name, 0.0) + v
+        return out
+
+
+def sample(signal, times: np.ndarray, input_names: Sequence[str]) -> np.ndarray:
+    """The signal as an array (frames x inputs) in ``input_names`` order; unknown inputs raise."""
+    out = np.zeros((len(times), len(input_names)))
+    if signal is None:
+        return out
+    for name, values in signal.values(times).items():
+        if name not in input_names:
+            raise ValueError(f"signal input: {name!r} is not an input here; inputs: "
+                             f"{', '.join(input_names)}")
+        out[:, list(input_names).index(name)] += values
+    return out
