@@ -364,6 +364,9 @@ class _Run:
                         setter(throttle[k])
                 target = targets[k]
                 if servos:
+                    # JSBSim's run() first integrates with the forces of the previous run, then
+                    # evaluates the forces at the new state: the position written before a run
+                    # is the one at the end of that step, where those forces apply
                     moving = [i for i in range(len(y)) if y[i] != target[i]]
                     for _ in range(self.steps):
                         for i in moving:

@@ -124,6 +124,10 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
     evaluations_before = plant.evaluations
     ic = initial_condition_of(plant.session)
     guess = dict(initial.initial_guess() if isinstance(initial, TrimResult) else (initial or {}))
+    if isinstance(target, Mapping) and "V_s" not in target and "alpha" not in target:
+        # V_s defaults to the initial condition's speed (UMN setup: 17 m/s for the Ultra Stick);
+        # V_s=None frees it
+        target = {**target, "V_s": guess.get("V_s", ic["V_s"])}
     problem = resolve_target(target, plant.input_names, psi=guess.pop("psi", ic["psi"]),
                              h=guess.pop("h", ic["h"]), engine=plant.engine_state,
                              aircraft=plant.session.aircraft)

@@ -4,7 +4,9 @@ A target is a mapping of field name to value (SI units, radians) or ``None``. ``
 that would otherwise take a default (the UMN ``[]``). The rules (``../shared/notes/umn-sim-model.md``
 section 9):
 
-* defaults ``beta = 0``, ``gamma = 0``, ``phidot = thetadot = psidot = 0`` and all flaps 0;
+* defaults ``beta = 0``, ``gamma = 0``, ``phidot = thetadot = psidot = 0`` and all flaps 0
+  (:func:`uavtools.trim` also defaults ``V_s`` to the initial condition's airspeed unless ``alpha``
+  is targeted, as the UMN setup defaults it to 17 m/s);
 * ailerons: if neither individual aileron is targeted both are held at 0 and the combined aileron
   is free; if one is targeted the combined aileron is held at 0 and the other individual one is free;
 * forbidden: ``alpha + theta + gamma``, ``alpha + V_s + gamma`` (counting defaults) and the combined

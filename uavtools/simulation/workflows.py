@@ -1,0 +1,337 @@
+"""The two UMN example workflows: a doublet compared with the linear models (example1) and a trim and
+linearization sweep over airspeed (example2)."""
+
+from __future__ import annotations
+
+import io
+import math
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Mapping, Optional, Sequence, Union
+
+import numpy as np
+
+from ..actuators import ServoBank
+from ..files import write_atomic
+from ..trimming import TrimError, trim
+from ..trimming.solver import _plant
+from .runner import DEFAULT_JSBSIM_RATE_HZ, _description_of, simulate
+from .signals import Doublet
+
+__all__ = ["doublet_response", "DoubletResponse", "airspeed_sweep", "SweepResult",
+           "LONGITUDINAL_OUTPUTS", "LATERAL_OUTPUTS"]
+
+LONGITUDINAL_OUTPUTS = ("V_s", "alpha", "q", "theta", "h")
+LATERAL_OUTPUTS = ("beta", "p", "r", "phi", "psi")
+#: step of the linear responses (the servo output is resampled there, then held)
+_LINEAR_STEP_S = 5e-4
+_DECOUPLED = {"elevator": "longitudinal", "throttle": "longitudinal", "aileron": "lateral",
+              "rudder": "lateral"}
+
+
+@dataclass
+class DoubletResponse:
+    """Nonlinear and linear responses to one doublet.
+
+    Attributes
+    ----------
+    trim : TrimResult
+    models : LinearModels
+    log : SimulationLog
+        The nonlinear run.
+    time : numpy.ndarray
+    responses : dict
+        ``{"nonlinear"|"full"|<decoupled model>: {output: perturbation array}}``.
+    errors : dict
+        ``{model: {output: max |linear - nonlinear| / max |nonlinear|}}``.
+    """
+
+    trim: object
+    models: object
+    log: object
+    time: np.ndarray
+    surface: str
+    outputs: tuple
+    responses: dict
+    errors: dict = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        return {"aircraft": self.trim.aircraft, "surface": self.surface, "outputs": list(self.outputs),
+                "trim": self.trim.to_dict(), "errors": self.errors,
+                "time": self.time.tolist(),
+                "responses": {m: {o: v.tolist() for o, v in r.items()} for m, r in self.responses.items()}}
+
+    def write_plots(self, folder: Union[str, Path]) -> list[Path]:
+        """One PNG per output: the nonlinear response and each linear one.
+
+        Parameters
+        ----------
+        folder : str or pathlib.Path
+            Output folder (created).
+
+        Returns
+        -------
+        list of pathlib.Path
+        """
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        folder = Path(folder)
+        written = []
+        fig, axes = plt.subplots(len(self.outputs), 1, figsize=(8, 2.2 * len(self.outputs)), sharex=True)
+        for ax, output in zip(np.atleast_1d(axes), self.outputs):
+            for model, style in zip(self.responses, ("k-", "C0--", "C1:")):
+                ax.plot(self.time, self.responses[model][output], style, label=model)
+            ax.set_ylabel(f"d{output} [{self.models.units.get(output, '')}]")
+            ax.grid(True, lw=0.3)
+        np.atleast_1d(axes)[0].legend(fontsize=8)
+        np.atleast_1d(axes)[0].set_title(f"{self.trim.aircraft}: {self.surface} doublet at "
+                                         f"V_s {self.trim.state['V_s']:.4g} m/s")
+        np.atleast_1d(axes)[-1].set_xlabel("time [s]")
+        fig.tight_layout()
+        buffer = io.BytesIO()
+        fig.savefig(buffer, format="png", dpi=110)
+        plt.close(fig)
+        path = folder / f"doublet_{self.surface}.png"
+        write_atomic(path, buffer.getvalue())
+        written.append(path)
+        return written
+
+
+def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] = None, *,
+                     surface: str = "elevator", amplitude: float = math.radians(2.0),
+                     start: float = 1.0, duration: float = 1.0, run_time: float = 10.0,
+                     jsbsim_rate: float = DEFAULT_JSBSIM_RATE_HZ, actuators: bool = True,
+                     root=None, planet: str = "flat") -> DoubletResponse:
+    """UMN example1: trim, linearize, fly a doublet, compare with the full and decoupled models.
+
+    Parameters
+    ----------
+    aircraft : str
+        Aircraft name.
+    target : mapping, optional
+        Trim target (default straight and level at the initial speed).
+    surface : {"elevator", "throttle", "aileron", "rudder"}
+        Control that gets the doublet.
+    amplitude : float
+        Doublet amplitude, rad (throttle: 0..1 units).
+    start, duration : float
+        Doublet start and total length, s.
+    run_time : float
+        Simulated time, s.
+    jsbsim_rate : float
+        JSBSim steps per second.
+    actuators : bool
+        Pass the doublet through the servos (the linear models then get the servo output).
+    root : str or pathlib.Path, optional
+        JSBSim root.
+    planet : {"flat", "wgs84"}
+
+    Returns
+    -------
+    DoubletResponse
+    """
+    import control
+
+    from ..linearization import linearize
+    if surface not in _DECOUPLED:
+        raise ValueError(f"surface: {surface!r} is not one of {', '.join(_DECOUPLED)}")
+    result = trim(_plant(aircraft, root, planet), dict(target or {}))
+    models = linearize(result)
+    signal = Doublet(surface, start, duration, amplitude)
+    description = _description_of(aircraft)
+    servos = ServoBank.from_description(description) if (actuators and description) else None
+    log = simulate(trim=result, inputs=signal, duration=run_time, jsbsim_rate=jsbsim_rate,
+                   sensors=None, actuators=servos)
+    times = log.time
+    decoupled = _DECOUPLED[surface]
+    outputs = LONGITUDINAL_OUTPUTS if decoupled == "longitudinal" else LATERAL_OUTPUTS
+    trim_values = {"V_s": result.state["V_s"], "alpha": result.state["alpha"], "q": 0.0,
+                   "theta": result.state["theta"], "h": result.state["h"], "beta": result.state["beta"],
+                   "p": 0.0, "r": 0.0, "phi": result.state["phi"], "psi": result.state["psi"]}
+    responses = {"nonlinear": {o: log[o] - trim_values[o] for o in outputs}}
+    # the linear models get the same servo output, as a continuous signal: the servos run on the
+    # frame-held command at a fine step (_LINEAR_STEP_S), the models are discretised exactly there
+    frame_rate = log.metadata["frame_rate_hz"]
+    fine_steps = max(1, int(round(1.0 / (frame_rate * _LINEAR_STEP_S))))
+    dt = 1.0 / (frame_rate * fine_steps)
+    fine = np.arange(len(times) * fine_steps) * dt
+    command = signal.values(times)[surface]
+    deflection = _through_servos(servos, surface, result.inputs, command, fine_steps, dt)
+    if surface == "throttle":
+        # the throttle reaches the propeller speed (integrated inside FGPropeller) one JSBSim step
+        # after it is written (measured: the linear match improves from 7.8 % to 2.3 % of the peak)
+        delay = int(round(fine_steps * frame_rate / jsbsim_rate))
+        deflection = np.concatenate([np.zeros(delay), deflection[:len(deflection) - delay]])
+    for name in ("full", decoupled):
+        model = models.models[name]
+        u = np.zeros((model.ninputs, len(fine)))
+        u[list(model.input_labels).index(surface)] = deflection
+        response = control.forced_response(control.c2d(model, dt, "zoh"), T=fine, U=u)
+        labels = list(model.output_labels)
+        responses[name] = {o: np.asarray(response.outputs)[labels.index(o)][::fine_steps]
+                           for o in outputs}
+    errors = {}
+    for name in ("full", decoupled):
+        errors[name] = {}
+        for o in outputs:
+            reference = responses["nonlinear"][o]
+            peak = float(np.max(np.abs(reference))) or 1.0
+            errors[name][o] = float(np.max(np.abs(responses[name][o] - reference)) / peak)
+    return DoubletResponse(result, models, log, times, surface, outputs, responses, errors)
+
+
+def _through_servos(servos, surface, trim_inputs, command, steps, dt) -> np.ndarray:
+    """The perturbation deflection at every JSBSim step (one command per frame, held)."""
+    held = np.repeat(command, steps)
+    if servos is None or surface == "throttle":
+        return held
+    if surface == "aileron":
+        names, signs = ("l_aileron", "r_aileron"), (-1.0, 1.0)
+    else:
+        names, signs = (surface,), (1.0,)
+    base = {"l_aileron": trim_inputs.get("l_aileron", 0.0) - trim_inputs.get("aileron", 0.0),
+            "r_aileron": trim_inputs.get("r_aileron", 0.0) + trim_inputs.get("aileron", 0.0)}
+    trims = {n: base.get(n, trim_inputs.get(n, 0.0)) for n in names}
+    bank = ServoBank({n: servos.servos[n] for n in names})
+    bank.start(trims)
+    out = np.empty(len(held))
+    positions = dict(bank.positions)
+    for k, value in enumerate(held):
+        out[k] = sum(s * (positions[n] - trims[n]) for n, s in zip(names, signs)) / len(names)
+        positions = dict(bank.advance({n: trims[n] + s * value for n, s in zip(names, signs)}, dt))
+    return out
+
+
+@dataclass
+class SweepResult:
+    """Trim values and mode parameters against airspeed.
+
+    Attributes
+    ----------
+    speeds : list of float
+    rows : list of dict
+        Per speed: ``V_s``, ``ok``, trim values (alpha theta throttle elevator aileron rudder
+        engine_speed) and ``modes`` {name: {"wn", "zeta"}} from the longitudinal and lateral models,
+        or ``error``.
+    """
+
+    aircraft: str
+    speeds: list
+    rows: list
+
+    def to_dict(self) -> dict:
+        return {"aircraft": self.aircraft, "rows": self.rows}
+
+    def write_plots(self, folder: Union[str, Path]) -> list[Path]:
+        """``sweep_trim.png`` and ``sweep_modes.png``.
+
+        Parameters
+        ----------
+        folder : str or pathlib.Path
+            Output folder (created).
+
+        Returns
+        -------
+        list of pathlib.Path
+        """
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        folder = Path(folder)
+        ok = [r for r in self.rows if r["ok"]]
+        V = [r["V_s"] for r in ok]
+        written = []
+        fig, axes = plt.subplots(3, 2, figsize=(10, 8), sharex=True)
+        for ax, key in zip(axes.flat, ("alpha", "theta", "throttle", "elevator", "aileron", "rudder")):
+            scale = 1.0 if key == "throttle" else 180 / math.pi
+            ax.plot(V, [r[key] * scale for r in ok], "o-")
+            ax.set_ylabel(key + (" [1]" if key == "throttle" else " [deg]"))
+            ax.grid(True, lw=0.3)
+        for ax in axes[-1]:
+            ax.set_xlabel("V_s [m/s]")
+        fig.suptitle(f"{self.aircraft}: trim against airspeed")
+        fig.tight_layout()
+        written.append(_save(fig, folder / "sweep_trim.png"))
+        names = sorted({n for r in ok for n in r["modes"]})
+        fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
+        for name in names:
+            pts = [(r["V_s"], r["modes"][name]) for r in ok if name in r["modes"]]
+            a1.plot([p[0] for p in pts], [p[1]["wn"] for p in pts], "o-", label=name)
+            a2.plot([p[0] for p in pts], [p[1]["zeta"] for p in pts], "o-", label=name)
+        a1.set_ylabel("natural frequency [rad/s]")
+        a1.set_yscale("log")
+        a2.set_ylabel("damping ratio")
+        a2.set_xlabel("V_s [m/s]")
+        for ax in (a1, a2):
+            ax.grid(True, lw=0.3)
+        a1.legend(fontsize=8)
+        fig.suptitle(f"{self.aircraft}: modes against airspeed")
+        fig.tight_layout()
+        written.append(_save(fig, folder / "sweep_modes.png"))
+        plt.close("all")
+        return written
+
+
+def _save(fig, path: Path) -> Path:
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=110)
+    write_atomic(path, buffer.getvalue())
+    return path
+
+
+def airspeed_sweep(aircraft: str = "UltraStick25e", speeds: Sequence[float] = (), *,
+                   target: Optional[Mapping] = None, root=None, planet: str = "flat",
+                   progress: Optional[bool] = None) -> SweepResult:
+    """UMN example2: trim and linearize at every airspeed.
+
+    Parameters
+    ----------
+    aircraft : str
+        Aircraft name.
+    speeds : sequence of float
+        Airspeeds, m/s.
+    target : mapping, optional
+        Other target fields (gamma, psidot, ...), the same at every speed.
+    root : str or pathlib.Path, optional
+        JSBSim root.
+    planet : {"flat", "wgs84"}
+    progress : bool, optional
+        Show a progress bar on stderr (default: when stderr is a terminal).
+
+    Returns
+    -------
+    SweepResult
+    """
+    from ..linearization import linearize
+    speeds = [float(v) for v in speeds]
+    if not speeds or not all(math.isfinite(v) and v > 0 for v in speeds):
+        raise ValueError("speeds: give one or more airspeeds > 0 m/s")
+    plant = _plant(aircraft, root, planet)
+    show = sys.stderr.isatty() if progress is None else progress
+    rows = []
+    previous = None
+    for i, V in enumerate(speeds):
+        row = {"V_s": V, "ok": False}
+        try:
+            result = trim(plant, {**dict(target or {}), "V_s": V}, initial=previous)
+            previous = result
+            models = linearize(result)
+            row.update(ok=True, alpha=result.state["alpha"], theta=result.state["theta"],
+                       engine_speed=result.state["engine_speed"],
+                       **{k: result.inputs.get(k, 0.0) for k in ("throttle", "elevator", "aileron",
+                                                                 "rudder")})
+            row["modes"] = {m.name: {"wn": m.wn, "zeta": m.zeta, "real": m.real, "imag": m.imag}
+                            for m in models.modes() if m.model in ("longitudinal", "lateral")
+                            and m.name not in ("altitude", "heading")}
+        except TrimError as exc:
+            row["error"] = str(exc)
+        rows.append(row)
+        if show:
+            done = int(30 * (i + 1) / len(speeds))
+            sys.stderr.write(f"\r[{'#' * done}{'.' * (30 - done)}] {i + 1}/{len(speeds)} V_s {V:g} m/s")
+            sys.stderr.flush()
+    if show:
+        sys.stderr.write("\n")
+    return SweepResult(aircraft, speeds, rows)
