@@ -151,6 +151,119 @@ def _cmd_linearize(args) -> int:
     return 0
 
 
+def _speed_range(text: str) -> list:
+    """``12:30:1`` (start:stop:step, inclusive) or ``12,15,17`` -> list of speeds."""
+    try:
+        if ":" in text:
+            start, stop, step = (float(x) for x in text.split(":"))
+            if step <= 0 or stop < start:
+                raise ValueError
+            count = int(math.floor((stop - start) / step + 1e-9)) + 1
+            return [start + i * step for i in range(count)]
+        return [float(x) for x in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: give start:stop:step (e.g. 12:30:1) or a list "
+                                         "12,15,17 in m/s") from None
+
+
+def _cmd_doublet(args) -> int:
+    from .simulation.workflows import doublet_response
+    from .trimming import TrimError
+    target = _target_from(args)
+    try:
+        response = doublet_response(args.aircraft, target, surface=args.surface,
+                                    amplitude=args.amplitude, start=args.start,
+                                    duration=args.duration, run_time=args.time, root=args.root,
+                                    planet=args.planet)
+    except TrimError as exc:
+        print(f"uavtools: error: {exc}", file=sys.stderr)
+        return 3
+    if args.plot:
+        response.write_plots(args.plot)
+    if args.csv:
+        response.log.save_csv(args.csv)
+    if args.json:
+        print(json.dumps(response.to_dict()))
+    else:
+        print(f"{response.surface} doublet on {response.trim.aircraft} at V_s "
+              f"{response.trim.state['V_s']:.4g} m/s: largest |linear - nonlinear| / peak")
+        for model, errors in response.errors.items():
+            print(f"  {model:<13} " + "  ".join(f"{o} {100 * e:5.2f} %" for o, e in errors.items()))
+    return 0
+
+
+def _cmd_sweep(args) -> int:
+    from .simulation.workflows import airspeed_sweep
+    target = {k: v for k, v in _target_from(args).items() if k != "V_s"}
+    result = airspeed_sweep(args.aircraft, args.V_s, target=target, root=args.root, planet=args.planet,
+                            progress=None if not args.json else False)
+    if args.plot:
+        result.write_plots(args.plot)
+    if args.json:
+        print(json.dumps(result.to_dict()))
+    else:
+        print(f"{'V_s':>6} {'alpha deg':>10} {'throttle':>9} {'elevator deg':>13}  modes (wn rad/s, zeta)")
+        for row in result.rows:
+            if not row["ok"]:
+                print(f"{row['V_s']:6.2f}  no trim: {row['error'].split(':', 1)[-1].strip()[:70]}")
+                continue
+            modes = ", ".join(f"{n} {m['wn']:.3g}/{m['zeta']:.2f}" for n, m in sorted(row["modes"].items()))
+            print(f"{row['V_s']:6.2f} {math.degrees(row['alpha']):10.3f} {row['throttle']:9.4f} "
+                  f"{math.degrees(row['elevator']):13.3f}  {modes}")
+    return 0 if any(r["ok"] for r in result.rows) else 3
+
+
+def _cmd_icd(args) -> int:
+    from .simulation.icd import icd_rows, write_icd
+    paths = write_icd(args.out)
+    if args.json:
+        print(json.dumps({"files": [str(p) for p in paths], "signals": icd_rows()}))
+    else:
+        for row in icd_rows():
+            print(f"{row['index']:4d} {row['name']:<18} {row['unit']:<8} {row['description']}")
+        print("written: " + ", ".join(str(p) for p in paths))
+    return 0
+
+
+def _cmd_simulate(args) -> int:
+    import numpy as np
+
+    from .environment import DiscreteGust, Environment, SteadyWind, Turbulence
+    from .simulation import Doublet, simulate
+    from .trimming import TrimError, trim
+    try:
+        result = trim(args.aircraft, _target_from(args), root=args.root, planet=args.planet)
+    except TrimError as exc:
+        print(f"uavtools: error: {exc}", file=sys.stderr)
+        return 3
+    env = Environment(
+        wind=SteadyWind(args.wind_speed, args.wind_from) if args.wind_speed else None,
+        gust=DiscreteGust(args.gust_start, (args.gust_length,) * 3, tuple(args.gust)) if args.gust else None,
+        turbulence=Turbulence(args.turbulence) if args.turbulence else None)
+    signal = Doublet(args.doublet[0], args.doublet_start, args.doublet_duration,
+                     _quantity(args.doublet[1])) if args.doublet else None
+    log = simulate(trim=result, inputs=signal, env=env, duration=args.time, seed=args.seed,
+                   actuators=None if args.no_actuators else "default",
+                   sensors=None if args.no_sensors else "default")
+    if args.csv:
+        log.save_csv(args.csv)
+    if args.npz:
+        log.save_npz(args.npz)
+    summary = {k: {"min": float(np.min(log[k])), "max": float(np.max(log[k])), "final": float(log[k][-1])}
+               for k in ("V_s", "alpha", "beta", "h", "phi", "theta", "q", "p", "r") if len(log)}
+    if args.json:
+        print(json.dumps({"aircraft": result.aircraft, "status": log.status, "message": log.message,
+                          "frames": len(log), "summary": summary}))
+    else:
+        print(f"{result.aircraft}: {log.status} {log.message} ({len(log)} frames)")
+        for k, v in summary.items():
+            print(f"  {k:<6} min {v['min']:+.5g}  max {v['max']:+.5g}  final {v['final']:+.5g}")
+    if log.status != "completed":
+        print(f"uavtools: error: {log.message}", file=sys.stderr)
+        return 3
+    return 0
+
+
 def format_trim(result) -> str:
     """A readable table of a trim result."""
     units = result.units()
@@ -236,6 +349,64 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", type=Path, metavar="DIR", help="write a pole map and Bode plots (PNG) here")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_linearize)
+
+    p = commands.add_parser("doublet", help="UMN example1: a doublet, nonlinear against the linear models",
+                            description="Trim, linearize, fly a doublet through the servos and compare "
+                                        "the nonlinear response with the full and the decoupled "
+                                        "linear models.")
+    p.add_argument("aircraft", nargs="?", default="UltraStick25e")
+    _add_target_options(p)
+    p.add_argument("--surface", choices=("elevator", "aileron", "rudder", "throttle"), default="elevator")
+    p.add_argument("--amplitude", type=_quantity, default=math.radians(2.0),
+                   help="doublet amplitude, rad or e.g. 2deg (throttle: 0..1); default 2deg")
+    p.add_argument("--start", type=float, default=1.0, help="doublet start, s (default 1)")
+    p.add_argument("--duration", type=float, default=1.0, help="doublet length, s (default 1)")
+    p.add_argument("--time", type=float, default=10.0, help="simulated time, s (default 10)")
+    p.add_argument("--plot", type=Path, metavar="DIR", help="write the comparison plot (PNG) here")
+    p.add_argument("--csv", type=Path, help="write the nonlinear log as CSV")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_doublet)
+
+    p = commands.add_parser("sweep", help="UMN example2: trim and linearize over airspeed",
+                            description="Trim and linearize at every airspeed; trim values and mode "
+                                        "frequencies and damping against airspeed.")
+    p.add_argument("aircraft", nargs="?", default="UltraStick25e")
+    _add_target_options(p)
+    for action in p._actions:
+        if action.dest == "V_s":
+            action.type = _speed_range
+            action.help = "airspeeds: start:stop:step (inclusive) or a,b,c, m/s"
+            action.default = _speed_range("12:30:1")
+    p.add_argument("--plot", type=Path, metavar="DIR", help="write sweep_trim.png and sweep_modes.png")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_sweep)
+
+    p = commands.add_parser("simulate", help="fly from a trim: doublet, wind, gust, turbulence, sensors")
+    p.add_argument("aircraft", nargs="?", default="UltraStick25e")
+    _add_target_options(p)
+    p.add_argument("--time", type=float, default=10.0, help="simulated time, s")
+    p.add_argument("--seed", type=int, default=0, help="seed of the run's random numbers")
+    p.add_argument("--doublet", nargs=2, metavar=("INPUT", "AMPLITUDE"),
+                   help="a doublet on INPUT (e.g. elevator 2deg)")
+    p.add_argument("--doublet-start", type=float, default=1.0)
+    p.add_argument("--doublet-duration", type=float, default=1.0)
+    p.add_argument("--wind-speed", type=float, default=0.0, help="steady wind, m/s")
+    p.add_argument("--wind-from", type=_quantity, default=0.0, help="direction the wind blows from, rad")
+    p.add_argument("--gust", type=float, nargs=3, metavar=("U", "V", "W"), help="1-cosine gust, m/s")
+    p.add_argument("--gust-start", type=float, default=1.0)
+    p.add_argument("--gust-length", type=float, default=10.0, help="gust length, m")
+    p.add_argument("--turbulence", type=float, default=0.0, help="Dryden: wind speed at 20 ft, m/s")
+    p.add_argument("--no-actuators", action="store_true", help="surfaces follow the commands at once")
+    p.add_argument("--no-sensors", action="store_true", help="no sensor outputs")
+    p.add_argument("--csv", type=Path, help="write the log as CSV")
+    p.add_argument("--npz", type=Path, help="write the log as NPZ")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_simulate)
+
+    p = commands.add_parser("icd", help="the list of logged signals as CSV and .xlsx")
+    p.add_argument("--out", type=Path, default=Path("."), help="output folder (default: here)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_icd)
     return parser
 
 
