@@ -48,6 +48,8 @@ __all__ = ["simulate", "SimulationError", "signal_catalog", "DEFAULT_JSBSIM_RATE
 DEFAULT_JSBSIM_RATE_HZ = 1.0 / DEFAULT_DT_S
 DEFAULT_FRAME_RATE_HZ = 50.0
 _SURFACES = ("elevator", "rudder", "l_aileron", "r_aileron", "l_flap", "r_flap")
+_GUST_NED = ("atmosphere/gust-north-fps", "atmosphere/gust-east-fps", "atmosphere/gust-down-fps")
+_IC_WIND_SPEED, _IC_WIND_TO = "ic/vw-mag-fps", "ic/vw-dir-deg"
 
 #: what the runner reads from JSBSim each frame: log name, property, scale to SI, unit, description
 _READ = (
@@ -97,12 +99,12 @@ _DERIVED = (
     ("az", "m/s^2", "specific force z"),
     ("wind_n", "m/s", "steady wind north"), ("wind_e", "m/s", "steady wind east"),
     ("wind_d", "m/s", "steady wind down"),
-    ("gust_u", "m/s", "body gust + turbulence velocity x, as applied"),
-    ("gust_v", "m/s", "body gust + turbulence velocity y, as applied"),
-    ("gust_w", "m/s", "body gust + turbulence velocity z, as applied"),
-    ("turb_p", "rad/s", "turbulence roll rate, as applied"),
-    ("turb_q", "rad/s", "turbulence pitch rate, as applied"),
-    ("turb_r", "rad/s", "turbulence yaw rate, as applied"),
+    ("gust_u", "m/s", "body gust + turbulence velocity x in the row's air data"),
+    ("gust_v", "m/s", "body gust + turbulence velocity y in the row's air data"),
+    ("gust_w", "m/s", "body gust + turbulence velocity z in the row's air data"),
+    ("turb_p", "rad/s", "turbulence roll rate in the row's air data"),
+    ("turb_q", "rad/s", "turbulence pitch rate in the row's air data"),
+    ("turb_r", "rad/s", "turbulence yaw rate in the row's air data"),
     ("mag_n", "nT", "magnetic field north"), ("mag_e", "nT", "magnetic field east"),
     ("mag_d", "nT", "magnetic field down"),
 )
@@ -243,15 +245,19 @@ class _Run:
         x0 = trim.x.copy()
         R = _body_to_ned(*x0[:3])
         x0[6:9] = x0[6:9] + R.T @ wind_ned
-        for prop, value in zip(("atmosphere/wind-north-fps", "atmosphere/wind-east-fps",
-                                "atmosphere/wind-down-fps"), wind_ned):
-            fdm[prop] = value / M_PER_FT
-        for prop in ("atmosphere/gust-north-fps", "atmosphere/gust-east-fps", "atmosphere/gust-down-fps"):
-            fdm[prop] = 0.0
         uavtools = plant.uavtools_aircraft
+        for prop in _GUST_NED:
+            fdm[prop] = 0.0
         if uavtools:
             for prop in P.TURBULENCE_RATE_RAD_S.values():
                 fdm[prop] = 0.0
+        # the steady wind through JSBSim's IC (run_ic sets the atmosphere's wind from it; its
+        # direction is where the wind blows to). run_ic twice: the integrators' derivative history
+        # then holds this state's derivatives, not the last ones evaluated elsewhere
+        speed = float(np.hypot(wind_ned[0], wind_ned[1]))
+        fdm[_IC_WIND_SPEED] = speed / M_PER_FT
+        fdm[_IC_WIND_TO] = math.degrees(math.atan2(wind_ned[1], wind_ned[0])) if speed else 0.0
+        plant.apply(x0, trim.u)
         plant.apply(x0, trim.u)
         fdm.set_dt(dt)
         for name, value in DEFAULT_INTEGRATORS.items():
@@ -315,6 +321,7 @@ class _Run:
         applied = np.zeros((self.frames, 6))           # gust u v w, turbulence p q r
         status, message = "completed", ""
         offset = (0.0,) * 6                            # the previous frame's values (UMN Memory)
+        in_effect = offset                             # what JSBSim's air data currently include
         distance, frames_done = -1.0, 0
         i_V, i_h = 13, 11
         windy = gust is not None or turbulence is not None
@@ -333,8 +340,10 @@ class _Run:
                             f"height above ground {h:.3g} m < 0 (ground contact)"))
                 break
             if windy:
-                # apply the previous frame's gust + turbulence (UMN Memory), then compute this frame's
-                applied_rows.append(offset)
+                # log the gust the row's air data saw (written one frame ago), apply the previous
+                # frame's gust + turbulence (UMN Memory), then compute this frame's
+                applied_rows.append(in_effect)
+                in_effect = offset
                 cf, sf, ct, st, cp, sp = (cos(row[0]), sin(row[0]), cos(row[1]), sin(row[1]),
                                           cos(row[2]), sin(row[2]))
                 r11, r12, r13 = ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp
@@ -392,7 +401,19 @@ class _Run:
         raw = np.array(rows, dtype=float).reshape(len(rows), len(_READ))
         if applied_rows:
             applied[:len(applied_rows)] = applied_rows
+        self._quiet_air()
         return self._log(raw, applied[:frames_done], wind_ned, status, message)
+
+    def _quiet_air(self) -> None:
+        """Leave the plant in still air (the trim and the linearization evaluate it)."""
+        fdm = self.plant.fdm
+        fdm[_IC_WIND_SPEED] = 0.0
+        for prop in _GUST_NED + ("atmosphere/wind-north-fps", "atmosphere/wind-east-fps",
+                                 "atmosphere/wind-down-fps"):
+            fdm[prop] = 0.0
+        if self.plant.uavtools_aircraft:
+            for prop in P.TURBULENCE_RATE_RAD_S.values():
+                fdm[prop] = 0.0
 
     def _surface_commands(self, index, surfaces) -> list:
         """Per frame, the command of each individual surface (combined aileron and flap spread)."""
