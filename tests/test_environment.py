@@ -122,14 +122,16 @@ def test_gust_ramps_as_one_minus_cosine():
 
 
 def test_steady_wind_leaves_the_air_relative_motion_and_drifts_the_track(level):
-    """Wind 5 m/s from the east. Air-relative airspeed and alpha as in calm air to 1e-6 over 2 s;
-    the track drifts by wind x time. (Beyond a few seconds the two ground tracks part far enough
-    for the non-rotating sphere's curvature to show: its vertical turns by (5 m/s) t / R, which
-    moves the airspeed by 1.4e-5 m/s after 10 s; a flat Earth has no such term.)"""
+    """Wind 5 m/s from the east. Air-relative airspeed and alpha as in calm air to 1e-6 over the
+    first 0.5 s, and the track drifts by wind x time. JSBSim's sphere is not flat: the local NED
+    frame, in which the wind is fixed, turns at V/R as the aircraft moves, so the wind turns in
+    the body frame at that rate and adds up to (V/R) W ~ 1.3e-5 m/s^2 to the air-relative
+    acceleration (measured 1.5e-6 m/s^2 along the airspeed: 1.4e-5 m/s after 10 s). A flat
+    Earth has no such term."""
     calm = simulate(trim=level, duration=10.0, sensors=None)
     wind = SteadyWind(speed_mps=5.0, from_direction_rad=math.pi / 2)
     windy = simulate(trim=level, env=Environment(wind=wind), duration=10.0, sensors=None)
-    early = windy.time <= 2.0
+    early = windy.time <= 0.5
     assert np.max(np.abs(windy["V_s"] - calm["V_s"])[early]) < 1e-6
     assert np.max(np.abs(windy["alpha"] - calm["alpha"])[early]) < 1e-6
     assert np.max(np.abs(windy["V_s"] - calm["V_s"])) < 5e-5
