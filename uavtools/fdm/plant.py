@@ -168,8 +168,32 @@ class Plant:
             State in ``state_names`` order, SI.
         u : sequence of float
             Inputs in ``input_names`` order.
+
+        The propeller is first taken to exactly 0 rpm (FGPropeller clamps there), so that the same
+        (x, u) always gives the same bits, whatever ran on this plant before.
         """
+        if self.engine_state:
+            self._stop_propeller(u)
         self.evaluate(x, u)
+
+    def _stop_propeller(self, u) -> None:
+        f = self.fdm
+        self._write_inputs(self._setter_inputs(u))
+        try:
+            for _ in range(_PLACEMENT_STEPS):
+                if f[P.PROPELLER_RPM] == 0.0:
+                    return
+                self._run_ic()
+                q = self._excess_torque_ftlbf()
+                if q == 0.0:
+                    self._write_inputs(self._setter_inputs(u, far_end=False))
+                    self._run_ic()
+                    q = self._excess_torque_ftlbf()
+                # twice the step that would reach 0: FGPropeller clamps negative speeds to 0
+                self._frozen_step(2.0 * -self.engine_speed_rad_s() * self._prop_inertia() / q)
+            raise PlantError("engine_speed: could not stop the propeller")
+        finally:
+            self._write_inputs(u)
 
     # ---------------------------------------------------------------------------------------------
     def _write_airframe(self, x) -> None:
