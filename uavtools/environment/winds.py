@@ -75,6 +75,8 @@ class DiscreteGust:
 
     def body_mps(self, distance_m: float) -> tuple[float, float, float]:
         """Gust velocity (u, v, w) after flying ``distance_m`` since the start (negative: not yet)."""
+        if distance_m >= max(self.length_m):
+            return tuple(float(a) for a in self.amplitude_mps)
         out = []
         for length, amplitude in zip(self.length_m, self.amplitude_mps):
             if distance_m < 0:

@@ -1,0 +1,83 @@
+"""Simulation benchmark: real-time factor of a 60 s Ultra Stick run at 50 Hz frames.
+
+* everything on: Dryden turbulence, a 1-cosine gust, steady wind, sensors, servos, an elevator
+  doublet, logging;
+* everything off: no environment, no sensors, no servos (logging stays: it is the output);
+* bare JSBSim: ``fdm.run()`` alone at the same JSBSim rate, from the same trim (the baseline).
+
+Medians of ``--repeat`` runs, measured in the same process; ratios to the baseline.
+
+Run:  python benchmarks/simulate_benchmark.py [--json] [--repeat N] [--jsbsim-rate HZ]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import statistics
+import sys
+import time
+
+import uavtools as ut
+from uavtools.environment import DiscreteGust, Environment, SteadyWind, Turbulence
+from uavtools.simulation import Doublet, simulate
+
+DURATION_S = 60.0
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--jsbsim-rate", type=float, default=None,
+                        help="JSBSim steps per second (default: the project default)")
+    args = parser.parse_args(argv)
+    from uavtools.simulation.runner import DEFAULT_JSBSIM_RATE_HZ
+    rate = args.jsbsim_rate or DEFAULT_JSBSIM_RATE_HZ
+    result = ut.trim("UltraStick25e", ut.straight_and_level(17.0))
+    env = Environment(wind=SteadyWind(3.0, math.radians(30)), turbulence=Turbulence(2.0),
+                      gust=DiscreteGust(5.0, (10.0, 10.0, 10.0), (0.5, 0.5, 1.0)))
+    doublet = Doublet("elevator", 2.0, 1.0, math.radians(2))
+
+    def bare():
+        plant = result.plant
+        plant.apply(result.x, result.u)
+        fdm = plant.fdm
+        fdm.set_dt(1.0 / rate)
+        started = time.perf_counter()
+        for _ in range(int(round(DURATION_S * rate))):
+            fdm.run()
+        return time.perf_counter() - started
+
+    def run(on: bool):
+        started = time.perf_counter()
+        log = simulate(trim=result, inputs=doublet if on else None, env=env if on else None,
+                       sensors="default" if on else None, actuators="default" if on else None,
+                       duration=DURATION_S, jsbsim_rate=rate, seed=1)
+        elapsed = time.perf_counter() - started
+        assert log.status == "completed", log.message
+        return elapsed
+
+    times = {"bare_jsbsim": [], "everything_off": [], "everything_on": []}
+    for _ in range(args.repeat):
+        times["bare_jsbsim"].append(bare())
+        times["everything_off"].append(run(False))
+        times["everything_on"].append(run(True))
+    median = {k: statistics.median(v) for k, v in times.items()}
+    rtf = {k: DURATION_S / v for k, v in median.items()}
+    report = {"jsbsim_rate_hz": rate, "frame_rate_hz": 50.0, "duration_s": DURATION_S,
+              "median_wall_s": median, "real_time_factor": rtf,
+              "slowdown_vs_bare": {k: median[k] / median["bare_jsbsim"] for k in median}}
+    if args.json:
+        print(json.dumps(report))
+        return 0
+    print(f"60 s Ultra Stick run, 50 Hz frames, JSBSim at {rate:g} Hz (medians of {args.repeat}):")
+    for k in ("bare_jsbsim", "everything_off", "everything_on"):
+        print(f"  {k:<15} {median[k] * 1e3:8.1f} ms   real-time factor {rtf[k]:7.0f}   "
+              f"x{report['slowdown_vs_bare'][k]:.2f} of bare JSBSim")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
