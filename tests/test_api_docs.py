@@ -12,6 +12,13 @@ from uavtools.trimming.jsbsim_trim import jsbsim_trim
 from uavtools.trimming.result import TrimResult
 from uavtools.linearization import LinearModels, identify_modes, jacobians, linearize, step_sizes
 from uavtools.linearization.plots import write_plots
+from uavtools.actuators import ServoBank
+from uavtools.environment import DrydenTurbulence, Environment
+from uavtools.sensors import SensorSuite
+from uavtools.simulation import SimulationLog, simulate
+from uavtools.simulation.icd import write_icd
+from uavtools.simulation.workflows import (DoubletResponse, SweepResult, airspeed_sweep,
+                                           doublet_response)
 
 PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.straight_and_level,
           trim_api.climb, trim_api.level_turn, trim_api.climbing_turn, trim_api.sideslip,
@@ -19,7 +26,9 @@ PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.
           Plant.evaluate, Plant.apply, jsbsim_trim, TrimResult.save_mat, TrimResult.save_json,
           TrimResult.write_initial_condition, TrimResult.initial_condition_xml, linearize,
           LinearModels.save_mat, LinearModels.save_json, write_plots, identify_modes, jacobians,
-          step_sizes]
+          step_sizes, simulate, doublet_response, airspeed_sweep, write_icd, SimulationLog.save_csv,
+          SimulationLog.save_npz, DoubletResponse.write_plots, SweepResult.write_plots, ServoBank,
+          SensorSuite, DrydenTurbulence, Environment]
 
 
 @pytest.mark.parametrize("function", PUBLIC, ids=lambda f: f.__qualname__)
