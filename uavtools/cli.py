@@ -104,17 +104,25 @@ def _target_from(args) -> dict:
     return {name: getattr(args, name) for name in TARGET_FIELDS if hasattr(args, name)}
 
 
-def _cmd_trim(args) -> int:
+class _NoTrim(Exception):
+    """The target of a command has no trim; the message is already printed."""
+
+
+def _trim_for(args, json_best: bool = False):
+    """Trim to the command's target options; on failure print the reason and raise _NoTrim."""
     from .trimming import TrimError, trim
-    target = _target_from(args)
     try:
-        result = trim(args.aircraft, target, root=args.root, planet=args.planet,
-                      tolerance=args.tolerance)
+        return trim(args.aircraft, _target_from(args), root=args.root, planet=args.planet,
+                    tolerance=getattr(args, "tolerance", 1e-9))
     except TrimError as exc:
-        if args.json:
+        if json_best:
             print(json.dumps({**exc.best.to_dict(), "error": str(exc)}))
         print(f"uavtools: error: {exc}", file=sys.stderr)
-        return 3
+        raise _NoTrim from None
+
+
+def _cmd_trim(args) -> int:
+    result = _trim_for(args, json_best=args.json)
     if args.mat:
         result.save_mat(args.mat)
     if args.ic:
@@ -128,14 +136,7 @@ def _cmd_trim(args) -> int:
 
 def _cmd_linearize(args) -> int:
     from .linearization import linearize
-    from .trimming import TrimError, trim
-    target = _target_from(args)
-    try:
-        result = trim(args.aircraft, target, root=args.root, planet=args.planet,
-                      tolerance=args.tolerance)
-    except TrimError as exc:
-        print(f"uavtools: error: {exc}", file=sys.stderr)
-        return 3
+    result = _trim_for(args)
     models = linearize(result, relative_step=args.step)
     if args.mat:
         models.save_mat(args.mat)
@@ -230,12 +231,7 @@ def _cmd_simulate(args) -> int:
 
     from .environment import DiscreteGust, Environment, SteadyWind, Turbulence
     from .simulation import Doublet, simulate
-    from .trimming import TrimError, trim
-    try:
-        result = trim(args.aircraft, _target_from(args), root=args.root, planet=args.planet)
-    except TrimError as exc:
-        print(f"uavtools: error: {exc}", file=sys.stderr)
-        return 3
+    result = _trim_for(args)
     env = Environment(
         wind=SteadyWind(args.wind_speed, args.wind_from) if args.wind_speed else None,
         gust=DiscreteGust(args.gust_start, (args.gust_length,) * 3, tuple(args.gust)) if args.gust else None,
@@ -415,6 +411,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     args = _parser().parse_args(argv)
     try:
         return args.run(args)
+    except _NoTrim:
+        return 3
     except (DescriptionError, TrimTargetError) as exc:
         print(f"uavtools: error: {exc}", file=sys.stderr)
         return 2

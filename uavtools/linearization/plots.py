@@ -2,23 +2,16 @@
 
 from __future__ import annotations
 
-import io
 from pathlib import Path
 from typing import Union
 
 import numpy as np
 
-from ..files import write_atomic
+from ..plotting import pyplot, save_png
 
 __all__ = ["write_plots"]
 
 _MARKERS = {"full": "o", "longitudinal": "s", "short_period": "^", "lateral": "D"}
-
-
-def _figure_bytes(fig) -> bytes:
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=110)
-    return buffer.getvalue()
 
 
 def write_plots(models, folder: Union[str, Path]) -> list[Path]:
@@ -36,10 +29,8 @@ def write_plots(models, folder: Union[str, Path]) -> list[Path]:
     list of pathlib.Path
         The files written.
     """
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     import control
+    plt = pyplot()
 
     folder = Path(folder)
     written = []
@@ -61,17 +52,12 @@ def write_plots(models, folder: Union[str, Path]) -> list[Path]:
     ax.set_title(f"{trim.aircraft}: poles at V_s {trim.state['V_s']:.4g} m/s")
     ax.legend(loc="upper left", fontsize=8)
     ax.grid(True, lw=0.3)
-    path = folder / "poles.png"
-    write_atomic(path, _figure_bytes(fig))
-    plt.close(fig)
-    written.append(path)
+    written.append(save_png(fig, folder / "poles.png"))
 
     omega = np.logspace(-2, 2.5, 400)
     for key, tf in models.transfer_functions().items():
         fig = plt.figure(figsize=(7, 6))
         control.bode_plot(tf, omega, dB=True, deg=True, title=f"{trim.aircraft}: {key}")
-        path = folder / f"bode_{key.replace('/', '_over_')}.png"
-        write_atomic(path, _figure_bytes(plt.gcf()))
+        written.append(save_png(plt.gcf(), folder / f"bode_{key.replace('/', '_over_')}.png"))
         plt.close("all")
-        written.append(path)
     return written

@@ -3,7 +3,6 @@ linearization sweep over airspeed (example2)."""
 
 from __future__ import annotations
 
-import io
 import math
 import sys
 from dataclasses import dataclass, field
@@ -13,7 +12,7 @@ from typing import Mapping, Optional, Sequence, Union
 import numpy as np
 
 from ..actuators import ServoBank
-from ..files import write_atomic
+from ..plotting import pyplot, save_png
 from ..trimming import TrimError, trim
 from ..trimming.solver import _plant
 from .runner import DEFAULT_JSBSIM_RATE_HZ, _description_of, simulate
@@ -74,11 +73,8 @@ class DoubletResponse:
         -------
         list of pathlib.Path
         """
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        plt = pyplot()
         folder = Path(folder)
-        written = []
         fig, axes = plt.subplots(len(self.outputs), 1, figsize=(8, 2.2 * len(self.outputs)), sharex=True)
         for ax, output in zip(np.atleast_1d(axes), self.outputs):
             for model, style in zip(self.responses, ("k-", "C0--", "C1:")):
@@ -90,13 +86,7 @@ class DoubletResponse:
                                          f"V_s {self.trim.state['V_s']:.4g} m/s")
         np.atleast_1d(axes)[-1].set_xlabel("time [s]")
         fig.tight_layout()
-        buffer = io.BytesIO()
-        fig.savefig(buffer, format="png", dpi=110)
-        plt.close(fig)
-        path = folder / f"doublet_{self.surface}.png"
-        write_atomic(path, buffer.getvalue())
-        written.append(path)
-        return written
+        return [save_png(fig, folder / f"doublet_{self.surface}.png")]
 
 
 def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] = None, *,
@@ -236,9 +226,7 @@ class SweepResult:
         -------
         list of pathlib.Path
         """
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        plt = pyplot()
         folder = Path(folder)
         ok = [r for r in self.rows if r["ok"]]
         V = [r["V_s"] for r in ok]
@@ -253,7 +241,7 @@ class SweepResult:
             ax.set_xlabel("V_s [m/s]")
         fig.suptitle(f"{self.aircraft}: trim against airspeed")
         fig.tight_layout()
-        written.append(_save(fig, folder / "sweep_trim.png"))
+        written.append(save_png(fig, folder / "sweep_trim.png"))
         names = sorted({n for r in ok for n in r["modes"]})
         fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
         for name in names:
@@ -269,16 +257,8 @@ class SweepResult:
         a1.legend(fontsize=8)
         fig.suptitle(f"{self.aircraft}: modes against airspeed")
         fig.tight_layout()
-        written.append(_save(fig, folder / "sweep_modes.png"))
-        plt.close("all")
+        written.append(save_png(fig, folder / "sweep_modes.png"))
         return written
-
-
-def _save(fig, path: Path) -> Path:
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=110)
-    write_atomic(path, buffer.getvalue())
-    return path
 
 
 def airspeed_sweep(aircraft: str = "UltraStick25e", speeds: Sequence[float] = (), *,
