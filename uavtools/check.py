@@ -9,7 +9,7 @@ from typing import Optional, Sequence, Union
 import numpy as np
 
 from .fdm.session import open_fdm, resolve_root
-from .fdm.units import KG_PER_SLUG, KGM2_PER_SLUGFT2, M_PER_FT
+from .fdm.units import KG_PER_SLUG, KGM2_PER_SLUGFT2
 from .xmlio import SchemaSet, schema_dir_from_env
 
 __all__ = ["CheckResult", "check_aircraft"]

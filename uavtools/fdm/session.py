@@ -6,7 +6,7 @@ This is the thin adapter between the SI numeric core and JSBSim: property names 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional, Union
 

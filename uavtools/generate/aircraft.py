@@ -18,7 +18,7 @@ import math
 import numpy as np
 from lxml import etree
 
-from ..describe.expressions import Binary, Expr, Number, names_in, substitute
+from ..describe.expressions import Binary, Number, names_in, substitute
 from ..describe.model import AircraftDescription, Curve, Polynomial, Table1D
 from ..fdm import properties as P
 from ..fdm.units import JSBSIM_W_PER_HP, KG_PER_LBM, KGM2_PER_SLUGFT2, W_PER_HP

@@ -35,7 +35,7 @@ from ..describe.loader import builtin_descriptions_names
 from ..environment import DrydenTurbulence, Environment
 from ..fdm import properties as P
 from ..fdm.session import DEFAULT_DT_S, DEFAULT_INTEGRATORS
-from ..fdm.units import KG_PER_SLUG, M_PER_FT, N_PER_LBF, PA_PER_PSF, KGM3_PER_SLUGFT3
+from ..fdm.units import KGM3_PER_SLUGFT3, M_PER_FT, N_PER_LBF, PA_PER_PSF
 from ..sensors import CHANNEL_UNITS, SensorSuite
 from ..trimming.result import TrimResult
 from ..trimming.solver import _plant, trim_plant
