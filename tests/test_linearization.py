@@ -172,20 +172,20 @@ def test_reduced_models_are_truncations_of_the_full_model(level):
                                         "r", "gamma", "ax", "ay", "az"]
 
 
-def significant(eigenvalues):
-    return sorted((e for e in eigenvalues if abs(e) > 1e-3), key=lambda e: (abs(e), e.imag))
-
-
 @pytest.mark.parametrize("factor", [10.0, 0.1])
 def test_eigenvalues_do_not_depend_on_the_step_size(level, factor):
+    """Every eigenvalue moves by less than 1e-4 of itself (the zero eigenvalues of heading and
+    position, |lambda| < 1e-6, have no relative size and are left out)."""
     result, models = level
     other = linearize(result, relative_step=models.relative_step * factor)
     for name in models.models:
         reference = np.linalg.eigvals(models.models[name].A)
         changed = np.linalg.eigvals(other.models[name].A)
         for lam in reference:
+            if abs(lam) < 1e-6:
+                continue
             nearest = changed[np.argmin(np.abs(changed - lam))]
-            assert abs(nearest - lam) <= 1e-4 * max(abs(lam), 1e-2), (name, lam, nearest)
+            assert abs(nearest - lam) <= 1e-4 * abs(lam), (name, lam, nearest)
 
 
 def test_engine_speed_row_matches_a_frozen_airframe_throttle_step(level):
