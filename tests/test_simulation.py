@@ -84,7 +84,8 @@ def test_sensor_outputs_recover_sigma_bias_and_scale_factor(sensor_run):
         if np.std(x) > 20 * sigma:       # enough excitation to separate scale factor and bias
             A = np.column_stack([x, np.ones(n)])
             (scf, bias), *_ = np.linalg.lstsq(A, y, rcond=None)
-            assert scf == pytest.approx(c.scale_factor, abs=0.01 * abs(c.scale_factor)), name
+            standard_error = sigma / (np.std(x) * math.sqrt(n))        # of the fitted slope
+            assert abs(scf - c.scale_factor) < 5 * standard_error, name
 
 
 def test_magnetometer_is_the_field_in_body_axes(level):
