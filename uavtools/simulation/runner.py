@@ -237,6 +237,12 @@ class _Run:
         return [pm.get_node(n, True) for n in names]
 
     def fly(self) -> SimulationLog:
+        try:
+            return self._fly()
+        finally:
+            self._quiet_air()
+
+    def _fly(self) -> SimulationLog:
         plant, fdm, trim = self.plant, self.plant.fdm, self.trim
         dt_frame = 1.0 / self.frame_rate
         dt = dt_frame / self.steps
@@ -401,7 +407,6 @@ class _Run:
         raw = np.array(rows, dtype=float).reshape(len(rows), len(_READ))
         if applied_rows:
             applied[:len(applied_rows)] = applied_rows
-        self._quiet_air()
         return self._log(raw, applied[:frames_done], wind_ned, status, message)
 
     def _quiet_air(self) -> None:
