@@ -276,3 +276,15 @@ def test_cli_doublet_and_sweep(tmp_path):
     run = subprocess.run([sys.executable, "-m", "uavtools", "sweep", "--V_s", "14:18:4", "--json"],
                          capture_output=True, text=True, check=True)
     assert [r["V_s"] for r in json.loads(run.stdout)["rows"]] == [14.0, 18.0]
+
+
+def test_a_windy_run_leaves_the_plant_in_still_air(level):
+    """Trims and linearizations reuse the plant: after a run in wind, gust and turbulence the same
+    trim gives the same answer."""
+    before = ut.trim(level.plant, ut.straight_and_level(17.0))
+    from uavtools.environment import DiscreteGust, Environment, SteadyWind, Turbulence
+    env = Environment(wind=SteadyWind(4.0, 1.0), turbulence=Turbulence(), gust=DiscreteGust(0.5))
+    simulate(trim=level, env=env, duration=2.0)
+    after = ut.trim(level.plant, ut.straight_and_level(17.0))
+    assert np.allclose(after.x, before.x, rtol=1e-10, atol=1e-12)
+    assert np.allclose(after.u, before.u, rtol=1e-10, atol=1e-12)
