@@ -96,7 +96,7 @@ def _add_target_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--root", default=None,
                    help="JSBSim root (default: aircraft_xml/; 'jsbsim' = the data in the jsbsim wheel)")
     p.add_argument("--planet", choices=("flat", "wgs84"), default="flat",
-                   help="flat: non-rotating WGS84 (UMN assumptions, default); wgs84: rotating Earth")
+                   help="flat: non-rotating sphere, gravity along the vertical (UMN flat Earth, default); wgs84: rotating Earth")
 
 
 def _target_from(args) -> dict:
@@ -312,7 +312,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--schema-dir", type=Path, default=None,
                    help="folder with JSBSim.xsd etc. (default: $JSBSIM_SCHEMA_DIR; skipped if unset)")
     p.add_argument("--planet", choices=("flat", "wgs84"), default="flat",
-                   help="flat: non-rotating WGS84 (UMN assumptions); wgs84: JSBSim's rotating Earth")
+                   help="flat: non-rotating sphere (UMN flat Earth); wgs84: JSBSim's rotating Earth")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_check)
 

@@ -110,7 +110,8 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
     root : str or pathlib.Path, optional
         JSBSim root; default the project's ``aircraft_xml/``; ``"jsbsim"`` for the wheel's data.
     planet : {"flat", "wgs84"}
-        ``"flat"`` loads the non-rotating WGS84 planet (the UMN assumptions); ``"wgs84"`` keeps
+        ``"flat"`` loads the non-rotating sphere (the UMN flat Earth, see
+        :mod:`uavtools.generate.planet`); ``"wgs84"`` keeps
         JSBSim's rotating Earth.
     dt_s : float
         Integration step, s (the integrators are set to ``DEFAULT_INTEGRATORS``).
