@@ -96,7 +96,8 @@ def _add_target_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--root", default=None,
                    help="JSBSim root (default: aircraft_xml/; 'jsbsim' = the data in the jsbsim wheel)")
     p.add_argument("--planet", choices=("flat", "wgs84"), default="flat",
-                   help="flat: non-rotating sphere, gravity along the vertical (UMN flat Earth, default); wgs84: rotating Earth")
+                   help="flat: non-rotating sphere, gravity along the vertical (UMN flat Earth, "
+                        "default); wgs84: rotating Earth")
 
 
 def _target_from(args) -> dict:
