@@ -229,18 +229,28 @@ class Plant:
         finally:
             f.set_trim_status(False)
 
+    def _radii_of_curvature(self, h_m):
+        """Meridian and normal radii at the origin latitude plus the height (the planet's shape:
+        the sphere for ``flat``, WGS84 for ``wgs84``)."""
+        e2 = _E2 if self.session.planet == "wgs84" else 0.0
+        radius = WGS84_A_M if self.session.planet == "wgs84" else SPHERE_RADIUS_M
+        s2 = math.sin(self.origin_latitude_rad) ** 2
+        return (radius * (1 - e2) / (1 - e2 * s2) ** 1.5 + h_m,
+                radius / math.sqrt(1 - e2 * s2) + h_m)
+
     def geodetic(self, north_m: float, east_m: float, h_m: float) -> tuple[float, float]:
-        """Latitude and longitude of a point ``north_m``, ``east_m`` from the origin (the planet's
-        radii of curvature: the sphere for ``flat``, WGS84 for ``wgs84``)."""
+        """Latitude and longitude of a point ``north_m``, ``east_m`` from the origin."""
         lat0 = self.origin_latitude_rad
         if north_m == 0.0 and east_m == 0.0:
             return lat0, self.origin_longitude_rad
-        e2 = _E2 if self.session.planet == "wgs84" else 0.0
-        radius = WGS84_A_M if self.session.planet == "wgs84" else SPHERE_RADIUS_M
-        s2 = math.sin(lat0) ** 2
-        meridian = radius * (1 - e2) / (1 - e2 * s2) ** 1.5 + h_m
-        normal = radius / math.sqrt(1 - e2 * s2) + h_m
+        meridian, normal = self._radii_of_curvature(h_m)
         return lat0 + north_m / meridian, self.origin_longitude_rad + east_m / (normal * math.cos(lat0))
+
+    def local_position(self, latitude_rad, longitude_rad, h_m):
+        """North and east of the origin, m: the inverse of :meth:`geodetic` (arrays work too)."""
+        meridian, normal = self._radii_of_curvature(h_m)
+        return ((latitude_rad - self.origin_latitude_rad) * meridian,
+                (longitude_rad - self.origin_longitude_rad) * normal * math.cos(self.origin_latitude_rad))
 
     def _derivatives(self) -> np.ndarray:
         f = self.fdm

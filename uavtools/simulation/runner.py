@@ -91,7 +91,7 @@ _READ = (
     ("throttle_pos", "fcs/motor-throttle-norm", 1.0, "1", "throttle after saturation"),
 )
 _DERIVED = (
-    ("Xe", "m", "north position from the start (flat-Earth about the origin)"),
+    ("Xe", "m", "north position from the trim origin (the planet's radii there)"),
     ("Ye", "m", "east position from the start"),
     ("Ze", "m", "down position (-height)"),
     ("ax", "m/s^2", "specific force x (aero + propulsion) / mass"),
@@ -439,12 +439,8 @@ class _Run:
             signals[name] = raw[:, j] * scale
             units[name], descriptions[name] = unit, description
         plant = self.plant
-        lat0, lon0 = plant.origin_latitude_rad, plant.origin_longitude_rad
-        radius = 6378137.0
-        extra = {
-            "Xe": (signals["lat"] - lat0) * radius, "Ye": (signals["lon"] - lon0) * radius * math.cos(lat0),
-            "Ze": -signals["h"],
-        }
+        north, east = plant.local_position(signals["lat"], signals["lon"], signals["h"])
+        extra = {"Xe": north, "Ye": east, "Ze": -signals["h"]}
         mass = plant.mass_kg
         for axis in "xyz":
             extra[f"a{axis}"] = signals.pop(f"f{axis}_aero") / mass + signals.pop(f"f{axis}_prop") / mass
