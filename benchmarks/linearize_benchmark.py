@@ -86,7 +86,8 @@ def main(argv=None) -> int:
     parser.add_argument("--timeout", type=float, default=120.0,
                         help="seconds FGLinearization may take per aircraft")
     args = parser.parse_args(argv)
-    cases = {"UltraStick25e": (None, {"V_s": 17.0}), "c172x": ("jsbsim", {"V_s": 45.0, "h": 1000.0})}
+    cases = {"UltraStick25e": (None, {"V_s": 17.0}), "FASER": (None, {"V_s": 23.0}),
+             "c172x": ("jsbsim", {"V_s": 45.0, "h": 1000.0})}
     report = {}
     for name, (root, target) in cases.items():
         ours = measure(name, root, target, args.repeat)

@@ -1,7 +1,8 @@
 """Trim benchmark: uavtools' trim against JSBSim's own trim on the same XML, over a grid.
 
-Grid (Ultra Stick 25e): V_s 12..30 m/s step 2, gamma -6..+6 deg step 3, psidot 0/10/20/30 deg/s
-(200 points), plus beta 5 and 10 deg at level flight for every V_s (20 points). A failed point counts
+Grid: V_s 12..30 m/s step 2 (FASER, ``--aircraft FASER``: 14..32 m/s), gamma -6..+6 deg step 3,
+psidot 0/10/20/30 deg/s (200 points), plus beta 5 and 10 deg at level flight for every V_s (20
+points). A failed point counts
 as *infeasible* only with a certificate (``TrimError.limits``): a converged trim with the throttle at
 an end and gamma freed, or the elevator at a stop and V_s freed, that reaches less than the target
 (the steepest climb there is, the slowest speed the elevator can hold). Every other failure is a
@@ -11,7 +12,7 @@ Baseline, measured in the same run: JSBSim's ``do_simple_trim`` (full mode, turn
 equivalent bank for psidot) on the same grid, and on a c172x grid where JSBSim's trim works.
 Times are reported as medians and ratios, not enforced.
 
-Run:  python benchmarks/trim_benchmark.py [--json] [--quick]
+Run:  python benchmarks/trim_benchmark.py [--aircraft UltraStick25e|FASER] [--json] [--quick]
 """
 
 from __future__ import annotations
@@ -34,8 +35,12 @@ from uavtools.trimming.solver import _plant
 DEG = math.pi / 180.0
 
 
-def grid(quick: bool = False):
-    speeds = range(12, 31, 2) if not quick else (12, 20, 30)
+SPEEDS = {"UltraStick25e": (12, 30), "FASER": (14, 32)}
+
+
+def grid(quick: bool = False, aircraft: str = "UltraStick25e"):
+    low, high = SPEEDS[aircraft]
+    speeds = range(low, high + 1, 2) if not quick else (low, (low + high) // 2, high)
     points = [{"V_s": float(V), "gamma": g * DEG, "psidot": w * DEG}
               for V in speeds for g in (-6, -3, 0, 3, 6) for w in (0, 10, 20, 30)]
     points += [{"V_s": float(V), "gamma": 0.0, "beta": b * DEG} for V in speeds for b in (5, 10)]
@@ -102,13 +107,15 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--quick", action="store_true", help="a smaller grid (for a smoke run)")
+    parser.add_argument("--aircraft", choices=sorted(SPEEDS), default="UltraStick25e",
+                        help="the uavtools aircraft of the grid (default UltraStick25e)")
     args = parser.parse_args(argv)
 
-    plant = _plant("UltraStick25e", None, "flat")
-    points = grid(args.quick)
+    plant = _plant(args.aircraft, None, "flat")
+    points = grid(args.quick, args.aircraft)
     ours = run_uavtools(points, plant)
     ic = initial_condition_of(plant.session)
-    theirs = run_jsbsim(points, open_fdm("UltraStick25e"), ic)
+    theirs = run_jsbsim(points, open_fdm(args.aircraft), ic)
     ultrastick = summary(ours, theirs)
 
     c172_points = [{"V_s": float(V), "gamma": g * DEG} for V in (35, 40, 45, 50, 55)
@@ -118,7 +125,7 @@ def main(argv=None) -> int:
     c172_theirs = run_jsbsim(c172_points, open_fdm("c172x", root="jsbsim"),
                              {"h": 1000.0, "psi": 0.0, "latitude": 0.0, "longitude": 0.0})
     c172 = summary(c172_ours, c172_theirs)
-    report = {"UltraStick25e": ultrastick, "c172x": c172}
+    report = {args.aircraft: ultrastick, "c172x": c172}
     if args.json:
         print(json.dumps(report))
         return 0

@@ -13,6 +13,10 @@ from uavtools.trimming.result import TrimResult
 from uavtools.linearization import LinearModels, identify_modes, jacobians, linearize, step_sizes
 from uavtools.linearization.plots import write_plots
 from uavtools.actuators import ServoBank
+from uavtools.describe import load_description
+from uavtools.describe.expressions import evaluate, parse_expression
+from uavtools.describe.model import AeroTable, TableAxis
+from uavtools.generate.tables import TableLookups
 from uavtools.environment import DrydenTurbulence, Environment
 from uavtools.sensors import SensorSuite
 from uavtools.simulation import SimulationLog, simulate
@@ -28,7 +32,8 @@ PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.
           LinearModels.save_mat, LinearModels.save_json, write_plots, identify_modes, jacobians,
           step_sizes, simulate, doublet_response, airspeed_sweep, write_icd, SimulationLog.save_csv,
           SimulationLog.save_npz, DoubletResponse.write_plots, SweepResult.write_plots, ServoBank,
-          SensorSuite, DrydenTurbulence, Environment]
+          SensorSuite, DrydenTurbulence, Environment, load_description, parse_expression, evaluate,
+          AeroTable.__call__, TableAxis.weights, TableLookups]
 
 
 @pytest.mark.parametrize("function", PUBLIC, ids=lambda f: f.__qualname__)

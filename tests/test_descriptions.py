@@ -131,3 +131,92 @@ def test_cli_check_json(schema_dir):
     assert result.returncode == 0, result.stderr
     report = json.loads(result.stdout)
     assert report["ok"] and report["aircraft"][0]["mass_kg"] == pytest.approx(1.959, rel=1e-12)
+
+
+# --------------------------------------------------------------------------------------------------
+# table aerodynamics (FASER)
+
+FASER_PATH = _builtin_path("FASER")
+FASER = FASER_PATH.read_text()
+
+
+def faser_error_of(old: str, new: str) -> DescriptionError:
+    assert old in FASER, old
+    with pytest.raises(DescriptionError) as info:
+        loads_description(FASER.replace(old, new, 1), file="bad.toml", source_file=FASER_PATH)
+    return info.value
+
+
+def test_faser_tables_load_with_their_published_shapes():
+    d = load_builtin("FASER")
+    shapes = {name: t.data.shape for name, t in d.aerodynamics.tables.items()}
+    assert shapes == {"C6_bas": (16, 13, 6), "dC6_asym": (16, 13, 6), "dC1_ail": (16, 13, 3, 1),
+                      "dC3_ele": (16, 3, 3, 3), "dC3_flap": (16, 2, 3, 3),
+                      "dC2_rud": (16, 13, 3, 3, 2), "dC6_pow": (16, 13, 3, 6),
+                      "dC3_p": (16, 7, 3), "dC3_r": (14, 5, 3)}
+    assert d.aerodynamics.parameters["AsymmetryOn"].runtime
+    assert d.aerodynamics.parameters["AsymmetryOn"].value == 0.0
+    assert not d.aerodynamics.parameters["Cmq"].runtime
+    assert list(d.aerodynamics.auxiliary) == ["alpha_deg", "beta_deg", "J", "CD", "CL"]
+
+
+def test_table_lookup_evaluates_multilinearly_with_linear_extrapolation():
+    t = load_builtin("FASER").aerodynamics.tables["dC3_ele"]
+    data = t.data[..., 1]
+    assert t("dCL", 7.0, 20.0, 0.7) == data[2, 2, 2]
+    middle = t("dCL", 9.5, 10.0, 0.7)   # halfway in alpha (7..12) and ele (0..20)
+    assert middle == pytest.approx(data[2:4, 1:3, 2].mean(), rel=1e-14)
+    beyond = t("dCL", 7.0, -20.0, 0.7)   # 10 deg past the -10 deg end: continues the end slope
+    assert beyond == pytest.approx(2 * data[2, 0, 2] - data[2, 1, 2], rel=1e-14)
+    assert t("dCL", 7.0, 20.0, 5.0) == t("dCL", 7.0, 20.0, 0.7)   # J held at its end
+
+
+def test_table_of_the_wrong_shape_names_the_expected_one():
+    e = faser_error_of('''outputs = ["dCD", "dCL", "dCm"]''', '''outputs = ["dCD", "dCL"]''')
+    assert e.field == "aerodynamics.tables.dC3_ele.data"
+    assert "expected (16, 3, 3, 2)" in e.problem and "alpha x ele x J x outputs" in e.problem
+
+
+def test_regressor_with_an_unknown_table_is_refused():
+    e = faser_error_of('"dC3_ele.dCD(alpha_deg, deg(elevator), J)"',
+                       '"dC3_elev.dCD(alpha_deg, deg(elevator), J)"')
+    assert e.field == "aerodynamics.auxiliary.CD[2].regressor" and "no table 'dC3_elev'" in e.problem
+
+
+def test_regressor_with_the_wrong_number_of_table_arguments_is_refused():
+    e = faser_error_of('"dC3_ele.dCD(alpha_deg, deg(elevator), J)"', '"dC3_ele.dCD(alpha_deg, J)"')
+    assert "takes 3 arguments (alpha [deg], ele [deg], J [1]), got 2" in e.problem
+
+
+def test_regressor_with_an_unknown_table_output_is_refused():
+    e = faser_error_of('"dC3_ele.dCD(alpha_deg, deg(elevator), J)"',
+                       '"dC3_ele.CD(alpha_deg, deg(elevator), J)"')
+    assert "has no output 'CD'; outputs: dCD, dCL, dCm" in e.problem
+
+
+def test_extension_range_inside_the_breakpoints_is_refused():
+    e = faser_error_of('breakpoints = [0.0, 30.0], extend_to = [-90.0, 90.0]',
+                       'breakpoints = [0.0, 30.0], extend_to = [5.0, 90.0]')
+    assert e.field == "aerodynamics.tables.dC3_flap.axes[1].extend_to" and "low <= 0.0" in e.problem
+
+
+def test_missing_table_data_file_is_named():
+    e = faser_error_of('data = { file = "FASER_aero_tables.json", key = "dC3_r" }',
+                       'data = { file = "nowhere.json", key = "dC3_r" }')
+    assert e.field == "aerodynamics.tables.dC3_r.data.file" and "nowhere.json" in e.problem
+
+
+def test_runtime_flag_must_be_a_boolean():
+    e = faser_error_of('AsymmetryOn = { value = 0.0, unit = "1", runtime = true,',
+                       'AsymmetryOn = { value = 0.0, unit = "1", runtime = "yes",')
+    assert e.field == "aerodynamics.parameters.AsymmetryOn.runtime"
+
+
+@pytest.mark.parametrize("regressor, message", [
+    ("min(alpha)", "min() takes 2 argument(s), got 1"),
+    ("C6_bas.CD", "is not allowed"),
+    ("exp(alpha)", "is not allowed"),
+])
+def test_bad_function_calls_are_refused(regressor, message):
+    e = faser_error_of('"Cmq*qhat"', f'"{regressor}"')
+    assert message in e.problem

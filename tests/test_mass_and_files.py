@@ -17,7 +17,7 @@ from conftest import PROJECT, ROOT
 
 KG_PER_SLUG = 32.174049 * 0.45359237  # JSBSim: 1 slug = 32.174049 lbm
 SLUGFT2_TO_KGM2 = KG_PER_SLUG * 0.3048 ** 2
-AIRCRAFT = ("UltraStick25e", "UltraStick25e_doc2011")
+AIRCRAFT = ("FASER", "UltraStick25e", "UltraStick25e_doc2011")
 
 
 def test_mass_cg_and_inertia_tensor_equal_r765(ultrastick):
@@ -44,6 +44,32 @@ def test_aero_point_is_aft_of_cg_and_thrust_line_above(ultrastick):
     assert rp[2] - cg[2] == pytest.approx(0.0, abs=1e-8)
     thruster_z_m = fdm["propulsion/engine/z-position"] * 0.0254
     assert thruster_z_m - cg[2] == pytest.approx(0.046, abs=1e-8)   # structural z is up
+
+
+def test_faser_mass_cg_and_inertia_tensor_equal_r765():
+    """FASER r765: Ixz = -0.18981451275 is the product of inertia, so the tensor's (1,3) is +."""
+    fdm = open_fdm("FASER", root=ROOT).fdm
+    fdm["ic/h-sl-ft"] = 1000.0
+    fdm.run_ic()
+    J = np.array(fdm.get_mass_balance().get_J()) * SLUGFT2_TO_KGM2
+    expected = np.array([[0.8568, 0.0, 0.18981451275], [0.0, 1.0095, 0.0],
+                         [0.18981451275, 0.0, 1.7005]])
+    np.testing.assert_allclose(J, expected, rtol=1e-12, atol=1e-15)
+    assert fdm["inertia/mass-slugs"] * KG_PER_SLUG == pytest.approx(7.411, rel=1e-12)
+    cg_structural_m = np.array(fdm.get_mass_balance().get_xyz_cg()).ravel() * 0.0254
+    np.testing.assert_allclose(cg_structural_m, [-0.315, 0.0, -0.072], atol=1e-8)
+
+
+def test_faser_aero_point_is_ahead_of_cg_and_thrust_line_above():
+    """FASER: AeroCenter - rCG = +5 mm (body x fwd) -> 5 mm ahead (structural x smaller)."""
+    fdm = open_fdm("FASER", root=ROOT).fdm
+    fdm["ic/h-sl-ft"] = 1000.0
+    fdm.run_ic()
+    rp = np.array(fdm.get_aircraft().get_xyz_rp()).ravel() * 0.0254
+    cg = np.array(fdm.get_mass_balance().get_xyz_cg()).ravel() * 0.0254
+    assert rp[0] - cg[0] == pytest.approx(-0.005, abs=1e-8)
+    assert rp[2] - cg[2] == pytest.approx(0.0, abs=1e-8)
+    assert fdm["propulsion/engine/z-position"] * 0.0254 - cg[2] == pytest.approx(0.072, abs=1e-8)
 
 
 def test_every_generated_file_validates_against_the_jsbsim_schemas(schema_dir):
@@ -88,10 +114,11 @@ def test_warning_detector_sees_jsbsim_warnings(tmp_path):
     assert any("ignored" in p.lower() for p in session.log.problems())
 
 
-def test_jsbsim_command_line_runs_the_script_cleanly():
+@pytest.mark.parametrize("script", ["UltraStick25e_motor_start", "FASER_motor_start"])
+def test_jsbsim_command_line_runs_the_script_cleanly(script):
     jsbsim_cli = Path(sys.executable).with_name("jsbsim")
     result = subprocess.run([str(jsbsim_cli), "--root", str(ROOT), "--script",
-                             "../scripts/UltraStick25e_motor_start.xml", "--nohighlight"],
+                             f"../scripts/{script}.xml", "--nohighlight"],
                             capture_output=True, text=True, timeout=120)
     output = result.stdout + result.stderr
     assert result.returncode == 0, output[-2000:]

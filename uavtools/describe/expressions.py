@@ -7,8 +7,10 @@ tree that the XML generator translates and that can be evaluated numerically. It
 JSBSim.
 
 Grammar: numbers, names, ``+ - * /``, ``^`` (or ``**``) with a constant exponent, unary minus,
-parentheses and the functions ``abs``, ``sign``, ``sqrt``, ``sin``, ``cos``. Parsing uses Python's
-:mod:`ast` and accepts nothing else (no attribute access, no calls to other functions).
+parentheses, the functions of :data:`FUNCTIONS` (``abs sign sqrt sin cos deg rad`` of one argument,
+``min max`` of two) and table look-ups ``TABLE.OUTPUT(x1, ..., xn)``: output ``OUTPUT`` of the
+description's table ``TABLE`` at the given arguments, one per table axis, in the axis units.
+Parsing uses Python's :mod:`ast` and accepts nothing else.
 """
 
 from __future__ import annotations
@@ -16,12 +18,14 @@ from __future__ import annotations
 import ast
 import math
 from dataclasses import dataclass
-from typing import Mapping, Union
+from typing import Callable, Mapping, Optional, Union
 
-__all__ = ["Expr", "Number", "Name", "Unary", "Binary", "Call", "parse_expression",
-           "ExpressionError", "FUNCTIONS"]
+__all__ = ["Expr", "Number", "Name", "Unary", "Binary", "Call", "Lookup", "parse_expression",
+           "ExpressionError", "FUNCTIONS", "names_in", "lookups_in", "substitute", "evaluate", "to_text"]
 
-FUNCTIONS = ("abs", "sign", "sqrt", "sin", "cos")
+#: function name -> number of arguments
+FUNCTIONS = {"abs": 1, "sign": 1, "sqrt": 1, "sin": 1, "cos": 1, "deg": 1, "rad": 1, "min": 2,
+             "max": 2}
 _BINARY = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "^"}
 
 
@@ -54,10 +58,19 @@ class Binary:
 @dataclass(frozen=True)
 class Call:
     function: str
-    argument: "Expr"
+    arguments: tuple["Expr", ...]
 
 
-Expr = Union[Number, Name, Unary, Binary, Call]
+@dataclass(frozen=True)
+class Lookup:
+    """Output ``output`` of table ``table`` at ``arguments`` (one per table axis, in its unit)."""
+
+    table: str
+    output: str
+    arguments: tuple["Expr", ...]
+
+
+Expr = Union[Number, Name, Unary, Binary, Call, Lookup]
 
 
 def parse_expression(text: str) -> Expr:
@@ -102,12 +115,22 @@ def _convert(node: ast.AST, text: str) -> Expr:
         if op == "^" and not isinstance(right, Number):
             raise ExpressionError(f"in {text!r}: the exponent must be a number")
         return Binary(op, left, right)
-    if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) \
-            and node.func.id in FUNCTIONS and len(node.args) == 1 and not node.keywords:
-        return Call(node.func.id, _convert(node.args[0], text))
+    if isinstance(node, ast.Call) and not node.keywords and not any(
+            isinstance(a, ast.Starred) for a in node.args):
+        arguments = tuple(_convert(a, text) for a in node.args)
+        if isinstance(node.func, ast.Name) and node.func.id in FUNCTIONS:
+            if len(arguments) != FUNCTIONS[node.func.id]:
+                raise ExpressionError(
+                    f"in {text!r}: {node.func.id}() takes {FUNCTIONS[node.func.id]} argument(s), "
+                    f"got {len(arguments)}")
+            return Call(node.func.id, arguments)
+        if isinstance(node.func, ast.Attribute) and isinstance(node.func.value, ast.Name) \
+                and arguments:
+            return Lookup(node.func.value.id, node.func.attr, arguments)
     raise ExpressionError(
         f"in {text!r}: {ast.unparse(node)!r} is not allowed; use numbers, names, + - * / ^, "
-        f"parentheses and the functions {', '.join(FUNCTIONS)}")
+        f"parentheses, the functions {', '.join(f'{k}()' for k in FUNCTIONS)} and table "
+        "look-ups TABLE.OUTPUT(arguments)")
 
 
 def names_in(expr: Expr) -> set[str]:
@@ -118,9 +141,21 @@ def names_in(expr: Expr) -> set[str]:
         return names_in(expr.operand)
     if isinstance(expr, Binary):
         return names_in(expr.left) | names_in(expr.right)
-    if isinstance(expr, Call):
-        return names_in(expr.argument)
+    if isinstance(expr, (Call, Lookup)):
+        return set().union(*(names_in(a) for a in expr.arguments))
     return set()
+
+
+def lookups_in(expr: Expr) -> list[Lookup]:
+    """Every table look-up in an expression, outermost first, in reading order."""
+    if isinstance(expr, Unary):
+        return lookups_in(expr.operand)
+    if isinstance(expr, Binary):
+        return lookups_in(expr.left) + lookups_in(expr.right)
+    if isinstance(expr, (Call, Lookup)):
+        inner = [x for a in expr.arguments for x in lookups_in(a)]
+        return ([expr] if isinstance(expr, Lookup) else []) + inner
+    return []
 
 
 def substitute(expr: Expr, constants: Mapping[str, float]) -> Expr:
@@ -136,23 +171,40 @@ def substitute(expr: Expr, constants: Mapping[str, float]) -> Expr:
             return Number(evaluate(Binary(expr.op, left, right), {}))
         return Binary(expr.op, left, right)
     if isinstance(expr, Call):
-        argument = substitute(expr.argument, constants)
-        if isinstance(argument, Number):
-            return Number(evaluate(Call(expr.function, argument), {}))
-        return Call(expr.function, argument)
+        arguments = tuple(substitute(a, constants) for a in expr.arguments)
+        if all(isinstance(a, Number) for a in arguments):
+            return Number(evaluate(Call(expr.function, arguments), {}))
+        return Call(expr.function, arguments)
+    if isinstance(expr, Lookup):
+        return Lookup(expr.table, expr.output, tuple(substitute(a, constants) for a in expr.arguments))
     return expr
 
 
-def evaluate(expr: Expr, variables: Mapping[str, float]) -> float:
-    """Evaluate an expression with the given variable values."""
+def evaluate(expr: Expr, variables: Mapping[str, float],
+             tables: Optional[Mapping[str, Callable[..., float]]] = None) -> float:
+    """Evaluate an expression.
+
+    Parameters
+    ----------
+    expr : Expr
+        The expression.
+    variables : mapping
+        Value of every name the expression uses.
+    tables : mapping, optional
+        ``tables[name](output, *arguments)`` evaluates a table look-up.
+
+    Returns
+    -------
+    float
+    """
     if isinstance(expr, Number):
         return expr.value
     if isinstance(expr, Name):
         return float(variables[expr.name])
     if isinstance(expr, Unary):
-        return -evaluate(expr.operand, variables)
+        return -evaluate(expr.operand, variables, tables)
     if isinstance(expr, Binary):
-        a, b = evaluate(expr.left, variables), evaluate(expr.right, variables)
+        a, b = evaluate(expr.left, variables, tables), evaluate(expr.right, variables, tables)
         if expr.op == "+":
             return a + b
         if expr.op == "-":
@@ -162,9 +214,36 @@ def evaluate(expr: Expr, variables: Mapping[str, float]) -> float:
         if expr.op == "/":
             return a / b
         return a ** b
-    x = evaluate(expr.argument, variables)
+    args = [evaluate(a, variables, tables) for a in expr.arguments]
+    if isinstance(expr, Lookup):
+        if tables is None or expr.table not in tables:
+            raise KeyError(f"no table {expr.table!r} to evaluate {expr.table}.{expr.output}()")
+        return float(tables[expr.table](expr.output, *args))
+    x = args[0]
     if expr.function == "abs":
         return abs(x)
     if expr.function == "sign":
         return math.copysign(1.0, x) if x != 0 else 0.0
+    if expr.function == "deg":
+        return math.degrees(x)
+    if expr.function == "rad":
+        return math.radians(x)
+    if expr.function == "min":
+        return min(args)
+    if expr.function == "max":
+        return max(args)
     return getattr(math, expr.function)(x)
+
+
+def to_text(expr: Expr) -> str:
+    """Readable text of an expression (fully parenthesised)."""
+    if isinstance(expr, Number):
+        return repr(expr.value) if expr.value != int(expr.value) else str(int(expr.value))
+    if isinstance(expr, Name):
+        return expr.name
+    if isinstance(expr, Unary):
+        return f"-{to_text(expr.operand)}"
+    if isinstance(expr, Binary):
+        return f"({to_text(expr.left)} {expr.op} {to_text(expr.right)})"
+    head = expr.function if isinstance(expr, Call) else f"{expr.table}.{expr.output}"
+    return f"{head}({', '.join(to_text(a) for a in expr.arguments)})"

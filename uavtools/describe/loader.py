@@ -8,25 +8,29 @@ replace parts of the base description; variant ``NAME`` of aircraft ``A`` is cal
 from __future__ import annotations
 
 import copy
+import json
 import math
 import tomllib
 from importlib import resources
 from pathlib import Path
 from typing import Any, Iterable, Optional, Union
 
-from .expressions import ExpressionError, names_in, parse_expression
-from .model import (Actuator, AeroTerm, AircraftDescription, ElectricPropulsion, Geometry,
-                    GroundContact,
-                    InitialCondition, Location, MassProperties, Motor, Polynomial, Propeller, Scalar,
-                    Sensor, Sensors, Table1D, TermsAerodynamics, ThrottleLimits)
+import numpy as np
+
+from .expressions import ExpressionError, lookups_in, names_in, parse_expression
+from .model import (Actuator, AeroTable, AeroTerm, AircraftDescription, ElectricPropulsion,
+                    Geometry, GroundContact, InitialCondition, Location, MassProperties, Motor,
+                    Parameter, Polynomial, Propeller, Scalar, Sensor, Sensors, Table1D, TableAxis,
+                    TermsAerodynamics, ThrottleLimits)
 
 __all__ = ["DescriptionError", "load_description", "builtin_names", "load_builtin",
            "builtin_descriptions", "AERO_VARIABLES", "SURFACES"]
 
 #: Control surfaces the generator knows, in the UMN order, with their sign conventions.
 SURFACES = ("elevator", "rudder", "l_aileron", "r_aileron", "l_flap", "r_flap")
-#: Flight variables a regressor may use (angles rad, rates non-dimensional, airspeed m/s).
-AERO_VARIABLES = ("alpha", "beta", "phat", "qhat", "rhat", "airspeed") + SURFACES
+#: Flight variables a regressor may use (angles rad, rates non-dimensional, airspeed m/s,
+#: advance_ratio = the propeller's J as JSBSim computes it).
+AERO_VARIABLES = ("alpha", "beta", "phat", "qhat", "rhat", "airspeed", "advance_ratio") + SURFACES
 #: Constants every regressor may use: b, c, S (SI), AR = b^2/S, pi.
 GEOMETRY_CONSTANTS = ("b", "c", "S", "AR", "pi")
 
@@ -219,7 +223,7 @@ def _geometry(s: _Section) -> Geometry:
     return g
 
 
-def _aerodynamics(s: _Section, geometry: Geometry) -> TermsAerodynamics:
+def _aerodynamics(s: _Section, geometry: Geometry, base_dir: Optional[Path]) -> TermsAerodynamics:
     kind = s.string("kind")
     if kind != "terms":
         s.fail("kind", f"must be 'terms' (coefficients as sums of value*regressor), got {kind!r}")
@@ -237,38 +241,141 @@ def _aerodynamics(s: _Section, geometry: Geometry) -> TermsAerodynamics:
         p = params_section.section(name)
         value = p.number("value")
         unit = p.string("unit")
-        parameters[name] = Scalar(value, unit, p.source())
+        runtime = p.get("runtime", False)
+        if not isinstance(runtime, bool):
+            p.fail("runtime", f"must be true or false, got {runtime!r}")
+        parameters[_name(params_section, name)] = Parameter(value, unit, p.source(), runtime)
         p.finish()
     params_section.finish()
+    tables = _tables(s.section("tables", {}), base_dir)
     coefficient_names = _FORCE_COEFFICIENTS[force_axes] + _MOMENT_COEFFICIENTS
-    c = s.section("coefficients")
     known = set(AERO_VARIABLES) | set(GEOMETRY_CONSTANTS) | set(parameters)
+    for name in parameters:
+        if name in set(AERO_VARIABLES) | set(GEOMETRY_CONSTANTS) | set(tables):
+            params_section.fail(name, "this name is already a flight variable, constant or table")
+    a = s.section("auxiliary", {})
+    auxiliary = {}
+    for name in list(a.raw):
+        if name in known or name in coefficient_names or name in tables:
+            a.fail(name, "an auxiliary quantity needs a name that is not a flight variable, "
+                         "constant, parameter, table or coefficient")
+        auxiliary[_name(a, name)] = _terms(a, name, known, tables, coefficient_names)
+        known.add(name)
+    a.finish()
+    c = s.section("coefficients")
     coefficients = {}
     for name in coefficient_names:  # in this order: a coefficient may use the ones before it
-        terms_raw = c.get(name)
-        if not isinstance(terms_raw, list) or not terms_raw:
-            c.fail(name, "must be a non-empty list of terms {regressor, value, source}")
-        terms = []
-        for i, raw in enumerate(terms_raw):
-            t = _Section(raw, c.where(f"{name}[{i}]"), c.file)
-            text = t.string("regressor")
-            try:
-                expr = parse_expression(text)
-            except ExpressionError as exc:
-                t.fail("regressor", str(exc))
-            unknown = sorted(names_in(expr) - known)
-            if unknown:
-                t.fail("regressor", f"unknown name {unknown[0]!r}; allowed: flight variables "
-                       f"{', '.join(AERO_VARIABLES)}, constants {', '.join(GEOMETRY_CONSTANTS)}, "
-                       f"parameters {', '.join(sorted(parameters)) or '(none)'} and the "
-                       f"coefficients before this one ({', '.join(coefficients) or 'none'})")
-            terms.append(AeroTerm(text, expr, t.number("value"), t.source()))
-            t.finish()
-        coefficients[name] = tuple(terms)
+        coefficients[name] = _terms(c, name, known, tables, coefficient_names)
         known.add(name)
     c.finish(coefficient_names)
     s.finish()
-    return TermsAerodynamics(force_axes, moment_axes, reference_point, parameters, coefficients, note)
+    return TermsAerodynamics(force_axes, moment_axes, reference_point, parameters, coefficients, note,
+                             auxiliary, tables)
+
+
+def _name(s: _Section, name: str) -> str:
+    if not name.isidentifier():
+        s.fail(name, "must be a name of letters, digits and '_' not starting with a digit")
+    return name
+
+
+def _terms(c: _Section, name: str, known: set, tables: dict, coefficient_names) -> tuple:
+    terms_raw = c.get(name)
+    if not isinstance(terms_raw, list) or not terms_raw:
+        c.fail(name, "must be a non-empty list of terms {regressor, value, source}")
+    terms = []
+    for i, raw in enumerate(terms_raw):
+        t = _Section(raw, c.where(f"{name}[{i}]"), c.file)
+        text = t.string("regressor")
+        try:
+            expr = parse_expression(text)
+        except ExpressionError as exc:
+            t.fail("regressor", str(exc))
+        unknown = sorted(names_in(expr) - known)
+        if unknown:
+            t.fail("regressor", f"unknown name {unknown[0]!r}; allowed: flight variables "
+                   f"{', '.join(AERO_VARIABLES)}, constants {', '.join(GEOMETRY_CONSTANTS)}, the "
+                   "parameters, and the auxiliary quantities and coefficients defined before this "
+                   f"one ({', '.join(sorted(known - set(AERO_VARIABLES) - set(GEOMETRY_CONSTANTS))) or 'none'})")
+        for lookup in lookups_in(expr):
+            table = tables.get(lookup.table)
+            if table is None:
+                t.fail("regressor", f"{lookup.table}.{lookup.output}(): no table {lookup.table!r}; "
+                                    f"tables: {', '.join(tables) or '(none)'}")
+            if lookup.output not in table.outputs:
+                t.fail("regressor", f"{lookup.table}.{lookup.output}(): table {lookup.table} has "
+                                    f"no output {lookup.output!r}; outputs: {', '.join(table.outputs)}")
+            if len(lookup.arguments) != len(table.axes):
+                t.fail("regressor", f"{lookup.table}.{lookup.output}() takes {len(table.axes)} "
+                                    f"arguments ({', '.join(f'{x.name} [{x.unit}]' for x in table.axes)}), "
+                                    f"got {len(lookup.arguments)}")
+        terms.append(AeroTerm(text, expr, t.number("value"), t.source()))
+        t.finish()
+    return tuple(terms)
+
+
+def _tables(s: _Section, base_dir: Optional[Path]) -> dict[str, AeroTable]:
+    tables = {}
+    files: dict[Path, dict] = {}
+    for name in list(s.raw):
+        t = s.section(name)
+        _name(s, name)
+        axes_raw = t.get("axes")
+        if not isinstance(axes_raw, list) or not axes_raw:
+            t.fail("axes", "must be a non-empty list of {name, unit, breakpoints, extend_to}")
+        axes = []
+        for i, raw in enumerate(axes_raw):
+            x = _Section(raw, t.where(f"axes[{i}]"), t.file)
+            bp = x.numbers("breakpoints")
+            if len(bp) < 2:
+                x.fail("breakpoints", "needs at least 2 breakpoints")
+            for k in range(1, len(bp)):
+                if not bp[k] > bp[k - 1]:
+                    x.fail("breakpoints", f"must be strictly increasing; entry {k} ({bp[k]}) is not "
+                                          f"greater than entry {k - 1} ({bp[k - 1]})")
+            ext = x.numbers("extend_to")
+            if len(ext) != 2 or not (ext[0] <= bp[0] and ext[1] >= bp[-1]):
+                x.fail("extend_to", f"must be [low, high] with low <= {bp[0]} and high >= {bp[-1]} "
+                                    "(the range over which the table is extrapolated linearly)")
+            axes.append(TableAxis(x.string("name"), x.string("unit"), tuple(bp), (ext[0], ext[1])))
+            x.finish()
+        outputs = t.get("outputs")
+        if not (isinstance(outputs, list) and outputs and all(isinstance(o, str) and o.isidentifier()
+                                                              for o in outputs)):
+            t.fail("outputs", "must be a non-empty list of output names")
+        if len(set(outputs)) != len(outputs):
+            t.fail("outputs", "names must be unique")
+        source = t.source()
+        note = t.string("note", "")
+        data_raw = t.get("data")
+        if isinstance(data_raw, dict):
+            d = _Section(data_raw, t.where("data"), t.file)
+            file_name, key = d.string("file"), d.string("key")
+            d.finish()
+            path = (base_dir or Path.cwd()) / file_name
+            if path not in files:
+                try:
+                    files[path] = json.loads(path.read_text(encoding="utf-8"))
+                except (OSError, ValueError) as exc:
+                    d.fail("file", f"cannot read table data file {path}: {exc}")
+            if not isinstance(files[path], dict) or key not in files[path]:
+                d.fail("key", f"no entry {key!r} in {path.name}")
+            data_raw = files[path][key]
+        try:
+            data = np.array(data_raw, dtype=float)
+        except (TypeError, ValueError):
+            t.fail("data", "must be a nested list of numbers (axes first, outputs last)")
+        shape = tuple(len(x.breakpoints) for x in axes) + (len(outputs),)
+        if data.shape != shape:
+            t.fail("data", f"has shape {data.shape}, expected {shape} "
+                           f"({' x '.join(x.name for x in axes)} x outputs)")
+        if not np.all(np.isfinite(data)):
+            t.fail("data", "holds a value that is not a finite number")
+        data.setflags(write=False)
+        tables[name] = AeroTable(name, tuple(axes), tuple(outputs), data, source, note)
+        t.finish()
+    s.finish()
+    return tables
 
 
 def _propulsion(s: _Section) -> ElectricPropulsion:
@@ -456,7 +563,8 @@ def _from_raw(raw: dict, file: str, source_file: Optional[Path], variant: Option
     a.finish()
     geometry = _geometry(top.section("geometry"))
     mass = _mass_properties(top.section("mass_properties"))
-    aero = _aerodynamics(top.section("aerodynamics"), geometry)
+    aero = _aerodynamics(top.section("aerodynamics"), geometry,
+                         source_file.parent if source_file is not None else None)
     propulsion = _propulsion(top.section("propulsion"))
     actuators, throttle = _actuators(top.section("actuators"))
     sensors = _sensors(top.section("sensors"))

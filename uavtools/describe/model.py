@@ -20,7 +20,7 @@ from .expressions import Expr
 
 __all__ = [
     "Scalar", "Location", "Polynomial", "Table1D", "Curve", "MassProperties", "Geometry", "AeroTerm",
-    "TermsAerodynamics", "Motor", "Propeller", "ElectricPropulsion", "Actuator", "ThrottleLimits",
+    "Parameter", "TableAxis", "AeroTable", "TermsAerodynamics", "Motor", "Propeller", "ElectricPropulsion", "Actuator", "ThrottleLimits",
     "Sensor", "Sensors", "GroundContact", "InitialCondition", "AircraftDescription",
 ]
 
@@ -123,20 +123,114 @@ class AeroTerm:
 
 
 @dataclass(frozen=True)
+class Parameter:
+    """A named constant of the aerodynamic model.
+
+    A ``runtime`` parameter becomes a JSBSim property holding ``value`` at load time, so that it can be
+    switched in a running simulation (e.g. an asymmetry switch); the others are folded into the
+    generated functions.
+    """
+
+    value: float
+    unit: str
+    source: str
+    runtime: bool = False
+
+
+@dataclass(frozen=True)
+class TableAxis:
+    """One breakpoint axis of an :class:`AeroTable`.
+
+    Between ``extend_to[0]`` and the first breakpoint, and between the last breakpoint and
+    ``extend_to[1]``, the table is extrapolated linearly from its end intervals (the UMN Simulink
+    behaviour); beyond ``extend_to`` it is held.
+    """
+
+    name: str
+    unit: str
+    breakpoints: tuple[float, ...]
+    extend_to: tuple[float, float]
+
+    def weights(self, x: float) -> np.ndarray:
+        """Interpolation weight of every breakpoint at ``x``.
+
+        Parameters
+        ----------
+        x : float
+            The argument, in the axis unit; held at ``extend_to`` beyond it.
+
+        Returns
+        -------
+        numpy.ndarray
+            One weight per breakpoint: the two of the enclosing interval (the end interval outside
+            the breakpoints, which continues the interpolation linearly) are non-zero and sum to 1.
+        """
+        bp = np.asarray(self.breakpoints)
+        x = min(max(float(x), self.extend_to[0]), self.extend_to[1])
+        i = int(np.clip(np.searchsorted(bp, x, side="right") - 1, 0, len(bp) - 2))
+        t = (x - bp[i]) / (bp[i + 1] - bp[i])
+        w = np.zeros(len(bp))
+        w[i], w[i + 1] = 1.0 - t, t
+        return w
+
+
+@dataclass(frozen=True)
+class AeroTable:
+    """Gridded data ``data[i1, ..., in, k]`` of outputs ``outputs[k]`` over the ``axes``.
+
+    Looked up by multilinear interpolation with linear extrapolation out to each axis'
+    ``extend_to`` (see :class:`TableAxis`).
+    """
+
+    name: str
+    axes: tuple[TableAxis, ...]
+    outputs: tuple[str, ...]
+    data: np.ndarray = field(repr=False, compare=False)
+    source: str = ""
+    note: str = ""
+
+    def __call__(self, output: str, *arguments: float) -> float:
+        """Look the table up.
+
+        Parameters
+        ----------
+        output : str
+            One of :attr:`outputs`.
+        *arguments : float
+            One value per axis, in the axis units.
+
+        Returns
+        -------
+        float
+        """
+        if len(arguments) != len(self.axes):
+            raise TypeError(f"table {self.name} takes {len(self.axes)} arguments, "
+                            f"got {len(arguments)}")
+        values = self.data[..., self.outputs.index(output)]
+        for axis, x in zip(self.axes, arguments):
+            values = np.tensordot(axis.weights(x), values, axes=(0, 0))
+        return float(values)
+
+
+@dataclass(frozen=True)
 class TermsAerodynamics:
     """Aerodynamic coefficients as sums of terms.
 
     ``force_axes`` says where CL/CD/CY (``"wind"``: lift, drag, side force in wind axes) or CX/CY/CZ
     (``"body"``) act; ``moment_axes`` where Cl/Cm/Cn act. The moments are taken about
-    ``reference_point`` and transferred to the CG by the simulation.
+    ``reference_point`` and transferred to the CG by the simulation. ``auxiliary`` quantities (also
+    sums of terms) are computed first, in order, and may be used by the later ones and by the
+    coefficients; ``tables`` are the gridded data the regressors look up.
     """
 
     force_axes: str
     moment_axes: str
     reference_point: Location
-    parameters: Mapping[str, Scalar]
+    parameters: Mapping[str, Parameter]
     coefficients: Mapping[str, tuple[AeroTerm, ...]]
     note: str = ""
+    auxiliary: Mapping[str, tuple[AeroTerm, ...]] = field(default_factory=dict)
+    tables: Mapping[str, AeroTable] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

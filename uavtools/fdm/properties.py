@@ -33,7 +33,18 @@ def coefficient(name: str) -> str:
 
 
 def parameter(name: str) -> str:
+    """Property holding a runtime parameter of the aerodynamic model, e.g. ``aero/parameter/AsymmetryOn``."""
     return f"aero/parameter/{name}"
+
+
+def auxiliary(name: str) -> str:
+    """Property holding an auxiliary aerodynamic quantity, e.g. ``aero/auxiliary/CD``."""
+    return f"aero/auxiliary/{name}"
+
+
+def table_argument(index: int) -> str:
+    """Property holding the ``index``-th table argument expression of the aerodynamics."""
+    return f"aero/table-argument/a{index}"
 
 
 # --- control surfaces ----------------------------------------------------------------------------

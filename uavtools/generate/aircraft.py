@@ -21,8 +21,9 @@ from lxml import etree
 from ..describe.expressions import Binary, Number, names_in, substitute
 from ..describe.model import AircraftDescription, Curve, Polynomial, Table1D
 from ..fdm import properties as P
-from ..fdm.units import JSBSIM_W_PER_HP, KG_PER_LBM, KGM2_PER_SLUGFT2, W_PER_HP
+from ..fdm.units import JSBSIM_W_PER_HP, KG_PER_LBM, KGM2_PER_SLUGFT2, M_PER_FT, W_PER_HP
 from .functions import expression_element, number_text, polynomial_expr
+from .tables import TableLookups
 from .xmltree import comment, location, serialize, sub
 
 __all__ = ["aircraft_files", "PROPELLER_TABLE_STEP", "JSBSIM_PROP_OMEGA_FLOOR_RAD_S",
@@ -73,10 +74,13 @@ def _aircraft(d: AircraftDescription) -> etree._Element:
 
     g, m = d.geometry, d.mass_properties
     metrics = sub(root, "metrics")
-    comment(metrics, f"S: {g.area.source}; b: {g.span.source}; c: {g.chord.source}")
-    sub(metrics, "wingarea", g.area.value, unit="M2")
-    sub(metrics, "wingspan", g.span.value, unit="M")
-    sub(metrics, "chord", g.chord.value, unit="M")
+    comment(metrics, f"S = {number_text(g.area.value)} m^2: {g.area.source}; "
+                     f"b = {number_text(g.span.value)} m: {g.span.source}; "
+                     f"c = {number_text(g.chord.value)} m: {g.chord.source}")
+    comment(metrics, "written in ft and ft^2, converted exactly (JSBSim's own m->ft factor has 9 digits)")
+    sub(metrics, "wingarea", g.area.value / M_PER_FT ** 2, unit="FT2")
+    sub(metrics, "wingspan", g.span.value / M_PER_FT, unit="FT")
+    sub(metrics, "chord", g.chord.value / M_PER_FT, unit="FT")
     ref = d.aerodynamics.reference_point
     comment(metrics, f"AERORP: {ref.source} (body {list(ref.body_m)} m)")
     location(metrics, ref.structural_m(), name="AERORP")
@@ -139,13 +143,17 @@ def _aircraft(d: AircraftDescription) -> etree._Element:
 
 def _aero_property(d: AircraftDescription):
     g = d.geometry
+    aero = d.aerodynamics
     constants = {"b": g.span.value, "c": g.chord.value, "S": g.area.value,
                  "AR": g.aspect_ratio, "pi": math.pi}
-    constants.update({k: v.value for k, v in d.aerodynamics.parameters.items()})
-    variables = {"alpha": P.ALPHA_RAD, "beta": P.BETA_RAD, "airspeed": P.AIRSPEED_MPS}
+    constants.update({k: v.value for k, v in aero.parameters.items() if not v.runtime})
+    variables = {"alpha": P.ALPHA_RAD, "beta": P.BETA_RAD, "airspeed": P.AIRSPEED_MPS,
+                 "advance_ratio": P.ADVANCE_RATIO}
     variables.update(P.RATE_HAT)
     variables.update(P.SURFACE_POSITION_RAD)
-    variables.update({c: P.coefficient(c) for c in d.aerodynamics.coefficients})
+    variables.update({k: P.parameter(k) for k, v in aero.parameters.items() if v.runtime})
+    variables.update({a: P.auxiliary(a) for a in aero.auxiliary})
+    variables.update({c: P.coefficient(c) for c in aero.coefficients})
     return constants, variables
 
 
@@ -166,23 +174,34 @@ def _aerodynamics(d: AircraftDescription) -> etree._Element:
         s = sub(product, "sum")
         sub(s, "property", aero_rate)
         sub(s, "property", P.TURBULENCE_RATE_RAD_S[rate])
-    uses_airspeed = any("airspeed" in names_in(t.regressor) for terms in aero.coefficients.values()
-                        for t in terms)
-    if uses_airspeed:
+    all_terms = [t for group in (aero.auxiliary, aero.coefficients) for terms in group.values()
+                 for t in terms]
+    if any("airspeed" in names_in(t.regressor) for t in all_terms):
         f = sub(el, "function", name=P.AIRSPEED_MPS)
         product = sub(f, "product")
         sub(product, "property", P.AIRSPEED_FPS)
         sub(product, "value", 0.3048)
-    for name, terms in aero.coefficients.items():
-        f = sub(el, "function", name=P.coefficient(name))
-        sub(f, "description", f"{name} = sum of value * regressor")
-        total = sub(f, "sum")
-        for term in terms:
-            comment(total, f"{number_text(term.value)} * {term.regressor_text}: {term.source}")
-            expr = substitute(Binary("*", Number(term.value), term.regressor), constants)
-            total.append(expression_element(expr, variables.__getitem__))
-        if len(terms) == 1:  # JSBSim's <sum> takes two or more arguments
-            sub(total, "value", 0.0)
+    lookups = TableLookups(aero.tables, variables.__getitem__)
+    for kind, group in (("auxiliary", aero.auxiliary), ("coefficient", aero.coefficients)):
+        for name, terms in group.items():
+            expressions = []
+            for term in terms:
+                product = term.regressor if term.value == 1.0 else Binary("*", Number(term.value),
+                                                                          term.regressor)
+                expr = substitute(product, constants)
+                lookups.prepare(expr)
+                expressions.append(expr)
+            lookups.emit_arguments(el)
+            prop = P.auxiliary(name) if kind == "auxiliary" else P.coefficient(name)
+            f = sub(el, "function", name=prop)
+            sub(f, "description", f"{name} = sum of value * regressor"
+                + (" (auxiliary quantity)" if kind == "auxiliary" else ""))
+            total = sub(f, "sum")
+            for term, expr in zip(terms, expressions):
+                comment(total, f"{number_text(term.value)} * {term.regressor_text}: {term.source}")
+                total.append(expression_element(expr, variables.__getitem__, lookups.element))
+            if len(terms) == 1:  # JSBSim's <sum> takes two or more arguments
+                sub(total, "value", 0.0)
     force_axes = _AXES[aero.force_axes]
     for axis, coefficient in force_axes:
         a = sub(el, "axis", name=axis)
@@ -260,6 +279,12 @@ def _external_inputs(d: AircraftDescription) -> etree._Element:
         "surface positions in rad with the UMN signs that add to the normalised commands.")
     for prop in P.TURBULENCE_RATE_RAD_S.values():
         sub(root, "property", prop, value="0")
+    runtime = {k: v for k, v in d.aerodynamics.parameters.items() if v.runtime}
+    if runtime:
+        comment(root, "runtime parameters of the aerodynamic model (may be changed while flying)")
+    for name, parameter in runtime.items():
+        comment(root, f"{name} [{parameter.unit}]: {parameter.source}")
+        sub(root, "property", P.parameter(name), value=number_text(parameter.value))
     for name, prop in P.DIRECT_INPUT_RAD.items():
         if _direct_input_used(d, name):
             sub(root, "property", prop, value="0")
@@ -461,12 +486,16 @@ def _initial_condition(d: AircraftDescription) -> etree._Element:
     root = etree.Element("initialize", name="script_start")
     if d.initial_condition.note:
         comment(root, d.initial_condition.note)
-    for key, tag, unit in (("u", "ubody", "M/SEC"), ("v", "vbody", "M/SEC"), ("w", "wbody", "M/SEC"),
+    comment(root, "speeds and height in ft, converted exactly (JSBSim's own m->ft factor has 9 digits)")
+    for key, tag, unit in (("u", "ubody", "FT/SEC"), ("v", "vbody", "FT/SEC"), ("w", "wbody", "FT/SEC"),
                            ("latitude", "latitude", "RAD"), ("longitude", "longitude", "RAD"),
-                           ("altitude", "altitude", "M"), ("phi", "phi", "RAD"),
+                           ("altitude", "altitude", "FT"), ("phi", "phi", "RAD"),
                            ("theta", "theta", "RAD"), ("psi", "psi", "RAD")):
         if key in ic:
-            comment(root, ic[key].source)
+            q = ic[key]
+            comment(root, f"{key} = {number_text(q.value)} {q.unit}: {q.source}")
+            value = q.value / M_PER_FT if unit.startswith("FT") else q.value
             attributes = {"unit": unit, "type": "geodetic"} if key == "latitude" else {"unit": unit}
-            sub(root, tag, ic[key].value, **attributes)
+            sub(root, tag, value + 0.0, **attributes)
     return root
+

@@ -280,12 +280,19 @@ class LimitFinding:
     reached: float
     wanted: float
     sign: int
+    #: False when the extreme lies inside the input range (``limit`` is then the setting where it
+    #: is reached), e.g. the slowest trim at maximum lift, short of the elevator stop
+    at_stop: bool = True
 
     def __str__(self) -> str:
         if self.freed == "gamma":
             what = "steepest climb" if self.sign > 0 else "steepest descent"
             return (f"with the {self.input} at {self.limit:g} the {what} is gamma "
                     f"{math.degrees(self.reached):.2f} deg (target {math.degrees(self.wanted):.2f} deg)")
+        if not self.at_stop:
+            return (f"the slowest trim is {self.reached:.2f} m/s, with the {self.input} at "
+                    f"{self.limit:.4g} rad short of its stop: the maximum lift (stall), target "
+                    f"{self.wanted:g} m/s")
         what = "fastest" if self.sign > 0 else "slowest"
         return (f"with the {self.input} at its {self.limit:g} stop the {what} trim is "
                 f"{self.reached:.2f} m/s (target {self.wanted:g} m/s)")

@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Mapping, Optional, Union
 
 import numpy as np
-from scipy.optimize import brentq, least_squares, root
+from scipy.optimize import brentq, least_squares, minimize_scalar, root
 
 from ..fdm.plant import Plant, PlantError
 from ..fdm.session import Session, open_fdm
@@ -178,16 +178,63 @@ def _limit_analysis(plant: Plant, target, problem: TrimProblem, tolerance: float
         checks += [("elevator", control.minimum, "V_s", -1), ("elevator", control.maximum, "V_s", +1)]
     found = []
     for name, value, freed, sign in checks:
-        try:
-            edge = trim_plant(plant, {**target, name: value, freed: None}, tolerance=tolerance,
-                              diagnose=False)
-        except (TrimError, TrimTargetError, PlantError):
-            continue
+        edge = _edge_trim(plant, {**target, name: value, freed: None}, freed, tolerance)
         wanted = problem.gamma if freed == "gamma" else problem.fixed_flight["V_s"]
-        reached = edge.state[freed]
-        if sign * (wanted - reached) > 0:
-            found.append(LimitFinding(name, value, freed, reached, wanted, sign))
+        if name == "elevator" and sign < 0 and edge is not None:
+            # the slowest trim need not be at the elevator stop: past the maximum lift (stall) the
+            # trim speed rises again; a trim slower than at the stop just inside it shows that
+            slowest = _slowest_trim(plant, target, value, edge, tolerance)
+            if slowest is not None and (edge is None or slowest[1] < edge - 1e-3) \
+                    and wanted < slowest[1]:
+                found.append(LimitFinding("elevator", slowest[0], "V_s", slowest[1], wanted, -1,
+                                          at_stop=False))
+                continue
+        if edge is not None and sign * (wanted - edge) > 0:
+            found.append(LimitFinding(name, value, freed, edge, wanted, sign))
     return found
+
+
+def _edge_trim(plant: Plant, target, freed: str, tolerance: float) -> Optional[float]:
+    """``freed`` of the trim of ``target``, or None if it has none."""
+    try:
+        return trim_plant(plant, target, tolerance=tolerance, diagnose=False).state[freed]
+    except (TrimError, TrimTargetError, PlantError):
+        return None
+
+
+def _slowest_trim(plant: Plant, target, stop: float, stop_speed: float, tolerance: float,
+                  grid: int = 10):
+    """(elevator, V_s) of the slowest trim when it lies inside the elevator range, else None.
+
+    Trims at up to ``grid`` elevator settings from the ``stop`` towards zero (until a trim fails
+    or the speed has risen 30 % above the slowest so far, i.e. well past the minimum), then a
+    bounded Brent search on V_s(elevator) around the slowest of them. Table aerodynamics make
+    V_s(elevator) kinked and non-monotonic near the stall, so a local probe at the stop is not
+    enough.
+    """
+    speeds = {stop: stop_speed}
+
+    def speed(de: float) -> float:
+        if de not in speeds:
+            speeds[de] = _edge_trim(plant, {**target, "elevator": float(de), "V_s": None}, "V_s",
+                                    tolerance)
+        V = speeds[de]
+        return V if V is not None else 10.0 * stop_speed
+
+    settings = [float(de) for de in np.linspace(stop, 0.0, grid + 1)]
+    for de in settings[1:]:
+        V = speed(de)
+        if speeds[de] is None or V > 1.3 * min(v for v in speeds.values() if v is not None):
+            break
+    best = min((k for k, de in enumerate(settings) if speeds.get(de) is not None),
+               key=lambda k: speeds[settings[k]])
+    if best == 0:
+        return None
+    low, high = sorted((settings[best - 1], settings[min(best + 1, grid)]))
+    minimize_scalar(speed, bounds=(low, high), method="bounded",
+                    options={"xatol": 1e-3, "maxiter": 12})
+    trimmed = [(de, V) for de, V in speeds.items() if V is not None]
+    return min(trimmed, key=lambda item: item[1])
 
 
 class _System:
