@@ -33,7 +33,7 @@ PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.
           step_sizes, simulate, doublet_response, airspeed_sweep, write_icd, SimulationLog.save_csv,
           SimulationLog.save_npz, DoubletResponse.write_plots, SweepResult.write_plots, ServoBank,
           SensorSuite, DrydenTurbulence, Environment, load_description, parse_expression, evaluate,
-          AeroTable.__call__, TableAxis.weights, TableLookups]
+          AeroTable.__call__, TableAxis.weights, TableLookups, Plant.set_aero_parameter]
 
 
 @pytest.mark.parametrize("function", PUBLIC, ids=lambda f: f.__qualname__)

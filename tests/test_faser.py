@@ -371,3 +371,80 @@ def test_too_slow_target_reports_the_stall_speed_not_the_elevator_stop():
     assert above.converged
     with pytest.raises(TrimError):
         trim_plant(plant, ut.straight_and_level(finding.reached - 0.02), diagnose=False)
+
+
+@pytest.mark.parametrize("surface", ["elevator", "aileron", "rudder"])
+def test_linear_models_match_the_odd_part_of_the_nonlinear_doublet_response(surface):
+    """0.5 deg doublets of both signs through the servos, 3 s. The tables are piecewise linear and
+    not symmetric about the trim (e.g. the C6_bas slopes on either side of beta = 0 differ), so the
+    nonlinear response has a part even in the input that no linear model can have (phi on the
+    rudder: 3 % of the peak, whatever the amplitude or the JSBSim rate). The linear models must
+    match the odd part, (r(+a) - r(-a))/2, within 3 % of its peak, as for the Ultra Stick."""
+    from uavtools.simulation.workflows import doublet_response
+    amplitude = math.radians(0.5)
+    runs = [doublet_response("FASER", {"V_s": 23.0}, surface=surface, amplitude=sign * amplitude,
+                             start=0.5, duration=1.0, run_time=3.0) for sign in (1, -1)]
+    plus, minus = runs
+    for model in plus.responses:
+        if model == "nonlinear":
+            continue
+        for output in plus.outputs:
+            odd = (plus.responses["nonlinear"][output] - minus.responses["nonlinear"][output]) / 2
+            error = np.max(np.abs(plus.responses[model][output] - odd)) / np.max(np.abs(odd))
+            assert error < 0.03, (model, output, error)
+
+
+@pytest.mark.parametrize("alpha_deg, beta_deg", [(60.0, 0.0), (85.0, 20.0), (-60.0, -45.0),
+                                                 (10.0, 60.0), (-20.0, -85.0)])
+def test_linear_extrapolation_holds_over_the_documented_range(faser, umn, alpha_deg, beta_deg):
+    """alpha and beta out to +-90 deg (far beyond the -3..42 and +-30 deg breakpoints)."""
+    surf = dict(zip(SURFACE_INPUTS, np.radians([10.0, -15.0, 5.0, -20.0, 15.0, 25.0])))
+    point = (25.0, math.radians(alpha_deg), math.radians(beta_deg), 0.05, 0.02, -0.08, surf)
+    set_state(faser, *point)
+    expected = umn.coefficients(*point[1:], J=1.0)
+    assert_coefficients_equal(jsbsim_coefficients(faser), expected, f"alpha {alpha_deg}")
+
+
+def test_rate_tables_are_held_beyond_the_documented_range(faser, umn):
+    """|phat|, |rhat| are extrapolated up to 10 and held beyond (the UMN model has no bound)."""
+    zero = dict.fromkeys(SURFACE_INPUTS, 0.0)
+    alpha = math.radians(5.0)
+    set_state(faser, 20.0, alpha, 0.0, 12.0, 0.0, -14.0, zero)
+    held = umn.coefficients(alpha, 0.0, 10.0, 0.0, -10.0, zero, J=1.0)
+    assert_coefficients_equal(jsbsim_coefficients(faser), held, "phat 12, rhat -14")
+    set_state(faser, 20.0, alpha, 0.0, 8.0, 0.0, -9.0, zero)
+    inside = umn.coefficients(alpha, 0.0, 8.0, 0.0, -9.0, zero, J=1.0)
+    assert_coefficients_equal(jsbsim_coefficients(faser), inside, "phat 8, rhat -9")
+
+
+def test_trim_with_the_propeller_advance_ratio_feeds_it_to_the_tables():
+    """J_from_propeller = 1: the aero tables read the J of the placed engine speed, u/(n D)."""
+    import uavtools as ut
+    from uavtools.trimming.solver import _plant
+    plant = _plant("FASER", None, "flat")
+    assert plant.aero_parameters() == {"AsymmetryOn": 0.0, "J_input": 1.0, "J_from_propeller": 0.0}
+    plant.set_aero_parameter("J_from_propeller", 1.0)
+    result = ut.trim(plant, {})
+    assert result.converged
+    plant.apply(result.x, result.u)
+    n = result.state["engine_speed"] / (2 * math.pi)
+    J = result.state["u"] / (n * 2 * 0.1778)
+    assert plant.fdm["aero/auxiliary/J"] == pytest.approx(J, rel=1e-8)
+    assert 0.23 < J < 0.7   # inside the tables' J range: the thrust effects are on
+    with pytest.raises(ValueError, match="no such runtime parameter; it has: AsymmetryOn"):
+        plant.set_aero_parameter("Asymmetry", 1.0)
+
+
+def test_cli_sets_aero_parameters_and_refuses_unknown_ones():
+    import subprocess
+    import sys
+    run = subprocess.run([sys.executable, "-m", "uavtools", "trim", "FASER", "--aero-parameter",
+                          "AsymmetryOn=1", "--json"], capture_output=True, text=True, check=True)
+    asymmetric = json.loads(run.stdout)
+    assert asymmetric["converged"] and abs(asymmetric["inputs"]["rudder"]) > 0.01
+    bad = subprocess.run([sys.executable, "-m", "uavtools", "trim", "FASER", "--aero-parameter",
+                          "Foo=1"], capture_output=True, text=True)
+    assert bad.returncode == 2
+    assert bad.stderr.strip().splitlines() == [
+        "uavtools: error: --aero-parameter: aero parameter 'Foo': FASER has no such runtime "
+        "parameter; it has: AsymmetryOn, J_input, J_from_propeller"]

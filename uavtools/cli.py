@@ -98,6 +98,31 @@ def _add_target_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--planet", choices=("flat", "wgs84"), default="flat",
                    help="flat: non-rotating sphere, gravity along the vertical (UMN flat Earth, "
                         "default); wgs84: rotating Earth")
+    p.add_argument("--aero-parameter", action="append", default=[], metavar="NAME=VALUE",
+                   help="set a runtime parameter of the aerodynamic model first (repeatable; "
+                        "FASER: AsymmetryOn, J_input, J_from_propeller)")
+
+
+def _aircraft_for(args):
+    """The aircraft name, or an open plant with the ``--aero-parameter`` settings applied."""
+    if not getattr(args, "aero_parameter", None):
+        return args.aircraft
+    from .trimming.solver import _plant
+    plant = _plant(args.aircraft, args.root, args.planet)
+    for item in args.aero_parameter:
+        name, sep, text = item.partition("=")
+        try:
+            value = float(text)
+        except ValueError:
+            value = None
+        if not sep or value is None:
+            raise TrimTargetError([], f"--aero-parameter must be NAME=VALUE with a number, "
+                                      f"got {item!r}")
+        try:
+            plant.set_aero_parameter(name.strip(), value)
+        except ValueError as exc:
+            raise TrimTargetError([], f"--aero-parameter: {exc}") from None
+    return plant
 
 
 def _target_from(args) -> dict:
@@ -113,7 +138,7 @@ def _trim_for(args, json_best: bool = False):
     """Trim to the command's target options; on failure print the reason and raise _NoTrim."""
     from .trimming import TrimError, trim
     try:
-        return trim(args.aircraft, _target_from(args), root=args.root, planet=args.planet,
+        return trim(_aircraft_for(args), _target_from(args), root=args.root, planet=args.planet,
                     tolerance=getattr(args, "tolerance", 1e-9))
     except TrimError as exc:
         if json_best:
@@ -173,7 +198,7 @@ def _cmd_doublet(args) -> int:
     from .trimming import TrimError
     target = _target_from(args)
     try:
-        response = doublet_response(args.aircraft, target, surface=args.surface,
+        response = doublet_response(_aircraft_for(args), target, surface=args.surface,
                                     amplitude=args.amplitude, start=args.start,
                                     duration=args.duration, run_time=args.time, root=args.root,
                                     planet=args.planet)
@@ -197,7 +222,7 @@ def _cmd_doublet(args) -> int:
 def _cmd_sweep(args) -> int:
     from .simulation.workflows import airspeed_sweep
     target = {k: v for k, v in _target_from(args).items() if k != "V_s"}
-    result = airspeed_sweep(args.aircraft, args.V_s, target=target, root=args.root, planet=args.planet,
+    result = airspeed_sweep(_aircraft_for(args), args.V_s, target=target, root=args.root, planet=args.planet,
                             progress=None if not args.json else False)
     if args.plot:
         result.write_plots(args.plot)

@@ -608,7 +608,11 @@ def load_description(path: Union[str, Path], variant: Optional[str] = None) -> A
 
 def loads_description(text: str, file: str = "<string>", variant: Optional[str] = None,
                       source_file: Optional[Path] = None) -> AircraftDescription:
-    """Like :func:`load_description`, from TOML text; ``file`` names it in error messages."""
+    """Like :func:`load_description`, from TOML text; ``file`` names it in error messages.
+
+    Table data files (``data = {file, key}``) are read beside ``source_file``, else in the working
+    directory.
+    """
     try:
         raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:

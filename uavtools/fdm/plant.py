@@ -127,6 +127,43 @@ class Plant:
             self._measure_prop_inertia()
         return self._prop_inertia_slugft2 * KGM2_PER_SLUGFT2
 
+    def aero_parameters(self) -> dict[str, float]:
+        """The runtime parameters of the aircraft's aerodynamic model and their values.
+
+        Returns
+        -------
+        dict
+            ``{name: value}``, e.g. FASER's ``AsymmetryOn``, ``J_input``, ``J_from_propeller``
+            (empty for aircraft without any).
+        """
+        prefix = P.parameter("")
+        names = [entry.split(" ")[0][len(prefix):] for entry in self.fdm.get_property_catalog()
+                 if entry.startswith(prefix)]
+        return {name: self.fdm[P.parameter(name)] for name in names}
+
+    def set_aero_parameter(self, name: str, value: float) -> None:
+        """Set a runtime parameter of the aerodynamic model (it stays set for later evaluations).
+
+        Parameters
+        ----------
+        name : str
+            One of :meth:`aero_parameters`.
+        value : float
+            The new value.
+
+        Raises
+        ------
+        ValueError
+            If the aircraft has no such parameter or the value is not finite.
+        """
+        known = self.aero_parameters()
+        if name not in known:
+            raise ValueError(f"aero parameter {name!r}: {self.session.aircraft} has no such runtime "
+                             f"parameter; it has: {', '.join(known) or '(none)'}")
+        if not math.isfinite(value):
+            raise ValueError(f"aero parameter {name!r}: value must be a finite number, got {value}")
+        self.fdm[P.parameter(name)] = float(value)
+
     def input_vector(self, values: Mapping[str, float]) -> np.ndarray:
         """Inputs in ``input_names`` order (missing ones 0)."""
         return np.array([float(values.get(n, 0.0)) for n in self.input_names])
