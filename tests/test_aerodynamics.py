@@ -9,6 +9,8 @@ import math
 import numpy as np
 import pytest
 
+from conftest import write_flight_state
+
 FT, LBF = 0.3048, 4.4482216152605
 S, B, C = 0.3097, 1.27, 0.25
 ARM_BODY = np.array([0.2175 - 0.222, 0.0, 0.046 - 0.046])   # AeroCenter - rCG, body axes (x fwd)
@@ -66,28 +68,8 @@ def random_points(n, seed=20261214):
         yield uvw, pqr, turb, surf, euler, h
 
 
-SURFACE_INPUTS = {"de": "fcs/direct/elevator-rad", "dr": "fcs/direct/rudder-rad",
-                  "daL": "fcs/direct/l-aileron-rad", "daR": "fcs/direct/r-aileron-rad",
-                  "dfL": "fcs/direct/l-flap-rad", "dfR": "fcs/direct/r-flap-rad"}
-
-
 def jsbsim_forces_moments(fdm, uvw, pqr, turb, surf, euler, h):
-    for name, value in zip(("ic/u-fps", "ic/v-fps", "ic/w-fps"), uvw):
-        fdm[name] = value / FT
-    for name, value in zip(("ic/p-rad_sec", "ic/q-rad_sec", "ic/r-rad_sec"), pqr):
-        fdm[name] = value
-    for name, value in zip(("ic/phi-rad", "ic/theta-rad", "ic/psi-true-rad"), euler):
-        fdm[name] = value
-    fdm["ic/h-sl-ft"] = h / FT
-    for axis, value in zip("pqr", turb):
-        fdm[f"atmosphere/external/{axis}-turb-rad_sec"] = value
-    for key, prop in SURFACE_INPUTS.items():
-        fdm[prop] = surf[key]
-    fdm.set_trim_status(True)
-    try:
-        fdm.run_ic()
-    finally:
-        fdm.set_trim_status(False)
+    write_flight_state(fdm, uvw, pqr, surf, h, euler, turb)
     F = np.array([fdm[f"forces/fb{a}-aero-lbs"] for a in "xyz"]) * LBF
     M = np.array([fdm[f"moments/{a}-aero-lbsft"] for a in "lmn"]) * LBF * FT
     rho = fdm["atmosphere/rho-slugs_ft3"] * 32.174049 * 0.45359237 / FT ** 3  # slug/ft^3 -> kg/m^3

@@ -15,7 +15,7 @@ from scipy.interpolate import RegularGridInterpolator
 
 from uavtools.fdm.session import open_fdm
 
-from conftest import PROJECT, ROOT
+from conftest import PROJECT, ROOT, SURFACE_INPUTS, write_flight_state
 
 FT = 0.3048
 DATA_FILE = PROJECT / "uavtools" / "describe" / "data" / "FASER_aero_tables.json"
@@ -89,27 +89,11 @@ class UmnFaserAero:
         return c
 
 
-SURFACE_INPUTS = {"de": "fcs/direct/elevator-rad", "dr": "fcs/direct/rudder-rad",
-                  "daL": "fcs/direct/l-aileron-rad", "daR": "fcs/direct/r-aileron-rad",
-                  "dfL": "fcs/direct/l-flap-rad", "dfR": "fcs/direct/r-flap-rad"}
-
-
 def set_state(fdm, V, alpha, beta, phat, qhat, rhat, surf, h=100.0):
     uvw = V * np.array([math.cos(alpha) * math.cos(beta), math.sin(beta),
                         math.sin(alpha) * math.cos(beta)])
-    for name, value in zip(("ic/u-fps", "ic/v-fps", "ic/w-fps"), uvw):
-        fdm[name] = value / FT
     pqr = (phat * 2 * V / B, qhat * 2 * V / C, rhat * 2 * V / B)
-    for name, value in zip(("ic/p-rad_sec", "ic/q-rad_sec", "ic/r-rad_sec"), pqr):
-        fdm[name] = value
-    fdm["ic/h-sl-ft"] = h / FT
-    for key, prop in SURFACE_INPUTS.items():
-        fdm[prop] = surf[key]
-    fdm.set_trim_status(True)
-    try:
-        fdm.run_ic()
-    finally:
-        fdm.set_trim_status(False)
+    write_flight_state(fdm, uvw, pqr, surf, h)
 
 
 def jsbsim_coefficients(fdm):
