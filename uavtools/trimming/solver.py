@@ -182,10 +182,9 @@ def _limit_analysis(plant: Plant, target, problem: TrimProblem, tolerance: float
         wanted = problem.gamma if freed == "gamma" else problem.fixed_flight["V_s"]
         if name == "elevator" and sign < 0 and edge is not None:
             # the slowest trim need not be at the elevator stop: past the maximum lift (stall) the
-            # trim speed rises again; a trim slower than at the stop just inside it shows that
+            # trim speed rises again, so the elevator range is searched for a slower one
             slowest = _slowest_trim(plant, target, value, edge, tolerance)
-            if slowest is not None and (edge is None or slowest[1] < edge - 1e-3) \
-                    and wanted < slowest[1]:
+            if slowest is not None and slowest[1] < edge - 1e-3 and wanted < slowest[1]:
                 found.append(LimitFinding("elevator", slowest[0], "V_s", slowest[1], wanted, -1,
                                           at_stop=False))
                 continue
