@@ -22,7 +22,7 @@ import numpy as np
 
 import uavtools as ut
 from uavtools.linearization import linearize
-from uavtools.trimming.solver import _plant
+from uavtools.fdm import open_plant
 
 
 def chain(plant, target):
@@ -36,7 +36,7 @@ def chain(plant, target):
 
 def _fglinearization(aircraft, root, target, queue):
     import jsbsim
-    plant = _plant(aircraft, root, "flat")
+    plant = open_plant(aircraft, root, "flat")
     result = ut.trim(plant, target)
     plant.apply(result.x, result.u)
     started = time.perf_counter()
@@ -67,7 +67,7 @@ def fglinearization(aircraft, root, target, timeout_s):
 
 def measure(aircraft, root, target, repeat):
     started = time.perf_counter()
-    plant = _plant(aircraft, root, "flat")
+    plant = open_plant(aircraft, root, "flat")
     load_s = time.perf_counter() - started
     times = []
     for _ in range(repeat):

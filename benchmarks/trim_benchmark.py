@@ -26,11 +26,11 @@ import time
 
 import numpy as np
 
+from uavtools.fdm import open_plant
+from uavtools.fdm.initial import initial_condition_of
+from uavtools.fdm.jsbsim_trim import jsbsim_trim
 from uavtools.fdm.session import open_fdm
 from uavtools.trimming import TrimError, trim
-from uavtools.trimming.jsbsim_trim import jsbsim_trim
-from uavtools.trimming.result import initial_condition_of
-from uavtools.trimming.solver import _plant
 
 DEG = math.pi / 180.0
 
@@ -111,7 +111,7 @@ def main(argv=None) -> int:
                         help="the uavtools aircraft of the grid (default UltraStick25e)")
     args = parser.parse_args(argv)
 
-    plant = _plant(args.aircraft, None, "flat")
+    plant = open_plant(args.aircraft)
     points = grid(args.quick, args.aircraft)
     ours = run_uavtools(points, plant)
     ic = initial_condition_of(plant.session)
@@ -120,7 +120,7 @@ def main(argv=None) -> int:
 
     c172_points = [{"V_s": float(V), "gamma": g * DEG} for V in (35, 40, 45, 50, 55)
                    for g in (-3, 0, 3)][: 3 if args.quick else None]
-    c172_plant = _plant("c172x", "jsbsim", "flat")
+    c172_plant = open_plant("c172x", "jsbsim")
     c172_ours = run_uavtools([{**p, "h": 1000.0} for p in c172_points], c172_plant)
     c172_theirs = run_jsbsim(c172_points, open_fdm("c172x", root="jsbsim"),
                              {"h": 1000.0, "psi": 0.0, "latitude": 0.0, "longitude": 0.0})

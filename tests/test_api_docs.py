@@ -8,7 +8,7 @@ import pytest
 import uavtools.trimming as trim_api
 from uavtools.fdm.plant import Plant
 from uavtools.fdm.session import open_fdm
-from uavtools.trimming.jsbsim_trim import jsbsim_trim
+from uavtools.fdm.jsbsim_trim import jsbsim_trim
 from uavtools.trimming.result import TrimResult
 from uavtools.linearization import LinearModels, identify_modes, jacobians, linearize, step_sizes
 from uavtools.linearization.plots import write_plots

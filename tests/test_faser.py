@@ -404,8 +404,7 @@ def test_rate_tables_are_held_beyond_the_documented_range(faser, umn):
 def test_trim_with_the_propeller_advance_ratio_feeds_it_to_the_tables():
     """J_from_propeller = 1: the aero tables read the J of the placed engine speed, u/(n D)."""
     import uavtools as ut
-    from uavtools.trimming.solver import _plant
-    plant = _plant("FASER", None, "flat")
+    plant = ut.open_plant("FASER")
     assert plant.aero_parameters() == {"AsymmetryOn": 0.0, "J_input": 1.0, "J_from_propeller": 0.0}
     plant.set_aero_parameter("J_from_propeller", 1.0)
     result = ut.trim(plant, {})

@@ -8,6 +8,7 @@ import json
 import math
 import subprocess
 import sys
+import warnings
 
 import control
 import jsbsim
@@ -149,21 +150,42 @@ def test_lateral_entries_equal_the_stability_derivatives(level):
         assert entry(lat, row, column) == pytest.approx(value, rel=0.005), (row, column)
 
 
-def test_reduced_models_are_truncations_of_the_full_model(level):
+def frequency_response(A, B, C, D, s):
+    """C (sI - A)^-1 B + D by a linear solve (numpy, not python-control)."""
+    A = np.asarray(A, dtype=complex)
+    return np.asarray(C) @ np.linalg.solve(s * np.eye(len(A)) - A, np.asarray(B)) + np.asarray(D)
+
+
+REDUCED_INPUTS = {"longitudinal": ["elevator", "throttle"], "short_period": ["elevator"],
+                  "lateral": ["aileron", "rudder"]}
+
+
+def test_reduced_models_equal_python_controls_truncation(level):
+    """UMN linearize_UAV cuts the models with modred(..., 'Truncate'). python-control's
+    ``modred(method="truncate")`` is an independent implementation: it eliminates the other states
+    of the full model; the inputs and outputs are then picked by name. The two must have the same
+    frequency response (whatever the order of the states) and the same eigenvalues."""
     _, models = level
     full = models.full
-    for name, (states, inputs, outputs) in REDUCED_MODELS.items():
+    states_of_full = list(full.state_labels)
+    for name, (states, _roles, outputs) in REDUCED_MODELS.items():
         model = models.models[name]
         assert list(model.state_labels) == list(states)
-        assert list(model.input_labels) == list(inputs)
+        assert list(model.input_labels) == REDUCED_INPUTS[name]
         assert list(model.output_labels) == list(outputs)
-        si = [list(full.state_labels).index(s) for s in states]
-        ii = [list(full.input_labels).index(i) for i in inputs]
+        eliminate = [i for i, s in enumerate(states_of_full) if s not in states]
+        with warnings.catch_warnings():   # "System is unstable": the full model's slow spiral
+            warnings.simplefilter("ignore", UserWarning)
+            cut = control.modred(full, eliminate, method="truncate")
+        ii = [list(full.input_labels).index(i) for i in REDUCED_INPUTS[name]]
         oi = [list(full.output_labels).index(o) for o in outputs]
-        assert np.array_equal(model.A, np.asarray(full.A)[np.ix_(si, si)])
-        assert np.array_equal(model.B, np.asarray(full.B)[np.ix_(si, ii)])
-        assert np.array_equal(model.C, np.asarray(full.C)[np.ix_(oi, si)])
-        assert np.array_equal(model.D, np.asarray(full.D)[np.ix_(oi, ii)])
+        B, C, D = (np.asarray(cut.B)[:, ii], np.asarray(cut.C)[oi, :], np.asarray(cut.D)[np.ix_(oi, ii)])
+        for s in (0.05j, 0.5 + 1j, 3j, -0.2 + 10j):
+            expected = frequency_response(cut.A, B, C, D, s)
+            got = frequency_response(model.A, model.B, model.C, model.D, s)
+            np.testing.assert_allclose(got, expected, rtol=1e-10, atol=1e-12 * np.abs(expected).max())
+        np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(model.A)),
+                                   np.sort_complex(np.linalg.eigvals(cut.A)), rtol=1e-10, atol=1e-12)
     assert list(full.state_labels) == ["phi", "theta", "psi", "p", "q", "r", "u", "v", "w", "Xe", "Ye",
                                        "Ze", "engine_speed"]
     assert list(full.input_labels) == ["throttle", "elevator", "rudder", "l_aileron", "r_aileron",

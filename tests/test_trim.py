@@ -15,8 +15,9 @@ from scipy.io import loadmat
 from uavtools.fdm.session import DEFAULT_DT_S, open_fdm
 from uavtools.trimming import (TrimError, TrimTargetError, climb, climbing_turn, level_turn, pull_up,
                            sideslip, skidding_turn, steady_roll, straight_and_level, trim)
-from uavtools.trimming.jsbsim_trim import JSBSIM_TRIM_TOLERANCE, jsbsim_trim
-from uavtools.trimming.solver import _plant, _System
+from uavtools.fdm import open_plant
+from uavtools.fdm.jsbsim_trim import JSBSIM_TRIM_TOLERANCE, jsbsim_trim
+from uavtools.trimming.solver import _System
 from uavtools.trimming.target import resolve_target
 
 from conftest import ROOT
@@ -29,7 +30,7 @@ KINEMATIC_LIMIT = 1e-9
 @pytest.fixture(scope="module")
 def plant():
     """One Ultra Stick plant reused across trims (as the benchmark does)."""
-    return _plant("UltraStick25e", ROOT, "flat")
+    return open_plant("UltraStick25e", ROOT, "flat")
 
 
 def euler_rates(s):
@@ -116,7 +117,7 @@ def test_level_turn_banks_as_the_coordinated_turn_formula(plant):
 
 def test_trimmed_point_is_an_equilibrium_in_free_flight():
     """20 s of free flight from a straight-and-level trim, at the project's JSBSim rate."""
-    plant = _plant("UltraStick25e", ROOT, "flat")
+    plant = open_plant("UltraStick25e", ROOT, "flat")
     result = trim(plant, straight_and_level(17.0))
     plant.apply(result.x, result.u)
     fdm = plant.fdm
@@ -135,8 +136,8 @@ def test_trim_is_deterministic(plant):
     """Same inputs, same numbers: two fresh plants agree bit for bit. A plant reused after other
     trims starts its propeller elsewhere and lands within a few units in the last place of it."""
     target = level_turn(17.0, 15 * DEG)
-    first = trim(_plant("UltraStick25e", ROOT, "flat"), target)
-    again = trim(_plant("UltraStick25e", ROOT, "flat"), target)
+    first = trim(open_plant("UltraStick25e", ROOT, "flat"), target)
+    again = trim(open_plant("UltraStick25e", ROOT, "flat"), target)
     assert np.array_equal(first.x, again.x) and np.array_equal(first.u, again.u)
     reused = trim(plant, target)
     assert np.allclose(reused.x, first.x, rtol=1e-10, atol=1e-12)
@@ -159,8 +160,8 @@ def test_c172x_agrees_with_jsbsim_full_trim():
     ref = reference.values
     assert all(abs(ref[k]) <= tol for k, tol in JSBSIM_TRIM_TOLERANCE.items())
 
-    plant = _plant("c172x", "jsbsim", "flat")
-    problem = resolve_target(target, plant.input_names, psi=0.0, h=1000.0, engine=False)
+    plant = open_plant("c172x", "jsbsim", "flat")
+    problem = resolve_target(target, plant.registry, psi=0.0, h=1000.0, engine=False)
     system = _System(plant, problem)
     z = np.array([{**ours.state, **ours.inputs}[n] for n in system.unknowns])
     steps = 1e-6 * np.maximum(1.0, np.abs(z))

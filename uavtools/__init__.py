@@ -13,6 +13,8 @@ import importlib
 
 from .describe import (AircraftDescription, DescriptionError, builtin_descriptions, load_builtin,
                        load_description)
+from .errors import InputError, UavtoolsError
+from .fdm import Plant, PlantSpec, open_plant
 from .generate import build
 from .trimming import (TrimError, TrimResult, TrimTargetError, climb, climbing_turn, level_turn,
                        pull_up, sideslip, skidding_turn, steady_roll, straight_and_level, trim)
@@ -20,7 +22,8 @@ from .trimming import (TrimError, TrimResult, TrimTargetError, climb, climbing_t
 __version__ = "0.1.0"
 _LAZY = {"linearize": "linearization", "LinearModels": "linearization", "simulate": "simulation",
          "SimulationLog": "simulation", "Environment": "environment"}
-__all__ = ["AircraftDescription", "DescriptionError", "build", "builtin_descriptions",
+__all__ = ["AircraftDescription", "DescriptionError", "UavtoolsError", "InputError", "Plant",
+           "PlantSpec", "open_plant", "build", "builtin_descriptions",
            "load_builtin", "load_description", "trim", "TrimResult", "TrimError", "TrimTargetError",
            "straight_and_level", "climb", "level_turn", "climbing_turn", "sideslip", "pull_up",
            "steady_roll", "skidding_turn", *_LAZY, "__version__"]

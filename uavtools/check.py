@@ -6,10 +6,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Optional, Sequence, Union
 
-import numpy as np
-
+from .fdm.mass import mass_properties
 from .fdm.session import open_fdm, resolve_root
-from .fdm.units import KG_PER_SLUG, KGM2_PER_SLUGFT2
 from .xmlio import SchemaSet, schema_dir_from_env
 
 __all__ = ["CheckResult", "check_aircraft"]
@@ -61,12 +59,8 @@ def check_aircraft(names: Optional[Sequence[str]] = None, root: Union[str, Path,
     results = []
     for name in names:
         session = open_fdm(name, root=root_path, planet=planet)
-        session.fdm["ic/h-sl-ft"] = 1000.0  # clear of the ground; mass properties are set at run_ic
-        session.fdm.run_ic()
-        mb = session.fdm.get_mass_balance()
-        mass_kg = session.fdm["inertia/mass-slugs"] * KG_PER_SLUG
-        cg = (np.array(mb.get_xyz_cg()) * 0.0254).tolist()  # structural frame, inches -> m
-        result = CheckResult(name, mass_kg, cg, (np.array(mb.get_J()) * KGM2_PER_SLUGFT2).tolist(),
+        m = mass_properties(session)
+        result = CheckResult(name, m["mass_kg"], m["cg_structural_m"], m["inertia_kgm2"],
                              session.log.problems())
         if schemas is not None:
             errors = []

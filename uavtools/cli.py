@@ -1,7 +1,10 @@
 """The ``uavtools`` command line: sub-commands over the describe -> generate -> run pipeline.
 
-Every command that produces numbers takes ``--json`` (one JSON object on stdout, SI units, radians);
-errors go to stderr as one line and the exit status is non-zero.
+Every command that produces numbers takes ``--json`` (one JSON object on stdout, SI units, radians).
+Errors go to stderr as one line; the exit status is 2 for bad input (a description field, an option,
+a trim target), 3 for a target with no trim within the limits, 1 for any other failure uavtools
+detects (an aircraft JSBSim cannot load, a file that cannot be written), 130 on Ctrl-C. Anything else
+is a bug and shows its traceback.
 """
 
 from __future__ import annotations
@@ -14,13 +17,22 @@ from pathlib import Path
 from typing import Optional, Sequence
 
 from . import __version__
-from .describe import DescriptionError, builtin_descriptions, load_description
-from .trimming.target import TrimTargetError
+from .errors import EXIT_BAD_INPUT, EXIT_FAILURE, EXIT_INTERRUPTED, EXIT_NO_TRIM, UavtoolsError
+from .quantities import parse_quantity
 
 __all__ = ["main"]
 
+#: SI unit of every flight field of a trim target
+_FIELD_UNITS = {"V_s": "m/s", "alpha": "rad", "beta": "rad", "gamma": "rad", "phi": "rad",
+                "theta": "rad", "psi": "rad", "phidot": "rad/s", "thetadot": "rad/s", "psidot": "rad/s",
+                "p": "rad/s", "q": "rad/s", "r": "rad/s", "h": "m"}
+#: the inputs JSBSim's stock aircraft have (uavtools.fdm.controls), always options
+_STANDARD_INPUTS = ("throttle", "elevator", "rudder", "aileron", "flap")
+_PLANETS = ("flat", "wgs84")
+
 
 def _descriptions(args) -> list:
+    from .describe import builtin_descriptions, load_description
     if args.description:
         return [load_description(p, variant=v) for p in args.description
                 for v in ([None] + list(args.variant or []))]
@@ -64,82 +76,99 @@ def _cmd_check(args) -> int:
     return 0 if ok else 1
 
 
-_DEG_UNITS = {"deg": math.pi / 180.0, "deg/s": math.pi / 180.0, "rad": 1.0, "rad/s": 1.0}
+def _quantity_type(field: str, unit: str, allow_free: bool = True):
+    """argparse type: a number in ``unit`` or with a unit of its dimension (or ``none``)."""
+    def convert(text: str):
+        try:
+            return parse_quantity(text, unit, field, allow_free=allow_free)
+        except UavtoolsError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+    convert.__name__ = f"{field} [{unit}]"
+    return convert
 
 
-def _quantity(text: str) -> Optional[float]:
-    """A target value: a number in SI units/radians, ``<number>deg`` (or ``deg/s``), or ``none``."""
-    t = text.strip().lower()
-    if t in ("none", "free", "[]"):
-        return None
-    for suffix, factor in sorted(_DEG_UNITS.items(), key=lambda kv: -len(kv[0])):
-        if t.endswith(suffix):
+def _root_input_names(argv: Sequence[str]) -> list[str]:
+    """Input names of every aircraft in the JSBSim root the command line names (their interface
+    files), plus JSBSim's standard ones: each becomes a ``--NAME`` trim target option."""
+    from .describe.interface import AircraftInterface
+    from .layout import INTERFACE_FILE, default_root
+    root = None
+    for i, token in enumerate(argv):
+        if token == "--root" and i + 1 < len(argv):
+            root = argv[i + 1]
+        elif token.startswith("--root="):
+            root = token.split("=", 1)[1]
+    folder = Path(root) if root not in (None, "jsbsim") else (default_root() if root is None else None)
+    names = list(_STANDARD_INPUTS)
+    if folder is not None and (folder / "aircraft").is_dir():
+        for path in sorted((folder / "aircraft").glob(f"*/{INTERFACE_FILE}")):
             try:
-                return float(t[: -len(suffix)]) * factor
-            except ValueError:
-                break
-    try:
-        return float(t)
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"{text!r} is not a number (SI units, radians; '5deg', '20deg/s' or 'none' also work)") from None
+                content = json.loads(path.read_text(encoding="utf-8"))
+                interface = AircraftInterface.from_dict(content["interface"])
+            except (OSError, ValueError, KeyError, TypeError):
+                continue        # the plant reports a broken interface file when it is opened
+            names += [n for n in interface.inputs.names if n not in names]
+    return [n for n in names if n not in _FIELD_UNITS and n.isidentifier()]
 
 
-def _add_target_options(p: argparse.ArgumentParser) -> None:
-    from .state import UNITS
-    from .trimming import TARGET_FIELDS
-    group = p.add_argument_group("trim target (UMN trim_UAV fields; SI units and radians, or "
-                                 "'5deg'; 'none' frees a defaulted field)")
-    for name in TARGET_FIELDS:
-        group.add_argument(f"--{name}", type=_quantity, default=argparse.SUPPRESS, metavar="X",
-                           help=f"{name} [{UNITS.get(name, '')}]")
+def _add_target_options(p: argparse.ArgumentParser, input_names: Sequence[str]) -> None:
+    group = p.add_argument_group(
+        "trim target (UMN trim_UAV fields and the aircraft's inputs; SI units and radians, or with a "
+        "unit of the field, e.g. 5deg, 20deg/s, 33kt, 300ft; 'none' frees a defaulted field; write "
+        "negative values as --gamma=-3deg)")
+    for name, unit in _FIELD_UNITS.items():
+        group.add_argument(f"--{name}", type=_quantity_type(name, unit), default=argparse.SUPPRESS,
+                           metavar="X", help=f"{name} [{unit}]")
+    for name in input_names:
+        group.add_argument(f"--{name}", dest=f"input:{name}", default=argparse.SUPPRESS, metavar="X",
+                           help=f"input {name} (in its unit: rad for surfaces, 1 for a throttle)")
     p.add_argument("--root", default=None,
                    help="JSBSim root (default: aircraft_xml/; 'jsbsim' = the data in the jsbsim wheel)")
-    p.add_argument("--planet", choices=("flat", "wgs84"), default="flat",
-                   help="flat: non-rotating sphere, gravity along the vertical (UMN flat Earth, "
-                        "default); wgs84: rotating Earth")
+    p.add_argument("--planet", choices=_PLANETS, default="flat",
+                   help="flat: non-rotating sphere, WGS84 normal gravity of the origin along the "
+                        "vertical (UMN flat Earth, default); wgs84: rotating Earth")
     p.add_argument("--aero-parameter", action="append", default=[], metavar="NAME=VALUE",
                    help="set a runtime parameter of the aerodynamic model first (repeatable; "
                         "FASER: AsymmetryOn, J_input, J_from_propeller)")
 
 
-def _aircraft_for(args):
-    """The aircraft name, or an open plant with the ``--aero-parameter`` settings applied."""
-    if not getattr(args, "aero_parameter", None):
-        return args.aircraft
-    from .trimming.solver import _plant
-    plant = _plant(args.aircraft, args.root, args.planet)
-    for item in args.aero_parameter:
+def _plant_for(args):
+    """The open plant of the command, with the ``--aero-parameter`` settings applied."""
+    from .errors import InputError
+    from .fdm import open_plant
+    plant = open_plant(args.aircraft, args.root, args.planet)
+    for item in getattr(args, "aero_parameter", []):
         name, sep, text = item.partition("=")
-        try:
-            value = float(text)
-        except ValueError:
-            value = None
-        if not sep or value is None:
-            raise TrimTargetError([], f"--aero-parameter must be NAME=VALUE with a number, "
-                                      f"got {item!r}")
+        if not sep:
+            raise InputError(f"--aero-parameter must be NAME=VALUE with a number, got {item!r}")
+        value = parse_quantity(text, "1", f"--aero-parameter {name.strip()}")
         try:
             plant.set_aero_parameter(name.strip(), value)
-        except ValueError as exc:
-            raise TrimTargetError([], f"--aero-parameter: {exc}") from None
+        except UavtoolsError as exc:
+            raise InputError(f"--aero-parameter: {exc}") from None
     return plant
 
 
-def _target_from(args) -> dict:
-    from .trimming import TARGET_FIELDS
-    return {name: getattr(args, name) for name in TARGET_FIELDS if hasattr(args, name)}
+def _target_from(args, plant) -> dict:
+    """The trim target of the options: flight fields as parsed, inputs in the aircraft's units."""
+    target = {name: getattr(args, name) for name in _FIELD_UNITS if hasattr(args, name)}
+    for key, text in vars(args).items():
+        if key.startswith("input:"):
+            name = key[len("input:"):]
+            unit = plant.inputs[name].unit if name in plant.inputs else "1"
+            target[name] = parse_quantity(text, unit, f"--{name}", allow_free=True)
+    return target
 
 
 class _NoTrim(Exception):
     """The target of a command has no trim; the message is already printed."""
 
 
-def _trim_for(args, json_best: bool = False):
+def _trim_for(args, plant, json_best: bool = False):
     """Trim to the command's target options; on failure print the reason and raise _NoTrim."""
     from .trimming import TrimError, trim
     try:
-        return trim(_aircraft_for(args), _target_from(args), root=args.root, planet=args.planet,
-                    tolerance=getattr(args, "tolerance", 1e-9))
+        return trim(plant, _target_from(args, plant), tolerance=getattr(args, "tolerance", 1e-9))
     except TrimError as exc:
         if json_best:
             print(json.dumps({**exc.best.to_dict(), "error": str(exc)}))
@@ -148,7 +177,7 @@ def _trim_for(args, json_best: bool = False):
 
 
 def _cmd_trim(args) -> int:
-    result = _trim_for(args, json_best=args.json)
+    result = _trim_for(args, _plant_for(args), json_best=args.json)
     if args.mat:
         result.save_mat(args.mat)
     if args.ic:
@@ -162,7 +191,7 @@ def _cmd_trim(args) -> int:
 
 def _cmd_linearize(args) -> int:
     from .linearization import linearize
-    result = _trim_for(args)
+    result = _trim_for(args, _plant_for(args))
     models = linearize(result, relative_step=args.step)
     if args.mat:
         models.save_mat(args.mat)
@@ -196,15 +225,19 @@ def _speed_range(text: str) -> list:
 def _cmd_doublet(args) -> int:
     from .simulation.workflows import doublet_response
     from .trimming import TrimError
-    target = _target_from(args)
+    plant = _plant_for(args)
+    if args.surface not in plant.inputs:
+        from .errors import InputError
+        raise InputError(f"--surface: {args.surface!r} is not an input of {plant.aircraft}; its "
+                         f"inputs: {', '.join(plant.input_names)}")
+    amplitude = parse_quantity(args.amplitude, plant.inputs[args.surface].unit, "--amplitude")
     try:
-        response = doublet_response(_aircraft_for(args), target, surface=args.surface,
-                                    amplitude=args.amplitude, start=args.start,
-                                    duration=args.duration, run_time=args.time, root=args.root,
-                                    planet=args.planet)
+        response = doublet_response(plant, _target_from(args, plant), surface=args.surface,
+                                    amplitude=amplitude, start=args.start, duration=args.duration,
+                                    run_time=args.time)
     except TrimError as exc:
         print(f"uavtools: error: {exc}", file=sys.stderr)
-        return 3
+        return EXIT_NO_TRIM
     if args.plot:
         response.write_plots(args.plot)
     if args.csv:
@@ -221,34 +254,61 @@ def _cmd_doublet(args) -> int:
 
 def _cmd_sweep(args) -> int:
     from .simulation.workflows import airspeed_sweep
-    target = {k: v for k, v in _target_from(args).items() if k != "V_s"}
-    result = airspeed_sweep(_aircraft_for(args), args.V_s, target=target, root=args.root, planet=args.planet,
+    plant = _plant_for(args)
+    target = {k: v for k, v in _target_from(args, plant).items() if k != "V_s"}
+    result = airspeed_sweep(plant, args.V_s, target=target,
                             progress=None if not args.json else False)
     if args.plot:
         result.write_plots(args.plot)
     if args.json:
         print(json.dumps(result.to_dict()))
     else:
-        print(f"{'V_s':>6} {'alpha deg':>10} {'throttle':>9} {'elevator deg':>13}  modes (wn rad/s, zeta)")
+        thrust, pitch = result.roles.get("thrust"), result.roles.get("pitch")
+        print(f"{'V_s':>6} {'alpha deg':>10} {thrust or '-':>9} {(pitch or '-') + ' deg':>13}  "
+              "modes (wn rad/s, zeta)")
         for row in result.rows:
             if not row["ok"]:
                 print(f"{row['V_s']:6.2f}  no trim: {row['error'].split(':', 1)[-1].strip()[:70]}")
                 continue
             modes = ", ".join(f"{n} {m['wn']:.3g}/{m['zeta']:.2f}" for n, m in sorted(row["modes"].items()))
-            print(f"{row['V_s']:6.2f} {math.degrees(row['alpha']):10.3f} {row['throttle']:9.4f} "
-                  f"{math.degrees(row['elevator']):13.3f}  {modes}")
-    return 0 if any(r["ok"] for r in result.rows) else 3
+            print(f"{row['V_s']:6.2f} {math.degrees(row['alpha']):10.3f} "
+                  f"{row.get(thrust, math.nan):9.4f} {math.degrees(row.get(pitch, math.nan)):13.3f}  "
+                  f"{modes}")
+    return 0 if any(r["ok"] for r in result.rows) else EXIT_NO_TRIM
 
 
 def _cmd_icd(args) -> int:
+    from .fdm import open_plant
     from .simulation.icd import icd_rows, write_icd
-    paths = write_icd(args.out)
+    plant = open_plant(args.aircraft, args.root)
+    paths = write_icd(args.out, plant)
+    rows = icd_rows(plant)
     if args.json:
-        print(json.dumps({"files": [str(p) for p in paths], "signals": icd_rows()}))
+        print(json.dumps({"aircraft": plant.aircraft, "files": [str(p) for p in paths],
+                          "signals": rows}))
     else:
-        for row in icd_rows():
+        for row in rows:
             print(f"{row['index']:4d} {row['name']:<18} {row['unit']:<8} {row['description']}")
         print("written: " + ", ".join(str(p) for p in paths))
+    return 0
+
+
+def _cmd_inputs(args) -> int:
+    from .fdm import open_plant
+    plant = open_plant(args.aircraft, args.root, args.planet)
+    specs = [c.spec for c in plant.inputs.values()]
+    if args.json:
+        print(json.dumps({"aircraft": plant.aircraft, "inputs": [s.to_dict() for s in specs],
+                          "surfaces": list(plant.registry.surfaces),
+                          "state": list(plant.state_names), "outputs": list(plant.output_names)}))
+        return 0
+    print(f"inputs of {plant.aircraft} (trim: held value unless targeted, or free):")
+    for s in specs:
+        drives = ", ".join(f"{a} {g:+g}" for a, g in s.drives.items()) or "-"
+        trim = "free" if s.trim is None else f"{s.trim:g}"
+        print(f"  {s.name:<11} {s.minimum:>9.4g} .. {s.maximum:<9.4g} {s.unit:<30} role "
+              f"{s.role or '-':<7} trim {trim:<5} drives {drives}")
+    print(f"state: {' '.join(plant.state_names)}")
     return 0
 
 
@@ -257,13 +317,21 @@ def _cmd_simulate(args) -> int:
 
     from .environment import DiscreteGust, Environment, SteadyWind, Turbulence
     from .simulation import Doublet, simulate
-    result = _trim_for(args)
+    plant = _plant_for(args)
+    result = _trim_for(args, plant)
     env = Environment(
         wind=SteadyWind(args.wind_speed, args.wind_from) if args.wind_speed else None,
         gust=DiscreteGust(args.gust_start, (args.gust_length,) * 3, tuple(args.gust)) if args.gust else None,
         turbulence=Turbulence(args.turbulence) if args.turbulence else None)
-    signal = Doublet(args.doublet[0], args.doublet_start, args.doublet_duration,
-                     _quantity(args.doublet[1])) if args.doublet else None
+    signal = None
+    if args.doublet:
+        name, text = args.doublet
+        if name not in plant.inputs:
+            from .errors import InputError
+            raise InputError(f"--doublet: {name!r} is not an input of {plant.aircraft}; its inputs: "
+                             f"{', '.join(plant.input_names)}")
+        signal = Doublet(name, args.doublet_start, args.doublet_duration,
+                         parse_quantity(text, plant.inputs[name].unit, "--doublet amplitude"))
     log = simulate(trim=result, inputs=signal, env=env, duration=args.time, seed=args.seed,
                    actuators=None if args.no_actuators else "default",
                    sensors=None if args.no_sensors else "default")
@@ -282,7 +350,7 @@ def _cmd_simulate(args) -> int:
             print(f"  {k:<6} min {v['min']:+.5g}  max {v['max']:+.5g}  final {v['final']:+.5g}")
     if log.status != "completed":
         print(f"uavtools: error: {log.message}", file=sys.stderr)
-        return 3
+        return EXIT_NO_TRIM
     return 0
 
 
@@ -313,10 +381,19 @@ class _Parser(argparse.ArgumentParser):
     """argparse with a one-line error message (no usage dump) and exit status 2."""
 
     def error(self, message):
-        self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
+        self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
 
 
-def _parser() -> argparse.ArgumentParser:
+def _positive(field: str):
+    def convert(text: str) -> float:
+        value = _quantity_type(field, "s", allow_free=False)(text)
+        if not value > 0:
+            raise argparse.ArgumentTypeError(f"{field}: must be > 0, not {text!r}")
+        return value
+    return convert
+
+
+def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentParser:
     parser = _Parser(prog="uavtools", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"uavtools {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
@@ -337,10 +414,19 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--root", default=None, help="JSBSim root (default: aircraft_xml/; 'jsbsim' = wheel data)")
     p.add_argument("--schema-dir", type=Path, default=None,
                    help="folder with JSBSim.xsd etc. (default: $JSBSIM_SCHEMA_DIR; skipped if unset)")
-    p.add_argument("--planet", choices=("flat", "wgs84"), default="flat",
+    p.add_argument("--planet", choices=_PLANETS, default="flat",
                    help="flat: non-rotating sphere (UMN flat Earth); wgs84: JSBSim's rotating Earth")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_check)
+
+    p = commands.add_parser("inputs", help="the inputs of an aircraft: units, ranges, roles, trim rules",
+                            description="List an aircraft's inputs (its registry): unit, range, what "
+                                        "each drives, its role and its trim default.")
+    p.add_argument("aircraft", nargs="?", default="UltraStick25e")
+    p.add_argument("--root", default=None, help="JSBSim root (default: aircraft_xml/; 'jsbsim' = wheel data)")
+    p.add_argument("--planet", choices=_PLANETS, default="flat")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_inputs)
 
     p = commands.add_parser("trim", help="trim an aircraft to a target (UMN trim_UAV fields)",
                             description="Trim to a target: the state, inputs and residuals of every "
@@ -348,7 +434,7 @@ def _parser() -> argparse.ArgumentParser:
                                         "trim exists within the limits.")
     p.add_argument("aircraft", nargs="?", default="UltraStick25e",
                    help="aircraft name in the JSBSim root (default: UltraStick25e)")
-    _add_target_options(p)
+    _add_target_options(p, input_names)
     p.add_argument("--tolerance", type=float, default=1e-9,
                    help="largest residual accepted, SI (default 1e-9)")
     p.add_argument("--mat", type=Path, help="also write the UMN TrimCondition struct to this .mat file")
@@ -363,7 +449,7 @@ def _parser() -> argparse.ArgumentParser:
                                         "table. Exit 2 for a bad target, 3 if it cannot be trimmed.")
     p.add_argument("aircraft", nargs="?", default="UltraStick25e",
                    help="aircraft name in the JSBSim root (default: UltraStick25e)")
-    _add_target_options(p)
+    _add_target_options(p, input_names)
     p.add_argument("--tolerance", type=float, default=1e-9, help="trim tolerance, SI (default 1e-9)")
     p.add_argument("--step", type=float, default=1e-5,
                    help="finite-difference step relative to each variable's scale (default 1e-5)")
@@ -377,13 +463,16 @@ def _parser() -> argparse.ArgumentParser:
                                         "the nonlinear response with the full and the decoupled "
                                         "linear models.")
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")
-    _add_target_options(p)
-    p.add_argument("--surface", choices=("elevator", "aileron", "rudder", "throttle"), default="elevator")
-    p.add_argument("--amplitude", type=_quantity, default=math.radians(2.0),
-                   help="doublet amplitude, rad or e.g. 2deg (throttle: 0..1); default 2deg")
-    p.add_argument("--start", type=float, default=1.0, help="doublet start, s (default 1)")
-    p.add_argument("--duration", type=float, default=1.0, help="doublet length, s (default 1)")
-    p.add_argument("--time", type=float, default=10.0, help="simulated time, s (default 10)")
+    _add_target_options(p, input_names)
+    p.add_argument("--surface", default="elevator",
+                   help="the input that gets the doublet, one with a role (UMN: elevator, aileron, "
+                        "rudder, throttle; default elevator)")
+    p.add_argument("--amplitude", default="2deg",
+                   help="doublet amplitude in the input's unit, e.g. 2deg (throttle: 0..1); default 2deg")
+    p.add_argument("--start", type=_positive("--start"), default=1.0, help="doublet start, s (default 1)")
+    p.add_argument("--duration", type=_positive("--duration"), default=1.0,
+                   help="doublet length, s (default 1)")
+    p.add_argument("--time", type=_positive("--time"), default=10.0, help="simulated time, s (default 10)")
     p.add_argument("--plot", type=Path, metavar="DIR", help="write the comparison plot (PNG) here")
     p.add_argument("--csv", type=Path, help="write the nonlinear log as CSV")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -393,7 +482,7 @@ def _parser() -> argparse.ArgumentParser:
                             description="Trim and linearize at every airspeed; trim values and mode "
                                         "frequencies and damping against airspeed.")
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")
-    _add_target_options(p)
+    _add_target_options(p, input_names)
     for action in p._actions:
         if action.dest == "V_s":
             action.type = _speed_range
@@ -405,19 +494,22 @@ def _parser() -> argparse.ArgumentParser:
 
     p = commands.add_parser("simulate", help="fly from a trim: doublet, wind, gust, turbulence, sensors")
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")
-    _add_target_options(p)
-    p.add_argument("--time", type=float, default=10.0, help="simulated time, s")
+    _add_target_options(p, input_names)
+    p.add_argument("--time", type=_positive("--time"), default=10.0, help="simulated time, s")
     p.add_argument("--seed", type=int, default=0, help="seed of the run's random numbers")
     p.add_argument("--doublet", nargs=2, metavar=("INPUT", "AMPLITUDE"),
                    help="a doublet on INPUT (e.g. elevator 2deg)")
     p.add_argument("--doublet-start", type=float, default=1.0)
     p.add_argument("--doublet-duration", type=float, default=1.0)
-    p.add_argument("--wind-speed", type=float, default=0.0, help="steady wind, m/s")
-    p.add_argument("--wind-from", type=_quantity, default=0.0, help="direction the wind blows from, rad")
+    p.add_argument("--wind-speed", type=_quantity_type("--wind-speed", "m/s", False), default=0.0,
+                   help="steady wind, m/s")
+    p.add_argument("--wind-from", type=_quantity_type("--wind-from", "rad", False), default=0.0,
+                   help="direction the wind blows from, rad (or e.g. 30deg)")
     p.add_argument("--gust", type=float, nargs=3, metavar=("U", "V", "W"), help="1-cosine gust, m/s")
     p.add_argument("--gust-start", type=float, default=1.0)
     p.add_argument("--gust-length", type=float, default=10.0, help="gust length, m")
-    p.add_argument("--turbulence", type=float, default=0.0, help="Dryden: wind speed at 20 ft, m/s")
+    p.add_argument("--turbulence", type=_quantity_type("--turbulence", "m/s", False), default=0.0,
+                   help="Dryden: wind speed at 20 ft, m/s")
     p.add_argument("--no-actuators", action="store_true", help="surfaces follow the commands at once")
     p.add_argument("--no-sensors", action="store_true", help="no sensor outputs")
     p.add_argument("--csv", type=Path, help="write the log as CSV")
@@ -426,6 +518,8 @@ def _parser() -> argparse.ArgumentParser:
     p.set_defaults(run=_cmd_simulate)
 
     p = commands.add_parser("icd", help="the list of logged signals as CSV and .xlsx")
+    p.add_argument("aircraft", nargs="?", default="UltraStick25e")
+    p.add_argument("--root", default=None, help="JSBSim root (default: aircraft_xml/)")
     p.add_argument("--out", type=Path, default=Path("."), help="output folder (default: here)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_icd)
@@ -434,14 +528,18 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Run the command line; returns the exit status."""
-    args = _parser().parse_args(argv)
+    argv = list(sys.argv[1:] if argv is None else argv)
     try:
+        args = _parser(_root_input_names(argv)).parse_args(argv)
         return args.run(args)
     except _NoTrim:
-        return 3
-    except (DescriptionError, TrimTargetError) as exc:
+        return EXIT_NO_TRIM
+    except UavtoolsError as exc:
         print(f"uavtools: error: {exc}", file=sys.stderr)
-        return 2
-    except (OSError, RuntimeError, ValueError) as exc:
+        return exc.exit_code
+    except OSError as exc:
         print(f"uavtools: error: {exc}", file=sys.stderr)
-        return 1
+        return EXIT_FAILURE
+    except KeyboardInterrupt:
+        print("uavtools: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED

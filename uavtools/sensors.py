@@ -4,7 +4,11 @@
 The UMN noise values are the noise *power* of Simulink's band-limited white noise at its sample time;
 a sample then has ``sigma = sqrt(noise_psd / sample_time)`` (0.02 s: e.g. 1e-6 -> 0.00707 rad/s). The
 runner draws one noise sample per frame with ``sigma = sqrt(noise_psd / frame_period)``, which keeps
-the noise power when the frame rate is not 50 Hz. One numpy Generator per run, from one seed.
+the noise power when the frame rate is not 50 Hz. One numpy Generator per run, from one seed; the
+samples of a run are drawn in one block per channel before it starts (:meth:`SensorSuite.draw_noise`).
+
+:func:`sensor_truth` and :meth:`SensorSuite.measure` work on numbers (one frame, inside a closed-loop
+run) and on numpy arrays (a whole run at once) alike, with the same arithmetic.
 
 Channels (body axes, SI; the magnetometer in nT):
 
@@ -25,7 +29,7 @@ from typing import Mapping, Optional
 
 import numpy as np
 
-__all__ = ["SensorChannel", "SensorSuite", "CHANNELS", "CHANNEL_UNITS"]
+__all__ = ["SensorChannel", "SensorSuite", "sensor_truth", "body_to_ned", "CHANNELS", "CHANNEL_UNITS"]
 
 CHANNEL_UNITS = {"p": "rad/s", "q": "rad/s", "r": "rad/s", "ax": "m/s^2", "ay": "m/s^2",
                  "az": "m/s^2", "hx": "nT", "hy": "nT", "hz": "nT", "ias": "m/s", "h": "m",
@@ -75,18 +79,93 @@ class SensorSuite:
         on = bool(s.noise_on) if noise_on is None else bool(noise_on)
         return cls(channels, on)
 
-    def measure(self, truth: Mapping[str, np.ndarray], frame_period_s: float,
-                rng: np.random.Generator) -> dict:
-        """Sensor outputs for true-value series (every channel in ``truth``), vectorised over time."""
+    def draw_noise(self, frames: int, frame_period_s: float, rng: np.random.Generator) -> dict:
+        """The noise of every channel for ``frames`` frames, one block per channel in
+        :data:`CHANNELS` order (0.0 for a channel without noise; empty with noise off).
+
+        Parameters
+        ----------
+        frames : int
+            Number of frames.
+        frame_period_s : float
+            Time between frames, s (the noise power is kept whatever the rate).
+        rng : numpy.random.Generator
+            The run's generator.
+
+        Returns
+        -------
+        dict
+        """
+        if not self.noise_on:
+            return {}
+        noise = {}
+        for name in CHANNELS:
+            c = self.channels.get(name, SensorChannel(name))
+            noise[name] = rng.standard_normal((frames,)) * c.sigma(frame_period_s) if c.noise_psd else 0.0
+        return noise
+
+    def measure(self, truth: Mapping[str, object], noise: Mapping[str, object]) -> dict:
+        """Sensor outputs for true values (numbers of one frame, or arrays of a whole run).
+
+        Parameters
+        ----------
+        truth : mapping
+            Channel -> true value(s) (:func:`sensor_truth`).
+        noise : mapping
+            Channel -> noise sample(s) of the same shape (from :meth:`draw_noise`).
+
+        Returns
+        -------
+        dict
+        """
         out = {}
         for name in CHANNELS:
             if name not in truth:
                 continue
-            x = np.asarray(truth[name], dtype=float)
-            c = self.channels.get(name, SensorChannel(name))
+            x = truth[name]
             if not self.noise_on:
-                out[name] = x.copy()
+                out[name] = x.copy() if isinstance(x, np.ndarray) else x
                 continue
-            noise = rng.standard_normal(x.shape) * c.sigma(frame_period_s) if c.noise_psd else 0.0
-            out[name] = c.scale_factor * x + c.bias + noise
+            c = self.channels.get(name, SensorChannel(name))
+            out[name] = c.scale_factor * x + c.bias + noise[name]
         return out
+
+
+def body_to_ned(phi, theta, psi, cos=math.cos, sin=math.sin):
+    """The body -> NED rotation of 3-2-1 Euler angles as nested rows (numbers or arrays)."""
+    cf, sf, ct, st, cp, sp = cos(phi), sin(phi), cos(theta), sin(theta), cos(psi), sin(psi)
+    return ((ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp),
+            (ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp),
+            (-st, sf * ct, cf * ct))
+
+
+def sensor_truth(s: Mapping[str, object], field_ned, cos=math.cos, sin=math.sin) -> dict:
+    """The true value of every channel from a frame's signals (numbers, or arrays with numpy's
+    ``cos`` and ``sin``).
+
+    Parameters
+    ----------
+    s : mapping
+        The frame's signals (SI): ``p q r turb_p turb_q turb_r ax ay az phi theta psi V_s h alpha
+        beta qbar p_static lat lon vn ve vd``.
+    field_ned : sequence of float
+        The magnetic field, NED, nT.
+    cos, sin : callable
+        ``math.cos``/``math.sin`` for numbers, ``numpy.cos``/``numpy.sin`` for arrays.
+
+    Returns
+    -------
+    dict
+        Channel -> true value (gyros include the turbulence rates, the magnetometer is the field in
+        body axes, ``ias`` the true airspeed, ``Pd`` and ``Ps`` in kPa).
+    """
+    R = body_to_ned(s["phi"], s["theta"], s["psi"], cos, sin)
+    fn, fe, fd = field_ned
+    return {"p": s["p"] + s["turb_p"], "q": s["q"] + s["turb_q"], "r": s["r"] + s["turb_r"],
+            "ax": s["ax"], "ay": s["ay"], "az": s["az"],
+            "hx": R[0][0] * fn + R[1][0] * fe + R[2][0] * fd,
+            "hy": R[0][1] * fn + R[1][1] * fe + R[2][1] * fd,
+            "hz": R[0][2] * fn + R[1][2] * fe + R[2][2] * fd,
+            "ias": s["V_s"], "h": s["h"], "alpha": s["alpha"], "beta": s["beta"],
+            "Pd": s["qbar"] / 1000.0, "Ps": s["p_static"] / 1000.0, "lat": s["lat"], "lon": s["lon"],
+            "alt": s["h"], "vn": s["vn"], "ve": s["ve"], "vd": s["vd"]}

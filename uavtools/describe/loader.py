@@ -17,20 +17,23 @@ from typing import Any, Iterable, Optional, Union
 
 import numpy as np
 
+from ..errors import InputError
+from .controls import ROLES, ControlRegistry, InputSpec
 from .expressions import ExpressionError, lookups_in, names_in, parse_expression
 from .model import (Actuator, AeroTable, AeroTerm, AircraftDescription, ElectricPropulsion,
                     Geometry, GroundContact, InitialCondition, Location, MassProperties, Motor,
-                    Parameter, Polynomial, Propeller, Scalar, Sensor, Sensors, Table1D, TableAxis,
-                    TermsAerodynamics, ThrottleLimits)
+                    NoPropulsion, Parameter, Polynomial, Propeller, Scalar, Sensor, Sensors, Table1D,
+                    TableAxis, TermsAerodynamics, ThrottleLimits)
 
 __all__ = ["DescriptionError", "load_description", "builtin_names", "load_builtin",
-           "builtin_descriptions", "AERO_VARIABLES", "SURFACES"]
+           "builtin_descriptions", "AERO_VARIABLES", "PROPULSION_KINDS"]
 
-#: Control surfaces the generator knows, in the UMN order, with their sign conventions.
-SURFACES = ("elevator", "rudder", "l_aileron", "r_aileron", "l_flap", "r_flap")
 #: Flight variables a regressor may use (angles rad, rates non-dimensional, airspeed m/s,
-#: advance_ratio = the propeller's J as JSBSim computes it).
-AERO_VARIABLES = ("alpha", "beta", "phat", "qhat", "rhat", "airspeed", "advance_ratio") + SURFACES
+#: advance_ratio = the propeller's J as JSBSim computes it); the aircraft's surfaces (their
+#: positions, rad) come on top.
+AERO_VARIABLES = ("alpha", "beta", "phat", "qhat", "rhat", "airspeed", "advance_ratio")
+#: name of the saturation-only actuator that feeds the propulsion
+THROTTLE = "throttle"
 #: Constants every regressor may use: b, c, S (SI), AR = b^2/S, pi.
 GEOMETRY_CONSTANTS = ("b", "c", "S", "AR", "pi")
 
@@ -43,7 +46,7 @@ _IC_FIELDS = {"u": "m/s", "v": "m/s", "w": "m/s", "altitude": "m", "phi": "rad",
 _DATA_PACKAGE = "uavtools.describe.data"
 
 
-class DescriptionError(ValueError):
+class DescriptionError(InputError):
     """A description file is not valid. The message names the file, the field and what is allowed."""
 
     def __init__(self, file: str, field: str, problem: str):
@@ -223,7 +226,8 @@ def _geometry(s: _Section) -> Geometry:
     return g
 
 
-def _aerodynamics(s: _Section, geometry: Geometry, base_dir: Optional[Path]) -> TermsAerodynamics:
+def _aerodynamics(s: _Section, geometry: Geometry, base_dir: Optional[Path],
+                  surfaces: tuple = ()) -> TermsAerodynamics:
     kind = s.string("kind")
     if kind != "terms":
         s.fail("kind", f"must be 'terms' (coefficients as sums of value*regressor), got {kind!r}")
@@ -249,9 +253,10 @@ def _aerodynamics(s: _Section, geometry: Geometry, base_dir: Optional[Path]) -> 
     params_section.finish()
     tables = _tables(s.section("tables", {}), base_dir)
     coefficient_names = _FORCE_COEFFICIENTS[force_axes] + _MOMENT_COEFFICIENTS
-    known = set(AERO_VARIABLES) | set(GEOMETRY_CONSTANTS) | set(parameters)
+    variables = AERO_VARIABLES + tuple(surfaces)
+    known = set(variables) | set(GEOMETRY_CONSTANTS) | set(parameters)
     for name in parameters:
-        if name in set(AERO_VARIABLES) | set(GEOMETRY_CONSTANTS) | set(tables):
+        if name in set(variables) | set(GEOMETRY_CONSTANTS) | set(tables):
             params_section.fail(name, "this name is already a flight variable, constant or table")
     a = s.section("auxiliary", {})
     auxiliary = {}
@@ -259,13 +264,13 @@ def _aerodynamics(s: _Section, geometry: Geometry, base_dir: Optional[Path]) -> 
         if name in known or name in coefficient_names or name in tables:
             a.fail(name, "an auxiliary quantity needs a name that is not a flight variable, "
                          "constant, parameter, table or coefficient")
-        auxiliary[_name(a, name)] = _terms(a, name, known, tables, coefficient_names)
+        auxiliary[_name(a, name)] = _terms(a, name, known, tables, variables)
         known.add(name)
     a.finish()
     c = s.section("coefficients")
     coefficients = {}
     for name in coefficient_names:  # in this order: a coefficient may use the ones before it
-        coefficients[name] = _terms(c, name, known, tables, coefficient_names)
+        coefficients[name] = _terms(c, name, known, tables, variables)
         known.add(name)
     c.finish(coefficient_names)
     s.finish()
@@ -279,7 +284,7 @@ def _name(s: _Section, name: str) -> str:
     return name
 
 
-def _terms(c: _Section, name: str, known: set, tables: dict, coefficient_names) -> tuple:
+def _terms(c: _Section, name: str, known: set, tables: dict, variables) -> tuple:
     terms_raw = c.get(name)
     if not isinstance(terms_raw, list) or not terms_raw:
         c.fail(name, "must be a non-empty list of terms {regressor, value, source}")
@@ -293,10 +298,10 @@ def _terms(c: _Section, name: str, known: set, tables: dict, coefficient_names) 
             t.fail("regressor", str(exc))
         unknown = sorted(names_in(expr) - known)
         if unknown:
-            t.fail("regressor", f"unknown name {unknown[0]!r}; allowed: flight variables "
-                   f"{', '.join(AERO_VARIABLES)}, constants {', '.join(GEOMETRY_CONSTANTS)}, the "
+            t.fail("regressor", f"unknown name {unknown[0]!r}; allowed: flight variables and "
+                   f"surfaces {', '.join(variables)}, constants {', '.join(GEOMETRY_CONSTANTS)}, the "
                    "parameters, and the auxiliary quantities and coefficients defined before this "
-                   f"one ({', '.join(sorted(known - set(AERO_VARIABLES) - set(GEOMETRY_CONSTANTS))) or 'none'})")
+                   f"one ({', '.join(sorted(known - set(variables) - set(GEOMETRY_CONSTANTS))) or 'none'})")
         for lookup in lookups_in(expr):
             table = tables.get(lookup.table)
             if table is None:
@@ -378,10 +383,21 @@ def _tables(s: _Section, base_dir: Optional[Path]) -> dict[str, AeroTable]:
     return tables
 
 
-def _propulsion(s: _Section) -> ElectricPropulsion:
+def _propulsion(s: _Section):
+    """The ``[propulsion]`` section: a tagged union on ``kind`` (see :data:`PROPULSION_KINDS`)."""
     kind = s.string("kind")
-    if kind != "electric_propeller":
-        s.fail("kind", f"must be 'electric_propeller', got {kind!r}")
+    if kind not in PROPULSION_KINDS:
+        s.fail("kind", f"must be one of {', '.join(PROPULSION_KINDS)}, got {kind!r}")
+    return PROPULSION_KINDS[kind](s)
+
+
+def _no_propulsion(s: _Section) -> NoPropulsion:
+    note = s.string("note", "")
+    s.finish(["kind", "note"])
+    return NoPropulsion(note)
+
+
+def _electric_propeller(s: _Section) -> ElectricPropulsion:
     note = s.string("note", "")
     m = s.section("motor")
     motor = Motor(
@@ -428,6 +444,10 @@ def _propulsion(s: _Section) -> ElectricPropulsion:
     return ElectricPropulsion(motor, propeller, note)
 
 
+#: propulsion kind -> loader of its section (each kind is its own dataclass in ``model``)
+PROPULSION_KINDS = {"electric_propeller": _electric_propeller, "none": _no_propulsion}
+
+
 def _identifier(s: _Section, key: str) -> str:
     value = s.string(key)
     if not value.replace("_", "").replace("-", "").isalnum():
@@ -435,12 +455,12 @@ def _identifier(s: _Section, key: str) -> str:
     return value
 
 
-def _actuators(s: _Section) -> tuple[dict[str, Actuator], ThrottleLimits]:
+def _actuators(s: _Section) -> tuple[dict[str, Actuator], Optional[ThrottleLimits]]:
+    """Surface servos (any names) and the optional throttle saturation."""
     s.string("source_note", "")
     actuators = {}
-    for name in SURFACES:
-        if not s.has(name):
-            continue
+    for name in [k for k in s.raw if k not in (THROTTLE, "source_note")]:
+        _name(s, name)
         a = s.section(name)
         actuator = Actuator(name, a.number("bandwidth", positive=True),
                             a.number("rate_limit", positive=True),
@@ -450,13 +470,95 @@ def _actuators(s: _Section) -> tuple[dict[str, Actuator], ThrottleLimits]:
             a.fail("position_max", "position limits must satisfy position_min < 0 < position_max "
                                    f"(rad), got [{actuator.position_min_rad}, {actuator.position_max_rad}]")
         actuators[name] = actuator
-    t = s.section("throttle")
-    throttle = ThrottleLimits(t.number("position_min"), t.number("position_max"), t.source())
-    t.finish()
-    if not 0.0 <= throttle.position_min < throttle.position_max <= 1.0:
-        t.fail("position_max", "throttle limits must satisfy 0 <= position_min < position_max <= 1")
-    s.finish(list(SURFACES) + ["throttle", "source_note"])
+    throttle = None
+    if s.has(THROTTLE):
+        t = s.section(THROTTLE)
+        throttle = ThrottleLimits(t.number("position_min"), t.number("position_max"), t.source())
+        t.finish()
+        if not 0.0 <= throttle.position_min < throttle.position_max <= 1.0:
+            t.fail("position_max", "throttle limits must satisfy 0 <= position_min < position_max <= 1")
+    s.finish()
     return actuators, throttle
+
+
+def _inputs(s: _Section, actuators: dict, throttle: Optional[ThrottleLimits]) -> ControlRegistry:
+    """The ``[inputs]`` registry: each input drives actuators with gains (see
+    :mod:`uavtools.describe.controls`); unit and range follow from the actuators it drives."""
+    s.string("note", "")
+    specs = []
+    roles: dict[str, str] = {}
+    for name in [k for k in s.raw if k != "note"]:
+        _name(s, name)
+        i = s.section(name)
+        drives_section = i.section("drives")
+        drives = {}
+        for target in list(drives_section.raw):
+            if target != THROTTLE and target not in actuators:
+                drives_section.fail(target, f"no such actuator; actuators: "
+                                            f"{', '.join(list(actuators) + ([THROTTLE] if throttle else []))}")
+            if target == THROTTLE and throttle is None:
+                drives_section.fail(target, "the aircraft has no throttle actuator (actuators.throttle)")
+            gain = drives_section.number(target)
+            if gain == 0.0:
+                drives_section.fail(target, "a gain must not be 0")
+            drives[target] = gain
+        drives_section.finish()
+        if not drives:
+            i.fail("drives", "must name at least one actuator with its gain, e.g. { elevator = 1.0 }")
+        if THROTTLE in drives and len(drives) > 1:
+            i.fail("drives", "the throttle cannot be driven together with surfaces by one input")
+        role = i.get("role", None)
+        if role is not None:
+            if role not in ROLES:
+                i.fail("role", f"must be one of {', '.join(ROLES)}, got {role!r}")
+            if role in roles:
+                i.fail("role", f"role {role!r} is already the role of input {roles[role]!r}")
+            roles[role] = name
+        sense = i.number("pilot_sense", default=1.0)
+        if sense not in (1.0, -1.0):
+            i.fail("pilot_sense", f"must be +1 or -1, got {sense}")
+        low, high = _input_range(i, drives, actuators, throttle)
+        trim = i.get("trim", "free")
+        if trim == "free":
+            trim = None
+        else:
+            trim = _number(trim, i, "trim")
+            if not low <= trim <= high:
+                i.fail("trim", f"must be 'free' or a value within {low:g}..{high:g}, got {trim}")
+        linear = i.get("linear_model", True)
+        if not isinstance(linear, bool):
+            i.fail("linear_model", f"must be true or false, got {linear!r}")
+        unit = "1" if THROTTLE in drives else "rad"
+        specs.append(InputSpec(name, unit, low, high, drives, role, sense, trim, linear, i.source()))
+        i.finish()
+    s.finish()
+    registry = ControlRegistry(specs, tuple(actuators))
+    for surface in actuators:
+        if registry.own_input(surface) is None:
+            s.fail("", f"surface {surface!r} needs an input that drives it alone with gain 1 (its "
+                       "position command), e.g. " + surface + " = { drives = { " + surface + " = 1.0 }, ... }")
+        pilots = [spec.name for spec in specs if spec.role and surface in spec.drives]
+        if len(pilots) > 1:
+            s.fail(pilots[1], f"surface {surface!r} is driven by two inputs with a role "
+                              f"({', '.join(pilots)}); at most one may carry the pilot command")
+    if throttle is not None and not any(THROTTLE in spec.drives for spec in specs):
+        s.fail("", "the throttle actuator needs an input, e.g. throttle = { drives = { throttle = 1.0 } }")
+    return registry
+
+
+def _input_range(i: _Section, drives: dict, actuators: dict, throttle) -> tuple[float, float]:
+    """The range of an input in which every actuator it drives stays within its limits."""
+    low, high = -math.inf, math.inf
+    for target, gain in drives.items():
+        if target == THROTTLE:
+            a_min, a_max = throttle.position_min, throttle.position_max
+        else:
+            a_min, a_max = actuators[target].position_min_rad, actuators[target].position_max_rad
+        lo, hi = sorted((a_min / gain, a_max / gain))
+        low, high = max(low, lo), min(high, hi)
+    if not low < high:
+        i.fail("drives", f"no input value keeps every actuator within its limits ({low:g}..{high:g})")
+    return low, high
 
 
 def _sensors(s: _Section) -> Sensors:
@@ -563,19 +665,23 @@ def _from_raw(raw: dict, file: str, source_file: Optional[Path], variant: Option
     a.finish()
     geometry = _geometry(top.section("geometry"))
     mass = _mass_properties(top.section("mass_properties"))
-    aero = _aerodynamics(top.section("aerodynamics"), geometry,
-                         source_file.parent if source_file is not None else None)
-    propulsion = _propulsion(top.section("propulsion"))
     actuators, throttle = _actuators(top.section("actuators"))
+    propulsion = _propulsion(top.section("propulsion"))
+    if (throttle is None) != isinstance(propulsion, NoPropulsion):
+        top.fail("actuators.throttle", "an aircraft with an engine needs a throttle actuator and one "
+                 f"without (propulsion kind 'none') has none; kind here: {propulsion.kind!r}")
+    inputs = _inputs(top.section("inputs"), actuators, throttle)
+    aero = _aerodynamics(top.section("aerodynamics"), geometry,
+                         source_file.parent if source_file is not None else None, tuple(actuators))
     sensors = _sensors(top.section("sensors"))
     contacts, contacts_note = _ground_contacts(top.section("ground_contacts"))
     ic = _initial_condition(top.section("initial_condition"))
     top.finish(["aircraft", "mass_properties", "geometry", "aerodynamics", "propulsion",
-                "actuators", "sensors", "ground_contacts", "initial_condition", "variants"])
+                "actuators", "inputs", "sensors", "ground_contacts", "initial_condition", "variants"])
     if variant is not None:
         name = f"{name}_{variant}"
     return AircraftDescription(name, title, data_version, data_date, description, mass, geometry,
-                               aero, propulsion, actuators, throttle, sensors, ic, contacts,
+                               aero, propulsion, actuators, throttle, sensors, ic, inputs, contacts,
                                contacts_note, source_file, variant, variant_note)
 
 

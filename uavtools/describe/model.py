@@ -16,12 +16,14 @@ from typing import Mapping, Optional, Union
 
 import numpy as np
 
+from .controls import ControlRegistry
 from .expressions import Expr
 
 __all__ = [
     "Scalar", "Location", "Polynomial", "Table1D", "Curve", "MassProperties", "Geometry", "AeroTerm",
-    "Parameter", "TableAxis", "AeroTable", "TermsAerodynamics", "Motor", "Propeller", "ElectricPropulsion", "Actuator", "ThrottleLimits",
-    "Sensor", "Sensors", "GroundContact", "InitialCondition", "AircraftDescription",
+    "Parameter", "TableAxis", "AeroTable", "TermsAerodynamics", "Motor", "Propeller", "ElectricPropulsion",
+    "NoPropulsion", "Propulsion", "Actuator", "ThrottleLimits", "Sensor", "Sensors", "GroundContact",
+    "InitialCondition", "AircraftDescription",
 ]
 
 
@@ -280,9 +282,25 @@ class Propeller:
 
 @dataclass(frozen=True)
 class ElectricPropulsion:
+    """``kind = "electric_propeller"``: an electric motor with its speed controller driving a
+    fixed-pitch propeller; the throttle actuator commands the motor."""
+
     motor: Motor
     propeller: Propeller
     note: str = ""
+    kind = "electric_propeller"
+
+
+@dataclass(frozen=True)
+class NoPropulsion:
+    """``kind = "none"``: no engine (a glider)."""
+
+    note: str = ""
+    kind = "none"
+
+
+#: the propulsion kinds of the description format (a tagged union on ``kind``)
+Propulsion = Union[ElectricPropulsion, NoPropulsion]
 
 
 @dataclass(frozen=True)
@@ -359,14 +377,23 @@ class AircraftDescription:
     mass_properties: MassProperties
     geometry: Geometry
     aerodynamics: TermsAerodynamics
-    propulsion: ElectricPropulsion
+    propulsion: Propulsion
     actuators: Mapping[str, Actuator]
-    throttle: ThrottleLimits
+    throttle: Optional[ThrottleLimits]
     sensors: Sensors
     initial_condition: InitialCondition
+    inputs: ControlRegistry
     ground_contacts: tuple[GroundContact, ...] = ()
     ground_contacts_note: str = ""
     source_file: Optional[Path] = None
     variant: Optional[str] = None
     variant_note: str = ""
     extra: Mapping[str, object] = field(default_factory=dict)
+
+    def interface(self):
+        """The run-time part of the description (:class:`~uavtools.describe.interface.AircraftInterface`)."""
+        from .interface import AircraftInterface
+        latitude = self.initial_condition.values.get("latitude")
+        return AircraftInterface(self.name, self.title, self.inputs, dict(self.actuators),
+                                 self.throttle, self.sensors, self.propulsion.kind,
+                                 latitude.value if latitude is not None else 0.0)

@@ -1,8 +1,11 @@
 """JSBSim property names: the one place where the numeric core's quantities meet JSBSim strings.
 
 Standard JSBSim properties keep JSBSim's names and units (ft, lbf, slug). The properties uavtools adds
-to its aircraft carry SI units and radians in their names.
+to its aircraft carry SI units and radians in their names. The generator (:mod:`uavtools.generate`)
+and the adapter (:mod:`uavtools.fdm`) both take their names from here.
 """
+
+from __future__ import annotations
 
 # --- flight variables the aerodynamic regressors use ------------------------------------------------
 ALPHA_RAD = "aero/alpha-rad"
@@ -47,74 +50,87 @@ def table_argument(index: int) -> str:
     return f"aero/table-argument/a{index}"
 
 
-# --- control surfaces ----------------------------------------------------------------------------
-#: final surface positions, rad (UMN signs: elevator +TED, rudder +TEL, ailerons and flaps +TED)
-SURFACE_POSITION_RAD = {
-    "elevator": "fcs/elevator-pos-rad",
-    "rudder": "fcs/rudder-pos-rad",
-    "l_aileron": "fcs/left-aileron-pos-rad",
-    "r_aileron": "fcs/right-aileron-pos-rad",
-    "l_flap": "fcs/left-flap-pos-rad",
-    "r_flap": "fcs/right-flap-pos-rad",
-}
-#: normalised positions for FlightGear and JSBSim's own output (position / deflection limit)
-SURFACE_POSITION_NORM = {
-    "elevator": "fcs/elevator-pos-norm",
-    "rudder": "fcs/rudder-pos-norm",
-    "l_aileron": "fcs/left-aileron-pos-norm",
-    "r_aileron": "fcs/right-aileron-pos-norm",
-    "l_flap": "fcs/left-flap-pos-norm",
-    "r_flap": "fcs/right-flap-pos-norm",
-}
-#: positions written directly by the Python layer, rad, UMN inputs (default 0). They add to whatever
-#: the normalised commands produce; "aileron" is the combined aileron (l -= a, r += a) and "flap"
-#: moves both flaps.
-DIRECT_INPUT_RAD = {
-    "elevator": "fcs/direct/elevator-rad",
-    "rudder": "fcs/direct/rudder-rad",
-    "aileron": "fcs/direct/aileron-rad",
-    "l_aileron": "fcs/direct/l-aileron-rad",
-    "r_aileron": "fcs/direct/r-aileron-rad",
-    "flap": "fcs/direct/flap-rad",
-    "l_flap": "fcs/direct/l-flap-rad",
-    "r_flap": "fcs/direct/r-flap-rad",
-}
-#: JSBSim's standard normalised pilot commands (what JSBSim's trim, scripts and FlightGear drive)
-NORM_COMMAND = {
-    "elevator": "fcs/elevator-cmd-norm",
-    "pitch_trim": "fcs/pitch-trim-cmd-norm",
-    "aileron": "fcs/aileron-cmd-norm",
-    "roll_trim": "fcs/roll-trim-cmd-norm",
-    "rudder": "fcs/rudder-cmd-norm",
-    "yaw_trim": "fcs/yaw-trim-cmd-norm",
-    "flap": "fcs/flap-cmd-norm",
+# --- control surfaces and inputs -----------------------------------------------------------------
+#: surfaces whose JSBSim/FlightGear names differ from the description's (left-aileron etc.: the
+#: names FlightGear's native FDM protocol reads)
+_SURFACE_STEMS = {"l_aileron": "left-aileron", "r_aileron": "right-aileron", "l_flap": "left-flap",
+                  "r_flap": "right-flap"}
+
+
+def surface_stem(surface: str) -> str:
+    """The JSBSim name of a surface (``l_aileron`` -> ``left-aileron``, ``elevator`` -> itself)."""
+    return _SURFACE_STEMS.get(surface, surface.replace("_", "-"))
+
+
+def surface_position_rad(surface: str) -> str:
+    """Final position of a surface, rad, with the description's sign, e.g. ``fcs/elevator-pos-rad``."""
+    return f"fcs/{surface_stem(surface)}-pos-rad"
+
+
+def surface_position_norm(surface: str) -> str:
+    """Normalised position (position / deflection limit) for FlightGear and JSBSim's own output."""
+    return f"fcs/{surface_stem(surface)}-pos-norm"
+
+
+def direct_input_rad(name: str) -> str:
+    """The direct input of a surface-driving input, rad (``fcs/direct/l-aileron-rad``): written by the
+    Python layer, it adds gain x value to the surfaces it drives, bypassing JSBSim's servo."""
+    return f"fcs/direct/{name.replace('_', '-')}-rad"
+
+
+#: JSBSim's standard pilot commands by input role (what JSBSim's trim, scripts and FlightGear
+#: drive): command stem, command, trim command, range of their sum
+PILOT_COMMAND = {
+    "pitch": ("elevator", "fcs/elevator-cmd-norm", "fcs/pitch-trim-cmd-norm", (-1, 1)),
+    "roll": ("aileron", "fcs/aileron-cmd-norm", "fcs/roll-trim-cmd-norm", (-1, 1)),
+    "yaw": ("rudder", "fcs/rudder-cmd-norm", "fcs/yaw-trim-cmd-norm", (-1, 1)),
+    "flap": ("flap", "fcs/flap-cmd-norm", None, (0, 1)),
 }
 THROTTLE_CMD = "fcs/throttle-cmd-norm"
 THROTTLE_POS = "fcs/throttle-pos-norm"
+#: the mean flap position FlightGear shows (aircraft with two or more flap surfaces)
+FLAP_POS_RAD = "fcs/flap-pos-rad"
+FLAP_POS_NORM = "fcs/flap-pos-norm"
+
+
+def throttle_cmd(index: int) -> str:
+    """The throttle command of engine ``index``."""
+    return f"{THROTTLE_CMD}[{index}]" if index else THROTTLE_CMD
+
 
 # --- motor and propeller -------------------------------------------------------------------------
 PROPELLER_RPM = "propulsion/engine/propeller-rpm"
 ENGINE_POWER_HP = "propulsion/engine/power-hp"
 PROPELLER_POWER_FTLBPS = "propulsion/engine/propeller-power-ftlbps"
-PROPELLER_TORQUE_FTLB = "propulsion/engine/propeller-torque-ftlb"
-THRUST_LBS = "propulsion/engine/thrust-lbs"
 ADVANCE_RATIO = "propulsion/engine/advance-ratio"
 MOTOR_THROTTLE = "fcs/motor-throttle-norm"            # throttle after its 0..1 saturation
 MOTOR_POWER_CMD_W = "fcs/motor-power-cmd-watts"       # P(throttle), clipped to its limits, W
 MOTOR_OMEGA_RAD_S = "fcs/motor-omega-rad_sec"         # shaft speed, rad/s
 MOTOR_TORQUE_NM = "fcs/motor-torque-nm"               # motor torque, N m
+SET_RUNNING = "propulsion/set-running"                # write -1: start every engine
+ENGINE_RUNNING = "propulsion/engine/set-running"      # 1 while engine 0 runs
+MIXTURE_CMD = "fcs/mixture-cmd-norm"
+
+
+def engine(prop: str, index: int) -> str:
+    """The property ``prop`` (e.g. ``PROPELLER_RPM``) of engine ``index``."""
+    return prop.replace("propulsion/engine/", f"propulsion/engine[{index}]/", 1) if index else prop
+
+
+def mixture_cmd(index: int) -> str:
+    """The mixture command of engine ``index``."""
+    return f"{MIXTURE_CMD}[{index}]" if index else MIXTURE_CMD
+
 
 # --- forces and moments (JSBSim units) -------------------------------------------------------------
 AERO_FORCE_LBS = ("forces/fbx-aero-lbs", "forces/fby-aero-lbs", "forces/fbz-aero-lbs")
-AERO_MOMENT_LBSFT = ("moments/l-aero-lbsft", "moments/m-aero-lbsft", "moments/n-aero-lbsft")
 PROP_FORCE_LBS = ("forces/fbx-prop-lbs", "forces/fby-prop-lbs", "forces/fbz-prop-lbs")
-PROP_MOMENT_LBSFT = ("moments/l-prop-lbsft", "moments/m-prop-lbsft", "moments/n-prop-lbsft")
+TOTAL_FORCE_LBS = ("forces/fbx-total-lbs", "forces/fby-total-lbs", "forces/fbz-total-lbs")
 
 # --- initial conditions (the only writable state) ------------------------------------------------
 IC = {
     "latitude_rad": "ic/lat-geod-rad",
     "longitude_rad": "ic/long-gc-rad",
-    "altitude_ft": "ic/h-sl-ft",
     "height_agl_ft": "ic/h-agl-ft",
     "phi_rad": "ic/phi-rad",
     "theta_rad": "ic/theta-rad",
@@ -125,19 +141,21 @@ IC = {
     "p_rad_s": "ic/p-rad_sec",
     "q_rad_s": "ic/q-rad_sec",
     "r_rad_s": "ic/r-rad_sec",
+    "airspeed_fps": "ic/vt-fps",
+    "beta_rad": "ic/beta-rad",
+    "gamma_rad": "ic/gamma-rad",
+    "wind_speed_fps": "ic/vw-mag-fps",
+    "wind_to_deg": "ic/vw-dir-deg",          # the direction the IC wind blows *to*
 }
 
+# --- atmosphere: winds the Python layer writes -------------------------------------------------------
+#: air-mass velocity added to the steady wind (JSBSim subtracts it from the ground velocity), NED, ft/s
+GUST_NED_FPS = ("atmosphere/gust-north-fps", "atmosphere/gust-east-fps", "atmosphere/gust-down-fps")
+WIND_NED_FPS = ("atmosphere/wind-north-fps", "atmosphere/wind-east-fps", "atmosphere/wind-down-fps")
+STATIC_PRESSURE_PSF = "atmosphere/P-psf"
+DENSITY_SLUGFT3 = "atmosphere/rho-slugs_ft3"
 
-def input_limit(name: str) -> tuple[str, str]:
-    """Properties a uavtools aircraft declares with the (min, max) of direct input ``name``.
-
-    Angles in rad, throttle 0..1: the trim reads its bounds from here, so any generated aircraft
-    (whatever its description) carries its own actuator limits.
-    """
-    return f"uavtools/limits/{name}-min", f"uavtools/limits/{name}-max"
-
-
-# --- state, rates and outputs the plant adapter reads ----------------------------------------------
+# --- state, rates and outputs the adapter reads ---------------------------------------------------
 ATTITUDE_RAD = ("attitude/phi-rad", "attitude/theta-rad", "attitude/psi-rad")
 EULER_RATES_RAD_S = ("velocities/phidot-rad_sec", "velocities/thetadot-rad_sec",
                      "velocities/psidot-rad_sec")
@@ -148,27 +166,14 @@ ANGULAR_ACCEL_RAD_S2 = ("accelerations/pdot-rad_sec2", "accelerations/qdot-rad_s
 BODY_ACCEL_FPS2 = ("accelerations/udot-ft_sec2", "accelerations/vdot-ft_sec2",
                    "accelerations/wdot-ft_sec2")
 VELOCITY_NED_FPS = ("velocities/v-north-fps", "velocities/v-east-fps", "velocities/v-down-fps")
-TOTAL_FORCE_LBS = ("forces/fbx-total-lbs", "forces/fby-total-lbs", "forces/fbz-total-lbs")
 GAMMA_RAD = "flight-path/gamma-rad"
 H_AGL_FT = "position/h-agl-ft"
-H_SL_FT = "position/h-sl-ft"
 LATITUDE_RAD = "position/lat-geod-rad"
 LONGITUDE_RAD = "position/long-gc-rad"
 MASS_SLUGS = "inertia/mass-slugs"
-SIM_TIME_S = "simulation/sim-time-sec"
 #: the four integrator selectors; 0 freezes the airframe while the propeller still integrates
 INTEGRATORS = ("simulation/integrator/rate/rotational", "simulation/integrator/rate/translational",
                "simulation/integrator/position/rotational",
                "simulation/integrator/position/translational")
-SET_RUNNING = "propulsion/set-running"          # write -1: start every engine
-ENGINE_RUNNING = "propulsion/engine/set-running"  # 1 while engine 0 runs
-MIXTURE_CMD = "fcs/mixture-cmd-norm"
-
-
-def engine(prop: str, index: int) -> str:
-    """The property ``prop`` (e.g. ``PROPELLER_RPM``) of engine ``index``."""
-    return prop.replace("propulsion/engine/", f"propulsion/engine[{index}]/", 1) if index else prop
-
-
-def throttle_cmd(index: int) -> str:
-    return f"{THROTTLE_CMD}[{index}]" if index else THROTTLE_CMD
+#: writing a mode number runs JSBSim's own trim (FGTrim)
+DO_SIMPLE_TRIM = "simulation/do_simple_trim"

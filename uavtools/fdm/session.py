@@ -1,4 +1,4 @@
-"""Open a JSBSim FDM on a uavtools (or any) JSBSim root, with the planet choice and quiet logging.
+"""Open a JSBSim FDM on a uavtools (or any) JSBSim root, with the planet and a message log of its own.
 
 This is the thin adapter between the SI numeric core and JSBSim: property names come from
 :mod:`uavtools.fdm.properties`, conversions from :mod:`uavtools.fdm.units`.
@@ -6,17 +6,21 @@ This is the thin adapter between the SI numeric core and JSBSim: property names 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional, Union
 
 import jsbsim
 
-from ..generate.build import default_root
-from ..generate.planet import planet_path
+from ..earth import Planet
+from ..errors import UavtoolsError
+from ..layout import aircraft_folder, default_root
+from .interface import AircraftLink, read_link
+from .messages import MessageLog, activate
+from .planets import load_planet, planet_for
 
-__all__ = ["MessageLog", "LoadError", "Session", "open_fdm", "resolve_root", "DEFAULT_DT_S", "DEFAULT_INTEGRATORS",
-           "LEVEL_NAMES"]
+__all__ = ["MessageLog", "LoadError", "PlantError", "Session", "open_fdm", "resolve_root", "DEFAULT_DT_S",
+           "DEFAULT_INTEGRATORS"]
 
 #: JSBSim integration step uavtools uses by default: 100 Hz, two steps per 50 Hz UMN frame (the UMN
 #: sample time 0.02 s is a whole number of steps, unlike JSBSim's default 1/120 s), with
@@ -31,46 +35,14 @@ DEFAULT_INTEGRATORS = {"simulation/integrator/rate/rotational": 3,
                        "simulation/integrator/rate/translational": 3,
                        "simulation/integrator/position/rotational": 3,
                        "simulation/integrator/position/translational": 3}
-LEVEL_NAMES = {0: "BULK", 1: "DEBUG", 2: "INFO", 3: "WARN", 4: "ERROR", 5: "FATAL", 6: "STDOUT"}
 
 
-class LoadError(RuntimeError):
+class LoadError(UavtoolsError, RuntimeError):
     """JSBSim could not load an aircraft; the message carries JSBSim's own explanation."""
 
 
-class MessageLog(jsbsim.FGLogger):
-    """Collects JSBSim's log records as (level name, text) pairs instead of printing them."""
-
-    def __init__(self):
-        super().__init__()
-        self.records: list[tuple[str, str]] = []
-        self._level = 0
-        self._parts: list[str] = []
-
-    def set_level(self, level) -> None:
-        self._level = int(level)
-        self._parts = []
-
-    def file_location(self, filename: str, line: int) -> None:
-        self._parts.append(f"{filename}:{line}: ")
-
-    def message(self, message: str) -> None:
-        self._parts.append(message)
-
-    def format(self, format) -> None:
-        pass
-
-    def flush(self) -> None:
-        text = "".join(self._parts).strip()
-        if text:
-            self.records.append((LEVEL_NAMES.get(self._level, str(self._level)), text))
-        self._parts = []
-
-    def problems(self) -> list[str]:
-        """Warnings and errors, plus any message that says something was ignored or failed."""
-        bad = ("ignored", "failed", "unknown", "not found", "error", "warning")
-        return [f"{level}: {text}" for level, text in self.records
-                if level in ("WARN", "ERROR", "FATAL") or any(b in text.lower() for b in bad)]
+class PlantError(UavtoolsError, RuntimeError):
+    """The state or inputs cannot be imposed on the JSBSim model."""
 
 
 def resolve_root(root: Union[str, Path, None]) -> Path:
@@ -88,15 +60,35 @@ def resolve_root(root: Union[str, Path, None]) -> Path:
 
 @dataclass
 class Session:
-    """A loaded aircraft: the FGFDMExec, the messages JSBSim gave, and how it was opened."""
+    """A loaded aircraft: the FGFDMExec, its messages, and how it was opened.
+
+    Attributes
+    ----------
+    fdm : jsbsim.FGFDMExec
+    log : MessageLog
+        JSBSim's messages for this session (see :mod:`uavtools.fdm.messages`).
+    aircraft : str
+    root : pathlib.Path
+    planet : str
+        ``flat`` or ``wgs84``.
+    planet_model : uavtools.earth.Planet
+    link : AircraftLink or None
+        The aircraft's interface file (inputs, actuators, sensors) for a uavtools aircraft.
+    """
 
     fdm: jsbsim.FGFDMExec
     log: MessageLog
     aircraft: str
     root: Path
     planet: str
-    #: the aircraft's ``script_start`` initial condition once read (see uavtools.trimming.result)
-    initial: Optional[dict] = None
+    planet_model: Planet
+    link: Optional[AircraftLink] = None
+    #: the aircraft's ``script_start`` initial condition once read (see uavtools.fdm.initial)
+    initial: Optional[dict] = field(default=None, repr=False)
+
+    def activate(self) -> None:
+        """Collect this thread's JSBSim messages in this session's log."""
+        activate(self.log)
 
 
 def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "flat",
@@ -110,9 +102,9 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
     root : str or pathlib.Path, optional
         JSBSim root; default the project's ``aircraft_xml/``; ``"jsbsim"`` for the wheel's data.
     planet : {"flat", "wgs84"}
-        ``"flat"`` loads the non-rotating sphere (the UMN flat Earth, see
-        :mod:`uavtools.generate.planet`); ``"wgs84"`` keeps
-        JSBSim's rotating Earth.
+        ``"flat"``: the non-rotating sphere standing in for the UMN flat Earth, with the WGS84 normal
+        gravity of the aircraft's origin (:func:`uavtools.earth.flat_planet`); ``"wgs84"``: JSBSim's
+        rotating Earth.
     dt_s : float
         Integration step, s (the integrators are set to ``DEFAULT_INTEGRATORS``).
     log : MessageLog, optional
@@ -129,20 +121,20 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
         If the root, planet or aircraft cannot be loaded.
     """
     root_path = resolve_root(root)
+    if not isinstance(aircraft, str) or not aircraft or "/" in aircraft or aircraft.startswith("."):
+        raise LoadError(f"aircraft: must be the name of a folder in {root_path / 'aircraft'}, "
+                        f"not {aircraft!r}")
+    link = read_link(root_path, aircraft)
+    model = planet_for(planet, link.interface.origin_latitude_rad if link else 0.0)
     log = log if log is not None else MessageLog()
-    jsbsim.set_logger(log)
+    activate(log)
     fdm = jsbsim.FGFDMExec(str(root_path))
     fdm.set_debug_level(0)
-    if planet != "wgs84":
-        try:
-            path = planet_path(root_path, planet)
-        except ValueError as exc:
-            raise LoadError(str(exc)) from None
-        if path is None or not path.is_file():
-            path = planet_path(default_root(), planet)
-        if not fdm.load_planet(str(path), False):
-            raise LoadError(f"planet: JSBSim could not load {path}")
-    if not (root_path / "aircraft" / aircraft / f"{aircraft}.xml").is_file():
+    problem = load_planet(fdm, model)
+    if problem:
+        raise LoadError(problem)
+    folder = aircraft_folder(root_path, aircraft)
+    if not (folder / f"{aircraft}.xml").is_file():
         known = sorted(p.name for p in (root_path / "aircraft").glob("*") if p.is_dir())
         raise LoadError(f"aircraft: {aircraft!r} is not in {root_path / 'aircraft'}; "
                         f"available: {', '.join(known) or '(none)'}")
@@ -153,4 +145,4 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
     fdm.set_dt(dt_s)
     for name, value in DEFAULT_INTEGRATORS.items():
         fdm[name] = value
-    return Session(fdm, log, aircraft, root_path, planet)
+    return Session(fdm, log, aircraft, root_path, planet, model, link)

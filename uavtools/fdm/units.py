@@ -17,3 +17,4 @@ W_PER_FTLBF_S = N_PER_LBF * M_PER_FT
 W_PER_HP = 550.0 * W_PER_FTLBF_S       # mechanical horsepower, as JSBSim uses it
 RPM_PER_RAD_S = 30.0 / 3.141592653589793
 JSBSIM_W_PER_HP = 745.7               # the rounded constant JSBSim's engines divide watts by
+M_PER_IN = 0.0254                     # exact; JSBSim's structural frame is in inches

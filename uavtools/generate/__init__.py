@@ -1,6 +1,5 @@
-"""Generate JSBSim XML from aircraft descriptions."""
+"""Generate JSBSim XML (and each aircraft's interface file) from aircraft descriptions."""
 
-from .build import BuildReport, build, default_root, generate_tree
-from .planet import PLANETS, planet_path
+from .build import BuildReport, build, generate_tree
 
-__all__ = ["BuildReport", "build", "default_root", "generate_tree", "PLANETS", "planet_path"]
+__all__ = ["BuildReport", "build", "generate_tree"]

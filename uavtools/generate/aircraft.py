@@ -2,63 +2,52 @@
 
 Files, relative to the JSBSim root::
 
-    aircraft/<name>/<name>.xml                 the aircraft (metrics, mass, propulsion, aerodynamics)
-    aircraft/<name>/Engines/<motor>.xml        <electric_engine>
-    aircraft/<name>/Engines/<propeller>.xml    <propeller version="1.1">
-    aircraft/<name>/Systems/*.xml              flight controls, motor/ESC map, external inputs
+    aircraft/<name>/<name>.xml                 the aircraft (metrics, mass, contacts, propulsion,
+                                               systems, aerodynamics)
+    aircraft/<name>/Engines/*.xml              the propulsion kind's engine files
+    aircraft/<name>/Systems/*.xml              external inputs, flight controls, propulsion systems
     aircraft/<name>/script_start.xml           initial condition of the CLI scripts
+    aircraft/<name>/uavtools.json              the interface for the Python layer
 
 The aircraft folder is self-contained (JSBSim and FlightGear find Engines/ and Systems/ in it).
 """
 
 from __future__ import annotations
 
-import math
-
-import numpy as np
 from lxml import etree
 
-from ..describe.expressions import Binary, Number, names_in, substitute
-from ..describe.model import AircraftDescription, Curve, Polynomial, Table1D
-from ..fdm import properties as P
-from ..fdm.units import JSBSIM_W_PER_HP, KG_PER_LBM, KGM2_PER_SLUGFT2, M_PER_FT, W_PER_HP
-from .functions import expression_element, number_text, polynomial_expr
-from .tables import TableLookups
+from ..describe.model import AircraftDescription
+from ..fdm.units import KG_PER_LBM, KGM2_PER_SLUGFT2, M_PER_FT
+from ..layout import INTERFACE_FILE, SCRIPT_START_IC
+from .aerodynamics import aerodynamics_element
+from .flight_controls import external_inputs, flight_controls
+from .functions import number_text
+from .initial_condition import initial_condition_xml
+from .interface import interface_json
+from .propulsion import propulsion_part
 from .xmltree import comment, location, serialize, sub
 
-__all__ = ["aircraft_files", "PROPELLER_TABLE_STEP", "JSBSIM_PROP_OMEGA_FLOOR_RAD_S",
-           "SYSTEM_FILES"]
+__all__ = ["aircraft_files", "BASE_SYSTEMS"]
 
-#: Advance-ratio spacing of the CT/CP tables sampled from polynomials. Linear interpolation of a
-#: quartic then differs from it by at most step^2/8 * max|CT''| (about 6e-8 for the APC 12x6E).
-PROPELLER_TABLE_STEP = 0.0005
-#: JSBSim's FGPropeller divides engine power by max(omega, 0.01 rad/s) for the reaction torque.
-JSBSIM_PROP_OMEGA_FLOOR_RAD_S = 0.01
-SYSTEM_FILES = ("external-inputs", "flight-controls", "motor")
-
-_AXES = {"wind": (("DRAG", "CD"), ("SIDE", "CY"), ("LIFT", "CL")),
-         "body": (("X", "CX"), ("Y", "CY"), ("Z", "CZ"))}
-_MOMENTS = (("ROLL", "Cl", P.SPAN_FT), ("PITCH", "Cm", P.CHORD_FT), ("YAW", "Cn", P.SPAN_FT))
+#: the systems every generated aircraft has, before those of its propulsion kind
+BASE_SYSTEMS = ("external-inputs", "flight-controls")
 
 
 def aircraft_files(d: AircraftDescription) -> dict[str, bytes]:
     """All files of aircraft ``d``, keyed by path relative to the JSBSim root."""
     base = f"aircraft/{d.name}"
-    prop = d.propulsion
-    files = {
-        f"{base}/{d.name}.xml": serialize(_aircraft(d)),
-        f"{base}/Engines/{prop.motor.name}.xml": serialize(_engine(d)),
-        f"{base}/Engines/{prop.propeller.name}.xml": serialize(_propeller(d)),
-        f"{base}/Systems/external-inputs.xml": serialize(_external_inputs(d)),
-        f"{base}/Systems/flight-controls.xml": serialize(_flight_controls(d)),
-        f"{base}/Systems/motor.xml": serialize(_motor(d)),
-        f"{base}/script_start.xml": serialize(_initial_condition(d)),
-    }
+    part = propulsion_part(d)
+    files = {f"{base}/{d.name}.xml": serialize(_aircraft(d))}
+    files.update({f"{base}/{rel}": serialize(el) for rel, el in part.files(d).items()
+                  if rel.startswith("Engines/")})
+    files[f"{base}/Systems/external-inputs.xml"] = serialize(external_inputs(d))
+    files[f"{base}/Systems/flight-controls.xml"] = serialize(flight_controls(d))
+    files.update({f"{base}/{rel}": serialize(el) for rel, el in part.files(d).items()
+                  if not rel.startswith("Engines/")})
+    files[f"{base}/{SCRIPT_START_IC}.xml"] = _initial_condition(d)
+    files[f"{base}/{INTERFACE_FILE}"] = interface_json(d)
     return files
 
-
-# --------------------------------------------------------------------------------------------------
-# the aircraft file
 
 def _aircraft(d: AircraftDescription) -> etree._Element:
     root = etree.Element("fdm_config", name=d.name, version="2.0", release="PRODUCTION")
@@ -121,381 +110,18 @@ def _aircraft(d: AircraftDescription) -> etree._Element:
         sub(contact, "brake_group", "NONE")
         sub(contact, "retractable", 0)
 
-    prop = d.propulsion
-    propulsion = sub(root, "propulsion")
-    engine = sub(propulsion, "engine", file=prop.motor.name)
-    thruster = sub(engine, "thruster", file=prop.propeller.name)
-    comment(thruster, f"hub: {prop.propeller.location.source} (body {list(prop.propeller.location.body_m)} m)")
-    location(thruster, prop.propeller.location.structural_m())
-    orient = sub(thruster, "orient", unit="DEG")
-    for axis in ("roll", "pitch", "yaw"):
-        sub(orient, axis, 0.0)
-    comment(thruster, "sense -1 with propeller version 1.1: reaction torque +P/omega about +x and "
-                      "gyroscopic H = +Ixx*omega along +x (UMN Propulsion_Lib)")
-    sub(thruster, "sense", -prop.propeller.reaction_torque_sign)
-    sub(thruster, "p_factor", 0.0)
-
-    for system in SYSTEM_FILES:
+    part = propulsion_part(d)
+    root.append(part.element(d))
+    for system in BASE_SYSTEMS + tuple(part.systems(d)):
         sub(root, "system", file=system)
-    root.append(_aerodynamics(d))
+    root.append(aerodynamics_element(d))
     return root
 
 
-def _aero_property(d: AircraftDescription):
-    g = d.geometry
-    aero = d.aerodynamics
-    constants = {"b": g.span.value, "c": g.chord.value, "S": g.area.value,
-                 "AR": g.aspect_ratio, "pi": math.pi}
-    constants.update({k: v.value for k, v in aero.parameters.items() if not v.runtime})
-    variables = {"alpha": P.ALPHA_RAD, "beta": P.BETA_RAD, "airspeed": P.AIRSPEED_MPS,
-                 "advance_ratio": P.ADVANCE_RATIO}
-    variables.update(P.RATE_HAT)
-    variables.update(P.SURFACE_POSITION_RAD)
-    variables.update({k: P.parameter(k) for k, v in aero.parameters.items() if v.runtime})
-    variables.update({a: P.auxiliary(a) for a in aero.auxiliary})
-    variables.update({c: P.coefficient(c) for c in aero.coefficients})
-    return constants, variables
-
-
-def _aerodynamics(d: AircraftDescription) -> etree._Element:
-    aero = d.aerodynamics
-    constants, variables = _aero_property(d)
-    el = etree.Element("aerodynamics")
-    if aero.note:
-        sub(el, "documentation", aero.note)
-    # non-dimensional rates of the air-relative body rates plus the externally supplied turbulence
-    for hat, rate, aero_rate, scale in (("phat", "p", P.P_AERO, P.B_OVER_2V),
-                                         ("qhat", "q", P.Q_AERO, P.C_OVER_2V),
-                                         ("rhat", "r", P.R_AERO, P.B_OVER_2V)):
-        f = sub(el, "function", name=P.RATE_HAT[hat])
-        sub(f, "description", f"{hat} = ({rate}_aero + {rate}_turbulence) * {scale.split('/')[1]}")
-        product = sub(f, "product")
-        sub(product, "property", scale)
-        s = sub(product, "sum")
-        sub(s, "property", aero_rate)
-        sub(s, "property", P.TURBULENCE_RATE_RAD_S[rate])
-    all_terms = [t for group in (aero.auxiliary, aero.coefficients) for terms in group.values()
-                 for t in terms]
-    if any("airspeed" in names_in(t.regressor) for t in all_terms):
-        f = sub(el, "function", name=P.AIRSPEED_MPS)
-        product = sub(f, "product")
-        sub(product, "property", P.AIRSPEED_FPS)
-        sub(product, "value", 0.3048)
-    lookups = TableLookups(aero.tables, variables.__getitem__)
-    for kind, group in (("auxiliary", aero.auxiliary), ("coefficient", aero.coefficients)):
-        for name, terms in group.items():
-            expressions = []
-            for term in terms:
-                product = term.regressor if term.value == 1.0 else Binary("*", Number(term.value),
-                                                                          term.regressor)
-                expr = substitute(product, constants)
-                lookups.prepare(expr)
-                expressions.append(expr)
-            lookups.emit_arguments(el)
-            prop = P.auxiliary(name) if kind == "auxiliary" else P.coefficient(name)
-            f = sub(el, "function", name=prop)
-            sub(f, "description", f"{name} = sum of value * regressor"
-                + (" (auxiliary quantity)" if kind == "auxiliary" else ""))
-            total = sub(f, "sum")
-            for term, expr in zip(terms, expressions):
-                comment(total, f"{number_text(term.value)} * {term.regressor_text}: {term.source}")
-                total.append(expression_element(expr, variables.__getitem__, lookups.element))
-            if len(terms) == 1:  # JSBSim's <sum> takes two or more arguments
-                sub(total, "value", 0.0)
-    force_axes = _AXES[aero.force_axes]
-    for axis, coefficient in force_axes:
-        a = sub(el, "axis", name=axis)
-        f = sub(a, "function", name=f"aero/force/{axis.lower()}-lbs")
-        product = sub(f, "product")
-        sub(product, "property", P.QBAR_PSF)
-        sub(product, "property", P.WING_AREA_SQFT)
-        sub(product, "property", P.coefficient(coefficient))
-    for axis, coefficient, length in _MOMENTS:
-        a = sub(el, "axis", name=axis, frame="BODY")
-        f = sub(a, "function", name=f"aero/moment/{axis.lower()}-lbsft")
-        product = sub(f, "product")
-        sub(product, "property", P.QBAR_PSF)
-        sub(product, "property", P.WING_AREA_SQFT)
-        sub(product, "property", length)
-        sub(product, "property", P.coefficient(coefficient))
-    return el
-
-
-# --------------------------------------------------------------------------------------------------
-# propulsion files
-
-def _engine(d: AircraftDescription) -> etree._Element:
-    motor = d.propulsion.motor
-    root = etree.Element("electric_engine", name=motor.name)
-    comment(root, f"rated power = the upper power limit: {motor.power_max.source}. The throttle "
-                  "position is the shaft power fraction P/P_rated that Systems/motor.xml computes.")
-    sub(root, "power", motor.power_max.value, unit="WATTS")
-    return root
-
-
-def _sample(curve: Curve, j_min: float, j_max: float) -> tuple[np.ndarray, np.ndarray]:
-    if isinstance(curve, Table1D):
-        return np.asarray(curve.breakpoints), np.asarray(curve.values)
-    n = int(round((j_max - j_min) / PROPELLER_TABLE_STEP))
-    j = j_min + PROPELLER_TABLE_STEP * np.arange(n + 1)
-    j[-1] = j_max
-    return j, np.polyval(curve.coefficients, j)
-
-
-def _propeller(d: AircraftDescription) -> etree._Element:
-    p = d.propulsion.propeller
-    root = etree.Element("propeller", name=p.name, version="1.1")
-    comment(root, f"Ixx = {number_text(p.inertia.value)} kg m^2: {p.inertia.source}")
-    sub(root, "ixx", p.inertia.value / KGM2_PER_SLUGFT2, unit="SLUG*FT2")
-    comment(root, f"diameter = 2 R: {p.radius.source}")
-    sub(root, "diameter", p.diameter_m, unit="M")
-    sub(root, "numblades", 2)
-    sub(root, "gearratio", 1)
-    j_min, j_max = p.advance_ratio_range
-    for table_name, curve in (("C_THRUST", p.thrust_coefficient), ("C_POWER", p.power_coefficient)):
-        table = sub(root, "table", name=table_name, type="internal")
-        j, c = _sample(curve, j_min, j_max)
-        how = (f"sampled every {PROPELLER_TABLE_STEP} in J from the polynomial"
-               if isinstance(curve, Polynomial) else "as published")
-        comment(table, f"{curve.source}; {how}; JSBSim holds the end values, so J is saturated "
-                       f"to [{number_text(j_min)}, {number_text(j_max)}]")
-        data = sub(table, "tableData")
-        data.text = "\n" + "".join(f"{number_text(a):>10} {number_text(b)}\n" for a, b in zip(j, c))
-    return root
-
-
-# --------------------------------------------------------------------------------------------------
-# systems
-
-def _system(d: AircraftDescription, title: str) -> etree._Element:
-    return etree.Element("system", name=f"{d.name} {title}")
-
-
-def _external_inputs(d: AircraftDescription) -> etree._Element:
-    root = _system(d, "external inputs")
-    sub(root, "documentation",
-        "Inputs the Python layer writes (all 0 by default, so CLI and FlightGear runs are unaffected): "
-        "body-axis turbulence rates added to the rates the aerodynamics sees (rad/s, UMN sign), and "
-        "surface positions in rad with the UMN signs that add to the normalised commands.")
-    for prop in P.TURBULENCE_RATE_RAD_S.values():
-        sub(root, "property", prop, value="0")
-    runtime = {k: v for k, v in d.aerodynamics.parameters.items() if v.runtime}
-    if runtime:
-        comment(root, "runtime parameters of the aerodynamic model (may be changed while flying)")
-    for name, parameter in runtime.items():
-        comment(root, f"{name} [{parameter.unit}]: {parameter.source}")
-        sub(root, "property", P.parameter(name), value=number_text(parameter.value))
-    for name, prop in P.DIRECT_INPUT_RAD.items():
-        if _direct_input_used(d, name):
-            sub(root, "property", prop, value="0")
-    comment(root, "input limits (min, max) the uavtools trim uses as bounds: actuator position limits "
-                  "in rad; the combined aileron (l = -a, r = +a) and flap within both sides' limits")
-    for name, (low, high) in _input_limits(d).items():
-        low_prop, high_prop = P.input_limit(name)
-        sub(root, "property", low_prop, value=number_text(low))
-        sub(root, "property", high_prop, value=number_text(high))
-    return root
-
-
-def _input_limits(d: AircraftDescription) -> dict[str, tuple[float, float]]:
-    limits = {"throttle": (d.throttle.position_min, d.throttle.position_max)}
-    for name in P.DIRECT_INPUT_RAD:
-        if not _direct_input_used(d, name):
-            continue
-        if name == "aileron":
-            left, right = d.actuators["l_aileron"], d.actuators["r_aileron"]
-            limits[name] = (max(-left.position_max_rad, right.position_min_rad),
-                            min(-left.position_min_rad, right.position_max_rad))
-        elif name == "flap":
-            left, right = d.actuators["l_flap"], d.actuators["r_flap"]
-            limits[name] = (max(left.position_min_rad, right.position_min_rad),
-                            min(left.position_max_rad, right.position_max_rad))
-        else:
-            a = d.actuators[name]
-            limits[name] = (a.position_min_rad, a.position_max_rad)
-    return limits
-
-
-def _direct_input_used(d: AircraftDescription, name: str) -> bool:
-    if name == "aileron":
-        return "l_aileron" in d.actuators and "r_aileron" in d.actuators
-    if name == "flap":
-        return "l_flap" in d.actuators and "r_flap" in d.actuators
-    return name in d.actuators
-
-
-#: how each surface is driven from JSBSim's normalised commands: (command, trim command, gain sign)
-_NORM_SOURCES = {
-    "elevator": ("elevator", "pitch_trim", 1.0),   # + = trailing edge down, nose down
-    "rudder": ("rudder", "yaw_trim", 1.0),         # + = trailing edge left, nose left
-    "l_aileron": ("aileron", "roll_trim", 1.0),    # + command = roll right: left TED, right TEU
-    "r_aileron": ("aileron", "roll_trim", -1.0),
-    "l_flap": ("flap", None, 1.0),                 # 0..1, trailing edge down
-    "r_flap": ("flap", None, 1.0),
-}
-#: direct inputs adding to each surface: (input, sign)
-_DIRECT_SOURCES = {
-    "elevator": (("elevator", 1.0),),
-    "rudder": (("rudder", 1.0),),
-    "l_aileron": (("l_aileron", 1.0), ("aileron", -1.0)),
-    "r_aileron": (("r_aileron", 1.0), ("aileron", 1.0)),
-    "l_flap": (("l_flap", 1.0), ("flap", 1.0)),
-    "r_flap": (("r_flap", 1.0), ("flap", 1.0)),
-}
-
-
-def _flight_controls(d: AircraftDescription) -> etree._Element:
-    root = _system(d, "flight controls")
-    sub(root, "documentation",
-        "Surface position = servo(normalised command x limit) + direct inputs (rad). The servo on the "
-        "normalised path is JSBSim's actuator (lag = 2 pi BW, rate limit, clip), for CLI and FlightGear "
-        "flying; the direct inputs bypass it (uavtools models the UMN servo itself). Signs (UMN): "
-        "elevator +TED, rudder +TEL, ailerons and flaps +TED; aileron-cmd-norm +1 rolls right.")
-    summed = set()
-    for name, actuator in d.actuators.items():
-        command, trim, sign = _NORM_SOURCES[name]
-        channel = sub(root, "channel", name=name)
-        norm_sum = f"fcs/{command.replace('_', '-')}-cmd-sum-norm"
-        if command not in summed:  # shared by left and right surfaces
-            s = sub(channel, "summer", name=f"{command.replace('_', '-')}-cmd-sum-norm")
-            sub(s, "input", P.NORM_COMMAND[command])
-            if trim:
-                sub(s, "input", P.NORM_COMMAND[trim])
-            clip = sub(s, "clipto")
-            sub(clip, "min", 0 if command == "flap" else -1)
-            sub(clip, "max", 1)
-            summed.add(command)
-        prefix = P.SURFACE_POSITION_RAD[name][len("fcs/"):-len("-pos-rad")]
-        limit = actuator.position_max_rad if sign > 0 else -actuator.position_min_rad
-        g = sub(channel, "pure_gain", name=f"{prefix}-norm-cmd-rad")
-        sub(g, "input", norm_sum)
-        sub(g, "gain", sign * limit)
-        a = sub(channel, "actuator", name=f"{prefix}-servo-rad")
-        comment(a, f"{actuator.source}")
-        sub(a, "input", f"fcs/{prefix}-norm-cmd-rad")
-        sub(a, "lag", 2.0 * math.pi * actuator.bandwidth_hz)
-        sub(a, "rate_limit", actuator.rate_limit_rad_s)
-        clip = sub(a, "clipto")
-        sub(clip, "min", actuator.position_min_rad)
-        sub(clip, "max", actuator.position_max_rad)
-        s = sub(channel, "summer", name=f"{prefix}-position")
-        sub(s, "input", f"fcs/{prefix}-servo-rad")
-        for direct, direct_sign in _DIRECT_SOURCES[name]:
-            if _direct_input_used(d, direct):
-                sub(s, "input", ("-" if direct_sign < 0 else "") + P.DIRECT_INPUT_RAD[direct])
-        sub(s, "output", P.SURFACE_POSITION_RAD[name])
-        n = sub(channel, "pure_gain", name=f"{prefix}-position-norm")
-        sub(n, "input", P.SURFACE_POSITION_RAD[name])
-        sub(n, "gain", 1.0 / max(actuator.position_max_rad, -actuator.position_min_rad))
-        sub(n, "output", P.SURFACE_POSITION_NORM[name])
-    if "l_flap" in d.actuators and "r_flap" in d.actuators:
-        channel = sub(root, "channel", name="flap-mean")
-        f = sub(channel, "fcs_function", name="flap-mean-position")
-        fn = sub(f, "function")
-        product = sub(fn, "product")
-        sub(product, "value", 0.5)
-        s = sub(product, "sum")
-        sub(s, "property", P.SURFACE_POSITION_RAD["l_flap"])
-        sub(s, "property", P.SURFACE_POSITION_RAD["r_flap"])
-        sub(f, "output", "fcs/flap-pos-rad")
-        limit = max(d.actuators["l_flap"].position_max_rad, -d.actuators["l_flap"].position_min_rad)
-        n = sub(channel, "pure_gain", name="flap-mean-position-norm")
-        sub(n, "input", "fcs/flap-pos-rad")
-        sub(n, "gain", 1.0 / limit)
-        sub(n, "output", "fcs/flap-pos-norm")
-    return root
-
-
-def _motor(d: AircraftDescription) -> etree._Element:
-    motor, throttle = d.propulsion.motor, d.throttle
-    root = _system(d, "motor and speed controller")
-    sub(root, "documentation",
-        "JSBSim's electric engine delivers P_rated * throttle-pos-norm and the propeller applies "
-        "P/omega as torque. This channel makes that torque the motor torque of the UMN model, "
-        "tau = P(throttle) / clip(omega, omega_min, omega_max), limited to the speed controller's "
-        f"torque_max = {number_text(motor.torque_max.value)} N m, by commanding "
-        "P = tau * max(omega, 0.01 rad/s). At a standing start the torque is therefore torque_max, "
-        "not JSBSim's unbounded P/0.01.")
-    channel = sub(root, "channel", name="motor")
-    f = sub(channel, "fcs_function", name="motor-throttle-norm")
-    comment(f, throttle.source)
-    fn = sub(f, "function")
-    sub(fn, "property", P.THROTTLE_CMD)
-    clip = sub(f, "clipto")
-    sub(clip, "min", throttle.position_min)
-    sub(clip, "max", throttle.position_max)
-
-    f = sub(channel, "fcs_function", name="motor-power-cmd-watts")
-    comment(f, f"{motor.power.source}; limits: {motor.power_min.source}; {motor.power_max.source}")
-    fn = sub(f, "function")
-    if isinstance(motor.power, Polynomial):
-        fn.append(expression_element(polynomial_expr(motor.power.coefficients, "t"),
-                                     {"t": P.MOTOR_THROTTLE}.__getitem__))
-    else:
-        table = sub(fn, "table")
-        sub(table, "independentVar", P.MOTOR_THROTTLE, lookup="row")
-        data = sub(table, "tableData")
-        data.text = "\n" + "".join(f"{number_text(a):>10} {number_text(b)}\n"
-                                   for a, b in zip(motor.power.breakpoints, motor.power.values))
-    clip = sub(f, "clipto")
-    sub(clip, "min", motor.power_min.value)
-    sub(clip, "max", motor.power_max.value)
-
-    f = sub(channel, "fcs_function", name="motor-omega-rad_sec")
-    fn = sub(f, "function")
-    product = sub(fn, "product")
-    sub(product, "property", P.PROPELLER_RPM)
-    sub(product, "value", math.pi / 30.0)
-
-    f = sub(channel, "fcs_function", name="motor-torque-nm")
-    comment(f, f"omega limits: {motor.omega_min.source}; {motor.omega_max.source}")
-    comment(f, f"torque limit: {motor.torque_max.source}")
-    fn = sub(f, "function")
-    minimum = sub(fn, "min")
-    quotient = sub(minimum, "quotient")
-    sub(quotient, "property", P.MOTOR_POWER_CMD_W)
-    omega_max = sub(quotient, "max")
-    omega_min = sub(omega_max, "min")
-    sub(omega_min, "property", P.MOTOR_OMEGA_RAD_S)
-    sub(omega_min, "value", motor.omega_max.value)
-    sub(omega_max, "value", motor.omega_min.value)
-    sub(minimum, "value", motor.torque_max.value)
-
-    f = sub(channel, "fcs_function", name="motor-shaft-power-norm")
-    fn = sub(f, "function")
-    product = sub(fn, "product")
-    sub(product, "property", P.MOTOR_TORQUE_NM)
-    floor = sub(product, "max")
-    sub(floor, "property", P.MOTOR_OMEGA_RAD_S)
-    sub(floor, "value", JSBSIM_PROP_OMEGA_FLOOR_RAD_S)
-    comment(product, "x 745.7/745.69987: JSBSim turns watts into hp with 745.7, the propeller hp into "
-                     "ft lbf/s with 550; this makes the delivered power exact")
-    sub(product, "value", JSBSIM_W_PER_HP / W_PER_HP / motor.power_max.value)
-    clip = sub(f, "clipto")
-    sub(clip, "min", 0)
-    sub(clip, "max", 1)
-    sub(f, "output", P.THROTTLE_POS)
-    return root
-
-
-# --------------------------------------------------------------------------------------------------
-# initial condition of the CLI scripts
-
-def _initial_condition(d: AircraftDescription) -> etree._Element:
+def _initial_condition(d: AircraftDescription) -> bytes:
+    """``script_start.xml``: the description's initial condition (not a trim)."""
     ic = d.initial_condition.values
-    root = etree.Element("initialize", name="script_start")
-    if d.initial_condition.note:
-        comment(root, d.initial_condition.note)
-    comment(root, "speeds and height in ft, converted exactly (JSBSim's own m->ft factor has 9 digits)")
-    for key, tag, unit in (("u", "ubody", "FT/SEC"), ("v", "vbody", "FT/SEC"), ("w", "wbody", "FT/SEC"),
-                           ("latitude", "latitude", "RAD"), ("longitude", "longitude", "RAD"),
-                           ("altitude", "altitude", "FT"), ("phi", "phi", "RAD"),
-                           ("theta", "theta", "RAD"), ("psi", "psi", "RAD")):
-        if key in ic:
-            q = ic[key]
-            comment(root, f"{key} = {number_text(q.value)} {q.unit}: {q.source}")
-            value = q.value / M_PER_FT if unit.startswith("FT") else q.value
-            attributes = {"unit": unit, "type": "geodetic"} if key == "latitude" else {"unit": unit}
-            sub(root, tag, value + 0.0, **attributes)
-    return root
-
+    values = {k: q.value for k, q in ic.items() if k != "elevator"}
+    comments = [d.initial_condition.note] if d.initial_condition.note else []
+    return initial_condition_xml(SCRIPT_START_IC, values, comments,
+                                 {k: q.source for k, q in ic.items()})

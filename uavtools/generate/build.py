@@ -2,32 +2,16 @@
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Optional, Union
 
 from ..describe import AircraftDescription, builtin_descriptions
 from ..files import write_atomic
+from ..layout import default_root
 from .aircraft import aircraft_files
-from .planet import planet_files
 
-__all__ = ["build", "generate_tree", "BuildReport", "write_atomic", "default_root"]
-
-
-def default_root() -> Path:
-    """The JSBSim root uavtools reads and writes by default.
-
-    ``$UAVTOOLS_ROOT`` if set; otherwise the project's committed ``aircraft_xml/`` when uavtools runs
-    from its source tree (a checkout or an editable install); otherwise ``./aircraft_xml``.
-    """
-    env = os.environ.get("UAVTOOLS_ROOT")
-    if env:
-        return Path(env)
-    checkout = Path(__file__).resolve().parents[2]
-    if (checkout / "pyproject.toml").is_file() and (checkout / "aircraft_xml").is_dir():
-        return checkout / "aircraft_xml"
-    return Path.cwd() / "aircraft_xml"
+__all__ = ["build", "generate_tree", "BuildReport"]
 
 
 @dataclass(frozen=True)
@@ -44,7 +28,7 @@ def generate_tree(descriptions: Optional[Iterable[AircraftDescription]] = None) 
     """Every generated file, keyed by its path relative to the JSBSim root."""
     if descriptions is None:
         descriptions = builtin_descriptions()
-    tree = dict(planet_files())
+    tree = {}
     for d in descriptions:
         tree.update(aircraft_files(d))
     return dict(sorted(tree.items()))
@@ -57,7 +41,7 @@ def build(out: Union[str, Path, None] = None,
     Parameters
     ----------
     out : str or pathlib.Path, optional
-        The JSBSim root to write (``aircraft/<name>/...``, ``planets/...``). Default: the project's
+        The JSBSim root to write (``aircraft/<name>/...``). Default: the project's
         ``aircraft_xml/``.
     descriptions : iterable of AircraftDescription, optional
         Default: every built-in aircraft and variant.

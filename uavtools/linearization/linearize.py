@@ -5,16 +5,13 @@ from __future__ import annotations
 import time
 from typing import Optional, Sequence
 
+from ..errors import InputError
 from ..fdm.plant import Plant
 from ..trimming.result import TrimResult
-from ..trimming.solver import _plant
 from .jacobian import DEFAULT_RELATIVE_STEP, jacobians
 from .models import LinearModels
 
-__all__ = ["linearize", "UMN_INPUTS"]
-
-#: the UMN linearization inputs, combined aileron last (the combined flap is not one of them)
-UMN_INPUTS = ("throttle", "elevator", "rudder", "l_aileron", "r_aileron", "l_flap", "r_flap", "aileron")
+__all__ = ["linearize"]
 
 
 def linearize(trim: TrimResult, *, relative_step: float = DEFAULT_RELATIVE_STEP,
@@ -29,10 +26,12 @@ def linearize(trim: TrimResult, *, relative_step: float = DEFAULT_RELATIVE_STEP,
         Finite-difference step relative to each variable's scale (see
         :mod:`uavtools.linearization.jacobian`).
     plant : Plant, optional
-        The plant to differentiate; default the one the trim ran on (or a fresh one).
+        The plant to differentiate; default the one the trim ran on (or one opened from the trim's
+        ``plant_spec``, for a result from another process).
     inputs : sequence of str, optional
-        Inputs of the full model, in order; default the UMN eight (``throttle elevator rudder
-        l_aileron r_aileron l_flap r_flap aileron``) that the aircraft has.
+        Inputs of the full model, in order; default the aircraft's inputs with ``linear_model``
+        set in its registry (UMN: ``throttle elevator rudder l_aileron r_aileron l_flap r_flap
+        aileron``).
 
     Returns
     -------
@@ -41,21 +40,24 @@ def linearize(trim: TrimResult, *, relative_step: float = DEFAULT_RELATIVE_STEP,
         h phi theta psi p q r gamma ax ay az``) and the truncated ``longitudinal``,
         ``short_period`` and ``lateral`` models, with transfer functions and mode tables.
     """
+    if not isinstance(trim, TrimResult):
+        raise InputError(f"trim: must be a TrimResult (from uavtools.trim), not {type(trim).__name__}")
     if not (isinstance(relative_step, float) and 0.0 < relative_step < 0.1):
-        raise ValueError(f"relative_step: must be a float in (0, 0.1), not {relative_step!r}")
+        raise InputError(f"relative_step: must be a float in (0, 0.1), not {relative_step!r}")
     if not trim.converged:
-        raise ValueError("trim: the operating point did not converge; linearize a converged trim")
-    plant = plant or trim.plant or _plant(trim.aircraft, None, trim.planet)
+        raise InputError("trim: the operating point did not converge; linearize a converged trim")
+    plant = plant or trim.open_plant()
     if tuple(plant.state_names) != tuple(trim.state_names):
-        raise ValueError("plant: its states differ from the trim's; use the plant the trim ran on")
-    chosen = list(inputs) if inputs is not None else [n for n in UMN_INPUTS if n in plant.input_names]
+        raise InputError("plant: its states differ from the trim's; use the plant the trim ran on")
+    chosen = list(inputs) if inputs is not None else list(plant.registry.linear_model_inputs())
     unknown = [n for n in chosen if n not in plant.input_names]
     if unknown:
-        raise ValueError(f"inputs: {', '.join(unknown)} not inputs of {trim.aircraft} "
+        raise InputError(f"inputs: {', '.join(unknown)} not inputs of {trim.aircraft} "
                          f"({', '.join(plant.input_names)})")
     started = time.perf_counter()
     A, B, C, D = jacobians(plant, trim.x, trim.u, relative_step, input_names=chosen)
     elapsed = time.perf_counter() - started
     return LinearModels.from_full(trim, A, B, C, D, plant.state_names, chosen, plant.output_names,
                                   relative_step=relative_step, wall_time_s=elapsed,
-                                  input_units={k: c.unit for k, c in plant.inputs.items()})
+                                  input_units={k: c.unit for k, c in plant.inputs.items()},
+                                  registry=plant.registry)

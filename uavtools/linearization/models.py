@@ -4,13 +4,15 @@ The reduced models are cut out of the full one by plain truncation, as UMN ``lin
 (``modred`` 'Truncate': the other states are dropped, not residualised):
 
 =================  ==================================  ==================  ==========================
-model              states                              inputs              outputs
+model              states                              inputs (roles)      outputs
 =================  ==================================  ==================  ==========================
-``longitudinal``   u w q theta Ze engine_speed         elevator throttle   V_s alpha q theta h ax az
-``short_period``   q w                                 elevator            alpha q az
-``lateral``        v p r phi psi                       aileron rudder      beta p r phi psi
+``longitudinal``   u w q theta Ze engine_speed         pitch thrust        V_s alpha q theta h ax az
+``short_period``   q w                                 pitch               alpha q az
+``lateral``        v p r phi psi                       roll yaw            beta p r phi psi
 =================  ==================================  ==================  ==========================
 
+The inputs are the aircraft's inputs of those roles (its registry; UMN: elevator, throttle, aileron,
+rudder), those it has; a model exists if the aircraft has the input of its first role.
 (``engine_speed`` only where the aircraft has one as a state.)
 """
 
@@ -33,26 +35,19 @@ from .modes import Mode, format_modes, identify_modes
 __all__ = ["LinearModels", "REDUCED_MODELS", "TRANSFER_FUNCTIONS", "MAT_NAMES"]
 
 REDUCED_MODELS = {
-    "longitudinal": (("u", "w", "q", "theta", "Ze", "engine_speed"), ("elevator", "throttle"),
+    "longitudinal": (("u", "w", "q", "theta", "Ze", "engine_speed"), ("pitch", "thrust"),
                      ("V_s", "alpha", "q", "theta", "h", "ax", "az")),
-    "short_period": (("q", "w"), ("elevator",), ("alpha", "q", "az")),
-    "lateral": (("v", "p", "r", "phi", "psi"), ("aileron", "rudder"), ("beta", "p", "r", "phi", "psi")),
+    "short_period": (("q", "w"), ("pitch",), ("alpha", "q", "az")),
+    "lateral": (("v", "p", "r", "phi", "psi"), ("roll", "yaw"), ("beta", "p", "r", "phi", "psi")),
 }
-#: transfer functions users ask for first: key -> (model, output, input)
-TRANSFER_FUNCTIONS = {
-    "theta/elevator": ("longitudinal", "theta", "elevator"),
-    "q/elevator": ("longitudinal", "q", "elevator"),
-    "alpha/elevator": ("longitudinal", "alpha", "elevator"),
-    "h/elevator": ("longitudinal", "h", "elevator"),
-    "az/elevator": ("longitudinal", "az", "elevator"),
-    "V_s/throttle": ("longitudinal", "V_s", "throttle"),
-    "phi/aileron": ("lateral", "phi", "aileron"),
-    "p/aileron": ("lateral", "p", "aileron"),
-    "beta/aileron": ("lateral", "beta", "aileron"),
-    "beta/rudder": ("lateral", "beta", "rudder"),
-    "r/rudder": ("lateral", "r", "rudder"),
-    "psi/rudder": ("lateral", "psi", "rudder"),
-}
+#: transfer functions users ask for first: (model, output, input role); keyed "output/input name"
+TRANSFER_FUNCTIONS = (
+    ("longitudinal", "theta", "pitch"), ("longitudinal", "q", "pitch"),
+    ("longitudinal", "alpha", "pitch"), ("longitudinal", "h", "pitch"), ("longitudinal", "az", "pitch"),
+    ("longitudinal", "V_s", "thrust"), ("lateral", "phi", "roll"), ("lateral", "p", "roll"),
+    ("lateral", "beta", "roll"), ("lateral", "beta", "yaw"), ("lateral", "r", "yaw"),
+    ("lateral", "psi", "yaw"),
+)
 #: names of the models in the UMN MATLAB workspace
 MAT_NAMES = {"full": "linmodel", "longitudinal": "longmod", "short_period": "spmod", "lateral": "latmod"}
 
@@ -69,6 +64,9 @@ class LinearModels:
         The models (``lateral``/``longitudinal`` absent, None, if the aircraft lacks their inputs).
     units : dict
         Unit of every state, input and output name.
+    roles : dict
+        Role -> input name of the aircraft (its registry), for the reduced models and transfer
+        functions.
     relative_step : float
         The finite-difference step used.
     wall_time_s : float
@@ -83,20 +81,26 @@ class LinearModels:
     units: dict
     relative_step: float
     wall_time_s: float = 0.0
+    roles: dict = field(default_factory=dict)
     _modes: Optional[list] = field(default=None, repr=False)
 
     # ---------------------------------------------------------------------------------------------
     @classmethod
     def from_full(cls, trim, A, B, C, D, state_names, input_names, output_names, *,
                   relative_step: float, wall_time_s: float = 0.0,
-                  input_units: Optional[Mapping[str, str]] = None) -> "LinearModels":
+                  input_units: Optional[Mapping[str, str]] = None, registry=None) -> "LinearModels":
         full = control.ss(A, B, C, D, states=list(state_names), inputs=list(input_names),
                           outputs=list(output_names), name="full")
-        reduced = {name: _truncate(full, name, *spec) for name, spec in REDUCED_MODELS.items()}
+        roles = {spec.role: spec.name for spec in (registry or ()) if spec.role}
+        reduced = {}
+        for name, (states, model_roles, outputs) in REDUCED_MODELS.items():
+            chosen = [roles[r] for r in model_roles if r in roles and roles[r] in input_names]
+            present = model_roles[0] in roles and roles[model_roles[0]] in input_names
+            reduced[name] = _truncate(full, name, states, chosen, outputs) if present else None
         units = {n: UNITS.get(n, "") for n in list(state_names) + list(output_names)}
         units.update({n: (input_units or {}).get(n, UNITS.get(n, "")) for n in input_names})
         return cls(trim, full, reduced["longitudinal"], reduced["short_period"], reduced["lateral"],
-                   units, relative_step, wall_time_s)
+                   units, relative_step, wall_time_s, roles)
 
     @property
     def models(self) -> dict:
@@ -117,10 +121,12 @@ class LinearModels:
     def transfer_functions(self) -> dict[str, control.TransferFunction]:
         """The usual SISO transfer functions from the reduced models, keyed ``"output/input"``."""
         out = {}
-        for key, (model_name, output, input_) in TRANSFER_FUNCTIONS.items():
+        for model_name, output, role in TRANSFER_FUNCTIONS:
             model = self.models.get(model_name)
+            input_ = self.roles.get(role)
             if model is None or input_ not in _names(model, "input"):
                 continue
+            key = f"{output}/{input_}"
             siso = model[_names(model, "output").index(output), _names(model, "input").index(input_)]
             tf = control.ss2tf(siso)
             tf.name = key

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Union
 
 from ..files import write_atomic
+from ..trimming.solver import plant_for
 from .runner import signal_catalog
 
 __all__ = ["icd_rows", "write_icd"]
@@ -17,10 +18,22 @@ _GROUPS = (("sensor_", "sensors"), ("cmd_", "inputs"), ("gust_", "environment"),
            ("wind_", "environment"), ("mag_", "environment"), ("_pos", "surfaces"))
 
 
-def icd_rows() -> list[dict]:
-    """One row per logged signal: index, name, group, unit, description."""
+def icd_rows(aircraft="UltraStick25e", root=None) -> list[dict]:
+    """One row per signal a run of ``aircraft`` logs: index, name, group, unit, description.
+
+    Parameters
+    ----------
+    aircraft : str or Plant
+        The aircraft (its inputs and surfaces decide some of the signals).
+    root : str or pathlib.Path, optional
+        JSBSim root.
+
+    Returns
+    -------
+    list of dict
+    """
     rows = []
-    for i, channel in enumerate(signal_catalog()):
+    for i, channel in enumerate(signal_catalog(plant_for(aircraft, root))):
         group = "state and air data"
         for marker, name in _GROUPS:
             if marker in channel.name:
@@ -31,13 +44,17 @@ def icd_rows() -> list[dict]:
     return rows
 
 
-def write_icd(folder: Union[str, Path]) -> list[Path]:
+def write_icd(folder: Union[str, Path], aircraft="UltraStick25e", root=None) -> list[Path]:
     """Write ``icd.csv`` and ``icd.xlsx`` into ``folder`` (atomically).
 
     Parameters
     ----------
     folder : str or pathlib.Path
         Output folder (created).
+    aircraft : str or Plant
+        The aircraft.
+    root : str or pathlib.Path, optional
+        JSBSim root.
 
     Returns
     -------
@@ -46,7 +63,7 @@ def write_icd(folder: Union[str, Path]) -> list[Path]:
     from openpyxl import Workbook
     from openpyxl.styles import Font
     folder = Path(folder)
-    rows = icd_rows()
+    rows = icd_rows(aircraft, root)
     fields = ["index", "name", "group", "unit", "description"]
     text = io.StringIO()
     writer = csv.DictWriter(text, fieldnames=fields, lineterminator="\n")

@@ -1,95 +1,52 @@
-"""``simulate``: a nonlinear JSBSim run from a trim with inputs, environment, actuators and sensors.
+"""``simulate``: a nonlinear JSBSim run from a trim with inputs, environment, actuators, sensors and,
+optionally, a controller in the loop.
 
-Frame loop (``frame_rate``, default 50 Hz = the UMN 0.02 s; JSBSim integrates ``jsbsim_rate`` /
-``frame_rate`` steps per frame):
+The per-frame loop (``frame_rate``, default 50 Hz = the UMN 0.02 s; JSBSim integrates ``jsbsim_rate``
+/ ``frame_rate`` steps per frame) runs these stages, in order (:mod:`uavtools.simulation.stages`):
 
-1. log the state at the frame start;
-2. the body-axis gust + turbulence velocity and the turbulence rates of the *previous* frame (the UMN
-   one-step Memory) go to JSBSim: the velocity as an NED gust ``-R_b->n g`` (JSBSim subtracts wind,
-   UMN adds the body gust), the rates through the aircraft's ``atmosphere/external/*-turb-rad_sec``;
-3. the inputs (trim + signals) pass the servos (exact solution of the UMN servo at every JSBSim step)
-   to the direct surface inputs; the combined aileron and flap are spread onto the individual
-   surfaces first (l = -a, r = +a);
-4. JSBSim steps; NaN, airspeed <= 0 or height above ground < 0 stop the run (the log is kept).
+1. environment: the gust and turbulence of the previous frame go to JSBSim (the UMN Memory block);
+2. controller: trim + open-loop signal + the controller's perturbation (:mod:`.controller`), which
+   sees the sensors of this frame and the frames before it through the sensor delay;
+3. servos and JSBSim steps: the UMN servo solved exactly at every JSBSim step drives each surface;
+4. frame read, with a stop on NaN in the state, airspeed <= 0 or height below ground (the log is
+   kept);
+5. sensors (every frame when a controller reads them; otherwise once for the whole run, with the
+   same numbers);
+6. log.
 
 The steady wind is JSBSim's own NED wind; the run starts with the ground velocity of the trimmed air
-velocity plus the wind, so the air-relative motion is the trim's.
-
-Default JSBSim rate 100 Hz with Adams-Bashforth 2 integrators (``uavtools.fdm.session``: two steps
-per UMN frame; within 2.2 % of a 4 kHz solution on a doublet, stable for the fastest mode, roll
-subsidence at |lambda| dt = 0.16). The run sets the integrators to ``DEFAULT_INTEGRATORS``.
+velocity plus the wind, so the air-relative motion is the trim's. Default JSBSim rate 100 Hz with
+Adams-Bashforth 2 integrators (``uavtools.fdm.session``; within 2.2 % of a 4 kHz solution on a
+doublet, stable for the fastest mode, roll subsidence at |lambda| dt = 0.16).
 """
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass
-from typing import Optional, Union
+from typing import Mapping, Optional, Union
 
 import numpy as np
 
-from ..actuators import ServoBank, servo_step
-from ..describe import load_builtin
-from ..describe.loader import builtin_descriptions_names
-from ..environment import DrydenTurbulence, Environment
-from ..fdm import properties as P
-from ..fdm.session import DEFAULT_DT_S, DEFAULT_INTEGRATORS
-from ..fdm.units import KGM3_PER_SLUGFT3, M_PER_FT, N_PER_LBF, PA_PER_PSF
-from ..sensors import CHANNEL_UNITS, SensorSuite
+from ..actuators import ServoBank
+from ..environment import Environment
+from ..errors import InputError
+from ..fdm.frame import AirWriter, FrameReader
+from ..fdm.session import DEFAULT_DT_S
+from ..sensors import CHANNEL_UNITS, CHANNELS, SensorSuite, body_to_ned, sensor_truth
 from ..trimming.result import TrimResult
-from ..trimming.solver import _plant, trim_plant
+from ..trimming.solver import plant_for, trim_plant
+from .controller import (DEFAULT_SENSOR_DELAY_FRAMES, ControllerConfig, ControllerError)
 from .log import SimulationLog
 from .signals import Signal, sample
+from .stages import ActuatorStage, AirStage, CommandStage, SensorDelay
 
 __all__ = ["simulate", "SimulationError", "signal_catalog", "DEFAULT_JSBSIM_RATE_HZ",
            "DEFAULT_FRAME_RATE_HZ"]
 
 DEFAULT_JSBSIM_RATE_HZ = 1.0 / DEFAULT_DT_S
 DEFAULT_FRAME_RATE_HZ = 50.0
-_SURFACES = ("elevator", "rudder", "l_aileron", "r_aileron", "l_flap", "r_flap")
-_GUST_NED = ("atmosphere/gust-north-fps", "atmosphere/gust-east-fps", "atmosphere/gust-down-fps")
-_IC_WIND_SPEED, _IC_WIND_TO = "ic/vw-mag-fps", "ic/vw-dir-deg"
-
-#: what the runner reads from JSBSim each frame: log name, property, scale to SI, unit, description
-_READ = (
-    ("phi", "attitude/phi-rad", 1.0, "rad", "bank angle"),
-    ("theta", "attitude/theta-rad", 1.0, "rad", "pitch angle"),
-    ("psi", "attitude/psi-rad", 1.0, "rad", "heading"),
-    ("p", "velocities/p-rad_sec", 1.0, "rad/s", "body roll rate"),
-    ("q", "velocities/q-rad_sec", 1.0, "rad/s", "body pitch rate"),
-    ("r", "velocities/r-rad_sec", 1.0, "rad/s", "body yaw rate"),
-    ("u", "velocities/u-fps", M_PER_FT, "m/s", "body x velocity over ground"),
-    ("v", "velocities/v-fps", M_PER_FT, "m/s", "body y velocity over ground"),
-    ("w", "velocities/w-fps", M_PER_FT, "m/s", "body z velocity over ground"),
-    ("lat", "position/lat-geod-rad", 1.0, "rad", "geodetic latitude"),
-    ("lon", "position/long-gc-rad", 1.0, "rad", "longitude"),
-    ("h", "position/h-agl-ft", M_PER_FT, "m", "height above ground"),
-    ("engine_speed", "propulsion/engine/propeller-rpm", math.pi / 30, "rad/s", "propeller speed"),
-    ("V_s", "velocities/vt-fps", M_PER_FT, "m/s", "true airspeed"),
-    ("alpha", "aero/alpha-rad", 1.0, "rad", "angle of attack (air-relative)"),
-    ("beta", "aero/beta-rad", 1.0, "rad", "sideslip angle (air-relative)"),
-    ("gamma", "flight-path/gamma-rad", 1.0, "rad", "flight-path angle over ground"),
-    ("vn", "velocities/v-north-fps", M_PER_FT, "m/s", "north velocity over ground"),
-    ("ve", "velocities/v-east-fps", M_PER_FT, "m/s", "east velocity over ground"),
-    ("vd", "velocities/v-down-fps", M_PER_FT, "m/s", "down velocity over ground"),
-    ("fx_aero", "forces/fbx-aero-lbs", N_PER_LBF, "N", "aerodynamic x force"),
-    ("fy_aero", "forces/fby-aero-lbs", N_PER_LBF, "N", "aerodynamic y force"),
-    ("fz_aero", "forces/fbz-aero-lbs", N_PER_LBF, "N", "aerodynamic z force"),
-    ("fx_prop", "forces/fbx-prop-lbs", N_PER_LBF, "N", "propeller x force"),
-    ("fy_prop", "forces/fby-prop-lbs", N_PER_LBF, "N", "propeller y force"),
-    ("fz_prop", "forces/fbz-prop-lbs", N_PER_LBF, "N", "propeller z force"),
-    ("qbar", "aero/qbar-psf", PA_PER_PSF, "Pa", "dynamic pressure"),
-    ("p_static", "atmosphere/P-psf", PA_PER_PSF, "Pa", "static pressure"),
-    ("rho", "atmosphere/rho-slugs_ft3", KGM3_PER_SLUGFT3, "kg/m^3", "air density"),
-    ("elevator_pos", "fcs/elevator-pos-rad", 1.0, "rad", "elevator position (+TED)"),
-    ("rudder_pos", "fcs/rudder-pos-rad", 1.0, "rad", "rudder position (+TEL)"),
-    ("l_aileron_pos", "fcs/left-aileron-pos-rad", 1.0, "rad", "left aileron position (+TED)"),
-    ("r_aileron_pos", "fcs/right-aileron-pos-rad", 1.0, "rad", "right aileron position (+TED)"),
-    ("l_flap_pos", "fcs/left-flap-pos-rad", 1.0, "rad", "left flap position (+TED)"),
-    ("r_flap_pos", "fcs/right-flap-pos-rad", 1.0, "rad", "right flap position (+TED)"),
-    ("throttle_pos", "fcs/motor-throttle-norm", 1.0, "1", "throttle after saturation"),
-)
+#: signals derived from the frame reads (not read from JSBSim)
 _DERIVED = (
     ("Xe", "m", "north position from the trim origin (the planet's radii there)"),
     ("Ye", "m", "east position from the start"),
@@ -108,9 +65,11 @@ _DERIVED = (
     ("mag_n", "nT", "magnetic field north"), ("mag_e", "nT", "magnetic field east"),
     ("mag_d", "nT", "magnetic field down"),
 )
+_FORCES = ("fx_aero", "fy_aero", "fz_aero", "fx_prop", "fy_prop", "fz_prop")
+_APPLIED = ("gust_u", "gust_v", "gust_w", "turb_p", "turb_q", "turb_r")
 
 
-class SimulationError(ValueError):
+class SimulationError(InputError):
     """Bad simulation settings (the field and what is allowed are in the message)."""
 
 
@@ -121,29 +80,36 @@ class _Channel:
     description: str
 
 
-def signal_catalog(input_names=("throttle", "elevator", "rudder", "l_aileron", "r_aileron", "l_flap",
-                                "r_flap", "aileron", "flap"), sensors: bool = True) -> list[_Channel]:
-    """Every signal a run logs, with unit and description (the ICD)."""
+def signal_catalog(plant, sensors: bool = True) -> list[_Channel]:
+    """Every signal a run of ``plant``'s aircraft logs, with unit and description (the ICD).
+
+    Parameters
+    ----------
+    plant : Plant
+        The aircraft.
+    sensors : bool
+        Include the sensor outputs.
+
+    Returns
+    -------
+    list
+        Channels with ``name``, ``unit`` and ``description``.
+    """
     out = [_Channel("time", "s", "frame time")]
-    out += [_Channel(n, u, d) for n, _, _, u, d in _READ]
+    out += [_Channel(s.name, s.unit, s.description) for s in FrameReader(plant).signals
+            if s.name not in _FORCES]
     out += [_Channel(n, u, d) for n, u, d in _DERIVED]
-    out += [_Channel(f"cmd_{n}", "1" if n == "throttle" else "rad", f"{n} command (trim + signal)")
-            for n in input_names]
+    out += [_Channel(f"cmd_{n}", c.unit, f"{n} command (trim + signal)") for n, c in plant.inputs.items()]
     if sensors:
         out += [_Channel(f"sensor_{n}", u, f"{n} sensor output") for n, u in CHANNEL_UNITS.items()]
     return out
 
 
 def _number(name, value, positive=True):
-    if not (isinstance(value, (int, float)) and math.isfinite(value)) or (positive and value <= 0):
+    if isinstance(value, bool) or not (isinstance(value, (int, float)) and math.isfinite(value)) \
+            or (positive and value <= 0):
         raise SimulationError(f"{name}: must be a finite number{' > 0' if positive else ''}, not {value!r}")
     return float(value)
-
-
-@functools.lru_cache(maxsize=16)
-def _description_of(aircraft: str):
-    """The built-in description of ``aircraft`` (its sensors and servos), or None."""
-    return load_builtin(aircraft) if aircraft in builtin_descriptions_names() else None
 
 
 def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = None,
@@ -151,7 +117,9 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
              sensors: Union[SensorSuite, str, None] = "default",
              actuators: Union[ServoBank, str, None] = "default", duration: float = 10.0,
              frame_rate: float = DEFAULT_FRAME_RATE_HZ, seed: int = 0,
-             jsbsim_rate: float = DEFAULT_JSBSIM_RATE_HZ, root=None, planet: str = "flat") -> SimulationLog:
+             jsbsim_rate: float = DEFAULT_JSBSIM_RATE_HZ, root=None, planet: str = "flat", *,
+             controller=None, sensor_delay_frames: int = DEFAULT_SENSOR_DELAY_FRAMES,
+             references: Optional[Mapping[str, float]] = None, plant=None) -> SimulationLog:
     """Fly the aircraft from a trim.
 
     Parameters
@@ -165,13 +133,13 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
     env : Environment, optional
         Wind, gust, turbulence, magnetic field (default: all off).
     sensors : SensorSuite, "default" or None
-        ``"default"``: the aircraft description's sensors; None: no sensor outputs.
+        ``"default"``: the aircraft's sensors (its interface); None: no sensor outputs.
     actuators : ServoBank, "default" or None
-        ``"default"``: the description's servos; None: surfaces follow the commands at once.
+        ``"default"``: the aircraft's servos; None: surfaces follow the commands at once.
     duration : float
         Simulated time, s.
     frame_rate : float
-        Frames per second (inputs, environment, sensors, log).
+        Frames per second (inputs, environment, controller, sensors, log).
     seed : int
         Seed of the run's one numpy Generator (turbulence, then sensor noise).
     jsbsim_rate : float
@@ -180,11 +148,20 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
         JSBSim root when no trim is given.
     planet : {"flat", "wgs84"}
         When no trim is given.
+    controller : Controller, optional
+        A flight-control law in the loop (:mod:`uavtools.simulation.controller`); its commands are
+        perturbations added to the trim and the open-loop ``inputs``.
+    sensor_delay_frames : int
+        Frames between a sensor output and the controller seeing it (UMN: 2).
+    references : mapping, optional
+        Reference commands handed to the controller every frame.
+    plant : Plant, optional
+        The plant to fly (default: the trim's, or one opened from its ``plant_spec``).
 
     Returns
     -------
     SimulationLog
-        ``status`` "diverged" with a ``message`` if the run stopped early.
+        ``status`` "diverged" (or "controller error") with a ``message`` if the run stopped early.
     """
     duration = _number("duration", duration)
     frame_rate = _number("frame_rate", frame_rate)
@@ -193,35 +170,66 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
     if steps < 1 or abs(steps * frame_rate - jsbsim_rate) > 1e-9 * jsbsim_rate:
         raise SimulationError(f"jsbsim_rate: must be a whole multiple of frame_rate ({frame_rate:g} Hz), "
                               f"not {jsbsim_rate:g} Hz")
-    if not isinstance(seed, (int, np.integer)) or seed < 0:
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise SimulationError(f"seed: must be an integer >= 0, not {seed!r}")
-    env = env or Environment()
+    env = env if env is not None else Environment()
     if not isinstance(env, Environment):
         raise SimulationError("env: must be a uavtools.environment.Environment")
+    if inputs is not None and not isinstance(inputs, Signal):
+        raise SimulationError(f"inputs: must be a Signal (Doublet, Step, ...), not {type(inputs).__name__}")
     if trim is None:
-        name = aircraft or "UltraStick25e"
-        trim = trim_plant(_plant(name, root, planet), {})
+        plant = plant or plant_for(aircraft or "UltraStick25e", root, planet)
+        trim = trim_plant(plant, {})
+    elif not isinstance(trim, TrimResult):
+        raise SimulationError(f"trim: must be a TrimResult, not {type(trim).__name__}")
     elif aircraft is not None and aircraft != trim.aircraft:
         raise SimulationError(f"aircraft: {aircraft!r} differs from the trim's {trim.aircraft!r}")
-    plant = trim.plant or _plant(trim.aircraft, root, planet)
-    description = _description_of(trim.aircraft) if plant.uavtools_aircraft else None
+    plant = plant or trim.open_plant()
+    interface = plant.interface
     if isinstance(sensors, str):
         if sensors != "default":
             raise SimulationError(f"sensors: 'default', None or a SensorSuite, not {sensors!r}")
-        sensors = SensorSuite.from_description(description) if description else None
+        sensors = SensorSuite.from_description(interface) if interface else None
     if isinstance(actuators, str):
         if actuators != "default":
             raise SimulationError(f"actuators: 'default', None or a ServoBank, not {actuators!r}")
-        actuators = ServoBank.from_description(description) if description else None
-    if actuators is not None and not plant.uavtools_aircraft:
-        raise SimulationError("actuators: servos need a uavtools aircraft (other aircraft have their "
-                              "own FCS); pass actuators=None")
-    return _Run(plant, trim, inputs, env, sensors, actuators, duration, frame_rate, steps,
-                int(seed)).fly()
+        actuators = ServoBank.from_description(interface) if interface else None
+    if actuators is not None and not plant.registry.surfaces:
+        raise SimulationError("actuators: servos need an aircraft with servo-driven surfaces (other "
+                              "aircraft have their own FCS); pass actuators=None")
+    if controller is not None:
+        if not (callable(getattr(controller, "reset", None)) and callable(getattr(controller, "step", None))):
+            raise SimulationError("controller: needs reset(config) and step(t, sensors, references) "
+                                  "methods (uavtools.simulation.controller)")
+        if sensors is None:
+            sensors = SensorSuite.from_description(interface) if interface else SensorSuite()
+        if isinstance(sensor_delay_frames, bool) or not isinstance(sensor_delay_frames, (int, np.integer)) \
+                or sensor_delay_frames < 0:
+            raise SimulationError(f"sensor_delay_frames: must be an integer >= 0, not {sensor_delay_frames!r}")
+    run = _Run(plant, trim, inputs, env, sensors, actuators, duration, frame_rate, steps, int(seed),
+               controller, int(sensor_delay_frames), references)
+    return run.fly()
+
+
+def _divergence(reader, row, t: float) -> str:
+    """Why the frame read ``row`` stops the run ("" if it does not): NaN in the state, airspeed
+    <= 0 or height below the ground."""
+    if math.isnan(sum(row[j] for j in reader.state_columns)):
+        return f"stopped at t = {t:.3f} s: NaN in the state"
+    V = row[reader.index["V_s"]] * reader.scale("V_s")
+    if not V > 0.0:
+        return f"stopped at t = {t:.3f} s: airspeed {V:.3g} m/s <= 0"
+    h = row[reader.index["h"]] * reader.scale("h")
+    if not h >= 0.0:
+        return f"stopped at t = {t:.3f} s: height above ground {h:.3g} m < 0 (ground contact)"
+    return ""
 
 
 class _Run:
-    def __init__(self, plant, trim, inputs, env, sensors, actuators, duration, frame_rate, steps, seed):
+    """One run: sets up the stages, flies the frames, assembles the log."""
+
+    def __init__(self, plant, trim, inputs, env, sensors, actuators, duration, frame_rate, steps,
+                 seed, controller, delay, references):
         self.plant, self.trim, self.env = plant, trim, env
         self.sensors, self.actuators = sensors, actuators
         self.frame_rate, self.steps = frame_rate, steps
@@ -231,214 +239,108 @@ class _Run:
         self.seed = seed
         self.input_names = list(plant.input_names)
         self.commands = trim.u[None, :] + sample(inputs, self.times, self.input_names)
-
-    def _nodes(self, names):
-        pm = self.plant.fdm.get_property_manager()
-        return [pm.get_node(n, True) for n in names]
+        self.controller, self.delay, self.references = controller, delay, references
+        self.field_ned = tuple(env.magnetic_field.ned_nT)
+        self.air_writer = AirWriter(plant)
 
     def fly(self) -> SimulationLog:
+        plant = self.plant
+        plant.session.activate()
         try:
             return self._fly()
         finally:
-            self._quiet_air()
+            self.air_writer.still_air()
+
+    # --- set-up --------------------------------------------------------------------------------------
+    def _start(self) -> None:
+        """The trimmed air velocity plus the steady wind, in still gusts; run_ic twice, so that the
+        integrators' derivative history holds this state's derivatives."""
+        plant, trim = self.plant, self.trim
+        self.wind_ned = self.env.wind.ned_mps() if self.env.wind else np.zeros(3)
+        x0 = trim.x.copy()
+        R = np.array(body_to_ned(*x0[:3]))
+        x0[6:9] = x0[6:9] + R.T @ self.wind_ned
+        self.air_writer.calm()
+        self.air_writer.set_steady_wind(self.wind_ned)
+        plant.apply(x0, trim.u)
+        plant.apply(x0, trim.u)
+        plant.set_integration(1.0 / (self.frame_rate * self.steps))
 
     def _fly(self) -> SimulationLog:
-        plant, fdm, trim = self.plant, self.plant.fdm, self.trim
-        dt_frame = 1.0 / self.frame_rate
-        dt = dt_frame / self.steps
-        # --- initial state: the trimmed air velocity plus the steady wind -----------------------
-        wind_ned = self.env.wind.ned_mps() if self.env.wind else np.zeros(3)
-        x0 = trim.x.copy()
-        R = _body_to_ned(*x0[:3])
-        x0[6:9] = x0[6:9] + R.T @ wind_ned
-        uavtools = plant.uavtools_aircraft
-        for prop in _GUST_NED:
-            fdm[prop] = 0.0
-        if uavtools:
-            for prop in P.TURBULENCE_RATE_RAD_S.values():
-                fdm[prop] = 0.0
-        # the steady wind through JSBSim's IC (run_ic sets the atmosphere's wind from it; its
-        # direction is where the wind blows to). run_ic twice: the integrators' derivative history
-        # then holds this state's derivatives, not the last ones evaluated elsewhere
-        speed = float(np.hypot(wind_ned[0], wind_ned[1]))
-        fdm[_IC_WIND_SPEED] = speed / M_PER_FT
-        fdm[_IC_WIND_TO] = math.degrees(math.atan2(wind_ned[1], wind_ned[0])) if speed else 0.0
-        plant.apply(x0, trim.u)
-        plant.apply(x0, trim.u)
-        fdm.set_dt(dt)
-        for name, value in DEFAULT_INTEGRATORS.items():
-            fdm[name] = value
-        # --- turbulence series (frozen at the trim condition), one Generator -------------------
-        turbulence = None
-        if self.env.turbulence is not None:
-            if not uavtools:
-                raise SimulationError("env.turbulence: needs a uavtools aircraft (turbulence-rate inputs)")
-            span = fdm[P.SPAN_FT] * M_PER_FT
-            dryden = DrydenTurbulence(self.env.turbulence.wind20_mps, trim.state["V_s"],
-                                      trim.state["h"], span, dt_frame)
-            turbulence = dryden.series(self.frames, self.rng)
-            c, s = math.cos(self.env.turbulence.direction_rad), math.sin(self.env.turbulence.direction_rad)
-            self.turb_ned = np.column_stack([c * turbulence["u"] - s * turbulence["v"],
-                                             s * turbulence["u"] + c * turbulence["v"],
-                                             turbulence["w"]]).tolist()
-            turb_rates = np.column_stack([turbulence["p"], turbulence["q"], turbulence["r"]]).tolist()
-        gust = self.env.gust
-        # --- property handles ----------------------------------------------------------------
-        read_names = [prop for _, prop, _, _, _ in _READ]
-        pm = fdm.get_property_manager()
-        present = [pm.hasNode(prop) for prop in read_names]
-        getters = [node.get_double_value if ok else (lambda: math.nan)
-                   for node, ok in zip(self._nodes([n if ok else "uavtools/none" for n, ok in
-                                                    zip(read_names, present)]), present)]
-        gust_setters = [n.set_double_value for n in self._nodes(
-            ("atmosphere/gust-north-fps", "atmosphere/gust-east-fps", "atmosphere/gust-down-fps"))]
-        turb_setters = [n.set_double_value for n in self._nodes(P.TURBULENCE_RATE_RAD_S.values())] \
-            if uavtools else []
-        if uavtools:
-            direct = {name: pm.get_node(P.DIRECT_INPUT_RAD[name]).set_double_value for name in _SURFACES
-                      if pm.hasNode(P.DIRECT_INPUT_RAD[name])}
-            for name in ("aileron", "flap"):
-                if pm.hasNode(P.DIRECT_INPUT_RAD[name]):
-                    fdm[P.DIRECT_INPUT_RAD[name]] = 0.0
-            throttle_set = [pm.get_node(p).set_double_value for p in plant.inputs["throttle"].properties] \
-                if "throttle" in plant.inputs else []
-        else:
-            normal = [(i, [pm.get_node(p).set_double_value for p in plant.inputs[n].properties])
-                      for i, n in enumerate(self.input_names)]
-        index = {n: i for i, n in enumerate(self.input_names)}
-        if uavtools:
-            surfaces = [n for n in _SURFACES if n in direct]
-            setters = [direct[n] for n in surfaces]
-            targets = self._surface_commands(index, surfaces)          # frames x surfaces
-            throttle = np.clip(self.commands[:, index["throttle"]], 0.0, 1.0) if "throttle" in index \
-                else None
-            servos = ([self.actuators.servos[n] for n in surfaces] if self.actuators is not None else None)
-            servo_args = ([(sv.omega_rad_s, sv.rate_limit_rad_s, sv.position_min_rad, sv.position_max_rad)
-                           for sv in servos] if servos else None)
-            if servos:
-                self.actuators.start(dict(zip(surfaces, targets[0])))
-                y = [self.actuators.positions[n] for n in surfaces]
-            else:
-                y = list(targets[0])
-            for setter, value in zip(setters, y):
-                setter(value)
-        rows = []                                      # one list of _READ values per frame
-        applied_rows = []
-        applied = np.zeros((self.frames, 6))           # gust u v w, turbulence p q r
-        status, message = "completed", ""
-        offset = (0.0,) * 6                            # the previous frame's values (UMN Memory)
-        in_effect = offset                             # what JSBSim's air data currently include
-        distance, frames_done = -1.0, 0
-        i_V, i_h = 13, 11
-        windy = gust is not None or turbulence is not None
-        cos, sin = math.cos, math.sin
-        for k in range(self.frames):
-            row = [g() for g in getters]
-            rows.append(row)
-            frames_done = k + 1
-            V = row[i_V] * M_PER_FT
-            h = row[i_h] * M_PER_FT
-            if not (V > 0.0) or not (h >= 0.0) or math.isnan(sum(row[:13])):
-                status = "diverged"
-                message = (f"stopped at t = {self.times[k]:.3f} s: " +
-                           ("NaN in the state" if math.isnan(sum(row[:13])) else
-                            f"airspeed {V:.3g} m/s <= 0" if not V > 0 else
-                            f"height above ground {h:.3g} m < 0 (ground contact)"))
-                break
-            if windy:
-                # log the gust the row's air data saw (written one frame ago), apply the previous
-                # frame's gust + turbulence (UMN Memory), then compute this frame's
-                applied_rows.append(in_effect)
-                in_effect = offset
-                cf, sf, ct, st, cp, sp = (cos(row[0]), sin(row[0]), cos(row[1]), sin(row[1]),
-                                          cos(row[2]), sin(row[2]))
-                r11, r12, r13 = ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp
-                r21, r22, r23 = ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp
-                r31, r32, r33 = -st, sf * ct, cf * ct
-                gu, gv, gw = offset[0], offset[1], offset[2]
-                gust_setters[0](-(r11 * gu + r12 * gv + r13 * gw) / M_PER_FT)
-                gust_setters[1](-(r21 * gu + r22 * gv + r23 * gw) / M_PER_FT)
-                gust_setters[2](-(r31 * gu + r32 * gv + r33 * gw) / M_PER_FT)
-                for setter, value in zip(turb_setters, offset[3:]):
-                    setter(value)
-                bu = bv = bw = 0.0
-                if gust is not None and self.times[k] >= gust.start_time_s:
-                    distance = max(distance, 0.0) + V * dt_frame
-                    bu, bv, bw = gust.body_mps(distance)
-                tp = tq = tr = 0.0
-                if turbulence is not None:
-                    n_, e_, d_ = self.turb_ned[k]
-                    bu += r11 * n_ + r21 * e_ + r31 * d_
-                    bv += r12 * n_ + r22 * e_ + r32 * d_
-                    bw += r13 * n_ + r23 * e_ + r33 * d_
-                    tp, tq, tr = turb_rates[k]
-                offset = (bu, bv, bw, tp, tq, tr)
-            if uavtools:
-                if throttle is not None:
-                    for setter in throttle_set:
-                        setter(throttle[k])
-                target = targets[k]
-                if servos:
-                    # JSBSim's run() first integrates with the forces of the previous run, then
-                    # evaluates the forces at the new state: the position written before a run
-                    # is the one at the end of that step, where those forces apply
-                    moving = [i for i in range(len(y)) if y[i] != target[i]]
-                    for _ in range(self.steps):
-                        for i in moving:
-                            omega, rate, low, high = servo_args[i]
-                            y[i] = servo_step(y[i], target[i], omega, rate, low, high, dt)
-                            setters[i](y[i])
-                        fdm.run()
-                else:
-                    for i in range(len(y)):
-                        if y[i] != target[i]:
-                            y[i] = target[i]
-                            setters[i](y[i])
-                    for _ in range(self.steps):
-                        fdm.run()
-            else:
-                for i, setters_i in normal:
-                    for setter in setters_i:
-                        setter(self.commands[k, i])
-                for _ in range(self.steps):
-                    fdm.run()
-        if servos if uavtools else False:
-            self.actuators.positions.update(zip(surfaces, y))
-        raw = np.array(rows, dtype=float).reshape(len(rows), len(_READ))
-        if applied_rows:
-            applied[:len(applied_rows)] = applied_rows
-        return self._log(raw, applied[:frames_done], wind_ned, status, message)
-
-    def _quiet_air(self) -> None:
-        """Leave the plant in still air (the trim and the linearization evaluate it)."""
-        fdm = self.plant.fdm
-        fdm[_IC_WIND_SPEED] = 0.0
-        for prop in _GUST_NED + ("atmosphere/wind-north-fps", "atmosphere/wind-east-fps",
-                                 "atmosphere/wind-down-fps"):
-            fdm[prop] = 0.0
-        if self.plant.uavtools_aircraft:
-            for prop in P.TURBULENCE_RATE_RAD_S.values():
-                fdm[prop] = 0.0
-
-    def _surface_commands(self, index, surfaces) -> list:
-        """Per frame, the command of each individual surface (combined aileron and flap spread)."""
-        c = self.commands
-        zero = np.zeros(len(c))
-
-        def col(n):
-            return c[:, index[n]] if n in index else zero
-        a, f = col("aileron"), col("flap")
-        arrays = {"elevator": col("elevator"), "rudder": col("rudder"),
-                  "l_aileron": col("l_aileron") - a, "r_aileron": col("r_aileron") + a,
-                  "l_flap": col("l_flap") + f, "r_flap": col("r_flap") + f}
-        return np.column_stack([arrays[n] for n in surfaces]).tolist()
-
-    def _log(self, raw, applied, wind_ned, status, message) -> SimulationLog:
-        signals, units, descriptions = {}, {"time": "s"}, {"time": "frame time"}
-        for j, (name, _, scale, unit, description) in enumerate(_READ):
-            signals[name] = raw[:, j] * scale
-            units[name], descriptions[name] = unit, description
         plant = self.plant
+        if self.env.turbulence is not None and not self.air_writer.has_turbulence_rates:
+            raise SimulationError("env.turbulence: needs a uavtools aircraft (turbulence-rate inputs)")
+        self._start()
+        dt_frame = 1.0 / self.frame_rate
+        air = AirStage(self.env, self.air_writer, self.trim, plant.span_m, self.frames, dt_frame,
+                       self.rng)
+        noise = self.sensors.draw_noise(self.frames, dt_frame, self.rng) if self.sensors else {}
+        reader = FrameReader(plant)
+        config = None
+        if self.controller is not None:
+            config = ControllerConfig(plant.aircraft, dt_frame, tuple(self.input_names), CHANNELS,
+                                      dict(self.trim.inputs), dict(self.trim.state), self.delay)
+        commands = CommandStage(plant, self.commands, self.controller, config, self.references)
+        actuator = ActuatorStage(plant, commands.surfaces, self.actuators, self.steps,
+                                 1.0 / (self.frame_rate * self.steps), commands.surface_targets[0])
+        rows = np.empty((self.frames, len(reader.signals)))
+        applied = np.zeros((self.frames, len(_APPLIED)))
+        attitude = [reader.index[n] for n in ("phi", "theta", "psi")]
+        i_V, s_V = reader.index["V_s"], reader.scale("V_s")
+        delay, seen_outputs = None, []
+        status, message, done = "completed", "", 0
+        row = reader.read()
+        for k in range(self.frames):
+            rows[k] = row                                  # log
+            done = k + 1
+            if air.windy:
+                applied[k] = air.in_effect                 # the gust this row's air data saw
+            seen = None
+            if self.controller is not None:               # sensors, through the delay line
+                measured = self._frame_sensors(reader, row, applied[k], noise, k)
+                seen_outputs.append(measured)
+                if delay is None:
+                    delay = SensorDelay(self.delay, self._frame_sensors(reader, row, applied[k], None, k))
+                seen = delay.push(measured)
+            stop = _divergence(reader, row, self.times[k])
+            if stop:
+                status, message = "diverged", stop
+                break
+            if air.windy:                                  # environment
+                air.step(k, self.times[k], *(row[i] for i in attitude), row[i_V] * s_V)
+            try:                                           # controller
+                targets, command_row = commands.frame(k, self.times[k], seen)
+            except ControllerError as exc:
+                status, message = "controller error", str(exc)
+                break
+            actuator.frame(targets, command_row)           # servos and JSBSim steps
+            row = reader.read()                            # frame read
+        actuator.finish()
+        measured = ({n: np.array([m[n] for m in seen_outputs]) for n in seen_outputs[0]}
+                    if seen_outputs else None)
+        return self._log(reader, rows[:done], applied[:done], noise, status, message, measured)
+
+    def _frame_sensors(self, reader, row, applied, noise, k) -> dict:
+        """The sensor outputs of one frame (``noise`` None: the true values)."""
+        s = {sig.name: row[j] * sig.scale for j, sig in enumerate(reader.signals)}
+        s.update(zip(_APPLIED, applied))
+        mass = self.plant.mass_kg
+        for axis in "xyz":
+            s[f"a{axis}"] = s[f"f{axis}_aero"] / mass + s[f"f{axis}_prop"] / mass
+        truth = sensor_truth(s, self.field_ned)
+        if noise is None:
+            return truth
+        return self.sensors.measure(truth, {n: (v[k] if isinstance(v, np.ndarray) else v)
+                                            for n, v in noise.items()})
+
+    # --- the log ---------------------------------------------------------------------------------------
+    def _log(self, reader, raw, applied, noise, status, message, measured=None) -> SimulationLog:
+        """The log; ``measured``: the sensor outputs the controller saw, frame by frame (else the
+        sensors are evaluated here for the whole run, with the same noise)."""
+        plant = self.plant
+        signals = reader.to_si(raw)
+        units = {"time": "s", **{s.name: s.unit for s in reader.signals}}
+        descriptions = {"time": "frame time", **{s.name: s.description for s in reader.signals}}
         north, east = plant.local_position(signals["lat"], signals["lon"], signals["h"])
         extra = {"Xe": north, "Ye": east, "Ze": -signals["h"]}
         mass = plant.mass_kg
@@ -446,16 +348,15 @@ class _Run:
             extra[f"a{axis}"] = signals.pop(f"f{axis}_aero") / mass + signals.pop(f"f{axis}_prop") / mass
         n = len(raw)
         for i, axis in enumerate("ned"):
-            extra[f"wind_{axis}"] = np.full(n, wind_ned[i])
-        for i, name in enumerate(("gust_u", "gust_v", "gust_w", "turb_p", "turb_q", "turb_r")):
+            extra[f"wind_{axis}"] = np.full(n, self.wind_ned[i])
+        for i, name in enumerate(_APPLIED):
             extra[name] = applied[:, i]
-        field_ned = np.array(self.env.magnetic_field.ned_nT)
         for i, axis in enumerate("ned"):
-            extra[f"mag_{axis}"] = np.full(n, field_ned[i])
+            extra[f"mag_{axis}"] = np.full(n, self.field_ned[i])
         for name, unit, description in _DERIVED:
             signals[name] = extra[name]
             units[name], descriptions[name] = unit, description
-        for name in ("fx_aero", "fy_aero", "fz_aero", "fx_prop", "fy_prop", "fz_prop"):
+        for name in _FORCES:
             units.pop(name, None)
             descriptions.pop(name, None)
         for i, name in enumerate(self.input_names):
@@ -463,42 +364,19 @@ class _Run:
             units[f"cmd_{name}"] = plant.inputs[name].unit
             descriptions[f"cmd_{name}"] = f"{name} command (trim + signal)"
         if self.sensors is not None:
-            truth = self._sensor_truth(signals, field_ned)
-            for name, values in self.sensors.measure(truth, 1.0 / self.frame_rate, self.rng).items():
+            if measured is not None:
+                outputs = measured
+            else:
+                truth = sensor_truth(signals, self.field_ned, np.cos, np.sin)
+                outputs = self.sensors.measure(truth, {k: (v[:n] if isinstance(v, np.ndarray) else v)
+                                                       for k, v in noise.items()})
+            for name, values in outputs.items():
                 signals[f"sensor_{name}"] = values
                 units[f"sensor_{name}"] = CHANNEL_UNITS[name]
                 descriptions[f"sensor_{name}"] = f"{name} sensor output"
         meta = {"aircraft": self.trim.aircraft, "seed": self.seed, "frame_rate_hz": self.frame_rate,
                 "jsbsim_rate_hz": self.frame_rate * self.steps, "environment": repr(self.env),
-                "actuators": self.actuators is not None, "sensors": self.sensors is not None}
+                "actuators": self.actuators is not None, "sensors": self.sensors is not None,
+                "controller": type(self.controller).__name__ if self.controller is not None else None}
         return SimulationLog(self.times[:n], signals, units, descriptions, status, message, meta)
 
-    @staticmethod
-    def _sensor_truth(s, field_ned) -> dict:
-        """True values of every sensor channel (see :mod:`uavtools.sensors`)."""
-        phi, theta, psi = s["phi"], s["theta"], s["psi"]
-        mag = np.einsum("kji,j->ki", _body_to_ned_many(phi, theta, psi), field_ned)
-        return {"p": s["p"] + s["turb_p"], "q": s["q"] + s["turb_q"], "r": s["r"] + s["turb_r"],
-                "ax": s["ax"], "ay": s["ay"], "az": s["az"],
-                "hx": mag[:, 0], "hy": mag[:, 1], "hz": mag[:, 2], "ias": s["V_s"], "h": s["h"],
-                "alpha": s["alpha"], "beta": s["beta"], "Pd": s["qbar"] / 1000.0,
-                "Ps": s["p_static"] / 1000.0, "lat": s["lat"], "lon": s["lon"], "alt": s["h"],
-                "vn": s["vn"], "ve": s["ve"], "vd": s["vd"]}
-
-
-def _body_to_ned(phi: float, theta: float, psi: float) -> np.ndarray:
-    cf, sf, ct, st, cp, sp = (math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta),
-                              math.cos(psi), math.sin(psi))
-    return np.array([[ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],
-                     [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
-                     [-st, sf * ct, cf * ct]])
-
-
-def _body_to_ned_many(phi, theta, psi) -> np.ndarray:
-    cf, sf, ct, st, cp, sp = (np.cos(phi), np.sin(phi), np.cos(theta), np.sin(theta), np.cos(psi),
-                              np.sin(psi))
-    R = np.empty((len(phi), 3, 3))
-    R[:, 0] = np.stack([ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp], axis=1)
-    R[:, 1] = np.stack([ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp], axis=1)
-    R[:, 2] = np.stack([-st, sf * ct, cf * ct], axis=1)
-    return R

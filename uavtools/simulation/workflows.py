@@ -12,10 +12,11 @@ from typing import Mapping, Optional, Sequence, Union
 import numpy as np
 
 from ..actuators import ServoBank
+from ..errors import InputError
 from ..plotting import pyplot, save_png
 from ..trimming import TrimError, trim
-from ..trimming.solver import _plant
-from .runner import DEFAULT_JSBSIM_RATE_HZ, _description_of, simulate
+from ..trimming.solver import plant_for
+from .runner import DEFAULT_JSBSIM_RATE_HZ, simulate
 from .signals import Doublet
 
 __all__ = ["doublet_response", "DoubletResponse", "airspeed_sweep", "SweepResult",
@@ -25,8 +26,8 @@ LONGITUDINAL_OUTPUTS = ("V_s", "alpha", "q", "theta", "h")
 LATERAL_OUTPUTS = ("beta", "p", "r", "phi", "psi")
 #: step of the linear responses (the servo output is resampled there, then held)
 _LINEAR_STEP_S = 5e-4
-_DECOUPLED = {"elevator": "longitudinal", "throttle": "longitudinal", "aileron": "lateral",
-              "rudder": "lateral"}
+#: the decoupled model of an input, by its role
+_DECOUPLED = {"pitch": "longitudinal", "thrust": "longitudinal", "roll": "lateral", "yaw": "lateral"}
 
 
 @dataclass
@@ -41,7 +42,9 @@ class DoubletResponse:
         The nonlinear run.
     time : numpy.ndarray
     responses : dict
-        ``{"nonlinear"|"full"|<decoupled model>: {output: perturbation array}}``.
+        ``{"nonlinear"|"full"|<decoupled model>: {output: perturbation array}}``; the nonlinear
+        perturbation is the response minus the trim's own steady motion (constant outputs, and the
+        heading and height moving at the trim's psidot and climb rate).
     errors : dict
         ``{model: {output: max |linear - nonlinear| / max |nonlinear|}}``.
     """
@@ -102,8 +105,9 @@ def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] 
         Aircraft name.
     target : mapping, optional
         Trim target (default straight and level at the initial speed).
-    surface : {"elevator", "throttle", "aileron", "rudder"}
-        Control that gets the doublet.
+    surface : str
+        The input that gets the doublet: one with a role (UMN: ``elevator``, ``throttle``,
+        ``aileron``, ``rudder``).
     amplitude : float
         Doublet amplitude, rad (throttle: 0..1 units).
     start, duration : float
@@ -125,22 +129,26 @@ def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] 
     import control
 
     from ..linearization import linearize
-    if surface not in _DECOUPLED:
-        raise ValueError(f"surface: {surface!r} is not one of {', '.join(_DECOUPLED)}")
-    result = trim(_plant(aircraft, root, planet), dict(target or {}))
+    plant = plant_for(aircraft, root, planet)
+    roles = {spec.name: spec.role for spec in plant.registry if spec.role in _DECOUPLED}
+    if surface not in roles:
+        raise InputError(f"surface: {surface!r} is not an input of {plant.aircraft} with a role; "
+                         f"choose one of {', '.join(roles) or '(none)'}")
+    for name, value in (("amplitude", amplitude), ("start", start), ("duration", duration),
+                        ("run_time", run_time)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            raise InputError(f"{name}: must be a finite number, not {value!r}")
+    result = trim(plant, dict(target or {}))
     models = linearize(result)
     signal = Doublet(surface, start, duration, amplitude)
-    description = _description_of(aircraft)
-    servos = ServoBank.from_description(description) if (actuators and description) else None
+    servos = ServoBank.from_description(plant.interface) if (actuators and plant.interface) else None
     log = simulate(trim=result, inputs=signal, duration=run_time, jsbsim_rate=jsbsim_rate,
                    sensors=None, actuators=servos)
     times = log.time
-    decoupled = _DECOUPLED[surface]
+    decoupled = _DECOUPLED[roles[surface]]
     outputs = LONGITUDINAL_OUTPUTS if decoupled == "longitudinal" else LATERAL_OUTPUTS
-    trim_values = {"V_s": result.state["V_s"], "alpha": result.state["alpha"], "q": 0.0,
-                   "theta": result.state["theta"], "h": result.state["h"], "beta": result.state["beta"],
-                   "p": 0.0, "r": 0.0, "phi": result.state["phi"], "psi": result.state["psi"]}
-    responses = {"nonlinear": {o: log[o] - trim_values[o] for o in outputs}}
+    steady = trim_motion(result, times)
+    responses = {"nonlinear": {o: log[o] - steady[o] for o in outputs}}
     # the linear models get the same servo output, as a continuous signal: the servos run on the
     # frame-held command at a fine step (_LINEAR_STEP_S), the models are discretised exactly there
     frame_rate = log.metadata["frame_rate_hz"]
@@ -148,8 +156,8 @@ def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] 
     dt = 1.0 / (frame_rate * fine_steps)
     fine = np.arange(len(times) * fine_steps) * dt
     command = signal.values(times)[surface]
-    deflection = _through_servos(servos, surface, result.inputs, command, fine_steps, dt)
-    if surface == "throttle":
+    deflection = _through_servos(servos, plant.registry, surface, result.inputs, command, fine_steps, dt)
+    if roles[surface] == "thrust":
         # the throttle reaches the propeller speed (integrated inside FGPropeller) one JSBSim step
         # after it is written (measured: the linear match improves from 7.8 % to 2.3 % of the peak)
         delay = int(round(fine_steps * frame_rate / jsbsim_rate))
@@ -172,25 +180,34 @@ def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] 
     return DoubletResponse(result, models, log, times, surface, outputs, responses, errors)
 
 
-def _through_servos(servos, surface, trim_inputs, command, steps, dt) -> np.ndarray:
-    """The perturbation deflection at every JSBSim step (one command per frame, held)."""
+def trim_motion(result, times) -> dict:
+    """The trim's own steady motion at ``times``: every output constant at its trim value, except
+    the heading and the height, which move at the trim's psidot and climb rate (a steady turn or
+    climb). Perturbations are taken from this, as the linear models describe them."""
+    t = np.asarray(times, dtype=float)
+    s, o, d = result.state, result.outputs, result.derivatives
+    steady = {name: np.full(len(t), value) for name, value in o.items()}
+    steady["psi"] = s["psi"] + d["psidot"] * t
+    steady["h"] = s["h"] - d["Zedot"] * t
+    return steady
+
+
+def _through_servos(servos, registry, name, trim_inputs, command, steps, dt) -> np.ndarray:
+    """The perturbation of input ``name`` the servos deliver at every JSBSim step (one command
+    per frame, held): the mean over the surfaces it drives of (position - trim) / gain."""
     held = np.repeat(command, steps)
-    if servos is None or surface == "throttle":
+    drives = {s: g for s, g in registry[name].drives.items() if s in registry.surfaces}
+    if servos is None or not drives:
         return held
-    if surface == "aileron":
-        names, signs = ("l_aileron", "r_aileron"), (-1.0, 1.0)
-    else:
-        names, signs = (surface,), (1.0,)
-    base = {"l_aileron": trim_inputs.get("l_aileron", 0.0) - trim_inputs.get("aileron", 0.0),
-            "r_aileron": trim_inputs.get("r_aileron", 0.0) + trim_inputs.get("aileron", 0.0)}
-    trims = {n: base.get(n, trim_inputs.get(n, 0.0)) for n in names}
-    bank = ServoBank({n: servos.servos[n] for n in names})
-    bank.start(trims)
+    trims = registry.surface_commands({n: trim_inputs.get(n, 0.0) for n in registry.names})
+    surfaces = list(drives)
+    bank = ServoBank({n: servos.servos[n] for n in surfaces})
+    bank.start({n: trims[n] for n in surfaces})
     out = np.empty(len(held))
     positions = dict(bank.positions)
     for k, value in enumerate(held):
-        out[k] = sum(s * (positions[n] - trims[n]) for n, s in zip(names, signs)) / len(names)
-        positions = dict(bank.advance({n: trims[n] + s * value for n, s in zip(names, signs)}, dt))
+        out[k] = sum((positions[n] - trims[n]) / drives[n] for n in surfaces) / len(surfaces)
+        positions = dict(bank.advance({n: trims[n] + drives[n] * value for n in surfaces}, dt))
     return out
 
 
@@ -202,14 +219,17 @@ class SweepResult:
     ----------
     speeds : list of float
     rows : list of dict
-        Per speed: ``V_s``, ``ok``, trim values (alpha theta throttle elevator aileron rudder
-        engine_speed) and ``modes`` {name: {"wn", "zeta"}} from the longitudinal and lateral models,
-        or ``error``.
+        Per speed: ``V_s``, ``ok``, trim values (alpha, theta, engine_speed and every input of the
+        aircraft) and ``modes`` {name: {"wn", "zeta"}} from the longitudinal and lateral models, or
+        ``error``.
+    roles : dict
+        Role -> input name (the thrust, pitch, roll and yaw inputs the plots show).
     """
 
     aircraft: str
     speeds: list
     rows: list
+    roles: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
         return {"aircraft": self.aircraft, "rows": self.rows}
@@ -232,10 +252,13 @@ class SweepResult:
         V = [r["V_s"] for r in ok]
         written = []
         fig, axes = plt.subplots(3, 2, figsize=(10, 8), sharex=True)
-        for ax, key in zip(axes.flat, ("alpha", "theta", "throttle", "elevator", "aileron", "rudder")):
-            scale = 1.0 if key == "throttle" else 180 / math.pi
+        keys = ["alpha", "theta"] + [self.roles[r] for r in ("thrust", "pitch", "roll", "yaw")
+                                     if r in self.roles]
+        thrust = self.roles.get("thrust")
+        for ax, key in zip(axes.flat, keys):
+            scale = 1.0 if key == thrust else 180 / math.pi
             ax.plot(V, [r[key] * scale for r in ok], "o-")
-            ax.set_ylabel(key + (" [1]" if key == "throttle" else " [deg]"))
+            ax.set_ylabel(key + (" [1]" if key == thrust else " [deg]"))
             ax.grid(True, lw=0.3)
         for ax in axes[-1]:
             ax.set_xlabel("V_s [m/s]")
@@ -287,8 +310,8 @@ def airspeed_sweep(aircraft: str = "UltraStick25e", speeds: Sequence[float] = ()
     from ..linearization import linearize
     speeds = [float(v) for v in speeds]
     if not speeds or not all(math.isfinite(v) and v > 0 for v in speeds):
-        raise ValueError("speeds: give one or more airspeeds > 0 m/s")
-    plant = _plant(aircraft, root, planet)
+        raise InputError("speeds: give one or more airspeeds > 0 m/s")
+    plant = plant_for(aircraft, root, planet)
     show = sys.stderr.isatty() if progress is None else progress
     rows = []
     previous = None
@@ -299,9 +322,7 @@ def airspeed_sweep(aircraft: str = "UltraStick25e", speeds: Sequence[float] = ()
             previous = result
             models = linearize(result)
             row.update(ok=True, alpha=result.state["alpha"], theta=result.state["theta"],
-                       engine_speed=result.state["engine_speed"],
-                       **{k: result.inputs.get(k, 0.0) for k in ("throttle", "elevator", "aileron",
-                                                                 "rudder")})
+                       engine_speed=result.state["engine_speed"], **dict(result.inputs))
             row["modes"] = {m.name: {"wn": m.wn, "zeta": m.zeta, "real": m.real, "imag": m.imag}
                             for m in models.modes() if m.model in ("longitudinal", "lateral")
                             and m.name not in ("altitude", "heading")}
@@ -314,4 +335,5 @@ def airspeed_sweep(aircraft: str = "UltraStick25e", speeds: Sequence[float] = ()
             sys.stderr.flush()
     if show:
         sys.stderr.write("\n")
-    return SweepResult(aircraft, speeds, rows)
+    roles = {spec.role: spec.name for spec in plant.registry if spec.role}
+    return SweepResult(plant.aircraft, speeds, rows, roles)

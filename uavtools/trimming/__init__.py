@@ -4,9 +4,9 @@ from .manoeuvres import (climb, climbing_turn, level_turn, pull_up, sideslip, sk
                          steady_roll, straight_and_level)
 from .result import TrimError, TrimResult
 from .solver import DEFAULT_TOLERANCE, trim, trim_plant
-from .target import INPUT_FIELDS, FLIGHT_FIELDS, TARGET_FIELDS, TrimTargetError, resolve_target
+from .target import FLIGHT_FIELDS, TrimTargetError, resolve_target, target_fields
 
 __all__ = ["trim", "trim_plant", "TrimResult", "TrimError", "TrimTargetError", "resolve_target",
-           "DEFAULT_TOLERANCE", "TARGET_FIELDS", "FLIGHT_FIELDS", "INPUT_FIELDS",
+           "DEFAULT_TOLERANCE", "FLIGHT_FIELDS", "target_fields",
            "straight_and_level", "climb", "level_turn", "climbing_turn", "sideslip", "pull_up",
            "steady_roll", "skidding_turn"]

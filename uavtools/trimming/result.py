@@ -9,41 +9,15 @@ from pathlib import Path
 from typing import Optional, Union
 
 import numpy as np
-from lxml import etree
 
-from ..fdm import properties as P
-from ..fdm.session import Session
-from ..fdm.units import M_PER_FT
+from ..describe.controls import ControlRegistry
+from ..errors import EXIT_NO_TRIM, UavtoolsError
 from ..files import write_atomic, write_text_atomic
 from ..state import DERIVATIVE_NAMES, UNITS
 
-__all__ = ["TrimResult", "TrimError", "LimitFinding", "initial_condition_of", "DEFAULT_INITIAL"]
+__all__ = ["TrimResult", "TrimError", "LimitFinding"]
 
-#: where a trim holds heading and height, and starts its speed, for an aircraft without a
-#: ``script_start`` initial condition (UMN setup: h = 100 m)
-DEFAULT_INITIAL = {"latitude": 0.0, "longitude": 0.0, "h": 100.0, "psi": 0.0, "V_s": 20.0}
-_STATE_KEYS = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "alpha", "beta", "V_s", "gamma",
-               "h", "engine_speed", "Xe", "Ye", "Ze", "latitude", "longitude")
 _GUESS_KEYS = ("phi", "theta", "p", "q", "r", "V_s", "alpha", "beta", "engine_speed")
-
-
-def initial_condition_of(session: Session) -> dict:
-    """Heading, height, position and speed of the aircraft's ``script_start`` IC (else defaults).
-
-    Read through JSBSim's own IC loader; cached on the session.
-    """
-    cached = getattr(session, "initial", None)
-    if cached is not None:
-        return cached
-    values = dict(DEFAULT_INITIAL)
-    if (session.root / "aircraft" / session.aircraft / "script_start.xml").is_file():
-        f = session.fdm
-        if f.load_ic("script_start", True):
-            values = {"latitude": f["ic/lat-geod-rad"], "longitude": f["ic/long-gc-rad"],
-                      "h": f["ic/h-agl-ft"] * M_PER_FT, "psi": f["ic/psi-true-rad"],
-                      "V_s": f["ic/vt-fps"] * M_PER_FT}
-    session.initial = values
-    return values
 
 
 @dataclass
@@ -79,6 +53,13 @@ class TrimResult:
     wall_time_s : float
     x, u : numpy.ndarray
         State and input vectors in ``state_names`` / ``input_names`` order.
+    registry : ControlRegistry
+        The aircraft's inputs (what they drive, their roles).
+    plant_spec : PlantSpec
+        How to open the plant again (aircraft, root, planet, aero parameters): a result sent to
+        another process carries it, not the live plant.
+    plant : Plant or None
+        The plant the trim ran on (reused by :func:`uavtools.linearize`; not pickled).
     """
 
     aircraft: str
@@ -100,8 +81,14 @@ class TrimResult:
     state_names: tuple = field(repr=False, default=())
     input_names: tuple = field(repr=False, default=())
     input_units: dict = field(repr=False, default_factory=dict)
-    #: the plant the trim ran on (reused by :func:`uavtools.linearize`; not serialised)
+    registry: ControlRegistry = field(repr=False, compare=False, default=None)
+    plant_spec: object = field(repr=False, compare=False, default=None)
     plant: object = field(repr=False, compare=False, default=None)
+
+    def __getstate__(self):
+        state = dict(self.__dict__)
+        state["plant"] = None          # a live JSBSim FDM does not travel
+        return state
 
     @classmethod
     def from_evaluation(cls, plant, problem, x, u, xdot, y, residuals, *, converged, iterations,
@@ -112,13 +99,11 @@ class TrimResult:
         state = {k: names[k] for k in ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi")}
         state.update(alpha=outputs["alpha"], beta=outputs["beta"], V_s=outputs["V_s"],
                      gamma=outputs["gamma"], h=outputs["h"])
-        state["engine_speed"] = names.get("engine_speed", plant.engine_speed_rad_s()
-                                          if plant.n_engines else 0.0)
+        state["engine_speed"] = names.get("engine_speed", plant.engine_speed_rad_s())
         state.update(Xe=names["Xe"], Ye=names["Ye"], Ze=names["Ze"], latitude=lat, longitude=lon)
         derivative_names = DERIVATIVE_NAMES[:len(plant.state_names)]
-        surfaces = {name: plant.fdm[prop] for name, prop in P.SURFACE_POSITION_RAD.items()
-                    if plant.fdm.get_property_manager().hasNode(prop)}
-        return cls(aircraft=plant.session.aircraft, planet=plant.session.planet,
+        surfaces = plant.surface_positions()
+        return cls(aircraft=plant.aircraft, planet=plant.planet,
                    target=dict(problem.target), freed=tuple(problem.freed), state=state,
                    inputs=dict(zip(plant.input_names, (float(a) for a in u))), surfaces=surfaces,
                    outputs=outputs, derivatives=dict(zip(derivative_names, (float(a) for a in xdot))),
@@ -126,7 +111,15 @@ class TrimResult:
                    evaluations=int(evaluations), wall_time_s=float(wall_time_s), x=np.array(x),
                    u=np.array(u), state_names=tuple(plant.state_names),
                    input_names=tuple(plant.input_names),
-                   input_units={k: c.unit for k, c in plant.inputs.items()}, plant=plant)
+                   input_units={k: c.unit for k, c in plant.inputs.items()},
+                   registry=plant.registry, plant_spec=plant.spec, plant=plant)
+
+    def open_plant(self):
+        """The plant the trim ran on, or (for a result from another process) one opened afresh
+        from :attr:`plant_spec`."""
+        if self.plant is None:
+            self.plant = self.plant_spec.open()
+        return self.plant
 
     # ---------------------------------------------------------------------------------------------
     @property
@@ -175,19 +168,11 @@ class TrimResult:
         """The UMN ``TrimCondition`` struct (trim_UAV's return) as nested dicts.
 
         ``*Ini`` vectors as trim_UAV fills them, ``WindAxesIni = [V_s, alpha, beta]``, ``LLIni`` in
-        degrees; ``Inputs`` as in 2011: the combined aileron and flap spread onto the individual
-        surfaces (``l_aileron - aileron``, ``r_aileron + aileron``, flaps ``+ flap``) and then 0.
+        degrees; ``Inputs`` as in 2011: every combined input spread onto its components with its
+        gains (UMN: ``l_aileron - aileron``, ``r_aileron + aileron``, flaps ``+ flap``) and then 0.
         """
-        s, i = self.state, dict(self.inputs)
-        a, f = i.get("aileron", 0.0), i.get("flap", 0.0)
-        if "l_aileron" in i:
-            i["l_aileron"] = i["l_aileron"] - a
-            i["r_aileron"] = i["r_aileron"] + a
-            i["aileron"] = 0.0
-        if "l_flap" in i:
-            i["l_flap"] = i["l_flap"] + f
-            i["r_flap"] = i["r_flap"] + f
-            i["flap"] = 0.0
+        s = self.state
+        i = self.registry.spread_combined(self.inputs) if self.registry else dict(self.inputs)
         o = self.outputs
         return {
             "AttitudeIni": np.array([s["phi"], s["theta"], s["psi"]]),
@@ -231,28 +216,19 @@ class TrimResult:
         -------
         bytes
         """
+        from ..generate.initial_condition import initial_condition_xml
         s = self.state
-        root = etree.Element("initialize", name=name)
-        root.append(etree.Comment(
-            f" uavtools trim of {self.aircraft}: V_s {s['V_s']:.6g} m/s, gamma {s['gamma']:.6g} rad, "
-            f"h {s['h']:.6g} m; converged {self.converged}, max residual {self.max_residual:.2e} "))
-        root.append(etree.Comment(
-            " JSBSim initial conditions hold no controls and no propeller speed: set these at t = 0 "
+        values = {key: s[key] for key in ("u", "v", "w", "latitude", "longitude", "phi", "theta",
+                                          "psi", "p", "q", "r")}
+        values["altitude"] = s["h"]
+        comments = [
+            f"uavtools trim of {self.aircraft}: V_s {s['V_s']:.6g} m/s, gamma {s['gamma']:.6g} rad, "
+            f"h {s['h']:.6g} m; converged {self.converged}, max residual {self.max_residual:.2e}",
+            "JSBSim initial conditions hold no controls and no propeller speed: set these at t = 0 "
             "in the script: " + ", ".join(f"{k} = {v!r}" for k, v in self.inputs.items())
             + f"; engine_speed = {s['engine_speed']!r} rad/s ({s['engine_speed'] * 30 / math.pi:.6g} "
-              "rpm, reached by the motor within a fraction of a second) "))
-        root.append(etree.Comment(" ft and ft/s: JSBSim's metre factor has 9 digits; these are exact "))
-        for key, tag, unit, scale in (
-                ("u", "ubody", "FT/SEC", 1 / M_PER_FT), ("v", "vbody", "FT/SEC", 1 / M_PER_FT),
-                ("w", "wbody", "FT/SEC", 1 / M_PER_FT), ("latitude", "latitude", "RAD", 1.0),
-                ("longitude", "longitude", "RAD", 1.0), ("h", "altitude", "FT", 1 / M_PER_FT),
-                ("phi", "phi", "RAD", 1.0), ("theta", "theta", "RAD", 1.0), ("psi", "psi", "RAD", 1.0),
-                ("p", "p", "RAD/SEC", 1.0), ("q", "q", "RAD/SEC", 1.0), ("r", "r", "RAD/SEC", 1.0)):
-            element = etree.SubElement(root, tag, unit=unit)
-            if key == "latitude":
-                element.set("type", "geodetic")
-            element.text = repr(float(s[key]) * scale)
-        return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
+              "rpm, reached by the motor within a fraction of a second)"]
+        return initial_condition_xml(name, values, comments)
 
     def write_initial_condition(self, path: Union[str, Path], name: Optional[str] = None) -> None:
         """Write :meth:`initial_condition_xml` to a file atomically.
@@ -298,9 +274,11 @@ class LimitFinding:
                 f"{self.reached:.2f} m/s (target {self.wanted:g} m/s)")
 
 
-class TrimError(RuntimeError):
+class TrimError(UavtoolsError, RuntimeError):
     """No trim within the bounds. ``best`` is the best point found, ``active_bounds`` the limits it
     sits on as (field, "lower"|"upper", value) and ``residuals`` its residuals."""
+
+    exit_code = EXIT_NO_TRIM
 
     def __init__(self, best: TrimResult, active_bounds, tolerance: float, beyond=(), limits=()):
         self.best = best
@@ -328,8 +306,9 @@ class TrimError(RuntimeError):
         reasons = [f"{name} would have to reach {value:.4g} rad ({math.degrees(value):.1f} deg), past "
                    f"its {limit:.4g} rad stop" for name, value, limit in self.beyond_limits]
         named = {name for name, _, _ in self.beyond_limits}
-        reasons += [_reason(name, side, value, what) for name, side, value in self.active_bounds
-                    if name not in named]
+        roles = {spec.name: spec.role for spec in b.registry} if b.registry else {}
+        reasons += [_reason(name, roles.get(name), side, value, what)
+                    for name, side, value in self.active_bounds if name not in named]
         text = f"no trim of {b.aircraft} for {what}"
         if reasons:
             text += ": " + "; ".join(reasons)
@@ -341,12 +320,13 @@ class TrimError(RuntimeError):
         return text
 
 
+#: why a bound is active: by the input's role, or the flight variable's name
 _CAUSES = {
-    ("throttle", "upper"): "{what} needs more thrust than available",
-    ("throttle", "lower"): "{what} needs less thrust than the motor gives at idle (descend steeper)",
-    ("elevator", "lower"): "the elevator cannot hold the pitch (below the speed it can trim, or "
-                           "beyond its authority)",
-    ("elevator", "upper"): "the elevator cannot hold the pitch (beyond its nose-down authority)",
+    ("thrust", "upper"): "{what} needs more thrust than available",
+    ("thrust", "lower"): "{what} needs less thrust than the motor gives at idle (descend steeper)",
+    ("pitch", "lower"): "the {name} cannot hold the pitch (below the speed it can trim, or "
+                        "beyond its authority)",
+    ("pitch", "upper"): "the {name} cannot hold the pitch (beyond its nose-down authority)",
     ("phi", "upper"): "the turn needs a bank beyond 90 deg",
     ("phi", "lower"): "the turn needs a bank beyond 90 deg",
     ("alpha", "upper"): "the angle of attack would exceed 90 deg",
@@ -355,11 +335,11 @@ _CAUSES = {
 }
 
 
-def _reason(name: str, side: str, value: float, what: str) -> str:
-    cause = _CAUSES.get((name, side))
+def _reason(name: str, role, side: str, value: float, what: str) -> str:
+    cause = _CAUSES.get((role or name, side))
     if cause is None:
         cause = f"{name} cannot go further {'up' if side == 'upper' else 'down'}"
-    return f"{name} at {value:g} ({side} limit): " + cause.format(what=what)
+    return f"{name} at {value:g} ({side} limit): " + cause.format(what=what, name=name)
 
 
 def _finite(obj):

@@ -19,13 +19,15 @@ from typing import Mapping, Optional, Union
 import numpy as np
 from scipy.optimize import brentq, least_squares, minimize_scalar, root
 
-from ..fdm.plant import Plant, PlantError
-from ..fdm.session import Session, open_fdm
+from ..errors import InputError
+from ..fdm.initial import initial_condition_of
+from ..fdm.plant import Plant, PlantError, open_plant
+from ..fdm.session import Session
 from ..state import velocity_body
-from .result import LimitFinding, TrimError, TrimResult, initial_condition_of
+from .result import LimitFinding, TrimError, TrimResult
 from .target import DYNAMIC_EQUATIONS, TrimProblem, TrimTargetError, resolve_target
 
-__all__ = ["trim", "DEFAULT_TOLERANCE", "trim_plant"]
+__all__ = ["trim", "DEFAULT_TOLERANCE", "trim_plant", "plant_for"]
 
 #: largest residual (SI: m/s^2, rad/s^2, rad/s, rad) accepted as converged
 DEFAULT_TOLERANCE = 1e-9
@@ -78,19 +80,20 @@ def trim(aircraft: Union[str, Session, Plant], target: Optional[Mapping[str, Opt
         No trim within the bounds: carries the best point, its residuals and the active bounds.
     """
     if not (isinstance(tolerance, (int, float)) and tolerance > 0):
-        raise ValueError(f"tolerance: must be a number > 0, not {tolerance!r}")
+        raise InputError(f"tolerance: must be a number > 0, not {tolerance!r}")
     started = time.perf_counter()
-    plant = _plant(aircraft, root, planet)
+    plant = plant_for(aircraft, root, planet)
     return trim_plant(plant, target or {}, initial, tolerance=tolerance,
                       max_evaluations=max_evaluations, started=started)
 
 
-def _plant(aircraft, root, planet) -> Plant:
+def plant_for(aircraft: Union[str, Session, Plant], root=None, planet: str = "flat") -> Plant:
+    """``aircraft`` itself if it is a plant; a plant on an open session; else a newly opened one."""
     if isinstance(aircraft, Plant):
         return aircraft
-    session = aircraft if isinstance(aircraft, Session) else open_fdm(aircraft, root=root, planet=planet)
-    ic = initial_condition_of(session)
-    return Plant(session, ic["latitude"], ic["longitude"])
+    if isinstance(aircraft, Session):
+        return Plant(aircraft)
+    return open_plant(aircraft, root, planet)
 
 
 def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
@@ -128,9 +131,9 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
         # V_s defaults to the initial condition's speed (UMN setup: 17 m/s for the Ultra Stick);
         # V_s=None frees it
         target = {**target, "V_s": guess.get("V_s", ic["V_s"])}
-    problem = resolve_target(target, plant.input_names, psi=guess.pop("psi", ic["psi"]),
-                             h=guess.pop("h", ic["h"]), engine=plant.engine_state,
-                             aircraft=plant.session.aircraft)
+    problem = resolve_target(target, plant.registry, psi=guess.pop("psi", ic["psi"]),
+                             h=guess.pop("h", ic["h"]), engine=plant.engine.has_speed_state,
+                             aircraft=plant.aircraft)
     system = _System(plant, problem)
     starts = [system.initial_vector(guess, ic)] + system.alternative_starts(guess, ic)
     best, iterations, beyond = None, 0, []
@@ -170,22 +173,23 @@ def _limit_analysis(plant: Plant, target, problem: TrimProblem, tolerance: float
     airspeed freed (the speed range it can trim). Each finding is a trim that converged and shows
     the target beyond what the aircraft can do."""
     checks = []
-    if "throttle" in problem.free_inputs and problem.gamma is not None:
-        control = plant.inputs["throttle"]
-        checks += [("throttle", control.maximum, "gamma", +1), ("throttle", control.minimum, "gamma", -1)]
-    if "elevator" in problem.free_inputs and "V_s" in problem.fixed_flight:
-        control = plant.inputs["elevator"]
-        checks += [("elevator", control.minimum, "V_s", -1), ("elevator", control.maximum, "V_s", +1)]
+    thrust, pitch = plant.registry.by_role("thrust"), plant.registry.by_role("pitch")
+    if thrust in problem.free_inputs and problem.gamma is not None:
+        control = plant.inputs[thrust]
+        checks += [(thrust, control.maximum, "gamma", +1), (thrust, control.minimum, "gamma", -1)]
+    if pitch in problem.free_inputs and "V_s" in problem.fixed_flight:
+        control = plant.inputs[pitch]
+        checks += [(pitch, control.minimum, "V_s", -1), (pitch, control.maximum, "V_s", +1)]
     found = []
     for name, value, freed, sign in checks:
         edge = _edge_trim(plant, {**target, name: value, freed: None}, freed, tolerance)
         wanted = problem.gamma if freed == "gamma" else problem.fixed_flight["V_s"]
-        if name == "elevator" and sign < 0 and edge is not None:
+        if name == pitch and sign < 0 and edge is not None:
             # the slowest trim need not be at the elevator stop: past the maximum lift (stall) the
             # trim speed rises again, so the elevator range is searched for a slower one
-            slowest = _slowest_trim(plant, target, value, edge, tolerance)
+            slowest = _slowest_trim(plant, target, pitch, value, edge, tolerance)
             if slowest is not None and slowest[1] < edge - 1e-3 and wanted < slowest[1]:
-                found.append(LimitFinding("elevator", slowest[0], "V_s", slowest[1], wanted, -1,
+                found.append(LimitFinding(pitch, slowest[0], "V_s", slowest[1], wanted, -1,
                                           at_stop=False))
                 continue
         if edge is not None and sign * (wanted - edge) > 0:
@@ -201,11 +205,12 @@ def _edge_trim(plant: Plant, target, freed: str, tolerance: float) -> Optional[f
         return None
 
 
-def _slowest_trim(plant: Plant, target, stop: float, stop_speed: float, tolerance: float,
-                  grid: int = 10):
+def _slowest_trim(plant: Plant, target, pitch: str, stop: float, stop_speed: float,
+                  tolerance: float, grid: int = 10):
     """(elevator, V_s) of the slowest trim when it lies inside the elevator range, else None.
 
-    Trims at up to ``grid`` elevator settings from the ``stop`` towards zero (until a trim fails
+    ``pitch`` is the aircraft's pitch input (the elevator). Trims at up to ``grid`` settings of it
+    from the ``stop`` towards zero (until a trim fails
     or the speed has risen 30 % above the slowest so far, i.e. well past the minimum), then a
     bounded Brent search on V_s(elevator) around the slowest of them. Table aerodynamics make
     V_s(elevator) kinked and non-monotonic near the stall, so a local probe at the stop is not
@@ -215,7 +220,7 @@ def _slowest_trim(plant: Plant, target, stop: float, stop_speed: float, toleranc
 
     def speed(de: float) -> float:
         if de not in speeds:
-            speeds[de] = _edge_trim(plant, {**target, "elevator": float(de), "V_s": None}, "V_s",
+            speeds[de] = _edge_trim(plant, {**target, pitch: float(de), "V_s": None}, "V_s",
                                     tolerance)
         V = speeds[de]
         return V if V is not None else 10.0 * stop_speed
@@ -294,8 +299,9 @@ class _System:
         start = {"V_s": V, "alpha": a, "beta": v.get("beta", guess.get("beta", 0.0)), "phi": phi,
                  "theta": theta, "p": rates[0], "q": rates[1], "r": rates[2]}
         start.update({k: guess[k] for k in ("p", "q", "r") if k in guess})
+        thrust = self.plant.registry.by_role("thrust")
         for name in p.free_inputs:
-            start[name] = guess.get(name, throttle if name == "throttle" else 0.0)
+            start[name] = guess.get(name, throttle if name == thrust else 0.0)
         start.update(p.fixed_inputs)
         if p.engine:
             start["engine_speed"] = 0.0
@@ -348,8 +354,9 @@ class _System:
         low, high = self.low, self.high
         if not surfaces_limited:
             low, high = low.copy(), high.copy()
+            thrust = self.plant.registry.by_role("thrust")
             for i, name in enumerate(self.unknowns):
-                if name in self.plant.inputs and name != "throttle":
+                if name in self.plant.inputs and name != thrust:
                     low[i], high[i] = -math.inf, math.inf
         found = root(self._extended_residual, np.asarray(z0, dtype=float), args=(low, high),
                      method="hybr", options={"xtol": 1e-14, "maxfev": max_evaluations})

@@ -1,16 +1,18 @@
 """Trim targets with the UMN ``trim_UAV`` field names, defaults and rules, resolved into a problem.
 
 A target is a mapping of field name to value (SI units, radians) or ``None``. ``None`` frees a field
-that would otherwise take a default (the UMN ``[]``). The rules (``../shared/notes/umn-sim-model.md``
-section 9):
+that would otherwise take a default (the UMN ``[]``). The fields are the flight variables
+(:data:`FLIGHT_FIELDS`) and the aircraft's inputs (its registry, :mod:`uavtools.describe.controls`).
+The rules (``../shared/notes/umn-sim-model.md`` section 9):
 
-* defaults ``beta = 0``, ``gamma = 0``, ``phidot = thetadot = psidot = 0`` and all flaps 0
+* defaults ``beta = 0``, ``gamma = 0``, ``phidot = thetadot = psidot = 0``, and every input held at
+  its registry ``trim`` value (UMN: the flaps and the individual ailerons at 0) unless targeted
   (:func:`uavtools.trim` also defaults ``V_s`` to the initial condition's airspeed unless ``alpha``
   is targeted, as the UMN setup defaults it to 17 m/s);
-* ailerons: if neither individual aileron is targeted both are held at 0 and the combined aileron
-  is free; if one is targeted the combined aileron is held at 0 and the other individual one is free;
-* forbidden: ``alpha + theta + gamma``, ``alpha + V_s + gamma`` (counting defaults) and the combined
-  aileron together with an individual aileron;
+* combined inputs (UMN: the aileron, l = -a, r = +a): if one of its components is targeted, a
+  combined input that is free by default is held at 0 and its other components become free;
+* forbidden: ``alpha + theta + gamma``, ``alpha + V_s + gamma`` (counting defaults) and a combined
+  input together with one of its components;
 * a ``p`` target replaces the ``phidot`` requirement, ``q`` replaces ``thetadot``, ``r`` and ``phi``
   replace ``psidot`` (each unless that rate is targeted explicitly);
 * ``psi`` and ``h`` are held where the target or the initial condition puts them (UMN: psi and Ze
@@ -28,16 +30,16 @@ import math
 from dataclasses import dataclass, field
 from typing import Mapping, Optional, Sequence
 
-__all__ = ["TrimTargetError", "TrimProblem", "resolve_target", "FLIGHT_FIELDS", "INPUT_FIELDS",
-           "TARGET_FIELDS", "DEFAULTS", "FLIGHT_VARIABLES", "DYNAMIC_EQUATIONS", "RATE_EQUATIONS"]
+from ..describe.controls import ControlRegistry
+from ..errors import InputError
+
+__all__ = ["TrimTargetError", "TrimProblem", "resolve_target", "target_fields", "FLIGHT_FIELDS",
+           "DEFAULTS", "FLIGHT_VARIABLES", "DYNAMIC_EQUATIONS", "RATE_EQUATIONS"]
 
 FLIGHT_FIELDS = ("V_s", "alpha", "beta", "gamma", "phi", "theta", "psi", "phidot", "thetadot",
                  "psidot", "p", "q", "r", "h")
-INPUT_FIELDS = ("throttle", "elevator", "aileron", "l_aileron", "r_aileron", "rudder", "flap",
-                "l_flap", "r_flap")
-TARGET_FIELDS = FLIGHT_FIELDS + INPUT_FIELDS
-DEFAULTS = {"beta": 0.0, "gamma": 0.0, "phidot": 0.0, "thetadot": 0.0, "psidot": 0.0,
-            "flap": 0.0, "l_flap": 0.0, "r_flap": 0.0}
+#: defaults of the flight fields (the inputs' come from the registry)
+DEFAULTS = {"beta": 0.0, "gamma": 0.0, "phidot": 0.0, "thetadot": 0.0, "psidot": 0.0}
 #: flight variables the solver may move (u, v, w enter through V_s, alpha, beta)
 FLIGHT_VARIABLES = ("phi", "theta", "p", "q", "r", "V_s", "alpha", "beta")
 DYNAMIC_EQUATIONS = ("pdot", "qdot", "rdot", "udot", "vdot", "wdot")
@@ -47,7 +49,12 @@ _RATE_REPLACED_BY = {"phidot": ("p",), "thetadot": ("q",), "psidot": ("r", "phi"
 _HALF_PI = 0.5 * math.pi
 
 
-class TrimTargetError(ValueError):
+def target_fields(registry: ControlRegistry) -> tuple[str, ...]:
+    """Every field a target may name for an aircraft: the flight fields, then its inputs."""
+    return FLIGHT_FIELDS + tuple(registry.names)
+
+
+class TrimTargetError(InputError):
     """A trim target that cannot be solved as given; ``fields`` names the fields at fault."""
 
     def __init__(self, fields: Sequence[str], problem: str):
@@ -97,7 +104,7 @@ class TrimProblem:
     unknowns: tuple = field(default=())
 
 
-def resolve_target(target: Mapping[str, Optional[float]], inputs: Sequence[str], *, psi: float,
+def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegistry, *, psi: float,
                    h: float, engine: bool = True, aircraft: str = "aircraft") -> TrimProblem:
     """Apply the UMN rules to ``target`` and check that it determines a trim.
 
@@ -105,8 +112,8 @@ def resolve_target(target: Mapping[str, Optional[float]], inputs: Sequence[str],
     ----------
     target : mapping
         Field -> value (SI, rad) or ``None``.
-    inputs : sequence of str
-        Control inputs the aircraft has (``Plant.input_names``).
+    registry : ControlRegistry
+        The aircraft's inputs (``Plant.registry``).
     psi, h : float
         Heading (rad) and height (m) to hold when the target gives none.
     engine : bool
@@ -126,9 +133,13 @@ def resolve_target(target: Mapping[str, Optional[float]], inputs: Sequence[str],
     """
     if not isinstance(target, Mapping):
         raise TrimTargetError([], f"target must be a mapping of field to value, not {type(target).__name__}")
-    unknown = [k for k in target if k not in TARGET_FIELDS]
+    inputs = registry.names
+    unknown = [k for k in target if k not in FLIGHT_FIELDS and k not in inputs]
     if unknown:
-        raise TrimTargetError(unknown, f"unknown trim target field; allowed: {', '.join(TARGET_FIELDS)}")
+        raise TrimTargetError([str(k) for k in unknown],
+                              f"unknown trim target field (not a flight field, and not an input of "
+                              f"{aircraft}); flight fields: {', '.join(FLIGHT_FIELDS)}; inputs of "
+                              f"{aircraft}: {', '.join(inputs) or '(none)'}")
     explicit: dict[str, float] = {}
     freed = []
     for name, value in target.items():
@@ -143,28 +154,29 @@ def resolve_target(target: Mapping[str, Optional[float]], inputs: Sequence[str],
             raise TrimTargetError([name], f"must be a finite number, not {number}")
         explicit[name] = number
     _check_ranges(explicit)
-    missing = [n for n in explicit if n in INPUT_FIELDS and n not in inputs]
-    if missing:
-        raise TrimTargetError(missing, f"not an input of {aircraft}; its inputs: {', '.join(inputs)}")
-    freed_missing = [n for n in freed if n in INPUT_FIELDS and n not in inputs]
-    freed = [n for n in freed if n not in freed_missing]
 
-    individual = [n for n in ("l_aileron", "r_aileron") if n in explicit]
-    if "aileron" in explicit and individual:
-        raise TrimTargetError(["aileron"] + individual,
-                              "the combined aileron cannot be targeted together with an individual "
-                              "aileron (UMN trim_UAV rule); give either aileron or l_aileron/r_aileron")
-
-    resolved = {k: v for k, v in DEFAULTS.items()
-                if k not in freed and (k not in INPUT_FIELDS or k in inputs)}
-    if "l_aileron" in inputs and "r_aileron" in inputs:
-        if individual:
-            if "aileron" in inputs and "aileron" not in freed:
-                resolved["aileron"] = 0.0
-        else:
-            for side in ("l_aileron", "r_aileron"):
-                if side not in freed:
-                    resolved[side] = 0.0
+    combined = registry.combined()
+    for name, components in combined.items():
+        targeted = [c for c in components if c in explicit]
+        if name in explicit and targeted:
+            drives = ", ".join(f"{s} {g:+g}" for s, g in registry[name].drives.items())
+            raise TrimTargetError([name] + targeted,
+                                  f"the combined {name} ({drives}) cannot be targeted together with "
+                                  f"{' and '.join(targeted)} (UMN trim_UAV rule); give either {name} "
+                                  f"or {'/'.join(components)}")
+    resolved = {k: v for k, v in DEFAULTS.items() if k not in freed}
+    # a targeted component releases its combined input's other components and holds the combined
+    # input (if it is free by default) at 0
+    released, held = set(), {}
+    for name, components in combined.items():
+        if any(c in explicit for c in components) and registry[name].trim is None:
+            released.update(components)
+            if name not in freed:
+                held[name] = 0.0
+    for spec in registry:
+        if spec.trim is not None and spec.name not in freed and spec.name not in released:
+            resolved[spec.name] = spec.trim
+    resolved.update(held)
     # a body-rate or bank target replaces the default Euler-rate requirement
     for rate, replacers in _RATE_REPLACED_BY.items():
         if rate not in explicit and any(r in explicit for r in replacers):

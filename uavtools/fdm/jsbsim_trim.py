@@ -15,10 +15,11 @@ from typing import Mapping
 
 import jsbsim
 
-from ..fdm import properties as P
-from ..fdm.controls import PISTON_MIXTURE, is_uavtools_aircraft
-from ..fdm.session import Session
-from ..fdm.units import M_PER_FT
+from ..errors import InputError
+from . import properties as P
+from .engines import PISTON_MIXTURE, jsbsim_engine_kinds
+from .session import Session
+from .units import M_PER_FT
 
 __all__ = ["JSBSimTrim", "jsbsim_trim", "JSBSIM_TRIM_TOLERANCE", "TRIM_MODE"]
 
@@ -66,7 +67,7 @@ def jsbsim_trim(session: Session, target: Mapping[str, float], *, latitude: floa
         An open FDM; its state is changed.
     target : mapping
         ``V_s`` (required), ``gamma``, ``h``, ``psi``, ``beta``, ``psidot`` (SI, rad); other fields
-        are not JSBSim trim options and raise ``ValueError``.
+        are not JSBSim trim options and raise ``InputError``.
     latitude, longitude : float
         Geodetic position, rad.
 
@@ -77,9 +78,10 @@ def jsbsim_trim(session: Session, target: Mapping[str, float], *, latitude: floa
     allowed = {"V_s", "gamma", "h", "psi", "beta", "psidot"}
     extra = set(target) - allowed
     if extra:
-        raise ValueError(f"{', '.join(sorted(extra))}: not a JSBSim trim option (allowed: "
+        raise InputError(f"{', '.join(sorted(extra))}: not a JSBSim trim option (allowed: "
                          f"{', '.join(sorted(allowed))})")
     f = session.fdm
+    session.activate()
     V = float(target["V_s"])
     psidot = float(target.get("psidot", 0.0))
     mode = "turn" if psidot else "full"
@@ -88,34 +90,36 @@ def jsbsim_trim(session: Session, target: Mapping[str, float], *, latitude: floa
     f[P.IC["height_agl_ft"]] = float(target.get("h", 100.0)) / M_PER_FT
     f[P.IC["psi_rad"]] = float(target.get("psi", 0.0))
     f[P.IC["phi_rad"]] = math.atan(psidot * V / _G) if psidot else 0.0
-    f["ic/vt-fps"] = V / M_PER_FT
-    f["ic/beta-rad"] = float(target.get("beta", 0.0))
-    f["ic/gamma-rad"] = float(target.get("gamma", 0.0))
+    f[P.IC["airspeed_fps"]] = V / M_PER_FT
+    f[P.IC["beta_rad"]] = float(target.get("beta", 0.0))
+    f[P.IC["gamma_rad"]] = float(target.get("gamma", 0.0))
     for name in ("p_rad_s", "q_rad_s", "r_rad_s"):
         f[P.IC[name]] = 0.0
-    if not is_uavtools_aircraft(f) and f.get_propulsion().get_num_engines():
+    if any(kind != "electric_engine" for kind in jsbsim_engine_kinds(session)):
+        # combustion engines run, as JSBSim's trim expects (an electric engine needs no start)
         if f.get_property_manager().hasNode(P.MIXTURE_CMD):
             f[P.MIXTURE_CMD] = PISTON_MIXTURE
         f[P.SET_RUNNING] = -1
     f.run_ic()
     started = time.perf_counter()
     try:
-        f["simulation/do_simple_trim"] = TRIM_MODE[mode]
+        f[P.DO_SIMPLE_TRIM] = TRIM_MODE[mode]
         success, message = True, ""
     except jsbsim.TrimFailureError as exc:
         success, message = False, str(exc) or "Trim Failed"
     elapsed = time.perf_counter() - started
     values = {}
     if success:
+        pitch, roll, yaw = (P.PILOT_COMMAND[role] for role in ("pitch", "roll", "yaw"))
         values = {
             "alpha": f[P.ALPHA_RAD], "beta": f[P.BETA_RAD], "phi": f[P.ATTITUDE_RAD[0]],
             "theta": f[P.ATTITUDE_RAD[1]], "V_s": f[P.AIRSPEED_FPS] * M_PER_FT,
             "gamma": f[P.GAMMA_RAD], "engine_speed": f[P.PROPELLER_RPM] * math.pi / 30.0,
-            "throttle": f[P.THROTTLE_CMD], "pitch_trim": f[P.NORM_COMMAND["pitch_trim"]],
-            "elevator_norm": f[P.NORM_COMMAND["pitch_trim"]] + f[P.NORM_COMMAND["elevator"]],
-            "elevator_position": f[P.SURFACE_POSITION_RAD["elevator"]],
-            "aileron_norm": f[P.NORM_COMMAND["roll_trim"]] + f[P.NORM_COMMAND["aileron"]],
-            "rudder_norm": f[P.NORM_COMMAND["yaw_trim"]] + f[P.NORM_COMMAND["rudder"]],
+            "throttle": f[P.THROTTLE_CMD], "pitch_trim": f[pitch[2]],
+            "elevator_norm": f[pitch[2]] + f[pitch[1]],
+            "elevator_position": f[P.surface_position_rad("elevator")],
+            "aileron_norm": f[roll[2]] + f[roll[1]],
+            "rudder_norm": f[yaw[2]] + f[yaw[1]],
         }
         for name, prop in zip(("udot", "vdot", "wdot"), P.BODY_ACCEL_FPS2):
             values[name] = f[prop] * M_PER_FT

@@ -1,0 +1,88 @@
+"""The part of a description the Python layer needs at run time, as one JSON-ready object.
+
+:class:`AircraftInterface` holds the input registry, the actuators (servo and saturation data), the
+sensors, the propulsion kind and the flat-Earth origin of an aircraft. The generator writes it beside
+the aircraft's JSBSim files (``aircraft/<name>/uavtools.json``, with the JSBSim property each input
+drives), so that a JSBSim root built by uavtools is self-contained: the plant, the trim, the servos
+and the sensors of any aircraft in it come from there, not from a lookup by name. SI units, radians.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Mapping, Optional
+
+from .controls import ControlRegistry
+from .model import Actuator, Sensor, Sensors, ThrottleLimits
+
+__all__ = ["AircraftInterface", "INTERFACE_FORMAT"]
+
+#: version of the interface file layout
+INTERFACE_FORMAT = 1
+
+
+@dataclass(frozen=True)
+class AircraftInterface:
+    """Inputs, actuators, sensors and propulsion kind of one aircraft.
+
+    Attributes
+    ----------
+    name, title : str
+    inputs : ControlRegistry
+    actuators : mapping of str to Actuator
+        The servo-driven surfaces.
+    throttle : ThrottleLimits or None
+        The throttle's saturation (None without a throttle).
+    sensors : Sensors
+    propulsion_kind : str
+        The description's propulsion kind (``electric_propeller``, ``none``, ...).
+    origin_latitude_rad : float
+        Latitude of the aircraft's start (the flat-Earth origin), rad.
+    """
+
+    name: str
+    title: str
+    inputs: ControlRegistry
+    actuators: Mapping[str, Actuator]
+    throttle: Optional[ThrottleLimits]
+    sensors: Sensors
+    propulsion_kind: str
+    origin_latitude_rad: float = 0.0
+    extra: Mapping[str, object] = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        return {
+            "name": self.name, "title": self.title, "inputs": self.inputs.to_dict(),
+            "actuators": {name: {"bandwidth_hz": a.bandwidth_hz, "rate_limit_rad_s": a.rate_limit_rad_s,
+                                 "position_min_rad": a.position_min_rad,
+                                 "position_max_rad": a.position_max_rad, "source": a.source}
+                          for name, a in self.actuators.items()},
+            "throttle": None if self.throttle is None else {
+                "position_min": self.throttle.position_min, "position_max": self.throttle.position_max,
+                "source": self.throttle.source},
+            "sensors": {"noise_on": self.sensors.noise_on, "sample_time_s": self.sensors.sample_time_s,
+                        "note": self.sensors.note,
+                        "channels": {name: {"noise_psd": c.noise_psd, "bias": c.bias,
+                                            "scale_factor": c.scale_factor, "seed": c.seed,
+                                            "unit": c.unit, "source": c.source}
+                                     for name, c in self.sensors.channels.items()}},
+            "propulsion_kind": self.propulsion_kind,
+            "origin_latitude_rad": self.origin_latitude_rad,
+        }
+
+    @classmethod
+    def from_dict(cls, d: Mapping) -> "AircraftInterface":
+        actuators = {name: Actuator(name, a["bandwidth_hz"], a["rate_limit_rad_s"],
+                                    a["position_min_rad"], a["position_max_rad"], a.get("source", ""))
+                     for name, a in d["actuators"].items()}
+        t = d.get("throttle")
+        throttle = None if t is None else ThrottleLimits(t["position_min"], t["position_max"],
+                                                         t.get("source", ""))
+        s = d["sensors"]
+        channels = {name: Sensor(name, c["noise_psd"], c["bias"], c["scale_factor"], int(c["seed"]),
+                                 c["unit"], c.get("source", ""))
+                    for name, c in s["channels"].items()}
+        sensors = Sensors(bool(s["noise_on"]), float(s["sample_time_s"]), channels, s.get("note", ""))
+        return cls(d["name"], d.get("title", d["name"]), ControlRegistry.from_dict(d["inputs"]),
+                   actuators, throttle, sensors, d["propulsion_kind"],
+                   float(d.get("origin_latitude_rad", 0.0)))

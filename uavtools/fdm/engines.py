@@ -1,0 +1,254 @@
+"""How the plant treats an aircraft's engine, chosen by the kind of JSBSim engine it has.
+
+* **no engine** (a glider; an aircraft whose propulsion acts through its aerodynamics):
+  :class:`NoEngine`, nothing to do, no engine-speed state.
+* **JSBSim electric engine** (``<electric_engine>``, whatever generated it): :class:`PlacedPropeller`.
+  The propeller speed is a state. JSBSim cannot set it and keeps it across ``run_ic()``, so it is
+  *placed* exactly: with the airframe integrators switched off (the airframe is frozen) one JSBSim
+  step of a chosen length ``dt`` is taken, during which FGPropeller advances its speed by the
+  explicit Euler step ``dOmega = Q_excess / I_prop * dt``. ``Q_excess`` (engine power minus the power
+  the propeller absorbs, over Omega) is read from JSBSim before the step, so ``dt`` follows from the
+  wanted ``dOmega`` (negative ``dt`` lowers the speed). Repeating once or twice lands on the wanted
+  speed to within a few units in the last place. The propeller's polar inertia ``I_prop`` is
+  measured the same way, once, from one such step. The engine-speed derivative is JSBSim's own
+  ``Q_excess / I_prop``: the quantity FGPropeller integrates.
+* **any other JSBSim engine** (the piston engine of the stock ``c172x``, turbines):
+  :class:`QuasiSteadyEngine`. Such engines hold further lagged states that cannot be set (FGPiston's
+  manifold pressure, 1 s lag) and do not respond to a negative step, so every evaluation marches the
+  engine alone, airframe frozen, to its equilibrium at the evaluated state and inputs, and the state
+  vector has no engine speed: the frozen-airframe spin-up of the JSBSim notes, run to convergence.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from ..layout import aircraft_folder
+from ..xmlio import parse_xml
+from . import properties as P
+from .session import PlantError
+
+__all__ = ["engine_model", "jsbsim_engine_kinds", "NoEngine", "PlacedPropeller", "QuasiSteadyEngine",
+           "QUASI_STEADY_STEP_S", "PISTON_MIXTURE"]
+
+_RPM_PER_RAD_S = 30.0 / math.pi
+_FTLBF_PER_HP_S = 550.0            # FGEngine hands the thruster HP * 550 ft lbf/s
+_OMEGA_FLOOR_RAD_S = 0.01          # FGPropeller divides by 1.0 below this speed
+#: placing the propeller speed: relative tolerance (about 2 units in the last place) and step budget.
+#: One step lands exactly for an electric engine.
+_PLACEMENT_TOLERANCE = 4.5e-16
+_PLACEMENT_STEPS = 12
+#: quasi-steady engines: frozen-airframe step, and the settling test (relative change of speed and
+#: power per step, held for a few steps in a row), within a step budget
+QUASI_STEADY_STEP_S = 0.1
+_QUASI_STEADY_TOLERANCE = 1e-14
+_QUASI_STEADY_STEPS = 20000
+#: mixture command held for piston engines (full rich, as the stock c172x scripts and JSBSim's
+#: ``set-running`` leave it)
+PISTON_MIXTURE = 1.0
+_ENGINE_FOLDERS = ("Engines", "engines", "Engine", "engine")
+
+
+def jsbsim_engine_kinds(session) -> list[str]:
+    """The root element of each engine file of the loaded aircraft (``electric_engine``,
+    ``piston_engine``, ``turbine_engine``, ...; ``unknown`` where the file is not found), found the
+    way JSBSim finds them: the aircraft folder, its engine folders, the root's ``engine/``."""
+    folder = aircraft_folder(session.root, session.aircraft)
+    doc = parse_xml(folder / f"{session.aircraft}.xml")
+    kinds = []
+    for engine in doc.getroot().iterfind("propulsion/engine"):
+        name = engine.get("file", "")
+        candidates = [folder] + [folder / f for f in _ENGINE_FOLDERS] + [Path(session.fdm.get_engine_path())]
+        path = next((c / f"{name}.xml" for c in candidates if (c / f"{name}.xml").is_file()), None)
+        kinds.append(parse_xml(path).getroot().tag if path is not None else "unknown")
+    return kinds
+
+
+class NoEngine:
+    """No engine speed to handle."""
+
+    has_speed_state = False
+
+    def __init__(self, plant):
+        self.plant = plant
+
+    def impose(self, x, u) -> None:
+        pass
+
+    def speed_derivative(self) -> float:
+        raise AttributeError("no engine-speed state")
+
+    def reset(self, u) -> None:
+        pass
+
+
+class PlacedPropeller(NoEngine):
+    """An electric engine's propeller speed as a state, placed exactly (see the module notes)."""
+
+    has_speed_state = True
+
+    def __init__(self, plant):
+        super().__init__(plant)
+        self.thrust_input = plant.registry.by_role("thrust")
+        if self.thrust_input is None:
+            raise PlantError(f"aircraft: {plant.aircraft} has an electric engine but no input with "
+                             "the role 'thrust' to drive it")
+        self.inertia_slugft2 = None
+        self._measure_inertia()
+
+    # --- JSBSim's propeller ---------------------------------------------------------------------------
+    def speed_rad_s(self) -> float:
+        return self.plant.fdm[P.PROPELLER_RPM] / _RPM_PER_RAD_S
+
+    def excess_torque_ftlbf(self) -> float:
+        """FGPropeller's ExcessTorque at the state last evaluated, ft lbf."""
+        f = self.plant.fdm
+        omega = f[P.PROPELLER_RPM] / _RPM_PER_RAD_S
+        available = f[P.ENGINE_POWER_HP] * _FTLBF_PER_HP_S - f[P.PROPELLER_POWER_FTLBPS]
+        return available / (omega if omega > _OMEGA_FLOOR_RAD_S else 1.0)
+
+    def speed_derivative(self) -> float:
+        return self.excess_torque_ftlbf() / self.inertia_slugft2
+
+    def _setter_inputs(self, u, far_end: bool = True) -> list:
+        """Inputs for placing the speed: the thrust input at the end far from the present one
+        (``far_end``) or at the near end, where the excess torque is large."""
+        u = list(u)
+        k = self.plant.input_names.index(self.thrust_input)
+        control = self.plant.inputs[self.thrust_input]
+        low_half = u[k] < 0.5 * (control.minimum + control.maximum)
+        u[k] = control.maximum if low_half == far_end else control.minimum
+        return u
+
+    def _measure_inertia(self) -> None:
+        """I_prop = Q_excess dt / dOmega from one frozen step (exact: the step is explicit Euler).
+
+        Done once, when the plant is made, at full throttle from the loaded state (so the same
+        aircraft always gives the same value)."""
+        plant = self.plant
+        plant.write_inputs(self._setter_inputs(plant.input_vector({}), far_end=True))
+        plant.run_ic()
+        dt = 1e-3
+        for _ in range(8):
+            q = self.excess_torque_ftlbf()
+            omega0 = self.speed_rad_s()
+            plant.frozen_step(dt)
+            d_omega = self.speed_rad_s() - omega0
+            if q != 0.0 and abs(d_omega) > 1e-6 * max(1.0, abs(omega0)):
+                self.inertia_slugft2 = q * dt / d_omega
+                break
+            dt *= 10.0
+            plant.run_ic()
+        else:
+            raise PlantError("could not measure the propeller inertia: no excess torque at this state")
+
+    # --- placing the speed ------------------------------------------------------------------------------
+    def impose(self, x, u) -> None:
+        omega_rad_s = float(x[-1])
+        if not math.isfinite(omega_rad_s) or omega_rad_s < 0.0:
+            raise PlantError(f"engine_speed: {omega_rad_s} rad/s is not a speed >= 0")
+        plant = self.plant
+        target_rpm = omega_rad_s * _RPM_PER_RAD_S
+        if plant.fdm[P.PROPELLER_RPM] == target_rpm:
+            return
+        setter = self._setter_inputs(u)
+        plant.write_inputs(setter)
+        try:
+            plant.run_ic()
+            inertia = self.inertia_slugft2
+            for step in range(_PLACEMENT_STEPS):
+                error_rad_s = omega_rad_s - self.speed_rad_s()
+                if abs(error_rad_s) <= _PLACEMENT_TOLERANCE * max(omega_rad_s, 1.0):
+                    break
+                if step:
+                    plant.run_ic()             # Q_excess at the speed reached
+                q = self.excess_torque_ftlbf()
+                if q == 0.0:
+                    setter = self._setter_inputs(u, far_end=False)
+                    plant.write_inputs(setter)
+                    plant.run_ic()
+                    q = self.excess_torque_ftlbf()
+                if q == 0.0:
+                    raise PlantError("engine_speed: no excess torque to move the propeller with")
+                plant.frozen_step(error_rad_s * inertia / q)
+            else:
+                raise PlantError(f"engine_speed: could not place the propeller at {omega_rad_s} rad/s "
+                                 f"(reached {self.speed_rad_s()} rad/s)")
+        finally:
+            plant.write_inputs(u)
+
+    def reset(self, u) -> None:
+        """Take the propeller to exactly 0 rpm (FGPropeller clamps there), so that the same (x, u)
+        always gives the same bits, whatever ran on this plant before."""
+        plant = self.plant
+        f = plant.fdm
+        plant.write_inputs(self._setter_inputs(u))
+        try:
+            for _ in range(_PLACEMENT_STEPS):
+                if f[P.PROPELLER_RPM] == 0.0:
+                    return
+                plant.run_ic()
+                q = self.excess_torque_ftlbf()
+                if q == 0.0:
+                    plant.write_inputs(self._setter_inputs(u, far_end=False))
+                    plant.run_ic()
+                    q = self.excess_torque_ftlbf()
+                # twice the step that would reach 0: FGPropeller clamps negative speeds to 0
+                plant.frozen_step(2.0 * -self.speed_rad_s() * self.inertia_slugft2 / q)
+            raise PlantError("engine_speed: could not stop the propeller")
+        finally:
+            plant.write_inputs(u)
+
+
+class QuasiSteadyEngine(NoEngine):
+    """An engine marched to its equilibrium, airframe frozen, at every evaluation."""
+
+    def __init__(self, plant):
+        super().__init__(plant)
+        self.start()
+
+    def impose(self, x, u) -> None:
+        """Frozen-airframe steps until speed and power stop changing.
+
+        The steady state is the fixed point of the step whatever its length; the length,
+        ``QUASI_STEADY_STEP_S``, is a fifth of the 0.5 s JSBSim's own ``GetSteadyState`` uses, which
+        is stable for propellers of the stock aircraft's size.
+        """
+        plant = self.plant
+        f = plant.fdm
+        plant.run_ic()
+        previous = (f[P.PROPELLER_RPM], f[P.ENGINE_POWER_HP])
+        calm = 0
+        for _ in range(_QUASI_STEADY_STEPS):
+            plant.frozen_step(QUASI_STEADY_STEP_S)
+            if not f[P.ENGINE_RUNNING]:
+                self.start()
+            now = (f[P.PROPELLER_RPM], f[P.ENGINE_POWER_HP])
+            change = max(abs(a - b) / max(abs(a), 1.0) for a, b in zip(now, previous))
+            previous = now
+            calm = calm + 1 if change <= _QUASI_STEADY_TOLERANCE else 0
+            if calm >= 3:
+                return
+        raise PlantError("engine: no steady state within "
+                         f"{_QUASI_STEADY_STEPS} frozen-airframe steps")
+
+    def start(self) -> None:
+        """Mixture rich and every engine running."""
+        f = self.plant.fdm
+        pm = f.get_property_manager()
+        for i in range(f.get_propulsion().get_num_engines()):
+            if pm.hasNode(P.mixture_cmd(i)):
+                f[P.mixture_cmd(i)] = PISTON_MIXTURE
+        f[P.SET_RUNNING] = -1
+
+
+def engine_model(plant):
+    """The engine treatment of ``plant``'s aircraft (see the module notes)."""
+    kinds = jsbsim_engine_kinds(plant.session)
+    if not kinds:
+        return NoEngine(plant)
+    if len(kinds) > 1:
+        raise PlantError(f"aircraft: {plant.aircraft} has {len(kinds)} engines; the plant supports "
+                         "one engine (or none)")
+    return PlacedPropeller(plant) if kinds[0] == "electric_engine" else QuasiSteadyEngine(plant)

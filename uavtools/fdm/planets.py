@@ -1,0 +1,72 @@
+"""Planets for JSBSim's ``load_planet``, written from an :class:`uavtools.earth.Planet`.
+
+``planet="flat"`` is the UMN flat, non-rotating Earth about the aircraft's origin
+(:func:`uavtools.earth.flat_planet`): the plant writes its planet file when it opens the aircraft
+(JSBSim reads it at once) and loads it before the aircraft, as JSBSim requires. ``"wgs84"`` keeps
+JSBSim's own rotating Earth.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from typing import Optional
+
+from lxml import etree
+
+from ..earth import PLANET_NAMES, WGS84, Planet, flat_planet
+from ..errors import InputError
+
+__all__ = ["planet_for", "planet_xml", "load_planet"]
+
+
+def planet_for(name: str, origin_latitude_rad: float) -> Planet:
+    """The planet called ``name`` for an aircraft starting at ``origin_latitude_rad``."""
+    if name == "flat":
+        return flat_planet(origin_latitude_rad)
+    if name == "wgs84":
+        return WGS84
+    raise InputError(f"planet: {name!r} is not known; allowed: {', '.join(PLANET_NAMES)}")
+
+
+def _sub(parent, tag, text, **attributes):
+    el = etree.SubElement(parent, tag, attributes)
+    el.text = text if isinstance(text, str) else repr(float(text))
+    return el
+
+
+def planet_xml(planet: Planet) -> bytes:
+    """The JSBSim ``<planet>`` file of ``planet`` (valid against JSBSim.xsd)."""
+    root = etree.Element("planet", name=planet.name)
+    _sub(root, "description", planet.description)
+    root.append(etree.Comment(" JSBSim.xsd asks for every child of <planet> (xs:all), so the radii "
+                              "appear under both names and a marker property and function are "
+                              "declared "))
+    _sub(root, "property", "planet/uavtools-planet", value="1")
+    function = etree.SubElement(root, "function", name="planet/uavtools-rotation-rate-rad_sec")
+    _sub(function, "value", planet.rotation_rate_rad_s)
+    _sub(root, "semimajor_axis", planet.equatorial_radius_m, unit="M")
+    _sub(root, "semiminor_axis", planet.polar_radius_m, unit="M")
+    _sub(root, "equatorial_radius", planet.equatorial_radius_m, unit="M")
+    _sub(root, "polar_radius", planet.polar_radius_m, unit="M")
+    _sub(root, "rotation_rate", planet.rotation_rate_rad_s, unit="RAD/SEC")
+    _sub(root, "GM", planet.gm_m3_s2, unit="M3/SEC2")
+    _sub(root, "J2", planet.j2)
+    etree.indent(root, space="  ")
+    return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
+
+
+def load_planet(fdm, planet: Planet) -> Optional[str]:
+    """Load ``planet`` into a fresh FGFDMExec (before its aircraft); None for JSBSim's own Earth,
+    else a problem message."""
+    if planet.builtin:
+        return None
+    fd, path = tempfile.mkstemp(prefix="uavtools-planet-", suffix=".xml")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(planet_xml(planet))
+        if not fdm.load_planet(path, False):
+            return f"planet: JSBSim could not load the {planet.name!r} planet"
+    finally:
+        os.unlink(path)
+    return None

@@ -1,0 +1,110 @@
+"""The ``<aerodynamics>`` element: the description's terms as JSBSim functions.
+
+Each coefficient (and auxiliary quantity) is a ``<function>`` summing value x regressor, the
+regressors translated by :mod:`uavtools.generate.functions` and the table look-ups by
+:mod:`uavtools.generate.tables`; constants and non-runtime parameters are folded in. The rates the
+regressors see are the air-relative body rates plus the turbulence rates the Python layer writes.
+Forces act on JSBSim's LIFT/DRAG/SIDE (``force_axes = "wind"``) or X/Y/Z (``"body"``) axes, moments
+about the aero reference point in body axes.
+"""
+
+from __future__ import annotations
+
+import math
+
+from lxml import etree
+
+from ..describe.expressions import Binary, Number, names_in, substitute
+from ..describe.model import AircraftDescription
+from ..fdm import properties as P
+from ..fdm.units import M_PER_FT
+from .functions import expression_element, number_text
+from .tables import TableLookups
+from .xmltree import comment, sub
+
+__all__ = ["aerodynamics_element"]
+
+_AXES = {"wind": (("DRAG", "CD"), ("SIDE", "CY"), ("LIFT", "CL")),
+         "body": (("X", "CX"), ("Y", "CY"), ("Z", "CZ"))}
+_MOMENTS = (("ROLL", "Cl", P.SPAN_FT), ("PITCH", "Cm", P.CHORD_FT), ("YAW", "Cn", P.SPAN_FT))
+
+
+def _names(d: AircraftDescription):
+    """The numbers folded in (constants, parameters) and the property of every other name."""
+    g = d.geometry
+    aero = d.aerodynamics
+    constants = {"b": g.span.value, "c": g.chord.value, "S": g.area.value,
+                 "AR": g.aspect_ratio, "pi": math.pi}
+    constants.update({k: v.value for k, v in aero.parameters.items() if not v.runtime})
+    variables = {"alpha": P.ALPHA_RAD, "beta": P.BETA_RAD, "airspeed": P.AIRSPEED_MPS,
+                 "advance_ratio": P.ADVANCE_RATIO}
+    variables.update(P.RATE_HAT)
+    variables.update({s: P.surface_position_rad(s) for s in d.actuators})
+    variables.update({k: P.parameter(k) for k, v in aero.parameters.items() if v.runtime})
+    variables.update({a: P.auxiliary(a) for a in aero.auxiliary})
+    variables.update({c: P.coefficient(c) for c in aero.coefficients})
+    return constants, variables
+
+
+def aerodynamics_element(d: AircraftDescription) -> etree._Element:
+    """The ``<aerodynamics>`` element of aircraft ``d``."""
+    aero = d.aerodynamics
+    constants, variables = _names(d)
+    el = etree.Element("aerodynamics")
+    if aero.note:
+        sub(el, "documentation", aero.note)
+    # non-dimensional rates of the air-relative body rates plus the externally supplied turbulence
+    for hat, rate, aero_rate, scale in (("phat", "p", P.P_AERO, P.B_OVER_2V),
+                                         ("qhat", "q", P.Q_AERO, P.C_OVER_2V),
+                                         ("rhat", "r", P.R_AERO, P.B_OVER_2V)):
+        f = sub(el, "function", name=P.RATE_HAT[hat])
+        sub(f, "description", f"{hat} = ({rate}_aero + {rate}_turbulence) * {scale.split('/')[1]}")
+        product = sub(f, "product")
+        sub(product, "property", scale)
+        s = sub(product, "sum")
+        sub(s, "property", aero_rate)
+        sub(s, "property", P.TURBULENCE_RATE_RAD_S[rate])
+    all_terms = [t for group in (aero.auxiliary, aero.coefficients) for terms in group.values()
+                 for t in terms]
+    if any("airspeed" in names_in(t.regressor) for t in all_terms):
+        f = sub(el, "function", name=P.AIRSPEED_MPS)
+        product = sub(f, "product")
+        sub(product, "property", P.AIRSPEED_FPS)
+        sub(product, "value", M_PER_FT)
+    lookups = TableLookups(aero.tables, variables.__getitem__)
+    for kind, group in (("auxiliary", aero.auxiliary), ("coefficient", aero.coefficients)):
+        for name, terms in group.items():
+            expressions = []
+            for term in terms:
+                product = term.regressor if term.value == 1.0 else Binary("*", Number(term.value),
+                                                                          term.regressor)
+                expr = substitute(product, constants)
+                lookups.prepare(expr)
+                expressions.append(expr)
+            lookups.emit_arguments(el)
+            prop = P.auxiliary(name) if kind == "auxiliary" else P.coefficient(name)
+            f = sub(el, "function", name=prop)
+            sub(f, "description", f"{name} = sum of value * regressor"
+                + (" (auxiliary quantity)" if kind == "auxiliary" else ""))
+            total = sub(f, "sum")
+            for term, expr in zip(terms, expressions):
+                comment(total, f"{number_text(term.value)} * {term.regressor_text}: {term.source}")
+                total.append(expression_element(expr, variables.__getitem__, lookups.element))
+            if len(terms) == 1:  # JSBSim's <sum> takes two or more arguments
+                sub(total, "value", 0.0)
+    for axis, coefficient in _AXES[aero.force_axes]:
+        a = sub(el, "axis", name=axis)
+        f = sub(a, "function", name=f"aero/force/{axis.lower()}-lbs")
+        product = sub(f, "product")
+        sub(product, "property", P.QBAR_PSF)
+        sub(product, "property", P.WING_AREA_SQFT)
+        sub(product, "property", P.coefficient(coefficient))
+    for axis, coefficient, length in _MOMENTS:
+        a = sub(el, "axis", name=axis, frame="BODY")
+        f = sub(a, "function", name=f"aero/moment/{axis.lower()}-lbsft")
+        product = sub(f, "product")
+        sub(product, "property", P.QBAR_PSF)
+        sub(product, "property", P.WING_AREA_SQFT)
+        sub(product, "property", length)
+        sub(product, "property", P.coefficient(coefficient))
+    return el

@@ -1,0 +1,243 @@
+"""The stages of the per-frame simulation loop (:mod:`uavtools.simulation.runner`), each small.
+
+In every frame, in this order:
+
+1. :class:`AirStage` (environment): the body-axis gust + turbulence velocity and the turbulence
+   rates of the *previous* frame (the UMN one-step Memory) go to JSBSim, the velocity as the NED
+   air-mass velocity ``-R_b->n g`` (UMN adds the body gust to the air-relative velocity; an air
+   mass moving at -g does that), the rates as the aircraft's turbulence-rate inputs; then this
+   frame's are computed;
+2. :class:`CommandStage` (controller): trim + open-loop signal + the controller's perturbation,
+   spread onto the surfaces through the aircraft's input registry;
+3. :class:`ActuatorStage` (servos and JSBSim steps): the UMN servo, solved exactly at every JSBSim
+   step, drives each surface's own input; propulsion inputs are saturated to their range;
+4. the frame read (:class:`uavtools.fdm.frame.FrameReader`), the sensors and the log, in the
+   runner.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Optional
+
+import numpy as np
+
+from ..actuators import servo_step
+from ..environment import DrydenTurbulence
+from ..sensors import body_to_ned
+from .controller import ControllerConfig, ControllerError, checked_commands
+
+__all__ = ["AirStage", "CommandStage", "ActuatorStage", "SensorDelay"]
+
+
+class AirStage:
+    """Gust and turbulence: computed each frame from the frame's state, applied one frame late.
+
+    Parameters
+    ----------
+    env : Environment
+    writer : AirWriter
+        Writes the winds into JSBSim.
+    trim : TrimResult
+        The turbulence field is frozen at its airspeed and height.
+    span_m : float
+        Wingspan (the Dryden rotational terms).
+    frames : int
+    frame_period_s : float
+    rng : numpy.random.Generator
+        Draws the turbulence series (first, before anything else of the run).
+    """
+
+    def __init__(self, env, writer, trim, span_m: float, frames: int, frame_period_s: float,
+                 rng: np.random.Generator):
+        self.writer = writer
+        self.gust = env.gust
+        self.dt_frame = frame_period_s
+        self.turb_ned = self.turb_rates = None
+        if env.turbulence is not None:
+            dryden = DrydenTurbulence(env.turbulence.wind20_mps, trim.state["V_s"], trim.state["h"],
+                                      span_m, frame_period_s)
+            series = dryden.series(frames, rng)
+            c, s = math.cos(env.turbulence.direction_rad), math.sin(env.turbulence.direction_rad)
+            self.turb_ned = np.column_stack([c * series["u"] - s * series["v"],
+                                             s * series["u"] + c * series["v"],
+                                             series["w"]]).tolist()
+            self.turb_rates = np.column_stack([series["p"], series["q"], series["r"]]).tolist()
+        self.windy = self.gust is not None or self.turb_ned is not None
+        self.offset = (0.0,) * 6        # computed in the previous frame (the UMN Memory)
+        self.in_effect = self.offset    # what JSBSim's air data currently include
+        self.distance = -1.0
+
+    def step(self, k: int, t: float, phi: float, theta: float, psi: float, airspeed: float):
+        """Apply the previous frame's gust and turbulence, compute this frame's."""
+        self.in_effect = offset = self.offset
+        r = body_to_ned(phi, theta, psi)
+        (r11, r12, r13), (r21, r22, r23), (r31, r32, r33) = r
+        gu, gv, gw = offset[0], offset[1], offset[2]
+        self.writer.set_gust_ned(-(r11 * gu + r12 * gv + r13 * gw), -(r21 * gu + r22 * gv + r23 * gw),
+                                 -(r31 * gu + r32 * gv + r33 * gw))
+        if self.writer.has_turbulence_rates:
+            self.writer.set_turbulence_rates(*offset[3:])
+        bu = bv = bw = 0.0
+        if self.gust is not None and t >= self.gust.start_time_s:
+            self.distance = max(self.distance, 0.0) + airspeed * self.dt_frame
+            bu, bv, bw = self.gust.body_mps(self.distance)
+        tp = tq = tr = 0.0
+        if self.turb_ned is not None:
+            n_, e_, d_ = self.turb_ned[k]
+            bu += r11 * n_ + r21 * e_ + r31 * d_
+            bv += r12 * n_ + r22 * e_ + r32 * d_
+            bw += r13 * n_ + r23 * e_ + r33 * d_
+            tp, tq, tr = self.turb_rates[k]
+        self.offset = (bu, bv, bw, tp, tq, tr)
+
+
+class SensorDelay:
+    """The sensor delay line a controller reads through (``frames`` samples, starting full)."""
+
+    def __init__(self, frames: int, initial: dict):
+        self.frames = frames
+        self.line = [dict(initial) for _ in range(frames)]
+
+    def push(self, sensors: dict) -> dict:
+        """Put this frame's outputs in; the outputs of ``frames`` frames ago come out."""
+        if not self.frames:
+            return sensors
+        self.line.append(sensors)
+        return self.line.pop(0)
+
+
+class CommandStage:
+    """Input commands per frame: trim + open-loop signal (+ the controller's perturbation).
+
+    Parameters
+    ----------
+    plant : Plant
+    commands : numpy.ndarray
+        Frames x inputs: trim + open-loop signal.
+    controller : Controller, optional
+    config : ControllerConfig, optional
+    references : mapping, optional
+    """
+
+    def __init__(self, plant, commands: np.ndarray, controller=None,
+                 config: Optional[ControllerConfig] = None, references=None):
+        self.registry = plant.registry
+        self.input_names = list(plant.input_names)
+        self.commands = commands
+        self.controller = controller
+        self.references = dict(references or {})
+        self.name = type(controller).__name__ if controller is not None else ""
+        if controller is not None:
+            try:
+                controller.reset(config)
+            except Exception as exc:   # the user's code: report it with the controller's name
+                raise ControllerError(f"controller {self.name}: reset failed: "
+                                      f"{type(exc).__name__}: {exc}") from exc
+        columns = {n: commands[:, i] for i, n in enumerate(self.input_names)}
+        self.surfaces = list(self.registry.surfaces)
+        surface = self.registry.surface_commands(columns) if self.surfaces else {}
+        self.surface_targets = (np.column_stack([surface[s] for s in self.surfaces]).tolist()
+                                if self.surfaces else [[] for _ in range(len(commands))])
+        self.direct = [i for i, n in enumerate(self.input_names)
+                       if not set(plant.inputs[n].spec.drives) <= set(self.surfaces)]
+
+    def frame(self, k: int, t: float, sensors: Optional[dict]):
+        """(surface targets, the input command vector) of frame ``k``."""
+        if self.controller is None:
+            return self.surface_targets[k], self.commands[k]
+        try:
+            raw = self.controller.step(t, sensors, self.references)
+        except Exception as exc:        # the user's code: report it, keep the log
+            raise ControllerError(f"controller {self.name} at t = {t:.3f} s: "
+                                  f"{type(exc).__name__}: {exc}") from exc
+        perturbation = checked_commands(self.name, t, raw, self.input_names)
+        row = self.commands[k].copy()
+        for name, value in perturbation.items():
+            row[self.input_names.index(name)] += value
+        self.commands[k] = row
+        values = dict(zip(self.input_names, row))
+        surface = self.registry.surface_commands(values)
+        return [surface[s] for s in self.surfaces], row
+
+
+class ActuatorStage:
+    """Servos and JSBSim steps of one frame.
+
+    Parameters
+    ----------
+    plant : Plant
+    surfaces : list of str
+        The servo-driven surfaces, in registry order.
+    actuators : ServoBank or None
+        None: the surfaces follow their commands at once.
+    steps : int
+        JSBSim steps per frame.
+    dt_s : float
+        JSBSim step, s.
+    first_targets : list of float
+        The surface commands of the first frame (the servos start there).
+    """
+
+    def __init__(self, plant, surfaces, actuators, steps: int, dt_s: float, first_targets):
+        self.fdm = plant.fdm
+        self.steps, self.dt = steps, dt_s
+        pm = self.fdm.get_property_manager()
+        registry = plant.registry
+        own = {s: registry.own_input(s) for s in surfaces}
+        self.setters = [pm.get_node(plant.inputs[own[s]].properties[0]).set_double_value
+                        for s in surfaces]
+        # inputs that drive surfaces but are no surface's own input (the combined aileron and flap):
+        # their share is already in the surface commands, so their direct properties stay at 0
+        for name, control in plant.inputs.items():
+            if set(control.spec.drives) <= set(surfaces) and name not in own.values():
+                for prop in control.properties:
+                    self.fdm[prop] = 0.0
+        self.direct = [(i, [pm.get_node(p).set_double_value for p in c.properties],
+                        c.minimum, c.maximum)
+                       for i, c in enumerate(plant.inputs.values())
+                       if not set(c.spec.drives) <= set(surfaces) or not c.spec.drives]
+        self.actuators = actuators
+        self.servo_args = ([(actuators.servos[s].omega_rad_s, actuators.servos[s].rate_limit_rad_s,
+                             actuators.servos[s].position_min_rad, actuators.servos[s].position_max_rad)
+                            for s in surfaces] if actuators is not None else None)
+        self.surfaces = surfaces
+        if actuators is not None:
+            actuators.start(dict(zip(surfaces, first_targets)))
+            self.y = [actuators.positions[s] for s in surfaces]
+        else:
+            self.y = list(first_targets)
+        for setter, value in zip(self.setters, self.y):
+            setter(value)
+
+    def frame(self, targets, command_row) -> None:
+        """Write the propulsion (and other direct) inputs, move the servos and step JSBSim."""
+        for i, setters, low, high in self.direct:
+            value = min(max(command_row[i], low), high)
+            for setter in setters:
+                setter(value)
+        y, setters, fdm, dt = self.y, self.setters, self.fdm, self.dt
+        if self.servo_args is not None:
+            # JSBSim's run() first integrates with the forces of the previous run, then evaluates
+            # the forces at the new state: the position written before a run is the one at the end
+            # of that step, where those forces apply
+            moving = [i for i in range(len(y)) if y[i] != targets[i]]
+            args = self.servo_args
+            for _ in range(self.steps):
+                for i in moving:
+                    omega, rate, low, high = args[i]
+                    y[i] = servo_step(y[i], targets[i], omega, rate, low, high, dt)
+                    setters[i](y[i])
+                fdm.run()
+        else:
+            for i in range(len(y)):
+                if y[i] != targets[i]:
+                    y[i] = targets[i]
+                    setters[i](y[i])
+            for _ in range(self.steps):
+                fdm.run()
+
+    def finish(self) -> None:
+        """Leave the servo bank at the final positions."""
+        if self.actuators is not None:
+            self.actuators.positions.update(zip(self.surfaces, self.y))
