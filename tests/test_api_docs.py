@@ -23,6 +23,15 @@ from uavtools.simulation import SimulationLog, simulate
 from uavtools.simulation.icd import write_icd
 from uavtools.simulation.workflows import (DoubletResponse, SweepResult, airspeed_sweep,
                                            doublet_response)
+from uavtools.simulation.icd import icd_rows
+from uavtools.simulation.runner import signal_catalog
+from uavtools.fdm import open_plant
+from uavtools.fdm.frame import InputWriter, AirWriter, FrameReader
+from uavtools.describe.controls import ControlRegistry
+from uavtools.earth import flat_planet, normal_gravity
+from uavtools.generate.initial_condition import initial_condition_xml
+from uavtools.quantities import parse_quantity
+from uavtools.files import write_atomic, write_text_atomic
 
 PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.straight_and_level,
           trim_api.climb, trim_api.level_turn, trim_api.climbing_turn, trim_api.sideslip,
@@ -33,7 +42,10 @@ PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.
           step_sizes, simulate, doublet_response, airspeed_sweep, write_icd, SimulationLog.save_csv,
           SimulationLog.save_npz, DoubletResponse.write_plots, SweepResult.write_plots, ServoBank,
           SensorSuite, DrydenTurbulence, Environment, load_description, parse_expression, evaluate,
-          AeroTable.__call__, TableAxis.weights, TableLookups, Plant.set_aero_parameter]
+          AeroTable.__call__, TableAxis.weights, TableLookups, Plant.set_aero_parameter, open_plant,
+          icd_rows, signal_catalog, InputWriter, AirWriter, FrameReader, ControlRegistry,
+          flat_planet, normal_gravity, initial_condition_xml, parse_quantity, write_atomic,
+          write_text_atomic, SensorSuite.draw_noise, SensorSuite.measure]
 
 
 @pytest.mark.parametrize("function", PUBLIC, ids=lambda f: f.__qualname__)

@@ -220,3 +220,41 @@ def test_runtime_flag_must_be_a_boolean():
 def test_bad_function_calls_are_refused(regressor, message):
     e = faser_error_of('"Cmq*qhat"', f'"{regressor}"')
     assert message in e.problem
+
+
+# --------------------------------------------------------------------------------------------------
+# variants
+
+def test_an_unknown_variant_is_named_with_the_defined_ones():
+    e = error_of(BASE, variant="doc2012")
+    assert e.field == "variants.doc2012" and "no such variant; defined: doc2011" in e.problem
+
+
+def test_a_variant_that_replaces_nothing_is_refused():
+    text = BASE.replace('data_version = "doc2011"', 'data_version = "doc2011"\n"geometry.sweep" = 3.0', 1)
+    e = error_of(text, variant="doc2011")
+    assert e.field == "variants.doc2011.geometry.sweep" and "no such field" in e.problem
+
+
+def test_a_variant_path_through_a_value_is_refused():
+    text = BASE.replace('data_version = "doc2011"',
+                        'data_version = "doc2011"\n"geometry.span.value.x" = 3.0', 1)
+    e = error_of(text, variant="doc2011")
+    assert e.field == "variants.doc2011.geometry.span.value.x"
+    assert "geometry.span.value is not a table" in e.problem
+
+
+def test_inputs_must_drive_known_actuators_and_cover_every_surface():
+    e = error_of(mutate('elevator = { drives = { elevator = 1.0 }', 'elevator = { drives = { elevatr = 1.0 }'))
+    assert e.field == "inputs.elevator.drives.elevatr" and "no such actuator" in e.problem
+    e = error_of(mutate('rudder = { drives = { rudder = 1.0 }, role = "yaw"',
+                        'rudder = { drives = { rudder = 2.0 }, role = "yaw"'))
+    assert "surface 'rudder' needs an input that drives it alone with gain 1" in e.problem
+    e = error_of(mutate('rudder = { drives = { rudder = 1.0 }, role = "yaw"',
+                        'rudder = { drives = { rudder = 1.0 }, role = "pitch"'))
+    assert e.field == "inputs.rudder.role" and "already the role of input 'elevator'" in e.problem
+    e = error_of(mutate('l_flap = { drives = { l_flap = 1.0 }, trim = 0.0',
+                        'l_flap = { drives = { l_flap = 1.0 }, trim = 1.0'))
+    assert e.field == "inputs.l_flap.trim" and "within -0.436332..0.436332" in e.problem
+    e = error_of(mutate('kind = "electric_propeller"', 'kind = "rocket"'))
+    assert e.field == "propulsion.kind" and "electric_propeller, none" in e.problem

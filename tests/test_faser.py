@@ -253,7 +253,7 @@ def cruise():
     return result, ut.linearize(result)
 
 
-def test_trims_at_the_umn_default_target(cruise):
+def test_trims_at_the_umn_default_target(cruise, umn):
     result, _ = cruise
     assert result.converged
     assert result.state["V_s"] == pytest.approx(23.0, abs=1e-9)
@@ -272,7 +272,24 @@ def test_trims_at_the_umn_default_target(cruise):
     mass_slug = 7.411 / (0.45359237 * 32.174049)
     weight_lbf = mass_slug * fdm["accelerations/gravity-ft_sec2"]
     assert (F_aero + F_prop) @ down == pytest.approx(-weight_lbf, rel=1e-10)
-    assert np.abs(F_aero).max() > 10 * np.abs(F_prop).max() * 0.1   # both take part
+    # both take part, each as the published models say: the thrust of the APC 12x6E polynomial at
+    # the trimmed speed (T = CT(J) rho n^2 D^4, J = u / (n D)) balances the drag of the UMN table
+    # build-up along the flight path, and lift + the thrust's share carry the weight across it
+    # (wings level, gamma = 0): T cos(alpha) = D, L + T sin(alpha) = W
+    V, alpha = result.state["V_s"], result.state["alpha"]
+    rho = fdm["atmosphere/rho-slugs_ft3"] * SLUG_FT3
+    n, D = result.state["engine_speed"] / (2 * math.pi), 2 * 0.1778
+    J = result.state["u"] / (n * D)
+    thrust = np.polyval([-0.4314, 1.08, -0.896, 0.1089, 0.0604], J) * rho * n * n * D ** 4
+    i = result.inputs
+    surfaces = {"de": i["elevator"], "dr": i["rudder"], "daL": i["l_aileron"] - i["aileron"],
+                "daR": i["r_aileron"] + i["aileron"], "dfL": 0.0, "dfR": 0.0}
+    CD, _, CL, *_ = umn.coefficients(alpha, result.state["beta"], 0.0, 0.0, 0.0, surfaces, J=1.0)
+    qS = 0.5 * rho * V * V * 0.769237171
+    weight = 7.411 * fdm["accelerations/gravity-ft_sec2"] * FT
+    assert thrust * math.cos(alpha) == pytest.approx(qS * CD, rel=1e-5)
+    assert qS * CL + thrust * math.sin(alpha) == pytest.approx(weight, rel=1e-6)
+    assert thrust > 0.05 * weight      # the propeller carries its share, not a rounding error
 
 
 def test_trims_over_the_speed_range_with_a_stable_elevator_gradient():

@@ -122,9 +122,34 @@ def test_longitudinal_entries_equal_the_stability_derivatives(level):
                 ("w", "q"): dZ_q / f.m + f.u0}
     for (row, column), value in expected.items():
         assert entry(lon, row, column) == pytest.approx(value, rel=0.005), (row, column)
-    # M_alpha = V M_w at beta = 0 (per rad of alpha)
-    assert entry(lon, "q", "w") * f.V / math.cos(f.alpha) == pytest.approx(
-        M_w * f.V / math.cos(f.alpha), rel=0.005)
+
+
+def test_speed_derivatives_include_the_propeller(level):
+    """X_u, Z_u, M_u: the aerodynamic forces' change with u (dV/du = cos alpha, dalpha/du =
+    -sin alpha / V) plus the propeller's at frozen rpm, dT/du = CT'(J) rho n D^3 with J = u / (n D)
+    (the r765 APC 12x6E polynomial, D = 0.3048 m), whose line lies 46 mm above the CG."""
+    result, models = level
+    f = Flight(result)
+    a, V = f.alpha, f.V
+    dV, dalpha = math.cos(a), -math.sin(a) / V
+    dqbar = f.rho * V * dV
+    dCL = f.CL["alpha"] * dalpha
+    dCD = 2 * f.k_induced * (f.CL_trim - f.CL_minD) * dCL
+    L, D = f.qbar * f.S * f.CL_trim, f.qbar * f.S * f.CD_trim
+    dL = dqbar * f.S * f.CL_trim + f.qbar * f.S * dCL
+    dD = dqbar * f.S * f.CD_trim + f.qbar * f.S * dCD
+    dX = -dD * math.cos(a) + D * math.sin(a) * dalpha + dL * math.sin(a) + L * math.cos(a) * dalpha
+    dZ = -dD * math.sin(a) - D * math.cos(a) * dalpha - dL * math.cos(a) + L * math.sin(a) * dalpha
+    n, diameter = result.state["engine_speed"] / (2 * math.pi), 0.3048
+    J = result.state["u"] / (n * diameter)
+    dT = np.polyval(np.polyder([-0.4314, 1.08, -0.896, 0.1089, 0.0604]), J) * f.rho * n * diameter ** 3
+    dM = (dqbar * f.S * f.c * f.Cm_trim + f.qbar * f.S * f.c * f.Cm["alpha"] * dalpha
+          - f.arm[0] * dZ - 0.046 * dT)
+    lon = models.longitudinal
+    assert entry(lon, "u", "u") == pytest.approx((dX + dT) / f.m, rel=0.005)
+    assert entry(lon, "w", "u") == pytest.approx(dZ / f.m, rel=0.005)
+    assert entry(lon, "q", "u") == pytest.approx(dM / f.Iyy, rel=0.005)
+    assert abs(dT) > 0.1 * abs(dX)        # the propeller term matters here
 
 
 def test_lateral_entries_equal_the_stability_derivatives(level):
@@ -299,7 +324,11 @@ def test_c172x_eigenvalues_match_fglinearization():
     result = ut.trim("c172x", {"V_s": 45.0, "h": 1000.0}, root="jsbsim")
     ours = [complex(m.real, m.imag) for m in linearize(result).modes()
             if m.model == "full" and m.wn > 1e-4]
-    plant = result.plant
+    # FGLinearization runs on a fresh plant: its altitude column comes from 1e-4 ft steps with the
+    # piston engine re-converged by GetSteadyState each time, and depends on what ran on the plant
+    # before (measured on the same trim: -5.433e-4 fresh, -5.655e-4 after another linearization,
+    # no altitude root at all after another trim); the other modes do not move
+    plant = ut.open_plant("c172x", "jsbsim")
     plant.apply(result.x, result.u)
     dt = plant.fdm.get_delta_t()
     try:
@@ -342,10 +371,14 @@ def test_transfer_functions_come_from_the_reduced_models(level):
     assert set(tfs) == {"theta/elevator", "q/elevator", "alpha/elevator", "h/elevator", "az/elevator",
                         "V_s/throttle", "phi/aileron", "p/aileron", "beta/aileron", "beta/rudder",
                         "r/rudder", "psi/rudder"}
-    lon = models.longitudinal
-    s = 2j
-    siso = lon[list(lon.output_labels).index("theta"), list(lon.input_labels).index("elevator")]
-    assert complex(tfs["theta/elevator"](s)) == pytest.approx(complex(siso(s)), rel=1e-9)
+    # each transfer function is C (sI - A)^-1 B + D of its reduced model, evaluated here with numpy
+    for key, tf in tfs.items():
+        output, input_ = key.split("/")
+        model = models.lateral if input_ in ("aileron", "rudder") else models.longitudinal
+        o, i = list(model.output_labels).index(output), list(model.input_labels).index(input_)
+        for s in (0.3j, 2.0 + 1.0j, 20j):
+            expected = frequency_response(model.A, model.B, model.C, model.D, s)[o, i]
+            assert complex(tf(s)) == pytest.approx(complex(expected), rel=1e-7, abs=1e-12), (key, s)
 
 
 def test_exports(tmp_path, level):

@@ -154,3 +154,29 @@ def test_flat_planet_has_no_earth_rotation(planet, earth_rate):
     fdm.run_ic()
     inertial_minus_relative = abs(fdm["velocities/ri-rad_sec"] - fdm["velocities/r-rad_sec"])
     assert (inertial_minus_relative > 1e-5) == earth_rate
+
+
+def test_atomic_write_syncs_before_the_rename_and_keeps_the_mode(tmp_path, monkeypatch):
+    import os
+    import stat
+    from uavtools import files
+    events = []
+    real_fsync, real_replace = os.fsync, os.replace
+    monkeypatch.setattr(files.os, "fsync", lambda fd: (events.append("fsync"), real_fsync(fd))[1])
+    monkeypatch.setattr(files.os, "replace", lambda a, b: (events.append("replace"), real_replace(a, b))[1])
+    target = tmp_path / "out.txt"
+    files.write_atomic(target, b"first")
+    assert events[:2] == ["fsync", "replace"] and stat.S_IMODE(target.stat().st_mode) == 0o644
+    target.chmod(0o600)
+    files.write_atomic(target, b"second")
+    assert target.read_bytes() == b"second" and stat.S_IMODE(target.stat().st_mode) == 0o600
+    assert [p.name for p in tmp_path.iterdir()] == ["out.txt"]
+
+
+def test_the_planet_files_the_plant_loads_are_valid(schema_dir, tmp_path):
+    from uavtools.earth import WGS84, flat_planet
+    from uavtools.fdm.planets import planet_xml
+    path = tmp_path / "flat.xml"
+    path.write_bytes(planet_xml(flat_planet(0.7806)))
+    assert SchemaSet(schema_dir).errors(path) == []
+    assert WGS84.builtin     # JSBSim's own Earth: nothing to load

@@ -38,54 +38,78 @@ def test_umn_noise_power_convention():
     assert suite.noise_on
 
 
-@pytest.fixture(scope="module")
-def sensor_run(level):
-    """120 s with 3-2-1-1 inputs on elevator, aileron and rudder (so the truth varies), every
-    channel with its own bias and scale factor and the UMN noise powers."""
+def test_sensor_model_recovers_sigma_bias_and_scale_factor():
+    """y = scale_factor x + bias + noise on a known truth (a 3-2-1-1 pattern plus a sine, one
+    per channel): the residual has the UMN sigma, the fit recovers bias and scale factor."""
     d = load_builtin("UltraStick25e")
     base = SensorSuite.from_description(d)
-    channels = {}
+    frames, period = 6000, 0.02
+    t = np.arange(frames) * period
+    pattern = ThreeTwoOneOne("x", 10.0, 5.0, 1.0).values(t)["x"] + 0.3 * np.sin(0.7 * t)
+    channels, truth = {}, {}
     for i, name in enumerate(CHANNELS):
         c = base.channels[name]
         psd = c.noise_psd if c.noise_psd else 1e-8
-        channels[name] = SensorChannel(name, psd, bias=0.01 * (i + 1) * (psd / 0.02) ** 0.5,
+        sigma = (psd / period) ** 0.5
+        channels[name] = SensorChannel(name, psd, bias=0.01 * (i + 1) * sigma,
                                        scale_factor=1.0 + 0.005 * (i + 1), unit=c.unit)
+        truth[name] = 1.0 + i + 50 * sigma * pattern
     suite = SensorSuite(channels, noise_on=True)
-    inputs = (ThreeTwoOneOne("elevator", 2.0, 1.0, 2 * DEG) + ThreeTwoOneOne("aileron", 20.0, 1.0, 3 * DEG)
-              + ThreeTwoOneOne("rudder", 40.0, 1.0, 3 * DEG))
-    log = simulate(trim=level, inputs=inputs, sensors=suite, duration=120.0, seed=11)
-    return suite, log
-
-
-def truth(log, name):
-    m = {"p": log["p"] + log["turb_p"], "q": log["q"] + log["turb_q"], "r": log["r"] + log["turb_r"],
-         "ias": log["V_s"], "alt": log["h"], "Pd": log["qbar"] / 1000, "Ps": log["p_static"] / 1000}
-    if name in m:
-        return m[name]
-    if name in ("hx", "hy", "hz"):
-        return None
-    return log[name]
-
-
-def test_sensor_outputs_recover_sigma_bias_and_scale_factor(sensor_run):
-    suite, log = sensor_run
-    assert log.status == "completed"
-    n = len(log)
+    measured = suite.measure(truth, suite.draw_noise(frames, period, np.random.default_rng(11)))
     for name in CHANNELS:
-        x = truth(log, name)
-        if x is None:
-            continue
-        c = suite.channels[name]
-        y = log[f"sensor_{name}"]
-        sigma = c.sigma(0.02)
+        c, x, y = suite.channels[name], truth[name], measured[name]
+        sigma = c.sigma(period)
         residual = y - (c.scale_factor * x + c.bias)
-        assert abs(np.mean(residual)) < 5 * sigma / math.sqrt(n), name
+        assert abs(np.mean(residual)) < 5 * sigma / math.sqrt(frames), name
         assert np.std(residual) == pytest.approx(sigma, rel=0.05), name
-        if np.std(x) > 20 * sigma:       # enough excitation to separate scale factor and bias
-            A = np.column_stack([x, np.ones(n)])
-            (scf, bias), *_ = np.linalg.lstsq(A, y, rcond=None)
-            standard_error = sigma / (np.std(x) * math.sqrt(n))        # of the fitted slope
-            assert abs(scf - c.scale_factor) < 5 * standard_error, name
+        A = np.column_stack([x, np.ones(frames)])
+        (scf, bias), *_ = np.linalg.lstsq(A, y, rcond=None)
+        standard_error = sigma / (np.std(x) * math.sqrt(frames))        # of the fitted slope
+        assert abs(scf - c.scale_factor) < 5 * standard_error, name
+
+
+def us76_pressure_pa(h_m):
+    """US Standard Atmosphere 1976 troposphere at a geometric height (geopotential h r0/(r0 + h)),
+    from JSBSim's sea-level pressure 2116.228 psf (101325.5 Pa, not 101325)."""
+    r0 = 6356766.0
+    hp = h_m * r0 / (r0 + h_m)
+    p0 = 2116.228 * 4.4482216152605 / 0.3048 ** 2
+    return p0 * (1.0 - 0.0065 * hp / 288.15) ** (9.80665 * 0.0289644 / (8.31432 * 0.0065))
+
+
+def test_sensors_see_the_physical_truth(level):
+    """Noise off, turbulence on: the gyros read body rate + the Dryden rate of two frames before
+    (the series drawn first from the run's seed, applied one frame late, seen in the next frame's
+    air data), Pd = rho V^2 / 2, Ps the US76 pressure at the height, and at the trimmed start the
+    accelerometers read -g in body axes (g of the flat planet at the height)."""
+    from uavtools.earth import WGS84_A_M, normal_gravity
+    from uavtools.environment import DrydenTurbulence
+    plant = level.plant
+    suite = SensorSuite.from_description(load_builtin("UltraStick25e"), noise_on=False)
+    env = ut.Environment.umn(turbulence=True)
+    log = simulate(trim=level, env=env, sensors=suite, duration=4.0, seed=21)
+    series = DrydenTurbulence(2.0, level.state["V_s"], level.state["h"], 1.27, 0.02).series(
+        len(log), np.random.default_rng(21))
+    for axis in "pqr":
+        # rtol: the run takes the span from JSBSim's metrics (1.27 m through ft, a few ulps off)
+        delayed = np.concatenate([[0.0, 0.0], series[axis][:-2]])
+        assert np.allclose(log[f"sensor_{axis}"] - log[axis], delayed, rtol=0,
+                           atol=1e-9 * np.max(np.abs(delayed))), axis
+    assert np.std(series["p"]) > 0.01
+    # 3e-8: JSBSim's slug is 32.174049 lbm, 1.4e-8 heavier than lbf / (ft/s^2): the density in
+    # kg/m^3 and the pressure in Pa are each converted exactly from JSBSim's units
+    assert np.allclose(log["sensor_Pd"], 0.5 * log["rho"] * log["V_s"] ** 2 / 1000, rtol=3e-8, atol=0)
+    assert np.allclose(log["sensor_Ps"], us76_pressure_pa(log["h"]) / 1000, rtol=2e-6, atol=0)
+    lat = plant.origin_latitude_rad
+    g = normal_gravity(lat, 0.0) * (WGS84_A_M / (WGS84_A_M + level.state["h"])) ** 2
+    phi, theta = level.state["phi"], level.state["theta"]
+    expected = g * np.array([math.sin(theta), -math.sin(phi) * math.cos(theta),
+                             -math.cos(phi) * math.cos(theta)])
+    measured = np.array([log[f"sensor_a{axis}"][0] for axis in "xyz"])
+    assert np.allclose(measured, expected, rtol=0, atol=1e-8)
+    for name, signal in (("ias", "V_s"), ("alpha", "alpha"), ("beta", "beta"), ("h", "h"),
+                         ("alt", "h"), ("lat", "lat"), ("lon", "lon"), ("vn", "vn")):
+        assert np.array_equal(log[f"sensor_{name}"], log[signal]), name
 
 
 def test_magnetometer_is_the_field_in_body_axes(level):
@@ -105,14 +129,6 @@ def test_magnetometer_is_the_field_in_body_axes(level):
     assert np.linalg.norm(field) == pytest.approx(51764, rel=0.01)      # the IGRF-2005 dipole there
 
 
-def test_noise_off_returns_the_true_values(level):
-    suite = SensorSuite.from_description(load_builtin("UltraStick25e"), noise_on=False)
-    log = simulate(trim=level, inputs=Doublet("elevator", 0.5, 1.0, 1 * DEG), sensors=suite, duration=2.0)
-    assert np.array_equal(log["sensor_q"], log["q"] + log["turb_q"])
-    assert np.array_equal(log["sensor_alpha"], log["alpha"])
-    assert np.array_equal(log["sensor_ias"], log["V_s"])
-
-
 def test_same_seed_same_numbers_different_seed_different(level):
     """One Generator per run: the same seed draws the same numbers. (The trajectory itself repeats
     to ~1e-14: JSBSim's integrators carry the derivative history of whatever ran before.)"""
@@ -120,10 +136,9 @@ def test_same_seed_same_numbers_different_seed_different(level):
     a = simulate(trim=level, env=env, duration=2.0, seed=5)
     b = simulate(trim=level, env=env, duration=2.0, seed=5)
     c = simulate(trim=level, env=env, duration=2.0, seed=6)
-    noise = lambda log: log["sensor_q"] - (log["q"] + log["turb_q"])
-    assert np.allclose(noise(a), noise(b), rtol=0, atol=1e-13)
+    assert np.allclose(a["sensor_q"], b["sensor_q"], rtol=0, atol=1e-12)
     assert np.allclose(a["gust_w"], b["gust_w"], rtol=0, atol=1e-13)
-    assert np.max(np.abs(noise(a) - noise(c))) > 1e-3
+    assert np.max(np.abs(a["sensor_q"] - c["sensor_q"])) > 1e-3
     assert np.max(np.abs(a["gust_w"] - c["gust_w"])) > 1e-2
 
 
@@ -288,3 +303,37 @@ def test_a_windy_run_leaves_the_plant_in_still_air(level):
     after = ut.trim(level.plant, ut.straight_and_level(17.0))
     assert np.allclose(after.x, before.x, rtol=1e-10, atol=1e-12)
     assert np.allclose(after.u, before.u, rtol=1e-10, atol=1e-12)
+
+
+def test_without_servos_the_surfaces_follow_the_commands(level):
+    log = simulate(trim=level, inputs=Step("elevator", 0.5, 2 * DEG) + Step("aileron", 0.5, 1 * DEG),
+                   duration=1.0, actuators=None, sensors=None)
+    k = np.flatnonzero(log.time >= 0.5)[0]
+    assert np.array_equal(log["elevator_pos"][k + 1:], log["cmd_elevator"][k:-1])
+    assert np.allclose(log["r_aileron_pos"][k + 1:] - log["r_aileron_pos"][0], 1 * DEG, rtol=1e-12)
+    assert np.allclose(log["l_aileron_pos"][k + 1:] - log["l_aileron_pos"][0], -1 * DEG, rtol=1e-12)
+
+
+def test_a_stock_jsbsim_aircraft_flies_through_its_own_fcs():
+    trim = ut.trim("c172x", {"V_s": 45.0, "h": 1000.0}, root="jsbsim")
+    log = simulate(trim=trim, inputs=Step("elevator", 0.5, 0.3), duration=3.0, sensors=None,
+                   actuators=None)
+    assert log.status == "completed" and len(log) == 150
+    assert np.all(log["cmd_elevator"][25:] == trim.inputs["elevator"] + 0.3)
+    # the c172x's own FCS moves its surface (its actuator has a 0.05 rad hysteresis band: smaller
+    # command changes do not move it), and a positive elevator command is nose down
+    assert log["elevator_pos"][-1] - log["elevator_pos"][0] > 0.05
+    assert np.min(log["q"]) < -0.05 and np.all(np.isfinite(log["engine_speed"]))
+    with pytest.raises(ut.InputError, match="servo-driven surfaces"):
+        simulate(trim=trim, duration=1.0, actuators=ServoBank({}), sensors=None)
+
+
+def test_doublet_in_a_turn_compares_with_the_trim_s_steady_motion():
+    """In a 20 deg/s level turn the trim has q = psidot sin(phi) cos(theta) and psi grows at psidot;
+    against that steady motion the full linear model follows the nonlinear doublet within 3 % on
+    every output (the old reference, q = 0 and a fixed heading, reported 74 % on q)."""
+    response = doublet_response("UltraStick25e", ut.level_turn(17.0, 20 * DEG), surface="elevator",
+                                amplitude=0.5 * DEG, start=0.5, duration=1.0, run_time=3.0)
+    for output, error in response.errors["full"].items():
+        assert error < 0.03, (output, error)
+    assert response.trim.state["q"] > 0.1

@@ -12,6 +12,8 @@ from typing import Optional, Union
 
 from lxml import etree
 
+from .errors import InputError
+
 __all__ = ["parse_xml", "SchemaSet", "schema_dir_from_env", "ROOT_SCHEMAS"]
 
 #: which schema validates a file, by its root element. JSBSim publishes no schema for engine,
@@ -102,7 +104,8 @@ class SchemaSet:
         missing = [n for n in ("JSBSim.xsd", "JSBSimCommon.xsd", "JSBSimSystem.xsd",
                                "JSBSimScript.xsd") if not (self.dir / n).is_file()]
         if missing:
-            raise FileNotFoundError(f"schema folder {self.dir} lacks {', '.join(missing)}")
+            raise InputError(f"schema folder {self.dir} lacks {', '.join(missing)} (give --schema-dir "
+                             "or $JSBSIM_SCHEMA_DIR a folder with the JSBSim XSDs)")
         self._schemas: dict[str, etree.XMLSchema] = {}
 
     def _schema(self, key: str) -> etree.XMLSchema:

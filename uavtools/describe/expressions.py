@@ -20,6 +20,8 @@ import math
 from dataclasses import dataclass
 from typing import Callable, Mapping, Optional, Union
 
+from ..errors import InputError
+
 __all__ = ["Expr", "Number", "Name", "Unary", "Binary", "Call", "Lookup", "parse_expression",
            "ExpressionError", "FUNCTIONS", "names_in", "lookups_in", "substitute", "evaluate", "to_text"]
 
@@ -29,7 +31,7 @@ FUNCTIONS = {"abs": 1, "sign": 1, "sqrt": 1, "sin": 1, "cos": 1, "deg": 1, "rad"
 _BINARY = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "^"}
 
 
-class ExpressionError(ValueError):
+class ExpressionError(InputError):
     """Raised for text that is not a valid regressor expression."""
 
 

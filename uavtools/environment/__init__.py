@@ -12,6 +12,7 @@ from typing import Optional
 
 from .dryden import DrydenTurbulence, dryden_low_altitude
 from .winds import DiscreteGust, MagneticField, SteadyWind, dipole_field_ned
+from ..errors import InputError
 
 __all__ = ["Environment", "Turbulence", "SteadyWind", "DiscreteGust", "MagneticField",
            "DrydenTurbulence", "dryden_low_altitude", "dipole_field_ned"]
@@ -33,9 +34,9 @@ class Turbulence:
         for name in ("wind20_mps", "direction_rad"):
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value)):
-                raise ValueError(f"turbulence {name}: must be a finite number, not {value!r}")
+                raise InputError(f"turbulence {name}: must be a finite number, not {value!r}")
         if self.wind20_mps < 0:
-            raise ValueError(f"turbulence wind20_mps: must be >= 0, not {self.wind20_mps}")
+            raise InputError(f"turbulence wind20_mps: must be >= 0, not {self.wind20_mps}")
 
 
 @dataclass(frozen=True)

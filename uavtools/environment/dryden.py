@@ -30,6 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import expm
+from ..errors import InputError
 
 __all__ = ["DrydenTurbulence", "dryden_low_altitude", "FT", "LOW_ALTITUDE_LIMIT_M"]
 
@@ -124,13 +125,13 @@ class DrydenTurbulence:
         for name in ("wind20_mps", "airspeed_mps", "height_m", "span_m", "sample_time_s"):
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value)):
-                raise ValueError(f"turbulence {name}: must be a finite number, not {value!r}")
+                raise InputError(f"turbulence {name}: must be a finite number, not {value!r}")
         if self.wind20_mps < 0:
-            raise ValueError(f"turbulence wind20_mps: must be >= 0, not {self.wind20_mps}")
+            raise InputError(f"turbulence wind20_mps: must be >= 0, not {self.wind20_mps}")
         if self.airspeed_mps <= 0 or self.span_m <= 0 or self.sample_time_s <= 0:
-            raise ValueError("turbulence: airspeed, span and sample time must be > 0")
+            raise InputError("turbulence: airspeed, span and sample time must be > 0")
         if self.height_m > LOW_ALTITUDE_LIMIT_M:
-            raise ValueError(f"turbulence height_m: {self.height_m:g} m is above 1000 ft AGL, where "
+            raise InputError(f"turbulence height_m: {self.height_m:g} m is above 1000 ft AGL, where "
                              "MIL-F-8785C's medium/high-altitude model applies (not implemented)")
         self.intensities = dryden_low_altitude(self.height_m, self.wind20_mps)
         V, b, T = self.airspeed_mps, self.span_m, self.sample_time_s

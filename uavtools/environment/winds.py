@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from typing import Sequence
 
 import numpy as np
+from ..errors import InputError
 
 __all__ = ["SteadyWind", "DiscreteGust", "MagneticField", "dipole_field_ned"]
 
@@ -29,7 +30,7 @@ _EARTH_REFERENCE_RADIUS_M = 6371200.0
 
 def _finite(name, value):
     if not (isinstance(value, (int, float)) and math.isfinite(value)):
-        raise ValueError(f"{name}: must be a finite number, not {value!r}")
+        raise InputError(f"{name}: must be a finite number, not {value!r}")
 
 
 @dataclass(frozen=True)
@@ -43,7 +44,7 @@ class SteadyWind:
         _finite("wind speed_mps", self.speed_mps)
         _finite("wind from_direction_rad", self.from_direction_rad)
         if self.speed_mps < 0:
-            raise ValueError(f"wind speed_mps: must be >= 0, not {self.speed_mps}")
+            raise InputError(f"wind speed_mps: must be >= 0, not {self.speed_mps}")
 
     def ned_mps(self) -> np.ndarray:
         """The air mass velocity in NED, m/s."""
@@ -67,11 +68,11 @@ class DiscreteGust:
         for name in ("length_m", "amplitude_mps"):
             values = getattr(self, name)
             if len(values) != 3:
-                raise ValueError(f"gust {name}: needs three values [x, y, z], got {len(values)}")
+                raise InputError(f"gust {name}: needs three values [x, y, z], got {len(values)}")
             for v in values:
                 _finite(f"gust {name}", v)
         if min(self.length_m) < 0:
-            raise ValueError("gust length_m: must be >= 0")
+            raise InputError("gust length_m: must be >= 0")
 
     def body_mps(self, distance_m: float) -> tuple[float, float, float]:
         """Gust velocity (u, v, w) after flying ``distance_m`` since the start (negative: not yet)."""
@@ -111,6 +112,6 @@ class MagneticField:
 
     def __post_init__(self):
         if len(self.ned_nT) != 3:
-            raise ValueError("magnetic field ned_nT: needs three values [north, east, down]")
+            raise InputError("magnetic field ned_nT: needs three values [north, east, down]")
         for v in self.ned_nT:
             _finite("magnetic field ned_nT", v)

@@ -1,10 +1,11 @@
-"""What a simulation reads from JSBSim every frame, and the winds it writes.
+"""What a simulation reads from JSBSim every frame, and what it writes.
 
 :class:`FrameReader` reads one row of JSBSim values per frame through cached property nodes and
 converts the rows to SI at the end (:meth:`FrameReader.to_si`); :class:`AirWriter` writes the steady
 wind (through JSBSim's IC), the gust velocity (NED) and the turbulence rates (body axes) the Python
-environment computes. Names, units and descriptions of the signals are here, with their JSBSim
-properties; the numeric core never sees a property string.
+environment computes; :class:`InputWriter` writes the surface positions and the other inputs and
+steps JSBSim. Names, units and descriptions of the signals are here, with their JSBSim properties;
+the numeric core never sees a property string.
 """
 
 from __future__ import annotations
@@ -16,9 +17,9 @@ from typing import Sequence
 import numpy as np
 
 from . import properties as P
-from .units import KGM3_PER_SLUGFT3, M_PER_FT, N_PER_LBF, PA_PER_PSF
+from .units import KGM3_PER_SLUGFT3, M_PER_FT, PA_PER_PSF
 
-__all__ = ["FrameReader", "FrameSignal", "AirWriter", "STATE_SIGNALS"]
+__all__ = ["FrameReader", "FrameSignal", "AirWriter", "InputWriter", "STATE_SIGNALS", "SPECIFIC_FORCE"]
 
 
 @dataclass(frozen=True)
@@ -55,18 +56,25 @@ _AIR_DATA = (
     FrameSignal("vn", P.VELOCITY_NED_FPS[0], M_PER_FT, "m/s", "north velocity over ground"),
     FrameSignal("ve", P.VELOCITY_NED_FPS[1], M_PER_FT, "m/s", "east velocity over ground"),
     FrameSignal("vd", P.VELOCITY_NED_FPS[2], M_PER_FT, "m/s", "down velocity over ground"),
-    FrameSignal("fx_aero", P.AERO_FORCE_LBS[0], N_PER_LBF, "N", "aerodynamic x force"),
-    FrameSignal("fy_aero", P.AERO_FORCE_LBS[1], N_PER_LBF, "N", "aerodynamic y force"),
-    FrameSignal("fz_aero", P.AERO_FORCE_LBS[2], N_PER_LBF, "N", "aerodynamic z force"),
-    FrameSignal("fx_prop", P.PROP_FORCE_LBS[0], N_PER_LBF, "N", "propeller x force"),
-    FrameSignal("fy_prop", P.PROP_FORCE_LBS[1], N_PER_LBF, "N", "propeller y force"),
-    FrameSignal("fz_prop", P.PROP_FORCE_LBS[2], N_PER_LBF, "N", "propeller z force"),
+    FrameSignal("fx_aero", P.AERO_FORCE_LBS[0], 1.0, "lbf", "aerodynamic x force"),
+    FrameSignal("fy_aero", P.AERO_FORCE_LBS[1], 1.0, "lbf", "aerodynamic y force"),
+    FrameSignal("fz_aero", P.AERO_FORCE_LBS[2], 1.0, "lbf", "aerodynamic z force"),
+    FrameSignal("fx_prop", P.PROP_FORCE_LBS[0], 1.0, "lbf", "propeller x force"),
+    FrameSignal("fy_prop", P.PROP_FORCE_LBS[1], 1.0, "lbf", "propeller y force"),
+    FrameSignal("fz_prop", P.PROP_FORCE_LBS[2], 1.0, "lbf", "propeller z force"),
+    FrameSignal("mass", P.MASS_SLUGS, 1.0, "slug", "mass"),
     FrameSignal("qbar", P.QBAR_PSF, PA_PER_PSF, "Pa", "dynamic pressure"),
     FrameSignal("p_static", P.STATIC_PRESSURE_PSF, PA_PER_PSF, "Pa", "static pressure"),
     FrameSignal("rho", P.DENSITY_SLUGFT3, KGM3_PER_SLUGFT3, "kg/m^3", "air density"),
 )
 #: the signals whose NaN ends a run (the airframe state and the engine speed)
 STATE_SIGNALS = tuple(s.name for s in _AIRFRAME) + ("engine_speed",)
+#: read to form the specific force, not logged themselves
+_INTERNAL = ("fx_aero", "fy_aero", "fz_aero", "fx_prop", "fy_prop", "fz_prop", "mass")
+#: the specific force (aerodynamic + propulsive force / mass, what an accelerometer at the CG
+#: reads), formed in JSBSim's own units and converted once: ft/s^2 -> m/s^2
+SPECIFIC_FORCE = (("ax", "m/s^2", "specific force x (aero + propulsion) / mass"),
+                  ("ay", "m/s^2", "specific force y"), ("az", "m/s^2", "specific force z"))
 
 
 def _signals(plant) -> list[FrameSignal]:
@@ -76,7 +84,7 @@ def _signals(plant) -> list[FrameSignal]:
     signals = list(_AIRFRAME)
     if pm.hasNode(P.PROPELLER_RPM):
         signals.append(_ENGINE_SPEED)
-    signals += _AIR_DATA
+    signals += [s for s in _AIR_DATA if pm.hasNode(s.prop)]   # no propulsion forces without engines
     surfaces = plant.surface_positions()
     link = plant.session.link
     for name in surfaces:
@@ -102,6 +110,9 @@ class FrameReader:
     Attributes
     ----------
     signals : list of FrameSignal
+        Every signal read (forces and mass among them: they form the specific force).
+    logged : list of FrameSignal
+        The signals :meth:`to_si` returns (without the forces and the mass; ``ax ay az`` instead).
     index : dict of str to int
         Column of each signal in a row.
     """
@@ -112,6 +123,9 @@ class FrameReader:
         pm = plant.fdm.get_property_manager()
         self._getters = [pm.get_node(s.prop, False).get_double_value for s in self.signals]
         self.state_columns = [self.index[n] for n in STATE_SIGNALS if n in self.index]
+        self.logged = [s for s in self.signals if s.name not in _INTERNAL]
+        self._force_columns = [[self.index[f"f{axis}_{part}"] for part in ("aero", "prop")
+                                if f"f{axis}_{part}" in self.index] for axis in "xyz"]
 
     def read(self) -> list[float]:
         """One row of raw JSBSim values, in :attr:`signals` order."""
@@ -122,9 +136,20 @@ class FrameReader:
         return self.signals[self.index[name]].scale
 
     def to_si(self, rows: np.ndarray) -> dict:
-        """Rows (frames x signals, raw) as SI arrays by name."""
-        rows = np.asarray(rows, dtype=float).reshape(len(rows), len(self.signals))
-        return {s.name: rows[:, j] * s.scale for j, s in enumerate(self.signals)}
+        """Rows (frames x signals, raw) as SI arrays by name, with the specific force ``ax ay az``.
+
+        Works on one row too (numbers instead of arrays)."""
+        rows = np.asarray(rows, dtype=float)
+        one = rows.ndim == 1
+        rows = rows.reshape(-1, len(self.signals))
+        out = {s.name: rows[:, self.index[s.name]] * s.scale for s in self.logged}
+        mass = rows[:, self.index["mass"]]
+        for (name, _, _), columns in zip(SPECIFIC_FORCE, self._force_columns):
+            force = rows[:, columns[0]]
+            for column in columns[1:]:
+                force = force + rows[:, column]
+            out[name] = force / mass * M_PER_FT
+        return {k: float(v[0]) for k, v in out.items()} if one else out
 
 
 class AirWriter:
@@ -179,3 +204,50 @@ class AirWriter:
             f[prop] = 0.0
         if self.has_turbulence_rates:
             self.set_turbulence_rates(0.0, 0.0, 0.0)
+
+
+class InputWriter:
+    """Writes a run's inputs into JSBSim and steps it.
+
+    Each servo-driven surface is written through its own input (the input that drives it alone);
+    inputs that drive surfaces but are no surface's own input (a combined aileron) are held at 0,
+    their share being in the surface commands; the other inputs (the throttle) are written as they
+    are, saturated to their range.
+
+    Parameters
+    ----------
+    plant : Plant
+    surfaces : sequence of str
+        The servo-driven surfaces, in the order of the positions written.
+
+    Attributes
+    ----------
+    surface_setters : list of callable
+        ``setter(position_rad)`` per surface.
+    step : callable
+        One JSBSim step (``FGFDMExec.run``).
+    """
+
+    def __init__(self, plant, surfaces: Sequence[str]):
+        fdm = plant.fdm
+        pm = fdm.get_property_manager()
+        registry = plant.registry
+        own = {s: registry.own_input(s) for s in surfaces}
+        self.surface_setters = [pm.get_node(plant.inputs[own[s]].properties[0]).set_double_value
+                                for s in surfaces]
+        surface_set = set(surfaces)
+        for name, control in plant.inputs.items():
+            if control.spec.drives and set(control.spec.drives) <= surface_set and name not in own.values():
+                for prop in control.properties:
+                    fdm[prop] = 0.0
+        self._direct = [(i, [pm.get_node(p).set_double_value for p in c.properties], c.minimum, c.maximum)
+                        for i, c in enumerate(plant.inputs.values())
+                        if not c.spec.drives or not set(c.spec.drives) <= surface_set]
+        self.step = fdm.run
+
+    def write_direct(self, command_row) -> None:
+        """Write the inputs that drive no surface (``command_row`` in input order), saturated."""
+        for i, setters, low, high in self._direct:
+            value = min(max(command_row[i], low), high)
+            for setter in setters:
+                setter(value)

@@ -16,6 +16,7 @@ from lxml import etree
 
 from ..earth import PLANET_NAMES, WGS84, Planet, flat_planet
 from ..errors import InputError
+from .units import M_PER_FT
 
 __all__ = ["planet_for", "planet_xml", "load_planet"]
 
@@ -45,12 +46,15 @@ def planet_xml(planet: Planet) -> bytes:
     _sub(root, "property", "planet/uavtools-planet", value="1")
     function = etree.SubElement(root, "function", name="planet/uavtools-rotation-rate-rad_sec")
     _sub(function, "value", planet.rotation_rate_rad_s)
-    _sub(root, "semimajor_axis", planet.equatorial_radius_m, unit="M")
-    _sub(root, "semiminor_axis", planet.polar_radius_m, unit="M")
-    _sub(root, "equatorial_radius", planet.equatorial_radius_m, unit="M")
-    _sub(root, "polar_radius", planet.polar_radius_m, unit="M")
+    root.append(etree.Comment(" radii in ft and GM in ft^3/s^2, converted exactly (JSBSim's own "
+                              "m -> ft factor has 9 digits) "))
+    a_ft, b_ft = planet.equatorial_radius_m / M_PER_FT, planet.polar_radius_m / M_PER_FT
+    _sub(root, "semimajor_axis", a_ft, unit="FT")
+    _sub(root, "semiminor_axis", b_ft, unit="FT")
+    _sub(root, "equatorial_radius", a_ft, unit="FT")
+    _sub(root, "polar_radius", b_ft, unit="FT")
     _sub(root, "rotation_rate", planet.rotation_rate_rad_s, unit="RAD/SEC")
-    _sub(root, "GM", planet.gm_m3_s2, unit="M3/SEC2")
+    _sub(root, "GM", planet.gm_m3_s2 / M_PER_FT ** 3, unit="FT3/SEC2")
     _sub(root, "J2", planet.j2)
     etree.indent(root, space="  ")
     return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)

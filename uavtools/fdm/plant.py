@@ -29,7 +29,7 @@ from .controls import ControlInput, control_inputs
 from .engines import engine_model
 from .initial import initial_condition_of
 from .session import DEFAULT_DT_S, DEFAULT_INTEGRATORS, PlantError, Session, open_fdm
-from .units import KG_PER_SLUG, KGM2_PER_SLUGFT2, M_PER_FT, N_PER_LBF
+from .units import KG_PER_SLUG, KGM2_PER_SLUGFT2, M_PER_FT
 
 __all__ = ["Plant", "PlantError", "PlantSpec", "open_plant"]
 
@@ -133,7 +133,6 @@ class Plant:
         self.input_names = tuple(self.inputs)
         self.output_names = OUTPUT_NAMES
         self.evaluations = 0
-        self._mass_slug = self.fdm[P.MASS_SLUGS]
         self.engine = engine_model(self)
         self.state_names = STATE_NAMES if self.engine.has_speed_state else STATE_NAMES[:-1]
 
@@ -164,7 +163,8 @@ class Plant:
 
     @property
     def mass_kg(self) -> float:
-        return self._mass_slug * KG_PER_SLUG
+        """The aircraft's mass now, kg."""
+        return self.fdm[P.MASS_SLUGS] * KG_PER_SLUG
 
     @property
     def span_m(self) -> float:
@@ -365,7 +365,9 @@ class Plant:
 
     def _outputs(self) -> np.ndarray:
         f = self.fdm
-        scale = N_PER_LBF / (self._mass_slug * KG_PER_SLUG)
+        # specific force in JSBSim's own units (lbf / slug = ft/s^2), converted once: JSBSim's slug
+        # (32.174049 lbm) is 1.4e-8 off lbf s^2/ft, so N / kg would be 1.4e-8 off its dynamics
+        scale = M_PER_FT / f[P.MASS_SLUGS]
         return np.array([
             f[P.AIRSPEED_FPS] * M_PER_FT, f[P.BETA_RAD], f[P.ALPHA_RAD], f[P.H_AGL_FT] * M_PER_FT,
             *(f[n] for n in P.ATTITUDE_RAD), *(f[n] for n in P.BODY_RATES_RAD_S), f[P.GAMMA_RAD],

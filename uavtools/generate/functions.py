@@ -56,7 +56,7 @@ def expression_element(expr: Expr, property_of: Callable[[str], str],
         return _node(tag, [expr.left, expr.right], property_of, lookup_of)
     if isinstance(expr, Lookup):
         if lookup_of is None:
-            raise ValueError(f"table look-up {expr.table}.{expr.output}() needs a lookup_of builder")
+            raise TypeError(f"table look-up {expr.table}.{expr.output}() needs a lookup_of builder")
         return lookup_of(expr)
     if isinstance(expr, Call):
         if expr.function == "sign":  # JSBSim has no sign(); (x > 0) - (x < 0)

@@ -14,6 +14,7 @@ from lxml import etree
 from ..fdm.units import M_PER_FT
 from .functions import number_text
 from .xmltree import comment, serialize, sub
+from ..errors import InputError
 
 __all__ = ["initial_condition_xml", "IC_FIELDS"]
 
@@ -49,7 +50,7 @@ def initial_condition_xml(name: str, values: Mapping[str, float], comments: Sequ
     """
     unknown = [k for k in values if k not in IC_FIELDS]
     if unknown:
-        raise ValueError(f"initial condition: unknown fields {unknown}; allowed: {', '.join(IC_FIELDS)}")
+        raise InputError(f"initial condition: unknown fields {unknown}; allowed: {', '.join(IC_FIELDS)}")
     root = etree.Element("initialize", name=name)
     for text in comments:
         comment(root, text)

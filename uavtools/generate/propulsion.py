@@ -34,7 +34,7 @@ class NoPropulsionPart:
         return []
 
     def input_properties(self, spec: InputSpec) -> list:
-        raise ValueError(f"input {spec.name}: an aircraft without propulsion has no propulsion inputs")
+        raise TypeError(f"input {spec.name}: an aircraft without propulsion has no propulsion inputs")
 
     def throttle_position_property(self) -> Optional[str]:
         return None

@@ -85,6 +85,26 @@ class LinearModels:
     _modes: Optional[list] = field(default=None, repr=False)
 
     # ---------------------------------------------------------------------------------------------
+    def __getstate__(self):
+        # python-control's StateSpace does not pickle (it holds a local lambda): send the matrices
+        # and the signal names, and rebuild the models on the other side
+        state = dict(self.__dict__)
+        for name in ("full", "longitudinal", "short_period", "lateral"):
+            model = state[name]
+            state[name] = None if model is None else {
+                "A": np.asarray(model.A), "B": np.asarray(model.B), "C": np.asarray(model.C),
+                "D": np.asarray(model.D), "states": _names(model, "state"),
+                "inputs": _names(model, "input"), "outputs": _names(model, "output")}
+        return state
+
+    def __setstate__(self, state):
+        for name in ("full", "longitudinal", "short_period", "lateral"):
+            m = state[name]
+            if m is not None:
+                state[name] = control.ss(m["A"], m["B"], m["C"], m["D"], states=m["states"],
+                                         inputs=m["inputs"], outputs=m["outputs"], name=name)
+        self.__dict__.update(state)
+
     @classmethod
     def from_full(cls, trim, A, B, C, D, state_names, input_names, output_names, *,
                   relative_step: float, wall_time_s: float = 0.0,

@@ -21,6 +21,8 @@ import math
 from dataclasses import dataclass, field
 from typing import Mapping, Protocol, Sequence, runtime_checkable
 
+from ..errors import UavtoolsError
+
 __all__ = ["Controller", "ControllerConfig", "ControllerError", "DEFAULT_SENSOR_DELAY_FRAMES"]
 
 #: UMN SIL: the sensor bus passes a 2-sample Integer Delay (0.04 s at 50 Hz)
@@ -68,7 +70,7 @@ class Controller(Protocol):
         ...
 
 
-class ControllerError(Exception):
+class ControllerError(UavtoolsError):
     """A controller failed or returned something that is not a command (caught by the runner)."""
 
 

@@ -10,9 +10,17 @@ from typing import Union
 
 import numpy as np
 
+from ..errors import InputError
 from ..files import write_atomic
 
-__all__ = ["SimulationLog"]
+__all__ = ["SimulationLog", "UnknownSignalError"]
+
+
+class UnknownSignalError(InputError, KeyError):
+    """A log has no signal of that name (the message lists the ones it has)."""
+
+    def __str__(self) -> str:
+        return self.args[0]
 
 
 @dataclass
@@ -48,7 +56,8 @@ class SimulationLog:
         try:
             return self.signals[name]
         except KeyError:
-            raise KeyError(f"log has no signal {name!r}; signals: {', '.join(self.signals)}") from None
+            raise UnknownSignalError(f"log has no signal {name!r}; signals: "
+                                     f"{', '.join(self.signals)}") from None
 
     @property
     def names(self) -> list[str]:

@@ -31,7 +31,7 @@ import numpy as np
 from ..actuators import ServoBank
 from ..environment import Environment
 from ..errors import InputError
-from ..fdm.frame import AirWriter, FrameReader
+from ..fdm.frame import SPECIFIC_FORCE, AirWriter, FrameReader
 from ..fdm.session import DEFAULT_DT_S
 from ..sensors import CHANNEL_UNITS, CHANNELS, SensorSuite, body_to_ned, sensor_truth
 from ..trimming.result import TrimResult
@@ -51,9 +51,7 @@ _DERIVED = (
     ("Xe", "m", "north position from the trim origin (the planet's radii there)"),
     ("Ye", "m", "east position from the start"),
     ("Ze", "m", "down position (-height)"),
-    ("ax", "m/s^2", "specific force x (aero + propulsion) / mass"),
-    ("ay", "m/s^2", "specific force y"),
-    ("az", "m/s^2", "specific force z"),
+    *SPECIFIC_FORCE,
     ("wind_n", "m/s", "steady wind north"), ("wind_e", "m/s", "steady wind east"),
     ("wind_d", "m/s", "steady wind down"),
     ("gust_u", "m/s", "body gust + turbulence velocity x in the row's air data"),
@@ -65,7 +63,6 @@ _DERIVED = (
     ("mag_n", "nT", "magnetic field north"), ("mag_e", "nT", "magnetic field east"),
     ("mag_d", "nT", "magnetic field down"),
 )
-_FORCES = ("fx_aero", "fy_aero", "fz_aero", "fx_prop", "fy_prop", "fz_prop")
 _APPLIED = ("gust_u", "gust_v", "gust_w", "turb_p", "turb_q", "turb_r")
 
 
@@ -96,8 +93,7 @@ def signal_catalog(plant, sensors: bool = True) -> list[_Channel]:
         Channels with ``name``, ``unit`` and ``description``.
     """
     out = [_Channel("time", "s", "frame time")]
-    out += [_Channel(s.name, s.unit, s.description) for s in FrameReader(plant).signals
-            if s.name not in _FORCES]
+    out += [_Channel(s.name, s.unit, s.description) for s in FrameReader(plant).logged]
     out += [_Channel(n, u, d) for n, u, d in _DERIVED]
     out += [_Channel(f"cmd_{n}", c.unit, f"{n} command (trim + signal)") for n, c in plant.inputs.items()]
     if sensors:
@@ -322,11 +318,8 @@ class _Run:
 
     def _frame_sensors(self, reader, row, applied, noise, k) -> dict:
         """The sensor outputs of one frame (``noise`` None: the true values)."""
-        s = {sig.name: row[j] * sig.scale for j, sig in enumerate(reader.signals)}
+        s = reader.to_si(row)
         s.update(zip(_APPLIED, applied))
-        mass = self.plant.mass_kg
-        for axis in "xyz":
-            s[f"a{axis}"] = s[f"f{axis}_aero"] / mass + s[f"f{axis}_prop"] / mass
         truth = sensor_truth(s, self.field_ned)
         if noise is None:
             return truth
@@ -339,13 +332,12 @@ class _Run:
         sensors are evaluated here for the whole run, with the same noise)."""
         plant = self.plant
         signals = reader.to_si(raw)
-        units = {"time": "s", **{s.name: s.unit for s in reader.signals}}
-        descriptions = {"time": "frame time", **{s.name: s.description for s in reader.signals}}
+        units = {"time": "s", **{s.name: s.unit for s in reader.logged}}
+        descriptions = {"time": "frame time", **{s.name: s.description for s in reader.logged}}
         north, east = plant.local_position(signals["lat"], signals["lon"], signals["h"])
         extra = {"Xe": north, "Ye": east, "Ze": -signals["h"]}
-        mass = plant.mass_kg
-        for axis in "xyz":
-            extra[f"a{axis}"] = signals.pop(f"f{axis}_aero") / mass + signals.pop(f"f{axis}_prop") / mass
+        for name, _, _ in SPECIFIC_FORCE:
+            extra[name] = signals.pop(name)
         n = len(raw)
         for i, axis in enumerate("ned"):
             extra[f"wind_{axis}"] = np.full(n, self.wind_ned[i])
@@ -356,9 +348,6 @@ class _Run:
         for name, unit, description in _DERIVED:
             signals[name] = extra[name]
             units[name], descriptions[name] = unit, description
-        for name in _FORCES:
-            units.pop(name, None)
-            descriptions.pop(name, None)
         for i, name in enumerate(self.input_names):
             signals[f"cmd_{name}"] = self.commands[:n, i]
             units[f"cmd_{name}"] = plant.inputs[name].unit

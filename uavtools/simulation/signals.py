@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
+from ..errors import InputError
 
 __all__ = ["Signal", "Doublet", "Step", "ThreeTwoOneOne", "Sum", "sample"]
 
@@ -28,12 +29,12 @@ class Signal:
 
 def _check(name, input_, **numbers):
     if not isinstance(input_, str) or not input_:
-        raise ValueError(f"{name} input: must be a control input name, not {input_!r}")
+        raise InputError(f"{name} input: must be a control input name, not {input_!r}")
     for key, value in numbers.items():
         if not (isinstance(value, (int, float)) and math.isfinite(value)):
-            raise ValueError(f"{name} {key}: must be a finite number, not {value!r}")
+            raise InputError(f"{name} {key}: must be a finite number, not {value!r}")
         if key in ("duration", "unit_duration") and value <= 0:
-            raise ValueError(f"{name} {key}: must be > 0, not {value}")
+            raise InputError(f"{name} {key}: must be > 0, not {value}")
 
 
 @dataclass(frozen=True)
@@ -113,7 +114,7 @@ def sample(signal, times: np.ndarray, input_names: Sequence[str]) -> np.ndarray:
         return out
     for name, values in signal.values(times).items():
         if name not in input_names:
-            raise ValueError(f"signal input: {name!r} is not an input here; inputs: "
+            raise InputError(f"signal input: {name!r} is not an input here; inputs: "
                              f"{', '.join(input_names)}")
         out[:, list(input_names).index(name)] += values
     return out

@@ -24,6 +24,7 @@ import numpy as np
 
 from ..actuators import servo_step
 from ..environment import DrydenTurbulence
+from ..fdm.frame import InputWriter
 from ..sensors import body_to_ned
 from .controller import ControllerConfig, ControllerError, checked_commands
 
@@ -180,23 +181,8 @@ class ActuatorStage:
     """
 
     def __init__(self, plant, surfaces, actuators, steps: int, dt_s: float, first_targets):
-        self.fdm = plant.fdm
+        self.writer = InputWriter(plant, surfaces)
         self.steps, self.dt = steps, dt_s
-        pm = self.fdm.get_property_manager()
-        registry = plant.registry
-        own = {s: registry.own_input(s) for s in surfaces}
-        self.setters = [pm.get_node(plant.inputs[own[s]].properties[0]).set_double_value
-                        for s in surfaces]
-        # inputs that drive surfaces but are no surface's own input (the combined aileron and flap):
-        # their share is already in the surface commands, so their direct properties stay at 0
-        for name, control in plant.inputs.items():
-            if set(control.spec.drives) <= set(surfaces) and name not in own.values():
-                for prop in control.properties:
-                    self.fdm[prop] = 0.0
-        self.direct = [(i, [pm.get_node(p).set_double_value for p in c.properties],
-                        c.minimum, c.maximum)
-                       for i, c in enumerate(plant.inputs.values())
-                       if not set(c.spec.drives) <= set(surfaces) or not c.spec.drives]
         self.actuators = actuators
         self.servo_args = ([(actuators.servos[s].omega_rad_s, actuators.servos[s].rate_limit_rad_s,
                              actuators.servos[s].position_min_rad, actuators.servos[s].position_max_rad)
@@ -207,16 +193,13 @@ class ActuatorStage:
             self.y = [actuators.positions[s] for s in surfaces]
         else:
             self.y = list(first_targets)
-        for setter, value in zip(self.setters, self.y):
+        for setter, value in zip(self.writer.surface_setters, self.y):
             setter(value)
 
     def frame(self, targets, command_row) -> None:
         """Write the propulsion (and other direct) inputs, move the servos and step JSBSim."""
-        for i, setters, low, high in self.direct:
-            value = min(max(command_row[i], low), high)
-            for setter in setters:
-                setter(value)
-        y, setters, fdm, dt = self.y, self.setters, self.fdm, self.dt
+        self.writer.write_direct(command_row)
+        y, setters, step, dt = self.y, self.writer.surface_setters, self.writer.step, self.dt
         if self.servo_args is not None:
             # JSBSim's run() first integrates with the forces of the previous run, then evaluates
             # the forces at the new state: the position written before a run is the one at the end
@@ -228,14 +211,14 @@ class ActuatorStage:
                     omega, rate, low, high = args[i]
                     y[i] = servo_step(y[i], targets[i], omega, rate, low, high, dt)
                     setters[i](y[i])
-                fdm.run()
+                step()
         else:
             for i in range(len(y)):
                 if y[i] != targets[i]:
                     y[i] = targets[i]
                     setters[i](y[i])
             for _ in range(self.steps):
-                fdm.run()
+                step()
 
     def finish(self) -> None:
         """Leave the servo bank at the final positions."""

@@ -7,6 +7,7 @@ helper takes ``**extra`` fields (``h``, ``psi``, held inputs, ...) that pass int
 from __future__ import annotations
 
 from typing import Optional
+from ..errors import InputError
 
 __all__ = ["straight_and_level", "climb", "level_turn", "climbing_turn", "sideslip", "pull_up",
            "steady_roll", "skidding_turn"]
@@ -51,14 +52,14 @@ def sideslip(V_s: float, beta: float, **extra) -> dict:
 def pull_up(V_s: float, thetadot: Optional[float] = None, q: Optional[float] = None,
             **extra) -> dict:
     if (thetadot is None) == (q is None):
-        raise ValueError("pull_up: give exactly one of thetadot and q")
+        raise InputError("pull_up: give exactly one of thetadot and q")
     return {"V_s": V_s, "gamma": 0.0, **({"thetadot": thetadot} if q is None else {"q": q}), **extra}
 
 
 def steady_roll(V_s: float, phidot: Optional[float] = None, p: Optional[float] = None,
                 **extra) -> dict:
     if (phidot is None) == (p is None):
-        raise ValueError("steady_roll: give exactly one of phidot and p")
+        raise InputError("steady_roll: give exactly one of phidot and p")
     return {"V_s": V_s, "gamma": 0.0, **({"phidot": phidot} if p is None else {"p": p}), **extra}
 
 
