@@ -87,7 +87,17 @@ class Flight:
     def body_forces_w(self):
         """d(X, Z)/dw of the aerodynamic forces, body axes, from lift and drag in wind axes."""
         a, V = self.alpha, self.V
-        dV, dalpha = math.sin(a), math.cos(a) / V
+        return self.body_forces(math.sin(a), math.cos(a) / V)
+
+    def body_forces_u(self):
+        """d(X, Z)/du of the aerodynamic forces."""
+        a, V = self.alpha, self.V
+        return self.body_forces(math.cos(a), -math.sin(a) / V)
+
+    def body_forces(self, dV, dalpha):
+        """d(X, Z) of the aerodynamic forces for a change of airspeed dV and angle of attack dalpha
+        (beta = 0), and d(qbar)."""
+        a, V = self.alpha, self.V
         dqbar = self.rho * V * dV
         dCL = self.CL["alpha"] * dalpha
         dCD = 2 * self.k_induced * (self.CL_trim - self.CL_minD) * dCL
@@ -130,16 +140,8 @@ def test_speed_derivatives_include_the_propeller(level):
     (the r765 APC 12x6E polynomial, D = 0.3048 m), whose line lies 46 mm above the CG."""
     result, models = level
     f = Flight(result)
-    a, V = f.alpha, f.V
-    dV, dalpha = math.cos(a), -math.sin(a) / V
-    dqbar = f.rho * V * dV
-    dCL = f.CL["alpha"] * dalpha
-    dCD = 2 * f.k_induced * (f.CL_trim - f.CL_minD) * dCL
-    L, D = f.qbar * f.S * f.CL_trim, f.qbar * f.S * f.CD_trim
-    dL = dqbar * f.S * f.CL_trim + f.qbar * f.S * dCL
-    dD = dqbar * f.S * f.CD_trim + f.qbar * f.S * dCD
-    dX = -dD * math.cos(a) + D * math.sin(a) * dalpha + dL * math.sin(a) + L * math.cos(a) * dalpha
-    dZ = -dD * math.sin(a) - D * math.cos(a) * dalpha - dL * math.cos(a) + L * math.sin(a) * dalpha
+    dX, dZ, dqbar = f.body_forces_u()
+    dalpha = -math.sin(f.alpha) / f.V
     n, diameter = result.state["engine_speed"] / (2 * math.pi), 0.3048
     J = result.state["u"] / (n * diameter)
     dT = np.polyval(np.polyder([-0.4314, 1.08, -0.896, 0.1089, 0.0604]), J) * f.rho * n * diameter ** 3

@@ -1,7 +1,8 @@
 """The flight state, inputs and outputs in the UMN order, SI units and radians.
 
-This is the vocabulary the numeric core (trim, linearization, simulation) shares. Nothing here knows
-about JSBSim; :mod:`uavtools.fdm.plant` maps it onto JSBSim properties.
+This is the vocabulary the numeric core (trim, linearization, simulation) shares; the inputs are
+each aircraft's own (its registry, :mod:`uavtools.describe.controls`). Nothing here knows about
+JSBSim; :mod:`uavtools.fdm.plant` maps it onto JSBSim properties.
 
 State vector (UMN ``UAV_NL`` order, Stevens & Lewis symbols)::
 
@@ -28,7 +29,7 @@ from typing import Mapping
 
 import numpy as np
 
-__all__ = ["STATE_NAMES", "DERIVATIVE_NAMES", "OUTPUT_NAMES", "INPUT_NAMES", "UNITS", "velocity_body", "wind_axes",
+__all__ = ["STATE_NAMES", "DERIVATIVE_NAMES", "OUTPUT_NAMES", "UNITS", "velocity_body", "wind_axes",
            "euler_rates", "state_vector"]
 
 STATE_NAMES = ("phi", "theta", "psi", "p", "q", "r", "u", "v", "w", "Xe", "Ye", "Ze", "engine_speed")
@@ -36,10 +37,6 @@ DERIVATIVE_NAMES = ("phidot", "thetadot", "psidot", "pdot", "qdot", "rdot", "udo
                     "Xedot", "Yedot", "Zedot", "engine_speed_dot")
 OUTPUT_NAMES = ("V_s", "beta", "alpha", "h", "phi", "theta", "psi", "p", "q", "r", "gamma",
                 "ax", "ay", "az")
-#: every control input a uavtools aircraft can have, in the UMN linearization order plus the
-#: combined flap (UMN inputs: individual surfaces; ``aileron`` is the combined aileron l = -a, r = +a)
-INPUT_NAMES = ("throttle", "elevator", "rudder", "l_aileron", "r_aileron", "l_flap", "r_flap",
-               "aileron", "flap")
 
 UNITS: Mapping[str, str] = {
     "phi": "rad", "theta": "rad", "psi": "rad", "p": "rad/s", "q": "rad/s", "r": "rad/s",
@@ -50,8 +47,6 @@ UNITS: Mapping[str, str] = {
     "pdot": "rad/s^2", "qdot": "rad/s^2", "rdot": "rad/s^2",
     "udot": "m/s^2", "vdot": "m/s^2", "wdot": "m/s^2",
     "Xedot": "m/s", "Yedot": "m/s", "Zedot": "m/s", "engine_speed_dot": "rad/s^2",
-    "throttle": "1", "elevator": "rad", "rudder": "rad", "aileron": "rad", "l_aileron": "rad",
-    "r_aileron": "rad", "flap": "rad", "l_flap": "rad", "r_flap": "rad",
 }
 
 

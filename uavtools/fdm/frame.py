@@ -122,7 +122,11 @@ class FrameReader:
         self.index = {s.name: i for i, s in enumerate(self.signals)}
         pm = plant.fdm.get_property_manager()
         self._getters = [pm.get_node(s.prop, False).get_double_value for s in self.signals]
-        self.state_columns = [self.index[n] for n in STATE_SIGNALS if n in self.index]
+        columns = [self.index[n] for n in STATE_SIGNALS if n in self.index]
+        if columns != list(range(columns[0], columns[-1] + 1)):
+            raise AssertionError("the state signals must be read first, in one block")
+        #: the columns of the state signals, ``row[first:last]`` (NaN there ends a run)
+        self.state_slice = (columns[0], columns[-1] + 1)
         self.logged = [s for s in self.signals if s.name not in _INTERNAL]
         self._force_columns = [[self.index[f"f{axis}_{part}"] for part in ("aero", "prop")
                                 if f"f{axis}_{part}" in self.index] for axis in "xyz"]
@@ -164,10 +168,12 @@ class AirWriter:
     def __init__(self, plant):
         self.fdm = plant.fdm
         pm = self.fdm.get_property_manager()
-        self._gust = [pm.get_node(p, True).set_double_value for p in P.GUST_NED_FPS]
+        self._north, self._east, self._down = (pm.get_node(p, True).set_double_value
+                                               for p in P.GUST_NED_FPS)
         self.has_turbulence_rates = all(pm.hasNode(p) for p in P.TURBULENCE_RATE_RAD_S.values())
-        self._rates = [pm.get_node(p).set_double_value for p in P.TURBULENCE_RATE_RAD_S.values()] \
-            if self.has_turbulence_rates else []
+        if self.has_turbulence_rates:
+            self._p, self._q, self._r = (pm.get_node(p).set_double_value
+                                         for p in P.TURBULENCE_RATE_RAD_S.values())
 
     def set_steady_wind(self, ned_mps: Sequence[float]) -> None:
         """A horizontal steady wind (NED, m/s) through JSBSim's IC, which ``run_ic`` applies."""
@@ -178,17 +184,15 @@ class AirWriter:
 
     def set_gust_ned(self, north_mps: float, east_mps: float, down_mps: float) -> None:
         """Air-mass velocity on top of the steady wind, NED, m/s."""
-        g = self._gust
-        g[0](north_mps / M_PER_FT)
-        g[1](east_mps / M_PER_FT)
-        g[2](down_mps / M_PER_FT)
+        self._north(north_mps / M_PER_FT)
+        self._east(east_mps / M_PER_FT)
+        self._down(down_mps / M_PER_FT)
 
     def set_turbulence_rates(self, p: float, q: float, r: float) -> None:
         """Body-axis turbulence rates added to what the aerodynamics sees (uavtools aircraft), rad/s."""
-        rates = self._rates
-        rates[0](p)
-        rates[1](q)
-        rates[2](r)
+        self._p(p)
+        self._q(q)
+        self._r(r)
 
     def calm(self) -> None:
         """No gust and no turbulence rates (the steady wind is left as it is)."""
@@ -240,14 +244,17 @@ class InputWriter:
             if control.spec.drives and set(control.spec.drives) <= surface_set and name not in own.values():
                 for prop in control.properties:
                     fdm[prop] = 0.0
-        self._direct = [(i, [pm.get_node(p).set_double_value for p in c.properties], c.minimum, c.maximum)
-                        for i, c in enumerate(plant.inputs.values())
-                        if not c.spec.drives or not set(c.spec.drives) <= surface_set]
+        direct = [(i, c) for i, c in enumerate(plant.inputs.values())
+                  if not c.spec.drives or not set(c.spec.drives) <= surface_set]
+        #: the inputs that drive no surface (the throttle): their column in the input order and range
+        self.direct_columns = [(i, c.minimum, c.maximum) for i, c in direct]
+        #: per direct input, the setters of its properties
+        self.direct_setters = [[pm.get_node(p).set_double_value for p in c.properties] for _, c in direct]
         self.step = fdm.run
 
-    def write_direct(self, command_row) -> None:
-        """Write the inputs that drive no surface (``command_row`` in input order), saturated."""
-        for i, setters, low, high in self._direct:
-            value = min(max(command_row[i], low), high)
+    def write_direct(self, values) -> None:
+        """Write the inputs that drive no surface, one value each in :attr:`direct_columns` order
+        (already saturated to their range)."""
+        for setters, value in zip(self.direct_setters, values):
             for setter in setters:
                 setter(value)

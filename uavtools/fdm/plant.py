@@ -129,6 +129,7 @@ class Plant:
                                          else origin_latitude_rad)
         self.origin_longitude_rad = float(ic["longitude"] if origin_longitude_rad is None
                                           else origin_longitude_rad)
+        self._aero_parameter_names = None
         self.registry, self.inputs = control_inputs(session)
         self.input_names = tuple(self.inputs)
         self.output_names = OUTPUT_NAMES
@@ -201,10 +202,12 @@ class Plant:
             ``{name: value}``, e.g. FASER's ``AsymmetryOn``, ``J_input``, ``J_from_propeller``
             (empty for aircraft without any).
         """
-        prefix = P.parameter("")
-        names = [entry.split(" ")[0][len(prefix):] for entry in self.fdm.get_property_catalog()
-                 if entry.startswith(prefix)]
-        return {name: self.fdm[P.parameter(name)] for name in names}
+        if self._aero_parameter_names is None:   # fixed by the aircraft: looked up once
+            prefix = P.parameter("")
+            self._aero_parameter_names = [entry.split(" ")[0][len(prefix):]
+                                          for entry in self.fdm.get_property_catalog()
+                                          if entry.startswith(prefix)]
+        return {name: self.fdm[P.parameter(name)] for name in self._aero_parameter_names}
 
     def set_aero_parameter(self, name: str, value: float) -> None:
         """Set a runtime parameter of the aerodynamic model (it stays set for later evaluations).

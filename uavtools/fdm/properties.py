@@ -112,11 +112,6 @@ ENGINE_RUNNING = "propulsion/engine/set-running"      # 1 while engine 0 runs
 MIXTURE_CMD = "fcs/mixture-cmd-norm"
 
 
-def engine(prop: str, index: int) -> str:
-    """The property ``prop`` (e.g. ``PROPELLER_RPM``) of engine ``index``."""
-    return prop.replace("propulsion/engine/", f"propulsion/engine[{index}]/", 1) if index else prop
-
-
 def mixture_cmd(index: int) -> str:
     """The mixture command of engine ``index``."""
     return f"{MIXTURE_CMD}[{index}]" if index else MIXTURE_CMD

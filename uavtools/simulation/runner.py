@@ -31,7 +31,7 @@ import numpy as np
 from ..actuators import ServoBank
 from ..environment import Environment
 from ..errors import InputError
-from ..fdm.frame import SPECIFIC_FORCE, AirWriter, FrameReader
+from ..fdm.frame import SPECIFIC_FORCE, AirWriter, FrameReader, InputWriter
 from ..fdm.session import DEFAULT_DT_S
 from ..sensors import CHANNEL_UNITS, CHANNELS, SensorSuite, body_to_ned, sensor_truth
 from ..trimming.result import TrimResult
@@ -210,7 +210,8 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
 def _divergence(reader, row, t: float) -> str:
     """Why the frame read ``row`` stops the run ("" if it does not): NaN in the state, airspeed
     <= 0 or height below the ground."""
-    if math.isnan(sum(row[j] for j in reader.state_columns)):
+    first, last = reader.state_slice
+    if math.isnan(sum(row[first:last])):
         return f"stopped at t = {t:.3f} s: NaN in the state"
     V = row[reader.index["V_s"]] * reader.scale("V_s")
     if not V > 0.0:
@@ -276,45 +277,50 @@ class _Run:
         if self.controller is not None:
             config = ControllerConfig(plant.aircraft, dt_frame, tuple(self.input_names), CHANNELS,
                                       dict(self.trim.inputs), dict(self.trim.state), self.delay)
-        commands = CommandStage(plant, self.commands, self.controller, config, self.references)
-        actuator = ActuatorStage(plant, commands.surfaces, self.actuators, self.steps,
+        writer = InputWriter(plant, plant.registry.surfaces)
+        commands = CommandStage(plant, self.commands, writer, self.controller, config, self.references)
+        actuator = ActuatorStage(writer, commands.surfaces, self.actuators, self.steps,
                                  1.0 / (self.frame_rate * self.steps), commands.surface_targets[0])
-        rows = np.empty((self.frames, len(reader.signals)))
-        applied = np.zeros((self.frames, len(_APPLIED)))
+        rows, applied = [], []
+        zero = (0.0,) * len(_APPLIED)
         attitude = [reader.index[n] for n in ("phi", "theta", "psi")]
         i_V, s_V = reader.index["V_s"], reader.scale("V_s")
+        i_h, s_h = reader.index["h"], reader.scale("h")
+        first, last = reader.state_slice
         delay, seen_outputs = None, []
-        status, message, done = "completed", "", 0
+        status, message = "completed", ""
+        times, windy, controlled = self.times.tolist(), air.windy, self.controller is not None
         row = reader.read()
         for k in range(self.frames):
-            rows[k] = row                                  # log
-            done = k + 1
-            if air.windy:
-                applied[k] = air.in_effect                 # the gust this row's air data saw
+            rows.append(row)                               # log
+            applied.append(air.in_effect if windy else zero)   # the gust this row's air data saw
             seen = None
-            if self.controller is not None:               # sensors, through the delay line
+            if controlled:                                 # sensors, through the delay line
                 measured = self._frame_sensors(reader, row, applied[k], noise, k)
                 seen_outputs.append(measured)
                 if delay is None:
                     delay = SensorDelay(self.delay, self._frame_sensors(reader, row, applied[k], None, k))
                 seen = delay.push(measured)
-            stop = _divergence(reader, row, self.times[k])
-            if stop:
-                status, message = "diverged", stop
+            V = row[i_V] * s_V
+            if not (V > 0.0 and row[i_h] * s_h >= 0.0) or math.isnan(sum(row[first:last])):
+                status, message = "diverged", _divergence(reader, row, times[k])
                 break
-            if air.windy:                                  # environment
-                air.step(k, self.times[k], *(row[i] for i in attitude), row[i_V] * s_V)
+            if windy:                                      # environment
+                air.step(k, times[k], row[attitude[0]], row[attitude[1]], row[attitude[2]], V)
             try:                                           # controller
-                targets, command_row = commands.frame(k, self.times[k], seen)
+                targets, direct = commands.frame(k, times[k], seen)
             except ControllerError as exc:
                 status, message = "controller error", str(exc)
                 break
-            actuator.frame(targets, command_row)           # servos and JSBSim steps
+            actuator.frame(targets, direct)                # servos and JSBSim steps
             row = reader.read()                            # frame read
         actuator.finish()
         measured = ({n: np.array([m[n] for m in seen_outputs]) for n in seen_outputs[0]}
                     if seen_outputs else None)
-        return self._log(reader, rows[:done], applied[:done], noise, status, message, measured)
+        done = len(rows)
+        return self._log(reader, np.array(rows, dtype=float).reshape(done, len(reader.signals)),
+                         np.array(applied, dtype=float).reshape(done, len(_APPLIED)), noise, status,
+                         message, measured)
 
     def _frame_sensors(self, reader, row, applied, noise, k) -> dict:
         """The sensor outputs of one frame (``noise`` None: the true values)."""

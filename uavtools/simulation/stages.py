@@ -24,8 +24,6 @@ import numpy as np
 
 from ..actuators import servo_step
 from ..environment import DrydenTurbulence
-from ..fdm.frame import InputWriter
-from ..sensors import body_to_ned
 from .controller import ControllerConfig, ControllerError, checked_commands
 
 __all__ = ["AirStage", "CommandStage", "ActuatorStage", "SensorDelay"]
@@ -65,6 +63,7 @@ class AirStage:
                                              series["w"]]).tolist()
             self.turb_rates = np.column_stack([series["p"], series["q"], series["r"]]).tolist()
         self.windy = self.gust is not None or self.turb_ned is not None
+        self.rates = writer.has_turbulence_rates
         self.offset = (0.0,) * 6        # computed in the previous frame (the UMN Memory)
         self.in_effect = self.offset    # what JSBSim's air data currently include
         self.distance = -1.0
@@ -72,13 +71,17 @@ class AirStage:
     def step(self, k: int, t: float, phi: float, theta: float, psi: float, airspeed: float):
         """Apply the previous frame's gust and turbulence, compute this frame's."""
         self.in_effect = offset = self.offset
-        r = body_to_ned(phi, theta, psi)
-        (r11, r12, r13), (r21, r22, r23), (r31, r32, r33) = r
+        cos, sin = math.cos, math.sin
+        cf, sf, ct, st, cp, sp = cos(phi), sin(phi), cos(theta), sin(theta), cos(psi), sin(psi)
+        # body -> NED, 3-2-1 Euler angles (sensors.body_to_ned, inline: this runs every frame)
+        r11, r12, r13 = ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp
+        r21, r22, r23 = ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp
+        r31, r32, r33 = -st, sf * ct, cf * ct
         gu, gv, gw = offset[0], offset[1], offset[2]
         self.writer.set_gust_ned(-(r11 * gu + r12 * gv + r13 * gw), -(r21 * gu + r22 * gv + r23 * gw),
                                  -(r31 * gu + r32 * gv + r33 * gw))
-        if self.writer.has_turbulence_rates:
-            self.writer.set_turbulence_rates(*offset[3:])
+        if self.rates:
+            self.writer.set_turbulence_rates(offset[3], offset[4], offset[5])
         bu = bv = bw = 0.0
         if self.gust is not None and t >= self.gust.start_time_s:
             self.distance = max(self.distance, 0.0) + airspeed * self.dt_frame
@@ -116,12 +119,14 @@ class CommandStage:
     plant : Plant
     commands : numpy.ndarray
         Frames x inputs: trim + open-loop signal.
+    writer : InputWriter
+        Says which inputs are written directly (saturated to their range).
     controller : Controller, optional
     config : ControllerConfig, optional
     references : mapping, optional
     """
 
-    def __init__(self, plant, commands: np.ndarray, controller=None,
+    def __init__(self, plant, commands: np.ndarray, writer, controller=None,
                  config: Optional[ControllerConfig] = None, references=None):
         self.registry = plant.registry
         self.input_names = list(plant.input_names)
@@ -140,13 +145,15 @@ class CommandStage:
         surface = self.registry.surface_commands(columns) if self.surfaces else {}
         self.surface_targets = (np.column_stack([surface[s] for s in self.surfaces]).tolist()
                                 if self.surfaces else [[] for _ in range(len(commands))])
-        self.direct = [i for i, n in enumerate(self.input_names)
-                       if not set(plant.inputs[n].spec.drives) <= set(self.surfaces)]
+        self.direct_columns = writer.direct_columns
+        self.direct_values = (np.column_stack([np.clip(commands[:, i], low, high)
+                                               for i, low, high in self.direct_columns]).tolist()
+                              if self.direct_columns else [[] for _ in range(len(commands))])
 
     def frame(self, k: int, t: float, sensors: Optional[dict]):
-        """(surface targets, the input command vector) of frame ``k``."""
+        """(surface targets, direct input values) of frame ``k``."""
         if self.controller is None:
-            return self.surface_targets[k], self.commands[k]
+            return self.surface_targets[k], self.direct_values[k]
         try:
             raw = self.controller.step(t, sensors, self.references)
         except Exception as exc:        # the user's code: report it, keep the log
@@ -159,7 +166,8 @@ class CommandStage:
         self.commands[k] = row
         values = dict(zip(self.input_names, row))
         surface = self.registry.surface_commands(values)
-        return [surface[s] for s in self.surfaces], row
+        return ([surface[s] for s in self.surfaces],
+                [min(max(row[i], low), high) for i, low, high in self.direct_columns])
 
 
 class ActuatorStage:
@@ -167,7 +175,8 @@ class ActuatorStage:
 
     Parameters
     ----------
-    plant : Plant
+    writer : InputWriter
+        Writes the surfaces (in ``surfaces`` order) and the other inputs, and steps JSBSim.
     surfaces : list of str
         The servo-driven surfaces, in registry order.
     actuators : ServoBank or None
@@ -180,8 +189,9 @@ class ActuatorStage:
         The surface commands of the first frame (the servos start there).
     """
 
-    def __init__(self, plant, surfaces, actuators, steps: int, dt_s: float, first_targets):
-        self.writer = InputWriter(plant, surfaces)
+    def __init__(self, writer, surfaces, actuators, steps: int, dt_s: float, first_targets):
+        self.writer = writer
+        self.direct_setters = writer.direct_setters
         self.steps, self.dt = steps, dt_s
         self.actuators = actuators
         self.servo_args = ([(actuators.servos[s].omega_rad_s, actuators.servos[s].rate_limit_rad_s,
@@ -196,9 +206,11 @@ class ActuatorStage:
         for setter, value in zip(self.writer.surface_setters, self.y):
             setter(value)
 
-    def frame(self, targets, command_row) -> None:
+    def frame(self, targets, direct_values) -> None:
         """Write the propulsion (and other direct) inputs, move the servos and step JSBSim."""
-        self.writer.write_direct(command_row)
+        for direct_setters, value in zip(self.direct_setters, direct_values):
+            for setter in direct_setters:
+                setter(value)
         y, setters, step, dt = self.y, self.writer.surface_setters, self.writer.step, self.dt
         if self.servo_args is not None:
             # JSBSim's run() first integrates with the forces of the previous run, then evaluates

@@ -303,8 +303,9 @@ class TrimError(UavtoolsError, RuntimeError):
         what = " at ".join([", ".join(condition[:1]), ", ".join(condition[1:])]) \
             if len(condition) > 1 else (condition[0] if condition else "this target")
         worst = max(b.residuals, key=lambda k: abs(b.residuals[k])) if b.residuals else None
-        reasons = [f"{name} would have to reach {value:.4g} rad ({math.degrees(value):.1f} deg), past "
-                   f"its {limit:.4g} rad stop" for name, value, limit in self.beyond_limits]
+        reasons = [f"{name} would have to reach {_with_unit(value, b.input_units.get(name, ''))}, past "
+                   f"its {limit:.4g} {b.input_units.get(name, '')} stop"
+                   for name, value, limit in self.beyond_limits]
         named = {name for name, _, _ in self.beyond_limits}
         roles = {spec.name: spec.role for spec in b.registry} if b.registry else {}
         reasons += [_reason(name, roles.get(name), side, value, what)
@@ -333,6 +334,10 @@ _CAUSES = {
     ("alpha", "lower"): "the angle of attack would exceed -90 deg",
     ("engine_speed", "lower"): "the propeller would have to stop",
 }
+
+
+def _with_unit(value: float, unit: str) -> str:
+    return f"{value:.4g} rad ({math.degrees(value):.1f} deg)" if unit == "rad" else f"{value:.4g} {unit}"
 
 
 def _reason(name: str, role, side: str, value: float, what: str) -> str:

@@ -386,10 +386,13 @@ class _System:
         return np.array([scale.get(eq, 1.0) for eq in self.equations])
 
     def beyond_limits(self, z) -> list[tuple[str, float, float]]:
-        """Inputs outside their limits at ``z``: (name, value needed, limit passed)."""
+        """Surface inputs outside their limits at ``z``: (name, value needed, limit passed). (The
+        thrust input keeps its bounds in the surface-unlimited solve; the residual continued
+        beyond them may leave it a hair outside.)"""
         out = []
+        thrust = self.plant.registry.by_role("thrust")
         for name, value, lo, hi in zip(self.unknowns, z, self.low, self.high):
-            if name in self.plant.inputs and (value < lo or value > hi):
+            if name in self.plant.inputs and name != thrust and (value < lo or value > hi):
                 out.append((name, float(value), float(lo if value < lo else hi)))
         return out
 
