@@ -16,9 +16,10 @@ import sys
 from pathlib import Path
 from typing import Optional, Sequence
 
-from . import __version__
+from . import __version__, strict_json
 from .errors import EXIT_BAD_INPUT, EXIT_FAILURE, EXIT_INTERRUPTED, EXIT_NO_TRIM, UavtoolsError
 from .quantities import parse_quantity
+from .validate import real_number, whole_number
 
 __all__ = ["main"]
 
@@ -29,6 +30,22 @@ _FIELD_UNITS = {"V_s": "m/s", "alpha": "rad", "beta": "rad", "gamma": "rad", "ph
 #: the inputs JSBSim's stock aircraft have (uavtools.fdm.controls), always options
 _STANDARD_INPUTS = ("throttle", "elevator", "rudder", "aileron", "flap")
 _PLANETS = ("flat", "wgs84")
+#: the API field an error message starts with -> the option of the command that sets it
+_FIELD_OPTIONS = {
+    "simulate": {"duration": "--time", "inputs": "--doublet", "env.gust": "--gust-start",
+                 "doublet start": "--doublet-start", "doublet duration": "--doublet-duration",
+                 "doublet amplitude": "--doublet", "tolerance": "--tolerance"},
+    "doublet": {"run_time": "--time", "start": "--start", "duration": "--duration",
+                "amplitude": "--amplitude", "surface": "--surface", "tolerance": "--tolerance"},
+    "trim": {"tolerance": "--tolerance"},
+    "linearize": {"tolerance": "--tolerance", "relative_step": "--step"},
+    "sweep": {"speeds": "--V_s"},
+}
+
+
+def _print_json(obj) -> None:
+    """One strict JSON object on stdout (NaN and infinities as null)."""
+    print(strict_json.dumps(obj))
 
 
 def _descriptions(args) -> list:
@@ -43,9 +60,9 @@ def _cmd_build(args) -> int:
     from .generate import build
     report = build(args.out, _descriptions(args))
     if args.json:
-        print(json.dumps({"root": str(report.root), "aircraft": list(report.aircraft),
-                          "files": [{"path": p, "bytes": n} for p, n in report.files],
-                          "changed": list(report.changed)}))
+        _print_json({"root": str(report.root), "aircraft": list(report.aircraft),
+                     "files": [{"path": p, "bytes": n} for p, n in report.files],
+                     "changed": list(report.changed), "removed": list(report.removed)})
     else:
         print(f"JSBSim root: {report.root}")
         print(f"aircraft:    {', '.join(report.aircraft)}")
@@ -53,6 +70,8 @@ def _cmd_build(args) -> int:
         for path, size in report.files:
             mark = "written" if path in report.changed else "unchanged"
             print(f"  {path:<{width}}  {size:>8} B  {mark}")
+        for path in report.removed:
+            print(f"  {path}  removed (an earlier build wrote it, this one does not)")
     return 0
 
 
@@ -62,28 +81,47 @@ def _cmd_check(args) -> int:
                              planet=args.planet)
     ok = all(r.ok for r in results)
     if args.json:
-        print(json.dumps({"ok": ok, "aircraft": [r.as_dict() for r in results]}))
+        _print_json({"ok": ok, "aircraft": [r.as_dict() for r in results]})
     else:
         for r in results:
             status = "ok" if r.ok else "FAILED"
             print(f"{r.aircraft}: {status}")
-            print(f"  mass {r.mass_kg:.4f} kg, Ixx {r.inertia_kgm2[0][0]:.5f}, Iyy "
-                  f"{r.inertia_kgm2[1][1]:.5f}, Izz {r.inertia_kgm2[2][2]:.5f}, "
-                  f"J13 {r.inertia_kgm2[0][2]:+.5f} kg m^2")
+            if r.mass_kg is not None:
+                print(f"  mass {r.mass_kg:.4f} kg, Ixx {r.inertia_kgm2[0][0]:.5f}, Iyy "
+                      f"{r.inertia_kgm2[1][1]:.5f}, Izz {r.inertia_kgm2[2][2]:.5f}, "
+                      f"J13 {r.inertia_kgm2[0][2]:+.5f} kg m^2")
+            else:
+                print("  not loaded")
             print(f"  schema: {r.schema}")
             for problem in r.problems:
                 print(f"  problem: {problem}")
     return 0 if ok else 1
 
 
-def _quantity_type(field: str, unit: str, allow_free: bool = True):
-    """argparse type: a number in ``unit`` or with a unit of its dimension (or ``none``)."""
+def _quantity_type(field: str, unit: str, allow_free: bool = True, low: float = -math.inf,
+                   high: float = math.inf, low_open: bool = False):
+    """argparse type: a number in ``unit`` or with a unit of its dimension (or ``none``), within
+    ``low..high``."""
     def convert(text: str):
         try:
-            return parse_quantity(text, unit, field, allow_free=allow_free)
-        except UavtoolsError as exc:
-            raise argparse.ArgumentTypeError(str(exc)) from None
+            value = parse_quantity(text, unit, field, allow_free=allow_free)
+            return value if value is None else real_number(field, value, low=low, high=high,
+                                                           low_open=low_open, unit=unit)
+        except UavtoolsError as exc:      # argparse puts "argument --FIELD: " in front
+            raise argparse.ArgumentTypeError(str(exc).removeprefix(f"{field}: ")) from None
     convert.__name__ = f"{field} [{unit}]"
+    return convert
+
+
+def _whole_type(field: str, low: int, high: int):
+    """argparse type: a whole number in ``low..high``."""
+    def convert(text: str) -> int:
+        try:
+            return whole_number(field, int(text.strip()), low=low, high=high)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"must be a whole number in {low}..{high}, "
+                                             f"not {text!r}") from None
+    convert.__name__ = field
     return convert
 
 
@@ -91,7 +129,7 @@ def _root_input_names(argv: Sequence[str]) -> list[str]:
     """Input names of every aircraft in the JSBSim root the command line names (their interface
     files), plus JSBSim's standard ones: each becomes a ``--NAME`` trim target option."""
     from .describe.interface import AircraftInterface
-    from .layout import INTERFACE_FILE, default_root
+    from .layout import INTERFACE_FILE, MAX_INTERFACE_BYTES, default_root
     root = None
     for i, token in enumerate(argv):
         if token == "--root" and i + 1 < len(argv):
@@ -103,6 +141,8 @@ def _root_input_names(argv: Sequence[str]) -> list[str]:
     if folder is not None and (folder / "aircraft").is_dir():
         for path in sorted((folder / "aircraft").glob(f"*/{INTERFACE_FILE}")):
             try:
+                if not path.is_file() or path.stat().st_size > MAX_INTERFACE_BYTES:
+                    continue        # not read here: the plant reports it when it is opened
                 content = json.loads(path.read_text(encoding="utf-8"))
                 interface = AircraftInterface.from_dict(content["interface"])
             except (OSError, ValueError, KeyError, TypeError):
@@ -171,7 +211,7 @@ def _trim_for(args, plant, json_best: bool = False):
         return trim(plant, _target_from(args, plant), tolerance=getattr(args, "tolerance", 1e-9))
     except TrimError as exc:
         if json_best:
-            print(json.dumps({**exc.best.to_dict(), "error": str(exc)}))
+            _print_json({**exc.best.to_dict(), "error": str(exc)})
         print(f"uavtools: error: {exc}", file=sys.stderr)
         raise _NoTrim from None
 
@@ -208,18 +248,37 @@ def _cmd_linearize(args) -> int:
 
 
 def _speed_range(text: str) -> list:
-    """``12:30:1`` (start:stop:step, inclusive) or ``12,15,17`` -> list of speeds."""
+    """``12:30:1`` (start:stop:step, inclusive) or ``12,15,17`` -> list of speeds (m/s, or each
+    with a unit of speed); at most MAX_SWEEP_POINTS of them, each in (0, 340] m/s."""
+    from .simulation.workflows import MAX_SWEEP_POINTS
+    from .trimming.target import MAX_AIRSPEED_MPS
+    hint = "give start:stop:step (e.g. 12:30:1) or a list 12,15,17 in m/s"
+
+    def speed(part: str) -> float:
+        value = parse_quantity(part, "m/s", "--V_s")
+        return real_number("--V_s", value, low=0.0, low_open=True, high=MAX_AIRSPEED_MPS, unit="m/s")
     try:
         if ":" in text:
-            start, stop, step = (float(x) for x in text.split(":"))
-            if step <= 0 or stop < start:
-                raise ValueError
-            count = int(math.floor((stop - start) / step + 1e-9)) + 1
-            return [start + i * step for i in range(count)]
-        return [float(x) for x in text.split(",")]
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r}: give start:stop:step (e.g. 12:30:1) or a list "
-                                         "12,15,17 in m/s") from None
+            parts = text.split(":")
+            if len(parts) != 3:
+                raise argparse.ArgumentTypeError(f"--V_s: {text!r}: {hint}")
+            start, stop = speed(parts[0]), speed(parts[1])
+            step = real_number("--V_s step", parse_quantity(parts[2], "m/s", "--V_s step"), low=0.0,
+                               low_open=True, unit="m/s")
+            if stop < start:
+                raise argparse.ArgumentTypeError(f"--V_s: {text!r}: stop below start; {hint}")
+            count = math.floor((stop - start) / step + 1e-9) + 1
+            if count > MAX_SWEEP_POINTS:
+                raise argparse.ArgumentTypeError(
+                    f"--V_s: {text!r} is {count:.4g} airspeeds; a sweep has at most {MAX_SWEEP_POINTS} "
+                    "(each is a trim and a linearization): give a larger step")
+            return [start + i * step for i in range(int(count))]
+        speeds = [speed(x) for x in text.split(",")]
+        if len(speeds) > MAX_SWEEP_POINTS:
+            raise argparse.ArgumentTypeError(f"--V_s: {len(speeds)} airspeeds; at most {MAX_SWEEP_POINTS}")
+        return speeds
+    except UavtoolsError as exc:
+        raise argparse.ArgumentTypeError(f"{exc}; {hint}") from None
 
 
 def _cmd_doublet(args) -> int:
@@ -243,7 +302,7 @@ def _cmd_doublet(args) -> int:
     if args.csv:
         response.log.save_csv(args.csv)
     if args.json:
-        print(json.dumps(response.to_dict()))
+        _print_json(response.to_dict())
     else:
         print(f"{response.surface} doublet on {response.trim.aircraft} at V_s "
               f"{response.trim.state['V_s']:.4g} m/s: largest |linear - nonlinear| / peak")
@@ -261,7 +320,7 @@ def _cmd_sweep(args) -> int:
     if args.plot:
         result.write_plots(args.plot)
     if args.json:
-        print(json.dumps(result.to_dict()))
+        _print_json(result.to_dict())
     else:
         thrust, pitch = result.roles.get("thrust"), result.roles.get("pitch")
         print(f"{'V_s':>6} {'alpha deg':>10} {thrust or '-':>9} {(pitch or '-') + ' deg':>13}  "
@@ -284,8 +343,8 @@ def _cmd_icd(args) -> int:
     paths = write_icd(args.out, plant)
     rows = icd_rows(plant)
     if args.json:
-        print(json.dumps({"aircraft": plant.aircraft, "files": [str(p) for p in paths],
-                          "signals": rows}))
+        _print_json({"aircraft": plant.aircraft, "files": [str(p) for p in paths],
+                          "signals": rows})
     else:
         for row in rows:
             print(f"{row['index']:4d} {row['name']:<18} {row['unit']:<8} {row['description']}")
@@ -298,9 +357,9 @@ def _cmd_inputs(args) -> int:
     plant = open_plant(args.aircraft, args.root, args.planet)
     specs = [c.spec for c in plant.inputs.values()]
     if args.json:
-        print(json.dumps({"aircraft": plant.aircraft, "inputs": [s.to_dict() for s in specs],
+        _print_json({"aircraft": plant.aircraft, "inputs": [s.to_dict() for s in specs],
                           "surfaces": list(plant.registry.surfaces),
-                          "state": list(plant.state_names), "outputs": list(plant.output_names)}))
+                          "state": list(plant.state_names), "outputs": list(plant.output_names)})
         return 0
     print(f"inputs of {plant.aircraft} (trim: held value unless targeted, or free):")
     for s in specs:
@@ -342,8 +401,8 @@ def _cmd_simulate(args) -> int:
     summary = {k: {"min": float(np.min(log[k])), "max": float(np.max(log[k])), "final": float(log[k][-1])}
                for k in ("V_s", "alpha", "beta", "h", "phi", "theta", "q", "p", "r") if len(log)}
     if args.json:
-        print(json.dumps({"aircraft": result.aircraft, "status": log.status, "message": log.message,
-                          "frames": len(log), "summary": summary}))
+        _print_json({"aircraft": result.aircraft, "status": log.status, "message": log.message,
+                          "frames": len(log), "summary": summary})
     else:
         print(f"{result.aircraft}: {log.status} {log.message} ({len(log)} frames)")
         for k, v in summary.items():
@@ -377,6 +436,13 @@ def format_trim(result) -> str:
     return "\n".join(lines)
 
 
+def _as_option(command: Optional[str], message: str) -> str:
+    """An error message that starts with an API field, with the command's option for it."""
+    field, sep, rest = message.partition(": ")
+    option = _FIELD_OPTIONS.get(command or "", {}).get(field)
+    return f"{option}: {rest}" if sep and option else message
+
+
 class _Parser(argparse.ArgumentParser):
     """argparse with a one-line error message (no usage dump) and exit status 2."""
 
@@ -384,16 +450,19 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
 
 
-def _positive(field: str):
-    def convert(text: str) -> float:
-        value = _quantity_type(field, "s", allow_free=False)(text)
-        if not value > 0:
-            raise argparse.ArgumentTypeError(f"{field}: must be > 0, not {text!r}")
-        return value
-    return convert
+def _positive(field: str, high: float = 3.2e7):
+    """argparse type: a time > 0 s (or with a unit of time), at most ``high``."""
+    return _quantity_type(field, "s", False, 0.0, high, low_open=True)
+
+
+def _tolerance_type():
+    from .trimming.solver import MAX_TOLERANCE
+    return _quantity_type("--tolerance", "1", False, 0.0, MAX_TOLERANCE, low_open=True)
 
 
 def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentParser:
+    from .environment import MAX_TURBULENCE_WIND20_MPS
+    from .environment.winds import MAX_GUST_LENGTH_M, MAX_WIND_MPS
     parser = _Parser(prog="uavtools", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"uavtools {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
@@ -435,8 +504,8 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("aircraft", nargs="?", default="UltraStick25e",
                    help="aircraft name in the JSBSim root (default: UltraStick25e)")
     _add_target_options(p, input_names)
-    p.add_argument("--tolerance", type=float, default=1e-9,
-                   help="largest residual accepted, SI (default 1e-9)")
+    p.add_argument("--tolerance", type=_tolerance_type(), default=1e-9,
+                   help="largest residual accepted, SI, in (0, 0.01] (default 1e-9)")
     p.add_argument("--mat", type=Path, help="also write the UMN TrimCondition struct to this .mat file")
     p.add_argument("--ic", type=Path, help="also write a JSBSim initial-condition file here")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -450,9 +519,11 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("aircraft", nargs="?", default="UltraStick25e",
                    help="aircraft name in the JSBSim root (default: UltraStick25e)")
     _add_target_options(p, input_names)
-    p.add_argument("--tolerance", type=float, default=1e-9, help="trim tolerance, SI (default 1e-9)")
-    p.add_argument("--step", type=float, default=1e-5,
-                   help="finite-difference step relative to each variable's scale (default 1e-5)")
+    p.add_argument("--tolerance", type=_tolerance_type(), default=1e-9,
+                   help="trim tolerance, SI, in (0, 0.01] (default 1e-9)")
+    p.add_argument("--step", type=_quantity_type("--step", "1", False, 0.0, 0.1, True), default=1e-5,
+                   help="finite-difference step relative to each variable's scale, in (0, 0.1) "
+                        "(default 1e-5)")
     p.add_argument("--mat", type=Path, help="also write linmodel, longmod, spmod, latmod to this .mat")
     p.add_argument("--plot", type=Path, metavar="DIR", help="write a pole map and Bode plots (PNG) here")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -496,20 +567,28 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")
     _add_target_options(p, input_names)
     p.add_argument("--time", type=_positive("--time"), default=10.0, help="simulated time, s")
-    p.add_argument("--seed", type=int, default=0, help="seed of the run's random numbers")
+    p.add_argument("--seed", type=_whole_type("--seed", 0, 2 ** 63 - 1), default=0,
+                   help="seed of the run's random numbers (a whole number >= 0)")
     p.add_argument("--doublet", nargs=2, metavar=("INPUT", "AMPLITUDE"),
                    help="a doublet on INPUT (e.g. elevator 2deg)")
-    p.add_argument("--doublet-start", type=float, default=1.0)
-    p.add_argument("--doublet-duration", type=float, default=1.0)
-    p.add_argument("--wind-speed", type=_quantity_type("--wind-speed", "m/s", False), default=0.0,
-                   help="steady wind, m/s")
-    p.add_argument("--wind-from", type=_quantity_type("--wind-from", "rad", False), default=0.0,
-                   help="direction the wind blows from, rad (or e.g. 30deg)")
-    p.add_argument("--gust", type=float, nargs=3, metavar=("U", "V", "W"), help="1-cosine gust, m/s")
-    p.add_argument("--gust-start", type=float, default=1.0)
-    p.add_argument("--gust-length", type=float, default=10.0, help="gust length, m")
-    p.add_argument("--turbulence", type=_quantity_type("--turbulence", "m/s", False), default=0.0,
-                   help="Dryden: wind speed at 20 ft, m/s")
+    p.add_argument("--doublet-start", type=_quantity_type("--doublet-start", "s", False, 0.0), default=1.0,
+                   help="doublet start, s (within the run; default 1)")
+    p.add_argument("--doublet-duration", type=_positive("--doublet-duration"), default=1.0,
+                   help="doublet length, s (default 1)")
+    p.add_argument("--wind-speed", type=_quantity_type("--wind-speed", "m/s", False, 0.0, MAX_WIND_MPS),
+                   default=0.0, help=f"steady wind, m/s (0..{MAX_WIND_MPS:g})")
+    p.add_argument("--wind-from", type=_quantity_type("--wind-from", "rad", False, -2 * math.pi, 2 * math.pi),
+                   default=0.0, help="direction the wind blows from, rad (or e.g. 30deg)")
+    p.add_argument("--gust", type=_quantity_type("--gust", "m/s", False, -MAX_WIND_MPS, MAX_WIND_MPS),
+                   nargs=3, metavar=("U", "V", "W"), help="1-cosine gust on the body axes, m/s")
+    p.add_argument("--gust-start", type=_quantity_type("--gust-start", "s", False, 0.0), default=1.0,
+                   help="gust start, s (within the run; default 1)")
+    p.add_argument("--gust-length", type=_quantity_type("--gust-length", "m", False, 0.0, MAX_GUST_LENGTH_M),
+                   default=10.0, help="gust length, m (default 10)")
+    p.add_argument("--turbulence", type=_quantity_type("--turbulence", "m/s", False, 0.0,
+                                                       MAX_TURBULENCE_WIND20_MPS),
+                   default=0.0, help="Dryden: wind speed at 20 ft, m/s (MIL-F-8785C: light 7.7, "
+                                     f"moderate 15.4, severe 23.2; at most {MAX_TURBULENCE_WIND20_MPS:g})")
     p.add_argument("--no-actuators", action="store_true", help="surfaces follow the commands at once")
     p.add_argument("--no-sensors", action="store_true", help="no sensor outputs")
     p.add_argument("--csv", type=Path, help="write the log as CSV")
@@ -529,13 +608,17 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Run the command line; returns the exit status."""
     argv = list(sys.argv[1:] if argv is None else argv)
+    args = None
     try:
-        args = _parser(_root_input_names(argv)).parse_args(argv)
+        try:
+            args = _parser(_root_input_names(argv)).parse_args(argv)
+        except SystemExit as exc:         # a usage error (one line printed), --help, --version
+            return exc.code if isinstance(exc.code, int) else EXIT_BAD_INPUT
         return args.run(args)
     except _NoTrim:
         return EXIT_NO_TRIM
     except UavtoolsError as exc:
-        print(f"uavtools: error: {exc}", file=sys.stderr)
+        print(f"uavtools: error: {_as_option(getattr(args, 'command', None), str(exc))}", file=sys.stderr)
         return exc.exit_code
     except OSError as exc:
         print(f"uavtools: error: {exc}", file=sys.stderr)

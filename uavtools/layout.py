@@ -19,10 +19,12 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-__all__ = ["default_root", "aircraft_folder", "INTERFACE_FILE", "SCRIPT_START_IC"]
+__all__ = ["default_root", "aircraft_folder", "INTERFACE_FILE", "MAX_INTERFACE_BYTES", "SCRIPT_START_IC"]
 
 #: the Python-layer interface written beside each generated aircraft
 INTERFACE_FILE = "uavtools.json"
+#: largest interface file read, bytes (the generated ones have about 10 kB)
+MAX_INTERFACE_BYTES = 4 * 1024 * 1024
 #: the initial condition every generated aircraft carries (JSBSim ``load_ic`` name)
 SCRIPT_START_IC = "script_start"
 

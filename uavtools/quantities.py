@@ -55,7 +55,8 @@ def parse_quantity(text: str, unit: str, field: str, allow_free: bool = False) -
     """
     t = str(text).strip()
     accepted = UNITS_BY_SI.get(unit, {})
-    hint = (f"a number in {unit}" + (f" or with a unit ({', '.join(accepted)})" if accepted else "")
+    hint = (("a plain number (no unit)" if unit == "1" else f"a number in {unit}")
+            + (f" or with a unit ({', '.join(accepted)})" if accepted else "")
             + (" or 'none'" if allow_free else ""))
     if allow_free and t.lower() in FREE_WORDS:
         return None

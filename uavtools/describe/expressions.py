@@ -10,7 +10,10 @@ Grammar: numbers, names, ``+ - * /``, ``^`` (or ``**``) with a constant exponent
 parentheses, the functions of :data:`FUNCTIONS` (``abs sign sqrt sin cos deg rad`` of one argument,
 ``min max`` of two) and table look-ups ``TABLE.OUTPUT(x1, ..., xn)``: output ``OUTPUT`` of the
 description's table ``TABLE`` at the given arguments, one per table axis, in the axis units.
-Parsing uses Python's :mod:`ast` and accepts nothing else.
+Parsing uses Python's :mod:`ast` and accepts nothing else. An expression is at most
+:data:`MAX_LENGTH` characters and :data:`MAX_DEPTH` operations deep; every number in it is finite,
+an exponent is at most :data:`MAX_EXPONENT` in size, and a constant part that cannot be computed
+(``1/0``, ``sqrt(-1)``, ``(-1)^0.5``, an overflow) is refused where it is folded.
 """
 
 from __future__ import annotations
@@ -23,12 +26,19 @@ from typing import Callable, Mapping, Optional, Union
 from ..errors import InputError
 
 __all__ = ["Expr", "Number", "Name", "Unary", "Binary", "Call", "Lookup", "parse_expression",
-           "ExpressionError", "FUNCTIONS", "names_in", "lookups_in", "substitute", "evaluate", "to_text"]
+           "ExpressionError", "FUNCTIONS", "names_in", "lookups_in", "substitute", "evaluate", "to_text",
+           "MAX_LENGTH", "MAX_DEPTH", "MAX_EXPONENT"]
 
 #: function name -> number of arguments
 FUNCTIONS = {"abs": 1, "sign": 1, "sqrt": 1, "sin": 1, "cos": 1, "deg": 1, "rad": 1, "min": 2,
              "max": 2}
 _BINARY = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "^"}
+#: longest expression text (characters)
+MAX_LENGTH = 1000
+#: deepest nesting of operations, calls and look-ups
+MAX_DEPTH = 40
+#: largest |exponent| of ``^``
+MAX_EXPONENT = 16.0
 
 
 class ExpressionError(InputError):
@@ -95,42 +105,70 @@ def parse_expression(text: str) -> Expr:
     """
     if not isinstance(text, str) or not text.strip():
         raise ExpressionError("an expression must be a non-empty string")
+    if len(text) > MAX_LENGTH:
+        raise ExpressionError(f"{len(text)} characters long; an expression has at most {MAX_LENGTH} "
+                              "(split it into auxiliary quantities)")
     try:
         tree = ast.parse(text.replace("^", "**"), mode="eval")
     except SyntaxError as exc:
-        raise ExpressionError(f"cannot parse {text!r}: {exc.msg}") from None
-    return _convert(tree.body, text)
+        raise ExpressionError(f"cannot parse {_short(text)}: {exc.msg}") from None
+    except (RecursionError, MemoryError, ValueError):
+        raise ExpressionError(f"cannot parse {_short(text)}: nested too deeply") from None
+    return _convert(tree.body, text, 0)
 
 
-def _convert(node: ast.AST, text: str) -> Expr:
+def _short(text: str) -> str:
+    return repr(text) if len(text) <= 60 else repr(text[:57] + "...")
+
+
+def _convert(node: ast.AST, text: str, depth: int) -> Expr:
+    if depth > MAX_DEPTH:
+        raise ExpressionError(f"in {_short(text)}: nested more than {MAX_DEPTH} operations deep "
+                              "(split it into auxiliary quantities)")
+    depth += 1
     if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)) \
             and not isinstance(node.value, bool):
-        return Number(float(node.value))
+        try:
+            value = float(node.value)
+        except OverflowError:
+            value = math.inf
+        if not math.isfinite(value):
+            raise ExpressionError(f"in {_short(text)}: the number {ast.unparse(node)[:20]} is not "
+                                  "a finite double")
+        return Number(value)
     if isinstance(node, ast.Name):
         return Name(node.id)
     if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
-        operand = _convert(node.operand, text)
+        operand = _convert(node.operand, text, depth)
         return Unary(operand) if isinstance(node.op, ast.USub) else operand
     if isinstance(node, ast.BinOp) and type(node.op) in _BINARY:
         op = _BINARY[type(node.op)]
-        left, right = _convert(node.left, text), _convert(node.right, text)
-        if op == "^" and not isinstance(right, Number):
-            raise ExpressionError(f"in {text!r}: the exponent must be a number")
+        left, right = _convert(node.left, text, depth), _convert(node.right, text, depth)
+        if op == "^":
+            exponent = right.value if isinstance(right, Number) else (
+                -right.operand.value if isinstance(right, Unary) and isinstance(right.operand, Number)
+                else None)
+            if exponent is None:
+                raise ExpressionError(f"in {_short(text)}: the exponent must be a number")
+            if abs(exponent) > MAX_EXPONENT:
+                raise ExpressionError(f"in {_short(text)}: exponent {exponent:g} is beyond "
+                                      f"+-{MAX_EXPONENT:g}")
+            right = Number(exponent)
         return Binary(op, left, right)
     if isinstance(node, ast.Call) and not node.keywords and not any(
             isinstance(a, ast.Starred) for a in node.args):
-        arguments = tuple(_convert(a, text) for a in node.args)
+        arguments = tuple(_convert(a, text, depth) for a in node.args)
         if isinstance(node.func, ast.Name) and node.func.id in FUNCTIONS:
             if len(arguments) != FUNCTIONS[node.func.id]:
                 raise ExpressionError(
-                    f"in {text!r}: {node.func.id}() takes {FUNCTIONS[node.func.id]} argument(s), "
+                    f"in {_short(text)}: {node.func.id}() takes {FUNCTIONS[node.func.id]} argument(s), "
                     f"got {len(arguments)}")
             return Call(node.func.id, arguments)
         if isinstance(node.func, ast.Attribute) and isinstance(node.func.value, ast.Name) \
                 and arguments:
             return Lookup(node.func.value.id, node.func.attr, arguments)
     raise ExpressionError(
-        f"in {text!r}: {ast.unparse(node)!r} is not allowed; use numbers, names, + - * / ^, "
+        f"in {_short(text)}: {ast.unparse(node)[:40]!r} is not allowed; use numbers, names, + - * / ^, "
         f"parentheses, the functions {', '.join(f'{k}()' for k in FUNCTIONS)} and table "
         "look-ups TABLE.OUTPUT(arguments)")
 
@@ -161,7 +199,13 @@ def lookups_in(expr: Expr) -> list[Lookup]:
 
 
 def substitute(expr: Expr, constants: Mapping[str, float]) -> Expr:
-    """Replace the names found in ``constants`` by numbers and fold constant sub-trees."""
+    """Replace the names found in ``constants`` by numbers and fold constant sub-trees.
+
+    Raises
+    ------
+    ExpressionError
+        If a constant sub-tree has no finite real value (``1/0``, ``sqrt(-1)``, an overflow).
+    """
     if isinstance(expr, Name):
         return Number(float(constants[expr.name])) if expr.name in constants else expr
     if isinstance(expr, Unary):
@@ -170,16 +214,27 @@ def substitute(expr: Expr, constants: Mapping[str, float]) -> Expr:
     if isinstance(expr, Binary):
         left, right = substitute(expr.left, constants), substitute(expr.right, constants)
         if isinstance(left, Number) and isinstance(right, Number):
-            return Number(evaluate(Binary(expr.op, left, right), {}))
+            return _fold(Binary(expr.op, left, right))
         return Binary(expr.op, left, right)
     if isinstance(expr, Call):
         arguments = tuple(substitute(a, constants) for a in expr.arguments)
         if all(isinstance(a, Number) for a in arguments):
-            return Number(evaluate(Call(expr.function, arguments), {}))
+            return _fold(Call(expr.function, arguments))
         return Call(expr.function, arguments)
     if isinstance(expr, Lookup):
         return Lookup(expr.table, expr.output, tuple(substitute(a, constants) for a in expr.arguments))
     return expr
+
+
+def _fold(expr: Expr) -> Number:
+    """The number of a constant expression; an error if it has no finite real value."""
+    try:
+        value = evaluate(expr, {})
+    except (ZeroDivisionError, OverflowError, ValueError):
+        value = None
+    if not isinstance(value, float) or not math.isfinite(value):
+        raise ExpressionError(f"{to_text(expr)[:60]} has no finite real value")
+    return Number(value)
 
 
 def evaluate(expr: Expr, variables: Mapping[str, float],

@@ -10,6 +10,8 @@ from __future__ import annotations
 import copy
 import json
 import math
+import os
+import stat
 import tomllib
 from importlib import resources
 from pathlib import Path
@@ -19,14 +21,15 @@ import numpy as np
 
 from ..errors import InputError
 from .controls import ROLES, ControlRegistry, InputSpec
-from .expressions import ExpressionError, lookups_in, names_in, parse_expression
+from .expressions import Binary, ExpressionError, Number, lookups_in, names_in, parse_expression, substitute
 from .model import (Actuator, AeroTable, AeroTerm, AircraftDescription, ElectricPropulsion,
                     Geometry, GroundContact, InitialCondition, Location, MassProperties, Motor,
                     NoPropulsion, Parameter, Polynomial, Propeller, Scalar, Sensor, Sensors, Table1D,
                     TableAxis, TermsAerodynamics, ThrottleLimits)
 
 __all__ = ["DescriptionError", "load_description", "builtin_names", "load_builtin",
-           "builtin_descriptions", "AERO_VARIABLES", "PROPULSION_KINDS"]
+           "builtin_descriptions", "AERO_VARIABLES", "PROPULSION_KINDS", "MAX_DESCRIPTION_BYTES",
+           "MAX_TABLE_DATA_BYTES", "PLAUSIBLE"]
 
 #: Flight variables a regressor may use (angles rad, rates non-dimensional, airspeed m/s,
 #: advance_ratio = the propeller's J as JSBSim computes it); the aircraft's surfaces (their
@@ -44,6 +47,31 @@ _SENSOR_CHANNELS = ("p", "q", "r", "ax", "ay", "az", "ias", "h", "alpha", "beta"
 _IC_FIELDS = {"u": "m/s", "v": "m/s", "w": "m/s", "altitude": "m", "phi": "rad", "theta": "rad",
               "psi": "rad", "latitude": "rad", "longitude": "rad", "elevator": "rad"}
 _DATA_PACKAGE = "uavtools.describe.data"
+#: largest description file read (bytes; the built-in ones are below 30 kB)
+MAX_DESCRIPTION_BYTES = 4 * 2 ** 20
+#: largest table data file read (bytes; FASER's is 0.2 MB)
+MAX_TABLE_DATA_BYTES = 32 * 2 ** 20
+#: physically plausible ranges (SI) of the quantities checked at load: a description outside them
+#: is a typing error (a unit slip, a missing exponent), not an aircraft
+PLAUSIBLE = {
+    "mass": (1e-3, 1e6),                       # kg: a 1 g micro air vehicle .. a wide-body airliner
+    "span": (0.01, 100.0), "chord": (0.001, 50.0), "area": (1e-5, 2000.0),   # m, m, m^2
+    "area_ratio": (0.2, 5.0),                  # S / (b c): mean chord against reference chord
+    "radius_of_gyration": (0.01, 2.0),         # sqrt(I/m) in spans
+    "offset_from_cg": 5.0,                     # spans: reference point, propeller, ground contacts
+    "location": 1e4,                           # m: any location coordinate
+    "aero_value": 1e6,                         # |value| of an aerodynamic term or table entry
+    "altitude": (0.0, 30000.0),                # m: initial height
+    "speed": 340.0,                            # m/s: |u|, |v|, |w| of the initial condition
+    "power": 1e8, "omega": 1e5, "torque": 1e6,  # W, rad/s, N m: motor limits
+    "propeller_radius": (0.005, 10.0),         # m
+    "servo_bandwidth": 1e3, "servo_rate": 1e3,  # Hz, rad/s
+    "surface_travel": math.pi,                 # rad: |position limit|
+    "sample_time": (1e-5, 10.0),               # s
+}
+#: characters a description string may hold: no control characters but tab and newline (XML 1.0
+#: has no other; they also break the comments the generator writes)
+_FORBIDDEN_CHARACTERS = {chr(c) for c in range(32) if chr(c) not in "\t\n"} | {"\x7f", "\ufffe", "\uffff"}
 
 
 class DescriptionError(InputError):
@@ -87,6 +115,10 @@ class _Section:
         value = self.get(key, default)
         if not isinstance(value, str):
             self.fail(key, f"must be a string, got {_kind(value)}")
+        bad = next((ch for ch in value if ch in _FORBIDDEN_CHARACTERS), None)
+        if bad is not None:
+            self.fail(key, f"holds the control character {bad!r} at position {value.index(bad)}; "
+                           "a description string may hold printable text, tabs and newlines only")
         return value
 
     def number(self, key: str, *, minimum: Optional[float] = None, positive: bool = False,
@@ -122,6 +154,10 @@ class _Section:
         if not (isinstance(value, list) and len(value) == 3):
             q.fail("value", f"must be a list of 3 numbers [x, y, z], got {value!r}")
         xyz = [_number(v, q, f"value[{i}]") for i, v in enumerate(value)]
+        for i, v in enumerate(xyz):
+            if abs(v) > PLAUSIBLE["location"]:
+                q.fail(f"value[{i}]", f"{v:g} m is not a location on an aircraft "
+                                      f"(|x|, |y|, |z| <= {PLAUSIBLE['location']:g} m)")
         q.expect_unit(unit)
         frame = q.string("frame")
         if frame == "body":
@@ -195,10 +231,17 @@ def _number(value: Any, section: _Section, key: str, *, minimum: Optional[float]
     return value
 
 
+def _within(section: _Section, key: str, value: float, low: float, high: float, unit: str,
+            what: str) -> None:
+    """Fail unless ``low <= value <= high`` (a plausibility bound of :data:`PLAUSIBLE`)."""
+    if not low <= value <= high:
+        section.fail(key, f"{value:g} {unit} is not a plausible {what}; allowed {low:g}..{high:g} {unit}")
+
+
 # --------------------------------------------------------------------------------------------------
 # sections
 
-def _mass_properties(s: _Section) -> MassProperties:
+def _mass_properties(s: _Section, geometry: Geometry) -> MassProperties:
     m = MassProperties(
         mass=s.quantity("mass", "kg", positive=True),
         cg=s.vector3("cg", "m"),
@@ -208,6 +251,7 @@ def _mass_properties(s: _Section) -> MassProperties:
         Ixz=s.quantity("Ixz", "kg*m^2"),
     )
     s.finish()
+    _within(s, "mass", m.mass.value, *PLAUSIBLE["mass"], "kg", "aircraft mass")
     ixx, iyy, izz = m.Ixx.value, m.Iyy.value, m.Izz.value
     if not (ixx + iyy >= izz and iyy + izz >= ixx and izz + ixx >= iyy):
         s.fail("Izz", "the principal moments violate the triangle inequality "
@@ -215,6 +259,15 @@ def _mass_properties(s: _Section) -> MassProperties:
     if ixx * izz <= m.Ixz.value ** 2:
         s.fail("Ixz", f"|Ixz| must be below sqrt(Ixx*Izz) = {math.sqrt(ixx * izz):.6g} "
                       "for a positive-definite inertia tensor")
+    span = geometry.span.value
+    low, high = PLAUSIBLE["radius_of_gyration"]
+    for key, inertia in (("Ixx", ixx), ("Iyy", iyy), ("Izz", izz)):
+        radius = math.sqrt(inertia / m.mass.value)
+        if not low * span <= radius <= high * span:
+            s.fail(key, f"{inertia:g} kg*m^2 gives a radius of gyration sqrt({key}/mass) = {radius:.4g} m, "
+                        f"not plausible for a span of {span:g} m (allowed {low:g}..{high:g} spans: "
+                        f"{key} within {m.mass.value * (low * span) ** 2:.4g}.."
+                        f"{m.mass.value * (high * span) ** 2:.4g} kg*m^2)")
     return m
 
 
@@ -223,6 +276,15 @@ def _geometry(s: _Section) -> Geometry:
                  span=s.quantity("span", "m", positive=True),
                  area=s.quantity("area", "m^2", positive=True))
     s.finish()
+    _within(s, "span", g.span.value, *PLAUSIBLE["span"], "m", "wing span")
+    _within(s, "chord", g.chord.value, *PLAUSIBLE["chord"], "m", "reference chord")
+    _within(s, "area", g.area.value, *PLAUSIBLE["area"], "m^2", "wing area")
+    ratio = g.area.value / (g.span.value * g.chord.value)
+    low, high = PLAUSIBLE["area_ratio"]
+    if not low <= ratio <= high:
+        s.fail("area", f"area / (span * chord) = {ratio:.4g}: the mean chord S/b = "
+                       f"{g.area.value / g.span.value:.4g} m is not within {low:g}..{high:g} times the "
+                       f"reference chord {g.chord.value:g} m; check the units of span, chord and area")
     return g
 
 
@@ -244,6 +306,9 @@ def _aerodynamics(s: _Section, geometry: Geometry, base_dir: Optional[Path],
     for name in list(params_section.raw):
         p = params_section.section(name)
         value = p.number("value")
+        if abs(value) > PLAUSIBLE["aero_value"]:
+            p.fail("value", f"{value:g} is not a plausible parameter of an aerodynamic model "
+                            f"(|value| <= {PLAUSIBLE['aero_value']:g})")
         unit = p.string("unit")
         runtime = p.get("runtime", False)
         if not isinstance(runtime, bool):
@@ -252,6 +317,9 @@ def _aerodynamics(s: _Section, geometry: Geometry, base_dir: Optional[Path],
         p.finish()
     params_section.finish()
     tables = _tables(s.section("tables", {}), base_dir)
+    constants = {"b": geometry.span.value, "c": geometry.chord.value, "S": geometry.area.value,
+                 "AR": geometry.span.value ** 2 / geometry.area.value, "pi": math.pi}
+    constants.update({k: p.value for k, p in parameters.items() if not p.runtime})
     coefficient_names = _FORCE_COEFFICIENTS[force_axes] + _MOMENT_COEFFICIENTS
     variables = AERO_VARIABLES + tuple(surfaces)
     known = set(variables) | set(GEOMETRY_CONSTANTS) | set(parameters)
@@ -264,13 +332,13 @@ def _aerodynamics(s: _Section, geometry: Geometry, base_dir: Optional[Path],
         if name in known or name in coefficient_names or name in tables:
             a.fail(name, "an auxiliary quantity needs a name that is not a flight variable, "
                          "constant, parameter, table or coefficient")
-        auxiliary[_name(a, name)] = _terms(a, name, known, tables, variables)
+        auxiliary[_name(a, name)] = _terms(a, name, known, tables, variables, constants)
         known.add(name)
     a.finish()
     c = s.section("coefficients")
     coefficients = {}
     for name in coefficient_names:  # in this order: a coefficient may use the ones before it
-        coefficients[name] = _terms(c, name, known, tables, variables)
+        coefficients[name] = _terms(c, name, known, tables, variables, constants)
         known.add(name)
     c.finish(coefficient_names)
     s.finish()
@@ -284,7 +352,7 @@ def _name(s: _Section, name: str) -> str:
     return name
 
 
-def _terms(c: _Section, name: str, known: set, tables: dict, variables) -> tuple:
+def _terms(c: _Section, name: str, known: set, tables: dict, variables, constants: dict) -> tuple:
     terms_raw = c.get(name)
     if not isinstance(terms_raw, list) or not terms_raw:
         c.fail(name, "must be a non-empty list of terms {regressor, value, source}")
@@ -314,7 +382,15 @@ def _terms(c: _Section, name: str, known: set, tables: dict, variables) -> tuple
                 t.fail("regressor", f"{lookup.table}.{lookup.output}() takes {len(table.axes)} "
                                     f"arguments ({', '.join(f'{x.name} [{x.unit}]' for x in table.axes)}), "
                                     f"got {len(lookup.arguments)}")
-        terms.append(AeroTerm(text, expr, t.number("value"), t.source()))
+        value = t.number("value")
+        if abs(value) > PLAUSIBLE["aero_value"]:
+            t.fail("value", f"{value:g} is not a plausible aerodynamic derivative "
+                            f"(|value| <= {PLAUSIBLE['aero_value']:g})")
+        try:      # what the generator folds (constants, non-runtime parameters) must have a value
+            substitute(Binary("*", Number(value), expr), constants)
+        except ExpressionError as exc:
+            t.fail("regressor", f"{text[:60]!r}: {exc}")
+        terms.append(AeroTerm(text, expr, value, t.source()))
         t.finish()
     return tuple(terms)
 
@@ -357,12 +433,14 @@ def _tables(s: _Section, base_dir: Optional[Path]) -> dict[str, AeroTable]:
             d = _Section(data_raw, t.where("data"), t.file)
             file_name, key = d.string("file"), d.string("key")
             d.finish()
-            path = (base_dir or Path.cwd()) / file_name
+            path = _table_data_path(d, base_dir or Path.cwd(), file_name)
             if path not in files:
+                text = _read_capped(path, MAX_TABLE_DATA_BYTES, "table data file",
+                                    lambda problem: d.fail("file", problem))
                 try:
-                    files[path] = json.loads(path.read_text(encoding="utf-8"))
-                except (OSError, ValueError) as exc:
-                    d.fail("file", f"cannot read table data file {path}: {exc}")
+                    files[path] = json.loads(text)
+                except (ValueError, RecursionError) as exc:
+                    d.fail("file", f"table data file {file_name} is not valid JSON: {exc}")
             if not isinstance(files[path], dict) or key not in files[path]:
                 d.fail("key", f"no entry {key!r} in {path.name}")
             data_raw = files[path][key]
@@ -376,11 +454,53 @@ def _tables(s: _Section, base_dir: Optional[Path]) -> dict[str, AeroTable]:
                            f"({' x '.join(x.name for x in axes)} x outputs)")
         if not np.all(np.isfinite(data)):
             t.fail("data", "holds a value that is not a finite number")
+        if data.size and np.max(np.abs(data)) > PLAUSIBLE["aero_value"]:
+            t.fail("data", f"holds {float(np.max(np.abs(data))):g}, not a plausible aerodynamic value "
+                           f"(|value| <= {PLAUSIBLE['aero_value']:g})")
         data.setflags(write=False)
         tables[name] = AeroTable(name, tuple(axes), tuple(outputs), data, source, note)
         t.finish()
     s.finish()
     return tables
+
+
+def _table_data_path(d: _Section, base_dir: Path, file_name: str) -> Path:
+    """The table data file ``file_name``: a file inside the description's folder, named relative
+    to it (no absolute path, no '..', no link that leads out of the folder)."""
+    relative = Path(file_name)
+    if not file_name or relative.is_absolute() or ".." in relative.parts or "\\" in file_name:
+        d.fail("file", f"{file_name!r}: must be the name of a file in the description's folder (or a "
+                       "sub-folder), relative to it; absolute paths and '..' are not allowed")
+    folder = base_dir.resolve()
+    path = (folder / relative)
+    if not path.resolve().is_relative_to(folder):
+        d.fail("file", f"{file_name!r}: leads out of the description's folder {folder} (a link?); "
+                       "table data must be inside it")
+    return path
+
+
+def _read_capped(path: Path, cap: int, what: str, fail) -> str:
+    """The UTF-8 text of the regular file ``path`` of at most ``cap`` bytes; ``fail(problem)``
+    otherwise (a FIFO, a device or a folder is refused before it is opened)."""
+    try:
+        st = os.stat(path)
+        if not stat.S_ISREG(st.st_mode):
+            fail(f"{path}: the {what} is not a regular file (a folder, device or FIFO)")
+        if st.st_size > cap:
+            fail(f"{path}: the {what} has {st.st_size} bytes; at most {cap} are read")
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        with os.fdopen(fd, "rb") as f:
+            if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
+                fail(f"{path}: the {what} is not a regular file")
+            content = f.read(cap + 1)
+    except OSError as exc:
+        fail(f"cannot read the {what} {path}: {exc.strerror or exc}")
+    if len(content) > cap:
+        fail(f"{path}: the {what} has more than {cap} bytes")
+    try:
+        return content.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        fail(f"{path}: the {what} is not UTF-8 text ({exc.reason} at byte {exc.start})")
 
 
 def _propulsion(s: _Section):
@@ -410,6 +530,9 @@ def _electric_propeller(s: _Section) -> ElectricPropulsion:
         torque_max=m.quantity("torque_max", "N*m", positive=True),
     )
     m.finish()
+    _within(m, "power_max", motor.power_max.value, 0.0, PLAUSIBLE["power"], "W", "motor power")
+    _within(m, "omega_max", motor.omega_max.value, 0.0, PLAUSIBLE["omega"], "rad/s", "motor speed")
+    _within(m, "torque_max", motor.torque_max.value, 0.0, PLAUSIBLE["torque"], "N*m", "motor torque")
     if motor.power_max.value <= motor.power_min.value:
         m.fail("power_max", f"must exceed power_min ({motor.power_min.value} W)")
     if motor.omega_max.value <= motor.omega_min.value:
@@ -441,6 +564,7 @@ def _electric_propeller(s: _Section) -> ElectricPropulsion:
     )
     p.finish()
     s.finish()
+    _within(p, "radius", propeller.radius.value, *PLAUSIBLE["propeller_radius"], "m", "propeller radius")
     return ElectricPropulsion(motor, propeller, note)
 
 
@@ -466,6 +590,14 @@ def _actuators(s: _Section) -> tuple[dict[str, Actuator], Optional[ThrottleLimit
                             a.number("rate_limit", positive=True),
                             a.number("position_min"), a.number("position_max"), a.source())
         a.finish()
+        _within(a, "bandwidth", actuator.bandwidth_hz, 0.0, PLAUSIBLE["servo_bandwidth"], "Hz",
+                "servo bandwidth")
+        _within(a, "rate_limit", actuator.rate_limit_rad_s, 0.0, PLAUSIBLE["servo_rate"], "rad/s",
+                "servo rate limit")
+        for key, value in (("position_min", actuator.position_min_rad),
+                           ("position_max", actuator.position_max_rad)):
+            _within(a, key, value, -PLAUSIBLE["surface_travel"], PLAUSIBLE["surface_travel"], "rad",
+                    "surface deflection")
         if not actuator.position_min_rad < 0.0 < actuator.position_max_rad:
             a.fail("position_max", "position limits must satisfy position_min < 0 < position_max "
                                    f"(rad), got [{actuator.position_min_rad}, {actuator.position_max_rad}]")
@@ -564,6 +696,7 @@ def _input_range(i: _Section, drives: dict, actuators: dict, throttle) -> tuple[
 def _sensors(s: _Section) -> Sensors:
     noise_on = s.quantity("noise_on", "1")
     sample_time = s.quantity("sample_time", "s", positive=True)
+    _within(s, "sample_time", sample_time.value, *PLAUSIBLE["sample_time"], "s", "sensor sample time")
     note = s.string("note", "")
     channels = {}
     for name in _SENSOR_CHANNELS:
@@ -615,6 +748,18 @@ def _initial_condition(s: _Section) -> InitialCondition:
     for required in ("u", "altitude"):
         if required not in values:
             s.fail(required, "missing value")
+    ranges = {"altitude": (*PLAUSIBLE["altitude"], "m", "initial height above the ground"),
+              "u": (1e-3, PLAUSIBLE["speed"], "m/s", "initial forward speed"),
+              "v": (-PLAUSIBLE["speed"], PLAUSIBLE["speed"], "m/s", "initial body speed"),
+              "w": (-PLAUSIBLE["speed"], PLAUSIBLE["speed"], "m/s", "initial body speed"),
+              "phi": (-math.pi, math.pi, "rad", "bank angle"),
+              "theta": (-0.5 * math.pi, 0.5 * math.pi, "rad", "pitch angle"),
+              "psi": (-2 * math.pi, 2 * math.pi, "rad", "heading"),
+              "latitude": (-0.5 * math.pi, 0.5 * math.pi, "rad", "latitude"),
+              "longitude": (-2 * math.pi, 2 * math.pi, "rad", "longitude"),
+              "elevator": (-0.5 * math.pi, 0.5 * math.pi, "rad", "elevator position")}
+    for name, q in values.items():
+        _within(s, name, q.value, *ranges[name])
     return InitialCondition(values, note)
 
 
@@ -664,7 +809,7 @@ def _from_raw(raw: dict, file: str, source_file: Optional[Path], variant: Option
     description = a.string("description", "")
     a.finish()
     geometry = _geometry(top.section("geometry"))
-    mass = _mass_properties(top.section("mass_properties"))
+    mass = _mass_properties(top.section("mass_properties"), geometry)
     actuators, throttle = _actuators(top.section("actuators"))
     propulsion = _propulsion(top.section("propulsion"))
     if (throttle is None) != isinstance(propulsion, NoPropulsion):
@@ -678,11 +823,47 @@ def _from_raw(raw: dict, file: str, source_file: Optional[Path], variant: Option
     ic = _initial_condition(top.section("initial_condition"))
     top.finish(["aircraft", "mass_properties", "geometry", "aerodynamics", "propulsion",
                 "actuators", "inputs", "sensors", "ground_contacts", "initial_condition", "variants"])
+    _check_layout(top, geometry, mass, aero, propulsion, contacts)
     if variant is not None:
         name = f"{name}_{variant}"
     return AircraftDescription(name, title, data_version, data_date, description, mass, geometry,
                                aero, propulsion, actuators, throttle, sensors, ic, inputs, contacts,
                                contacts_note, source_file, variant, variant_note)
+
+
+def _check_layout(top: _Section, geometry: Geometry, mass: MassProperties, aero, propulsion,
+                  contacts) -> None:
+    """The points of the aircraft lie within a few spans of its CG; a propeller is lighter than a
+    disc of the aircraft's whole mass at its tip."""
+    span, cg = geometry.span.value, np.array(mass.cg.body_m)
+    limit = PLAUSIBLE["offset_from_cg"] * span
+    points = [("aerodynamics.reference_point", aero.reference_point.body_m)]
+    if isinstance(propulsion, ElectricPropulsion):
+        points.append(("propulsion.propeller.location", propulsion.propeller.location.body_m))
+        prop = propulsion.propeller
+        if prop.inertia.value > mass.mass.value * prop.radius.value ** 2:
+            top.fail("propulsion.propeller.inertia", f"{prop.inertia.value:g} kg*m^2 exceeds the whole "
+                     f"aircraft mass at the propeller tip (m R^2 = "
+                     f"{mass.mass.value * prop.radius.value ** 2:.4g} kg*m^2)")
+    points += [(f"ground_contacts.{c.name}.location", c.location.body_m) for c in contacts]
+    for field, xyz in points:
+        distance = float(np.linalg.norm(np.array(xyz) - cg))
+        if distance > limit:
+            top.fail(field, f"lies {distance:.4g} m from the CG, more than {PLAUSIBLE['offset_from_cg']:g} "
+                            f"spans ({limit:.4g} m); check the unit and the frame")
+
+
+def _check_variants(raw: dict, file: str) -> None:
+    variants = raw.get("variants", {})
+    if not isinstance(variants, dict):
+        raise DescriptionError(file, "variants", f"must be a table of [variants.NAME] tables, got {_kind(variants)}")
+    for name, value in variants.items():
+        if not isinstance(value, dict):
+            raise DescriptionError(file, f"variants.{name}", "must be a table of replaced fields "
+                                   f"(dotted keys), got {_kind(value)} {str(value)[:40]!r}")
+        if not name.replace("_", "").isalnum():
+            raise DescriptionError(file, f"variants.{name}", "a variant name is letters, digits and '_' "
+                                   "(it becomes part of the aircraft name)")
 
 
 def load_description(path: Union[str, Path], variant: Optional[str] = None) -> AircraftDescription:
@@ -704,11 +885,14 @@ def load_description(path: Union[str, Path], variant: Optional[str] = None) -> A
     DescriptionError
         If the file cannot be read or any field is missing, unknown or out of range.
     """
+    if not isinstance(path, (str, Path)):
+        raise DescriptionError(str(path), "(file)", f"must be a path (str or pathlib.Path), not "
+                               f"{type(path).__name__}")
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise DescriptionError(str(path), "(file)", f"cannot be read: {exc.strerror}") from None
+
+    def fail(problem):
+        raise DescriptionError(str(path), "(file)", problem)
+    text = _read_capped(path, MAX_DESCRIPTION_BYTES, "description file", fail)
     return loads_description(text, file=str(path), variant=variant, source_file=path)
 
 
@@ -719,10 +903,20 @@ def loads_description(text: str, file: str = "<string>", variant: Optional[str] 
     Table data files (``data = {file, key}``) are read beside ``source_file``, else in the working
     directory.
     """
+    if not isinstance(text, str):
+        raise DescriptionError(file, "(file)", f"the description must be TOML text, not {type(text).__name__}")
+    if len(text) > MAX_DESCRIPTION_BYTES:
+        raise DescriptionError(file, "(file)", f"{len(text)} characters; a description has at most "
+                               f"{MAX_DESCRIPTION_BYTES} (put large tables in a data file)")
+    if variant is not None and not isinstance(variant, str):
+        raise DescriptionError(file, "variants", f"a variant is named by a string, not {variant!r}")
     try:
         raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise DescriptionError(file, "(syntax)", f"not valid TOML: {exc}") from None
+    except RecursionError:
+        raise DescriptionError(file, "(syntax)", "not valid TOML: nested too deeply") from None
+    _check_variants(raw, file)
     return _from_raw(raw, file, source_file, variant)
 
 

@@ -12,7 +12,10 @@ from typing import Optional
 
 from .dryden import DrydenTurbulence, dryden_low_altitude
 from .winds import DiscreteGust, MagneticField, SteadyWind, dipole_field_ned
-from ..errors import InputError
+from ..validate import real_number
+
+#: strongest turbulence accepted: wind speed at 20 ft, m/s (twice MIL-F-8785C "severe", 45 kt)
+MAX_TURBULENCE_WIND20_MPS = 46.3
 
 __all__ = ["Environment", "Turbulence", "SteadyWind", "DiscreteGust", "MagneticField",
            "DrydenTurbulence", "dryden_low_altitude", "dipole_field_ned"]
@@ -31,12 +34,10 @@ class Turbulence:
     direction_rad: float = 0.0
 
     def __post_init__(self):
-        for name in ("wind20_mps", "direction_rad"):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value)):
-                raise InputError(f"turbulence {name}: must be a finite number, not {value!r}")
-        if self.wind20_mps < 0:
-            raise InputError(f"turbulence wind20_mps: must be >= 0, not {self.wind20_mps}")
+        real_number("turbulence wind20_mps", self.wind20_mps, low=0.0, high=MAX_TURBULENCE_WIND20_MPS,
+                    unit="m/s")
+        real_number("turbulence direction_rad", self.direction_rad, low=-2 * math.pi, high=2 * math.pi,
+                    unit="rad")
 
 
 @dataclass(frozen=True)

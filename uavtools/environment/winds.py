@@ -20,6 +20,7 @@ from typing import Sequence
 
 import numpy as np
 from ..errors import InputError
+from ..validate import real_number
 
 __all__ = ["SteadyWind", "DiscreteGust", "MagneticField", "dipole_field_ned"]
 
@@ -28,9 +29,14 @@ IGRF2005_G10, IGRF2005_G11, IGRF2005_H11 = -29556.8, -1671.8, 5080.0
 _EARTH_REFERENCE_RADIUS_M = 6371200.0
 
 
-def _finite(name, value):
-    if not (isinstance(value, (int, float)) and math.isfinite(value)):
-        raise InputError(f"{name}: must be a finite number, not {value!r}")
+#: strongest steady wind or gust accepted, m/s (the strongest surface gust measured is 113 m/s)
+MAX_WIND_MPS = 100.0
+#: longest gust ramp, m
+MAX_GUST_LENGTH_M = 1e4
+
+
+def _finite(name, value, low=-math.inf, high=math.inf, unit=""):
+    real_number(name, value, low=low, high=high, unit=unit)
 
 
 @dataclass(frozen=True)
@@ -41,10 +47,8 @@ class SteadyWind:
     from_direction_rad: float = 0.0
 
     def __post_init__(self):
-        _finite("wind speed_mps", self.speed_mps)
-        _finite("wind from_direction_rad", self.from_direction_rad)
-        if self.speed_mps < 0:
-            raise InputError(f"wind speed_mps: must be >= 0, not {self.speed_mps}")
+        _finite("wind speed_mps", self.speed_mps, 0.0, MAX_WIND_MPS, "m/s")
+        _finite("wind from_direction_rad", self.from_direction_rad, -2 * math.pi, 2 * math.pi, "rad")
 
     def ned_mps(self) -> np.ndarray:
         """The air mass velocity in NED, m/s."""
@@ -64,15 +68,14 @@ class DiscreteGust:
     amplitude_mps: Sequence[float] = (1.0, 1.0, 1.0)
 
     def __post_init__(self):
-        _finite("gust start_time_s", self.start_time_s)
-        for name in ("length_m", "amplitude_mps"):
+        _finite("gust start_time_s", self.start_time_s, 0.0, 3.2e7, "s")
+        for name, low, high, unit in (("length_m", 0.0, MAX_GUST_LENGTH_M, "m"),
+                                      ("amplitude_mps", -MAX_WIND_MPS, MAX_WIND_MPS, "m/s")):
             values = getattr(self, name)
-            if len(values) != 3:
-                raise InputError(f"gust {name}: needs three values [x, y, z], got {len(values)}")
+            if isinstance(values, (str, bytes)) or not hasattr(values, "__len__") or len(values) != 3:
+                raise InputError(f"gust {name}: needs three values [x, y, z], got {values!r:.40}")
             for v in values:
-                _finite(f"gust {name}", v)
-        if min(self.length_m) < 0:
-            raise InputError("gust length_m: must be >= 0")
+                _finite(f"gust {name}", v, low, high, unit)
 
     def body_mps(self, distance_m: float) -> tuple[float, float, float]:
         """Gust velocity (u, v, w) after flying ``distance_m`` since the start (negative: not yet)."""

@@ -139,14 +139,24 @@ class FrameReader:
         """Factor from the raw value of signal ``name`` to SI."""
         return self.signals[self.index[name]].scale
 
-    def to_si(self, rows: np.ndarray) -> dict:
+    def to_si(self, rows: np.ndarray, in_place: bool = False) -> dict:
         """Rows (frames x signals, raw) as SI arrays by name, with the specific force ``ax ay az``.
 
-        Works on one row too (numbers instead of arrays)."""
+        Works on one row too (numbers instead of arrays). ``in_place``: scale the columns of
+        ``rows`` (a writable float array) where they are and return views of them, so that a long
+        log is not held twice."""
         rows = np.asarray(rows, dtype=float)
         one = rows.ndim == 1
         rows = rows.reshape(-1, len(self.signals))
-        out = {s.name: rows[:, self.index[s.name]] * s.scale for s in self.logged}
+        if in_place and not one:
+            out = {}
+            for s in self.logged:
+                column = rows[:, self.index[s.name]]
+                if s.scale != 1.0:
+                    column *= s.scale
+                out[s.name] = column
+        else:
+            out = {s.name: rows[:, self.index[s.name]] * s.scale for s in self.logged}
         mass = rows[:, self.index["mass"]]
         for (name, _, _), columns in zip(SPECIFIC_FORCE, self._force_columns):
             force = rows[:, columns[0]]

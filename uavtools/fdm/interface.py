@@ -15,12 +15,9 @@ from typing import Mapping, Optional
 
 from ..describe.interface import INTERFACE_FORMAT, AircraftInterface
 from ..errors import UavtoolsError
-from ..layout import INTERFACE_FILE, aircraft_folder
+from ..layout import INTERFACE_FILE, MAX_INTERFACE_BYTES, aircraft_folder
 
 __all__ = ["AircraftLink", "read_link", "MAX_INTERFACE_BYTES"]
-
-#: the largest interface file read (a generated one is a few kB)
-MAX_INTERFACE_BYTES = 4 * 1024 * 1024
 
 
 @dataclass(frozen=True)

@@ -16,6 +16,7 @@ from lxml import etree
 
 from ..earth import PLANET_NAMES, WGS84, Planet, flat_planet
 from ..errors import InputError
+from ..files import remove_stale_temporaries, temporary_name
 from .units import M_PER_FT
 
 __all__ = ["planet_for", "planet_xml", "load_planet"]
@@ -60,12 +61,21 @@ def planet_xml(planet: Planet) -> bytes:
     return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
 
 
+_STALE_REMOVED = False
+
+
 def load_planet(fdm, planet: Planet) -> Optional[str]:
     """Load ``planet`` into a fresh FGFDMExec (before its aircraft); None for JSBSim's own Earth,
     else a problem message."""
     if planet.builtin:
         return None
-    fd, path = tempfile.mkstemp(prefix="uavtools-planet-", suffix=".xml")
+    global _STALE_REMOVED
+    folder = tempfile.gettempdir()
+    if not _STALE_REMOVED:            # planet files of killed processes, once per process
+        remove_stale_temporaries(folder)
+        _STALE_REMOVED = True
+    path = os.path.join(folder, temporary_name("uavtools-planet", hidden=False, extension=".xml"))
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0), 0o600)
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(planet_xml(planet))

@@ -138,7 +138,12 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
         known = sorted(p.name for p in (root_path / "aircraft").glob("*") if p.is_dir())
         raise LoadError(f"aircraft: {aircraft!r} is not in {root_path / 'aircraft'}; "
                         f"available: {', '.join(known) or '(none)'}")
-    if not fdm.load_model(aircraft):
+    try:
+        loaded = fdm.load_model(aircraft)
+    except Exception as exc:      # JSBSim's own exceptions (an XML parse error, a bad element)
+        reason = " ".join(str(exc).split()) or type(exc).__name__
+        raise LoadError(f"aircraft: JSBSim could not load {aircraft!r}: {reason}") from None
+    if not loaded:
         details = "; ".join(log.problems()) or "no message from JSBSim"
         raise LoadError(f"aircraft: JSBSim could not load {aircraft!r}: {details}")
     fdm.disable_output()

@@ -45,7 +45,7 @@ def aircraft_files(d: AircraftDescription) -> dict[str, bytes]:
     files.update({f"{base}/{rel}": serialize(el) for rel, el in part.files(d).items()
                   if not rel.startswith("Engines/")})
     files[f"{base}/{SCRIPT_START_IC}.xml"] = _initial_condition(d)
-    files[f"{base}/{INTERFACE_FILE}"] = interface_json(d)
+    files[f"{base}/{INTERFACE_FILE}"] = interface_json(d, [rel[len(base) + 1:] for rel in files])
     return files
 
 

@@ -1,17 +1,31 @@
-"""Write the generated JSBSim tree (``aircraft_xml/``) for the built-in or given descriptions."""
+"""Write the generated JSBSim tree (``aircraft_xml/``) for the built-in or given descriptions.
+
+A build holds an exclusive lock on the root folder while it writes (``flock``; a second build into
+the same folder waits for the first), so two builds never mix their files. Every file is written
+atomically; an aircraft folder keeps no file that an earlier build wrote and this one does not (the
+interface file lists what each build wrote), and temporary files of killed builds are removed.
+"""
 
 from __future__ import annotations
 
+import contextlib
+import json
+import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable, Optional, Union
+from typing import Iterable, Iterator, Optional, Union
 
 from ..describe import AircraftDescription, builtin_descriptions
-from ..files import write_atomic
-from ..layout import default_root
+from ..files import remove_stale_temporaries, write_atomic
+from ..layout import INTERFACE_FILE, default_root
 from .aircraft import aircraft_files
 
-__all__ = ["build", "generate_tree", "BuildReport"]
+try:
+    import fcntl
+except ImportError:          # not POSIX: builds are not serialised
+    fcntl = None
+
+__all__ = ["build", "generate_tree", "BuildReport", "root_lock"]
 
 
 @dataclass(frozen=True)
@@ -22,6 +36,7 @@ class BuildReport:
     aircraft: tuple[str, ...]
     files: tuple[tuple[str, int], ...]
     changed: tuple[str, ...]
+    removed: tuple[str, ...] = ()
 
 
 def generate_tree(descriptions: Optional[Iterable[AircraftDescription]] = None) -> dict[str, bytes]:
@@ -32,6 +47,33 @@ def generate_tree(descriptions: Optional[Iterable[AircraftDescription]] = None) 
     for d in descriptions:
         tree.update(aircraft_files(d))
     return dict(sorted(tree.items()))
+
+
+@contextlib.contextmanager
+def root_lock(root: Path) -> Iterator[None]:
+    """Hold the exclusive build lock of the folder ``root`` (created if missing)."""
+    root.mkdir(parents=True, exist_ok=True)
+    if fcntl is None:
+        yield
+        return
+    fd = os.open(root, os.O_RDONLY)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(fd)         # releases the lock
+
+
+def _previous_files(folder: Path) -> list[str]:
+    """The files an earlier build wrote into an aircraft folder (from its interface file)."""
+    try:
+        listed = json.loads((folder / INTERFACE_FILE).read_text(encoding="utf-8")).get("files", [])
+    except (OSError, ValueError, AttributeError):
+        return []
+    if not isinstance(listed, list):
+        return []
+    return [f for f in listed if isinstance(f, str) and not f.startswith("/")
+            and ".." not in Path(f).parts]
 
 
 def build(out: Union[str, Path, None] = None,
@@ -49,17 +91,30 @@ def build(out: Union[str, Path, None] = None,
     Returns
     -------
     BuildReport
-        The files written; unchanged files are not rewritten.
+        The files written (unchanged files are not rewritten) and the files of earlier builds of
+        these aircraft that this build no longer writes (removed).
     """
     root = Path(out) if out is not None else default_root()
     descriptions = list(builtin_descriptions() if descriptions is None else descriptions)
     tree = generate_tree(descriptions)
-    changed = []
-    for rel, content in tree.items():
-        path = root / rel
-        if path.is_file() and path.read_bytes() == content:
-            continue
-        write_atomic(path, content)
-        changed.append(rel)
+    changed, removed = [], []
+    with root_lock(root):
+        for d in descriptions:
+            folder = root / "aircraft" / d.name
+            for rel in _previous_files(folder):
+                key = f"aircraft/{d.name}/{rel}"
+                path = folder / rel
+                if key not in tree and path.is_file() and not path.is_symlink():
+                    path.unlink()
+                    removed.append(key)
+        for folder in sorted({(root / rel).parent for rel in tree}):
+            remove_stale_temporaries(folder)
+        for rel, content in tree.items():
+            path = root / rel
+            if path.is_file() and path.read_bytes() == content:
+                continue
+            write_atomic(path, content)
+            changed.append(rel)
     return BuildReport(root, tuple(d.name for d in descriptions),
-                       tuple((rel, len(content)) for rel, content in tree.items()), tuple(changed))
+                       tuple((rel, len(content)) for rel, content in tree.items()), tuple(changed),
+                       tuple(removed))

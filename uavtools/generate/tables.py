@@ -29,7 +29,7 @@ from ..describe.expressions import Expr, Lookup, Name, Number, lookups_in, to_te
 from ..describe.model import AeroTable, TableAxis
 from ..fdm import properties as P
 from .functions import expression_element, number_text
-from .xmltree import comment, sub
+from .xmltree import comment, comment_element, sub
 
 __all__ = ["TableLookups", "extended_breakpoints"]
 
@@ -129,7 +129,7 @@ class TableLookups:
             return el
         if len(terms) == 1:
             el = terms[0]
-            el.insert(0, etree.Comment(" " + note.replace("--", "- -") + " "))
+            el.insert(0, comment_element(note))
             return el
         total = etree.Element("sum")
         comment(total, note)

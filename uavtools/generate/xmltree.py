@@ -8,7 +8,7 @@ from lxml import etree
 
 from .functions import number_text
 
-__all__ = ["sub", "comment", "location", "serialize"]
+__all__ = ["sub", "comment", "comment_element", "location", "serialize"]
 
 
 def sub(parent: etree._Element, tag: str, text: object = None, **attributes: str) -> etree._Element:
@@ -19,9 +19,16 @@ def sub(parent: etree._Element, tag: str, text: object = None, **attributes: str
     return el
 
 
+def comment_element(text: str) -> etree._Comment:
+    """An XML comment; "--", which may not appear inside one, is written "- -"."""
+    while "--" in text:
+        text = text.replace("--", "- -")
+    return etree.Comment(" " + text + " ")
+
+
 def comment(parent: etree._Element, text: str) -> None:
-    # "--" may not appear inside an XML comment
-    parent.append(etree.Comment(" " + text.replace("--", "- -") + " "))
+    """Append an XML comment (see :func:`comment_element`)."""
+    parent.append(comment_element(text))
 
 
 def location(parent: etree._Element, xyz: Iterable[float], unit: str = "M",

@@ -19,7 +19,6 @@ rudder), those it has; a model exists if the aircraft has the input of its first
 from __future__ import annotations
 
 import io
-import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -28,6 +27,7 @@ from typing import Mapping, Optional, Union
 import control
 import numpy as np
 
+from .. import strict_json
 from ..files import write_atomic, write_text_atomic
 from ..state import UNITS
 from .modes import Mode, format_modes, identify_modes
@@ -167,7 +167,7 @@ class LinearModels:
                 "relative_step": self.relative_step, "wall_time_s": self.wall_time_s}
 
     def to_json(self, **kwargs) -> str:
-        return json.dumps(self.to_dict(), **kwargs)
+        return strict_json.dumps(self.to_dict(), **kwargs)
 
     def save_json(self, path: Union[str, Path]) -> None:
         """Write :meth:`to_json` to a file atomically.

@@ -23,6 +23,8 @@ doublet, stable for the fastest mode, roll subsidence at |lambda| dt = 0.16).
 from __future__ import annotations
 
 import math
+import os
+from array import array
 from dataclasses import dataclass
 from typing import Mapping, Optional, Union
 
@@ -36,16 +38,23 @@ from ..fdm.session import DEFAULT_DT_S
 from ..sensors import CHANNEL_UNITS, CHANNELS, SensorSuite, body_to_ned, sensor_truth
 from ..trimming.result import TrimResult
 from ..trimming.solver import plant_for, trim_plant
+from ..validate import real_number
 from .controller import (DEFAULT_SENSOR_DELAY_FRAMES, ControllerConfig, ControllerError)
 from .log import SimulationLog
 from .signals import Signal, sample
 from .stages import ActuatorStage, AirStage, CommandStage, SensorDelay
 
 __all__ = ["simulate", "SimulationError", "signal_catalog", "DEFAULT_JSBSIM_RATE_HZ",
-           "DEFAULT_FRAME_RATE_HZ"]
+           "DEFAULT_FRAME_RATE_HZ", "log_memory_bytes", "available_memory_bytes"]
 
 DEFAULT_JSBSIM_RATE_HZ = 1.0 / DEFAULT_DT_S
 DEFAULT_FRAME_RATE_HZ = 50.0
+#: longest run, s (a year; the memory check usually refuses far shorter ones)
+MAX_DURATION_S = 3.2e7
+#: highest frame or JSBSim rate, Hz
+MAX_RATE_HZ = 1e5
+#: doubles per logged channel and frame at a run's peak memory (see log_memory_bytes)
+PEAK_DOUBLES_PER_CHANNEL = 3
 #: signals derived from the frame reads (not read from JSBSim)
 _DERIVED = (
     ("Xe", "m", "north position from the trim origin (the planet's radii there)"),
@@ -101,11 +110,47 @@ def signal_catalog(plant, sensors: bool = True) -> list[_Channel]:
     return out
 
 
-def _number(name, value, positive=True):
-    if isinstance(value, bool) or not (isinstance(value, (int, float)) and math.isfinite(value)) \
-            or (positive and value <= 0):
-        raise SimulationError(f"{name}: must be a finite number{' > 0' if positive else ''}, not {value!r}")
-    return float(value)
+def _number(name, value, high, unit):
+    try:
+        return real_number(name, value, low=0.0, low_open=True, high=high, unit=unit)
+    except InputError as exc:
+        raise SimulationError(str(exc)) from None
+
+
+def available_memory_bytes() -> Optional[int]:
+    """Memory the system can give this process without swapping (Linux ``MemAvailable``), or None."""
+    try:
+        with open("/proc/meminfo", encoding="ascii") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    try:
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def log_memory_bytes(frames: int, channels: int) -> int:
+    """The memory a run of ``frames`` frames needs at its peak, bytes: the frame reads (one double
+    per JSBSim signal) and the log made from them (one double per channel) exist together for a
+    moment, plus the per-frame commands, noise and turbulence series drawn beforehand; taken as
+    ``PEAK_DOUBLES_PER_CHANNEL`` doubles per channel and frame."""
+    return int(frames) * int(channels) * 8 * PEAK_DOUBLES_PER_CHANNEL
+
+
+def _check_memory(duration: float, frame_rate: float, frames: int, channels: int) -> None:
+    need = log_memory_bytes(frames, channels)
+    available = available_memory_bytes()
+    if available is None or need <= available:
+        return
+    longest = duration * available / need
+    raise SimulationError(
+        f"duration: {duration:g} s at {frame_rate:g} Hz is {frames} frames of {channels} logged "
+        f"signals; the run would need about {need / 1e9:.3g} GB at its peak and this machine has "
+        f"{available / 1e9:.3g} GB available. The longest run it holds is about {longest:.4g} s; "
+        "split a longer one into runs that start where the last one ended")
 
 
 def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = None,
@@ -115,7 +160,8 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
              frame_rate: float = DEFAULT_FRAME_RATE_HZ, seed: int = 0,
              jsbsim_rate: float = DEFAULT_JSBSIM_RATE_HZ, root=None, planet: str = "flat", *,
              controller=None, sensor_delay_frames: int = DEFAULT_SENSOR_DELAY_FRAMES,
-             references: Optional[Mapping[str, float]] = None, plant=None) -> SimulationLog:
+             references: Optional[Mapping[str, float]] = None, plant=None,
+             allow_unconverged_trim: bool = False) -> SimulationLog:
     """Fly the aircraft from a trim.
 
     Parameters
@@ -153,15 +199,27 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
         Reference commands handed to the controller every frame.
     plant : Plant, optional
         The plant to fly (default: the trim's, or one opened from its ``plant_spec``).
+    allow_unconverged_trim : bool
+        Fly from a trim that did not converge (``TrimError.best``); refused otherwise.
 
     Returns
     -------
     SimulationLog
         ``status`` "diverged" (or "controller error") with a ``message`` if the run stopped early.
+
+    Raises
+    ------
+    SimulationError
+        A setting out of its range (named in the message), a signal or gust that starts after the
+        run ends, a signal beyond an input's travel, a trim that did not converge, or a run whose
+        log would not fit in the memory available (:func:`log_memory_bytes`).
     """
-    duration = _number("duration", duration)
-    frame_rate = _number("frame_rate", frame_rate)
-    jsbsim_rate = _number("jsbsim_rate", jsbsim_rate)
+    duration = _number("duration", duration, MAX_DURATION_S, "s")
+    frame_rate = _number("frame_rate", frame_rate, MAX_RATE_HZ, "Hz")
+    jsbsim_rate = _number("jsbsim_rate", jsbsim_rate, MAX_RATE_HZ, "Hz")
+    if round(duration * frame_rate) < 1:
+        raise SimulationError(f"duration: {duration:g} s is shorter than one frame "
+                              f"({1 / frame_rate:g} s at {frame_rate:g} Hz)")
     steps = round(jsbsim_rate / frame_rate)
     if steps < 1 or abs(steps * frame_rate - jsbsim_rate) > 1e-9 * jsbsim_rate:
         raise SimulationError(f"jsbsim_rate: must be a whole multiple of frame_rate ({frame_rate:g} Hz), "
@@ -173,6 +231,12 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
         raise SimulationError("env: must be a uavtools.environment.Environment")
     if inputs is not None and not isinstance(inputs, Signal):
         raise SimulationError(f"inputs: must be a Signal (Doublet, Step, ...), not {type(inputs).__name__}")
+    if inputs is not None and inputs.start_s >= duration:
+        raise SimulationError(f"inputs: the signal starts at {inputs.start_s:g} s, after the run ends "
+                              f"(duration {duration:g} s); start it within the run")
+    if env.gust is not None and env.gust.start_time_s >= duration:
+        raise SimulationError(f"env.gust: starts at {env.gust.start_time_s:g} s, after the run ends "
+                              f"(duration {duration:g} s)")
     if trim is None:
         plant = plant or plant_for(aircraft or "UltraStick25e", root, planet)
         trim = trim_plant(plant, {})
@@ -180,7 +244,13 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
         raise SimulationError(f"trim: must be a TrimResult, not {type(trim).__name__}")
     elif aircraft is not None and aircraft != trim.aircraft:
         raise SimulationError(f"aircraft: {aircraft!r} differs from the trim's {trim.aircraft!r}")
+    if not trim.converged and not allow_unconverged_trim:
+        raise SimulationError(f"trim: not converged (largest residual {trim.max_residual:.3g}); the run "
+                              "would start from a state that is not steady. Pass "
+                              "allow_unconverged_trim=True to fly it anyway")
     plant = plant or trim.open_plant()
+    _check_memory(duration, frame_rate, int(round(duration * frame_rate)),
+                  len(signal_catalog(plant, sensors is not None)))
     interface = plant.interface
     if isinstance(sensors, str):
         if sensors != "default":
@@ -235,7 +305,15 @@ class _Run:
         self.rng = np.random.default_rng(seed)
         self.seed = seed
         self.input_names = list(plant.input_names)
-        self.commands = trim.u[None, :] + sample(inputs, self.times, self.input_names)
+        signal = sample(inputs, self.times, self.input_names)
+        for i, name in enumerate(self.input_names):
+            spec = plant.inputs[name].spec
+            peak = float(np.max(np.abs(signal[:, i]))) if len(signal) else 0.0
+            if peak > spec.maximum - spec.minimum:
+                unit = "" if spec.unit == "1" else f" {spec.unit}"
+                raise SimulationError(f"inputs: the signal on {name} reaches {peak:g}{unit}, more than "
+                                      f"its whole travel ({spec.minimum:g}..{spec.maximum:g}{unit})")
+        self.commands = trim.u[None, :] + signal
         self.controller, self.delay, self.references = controller, delay, references
         self.field_ned = tuple(env.magnetic_field.ned_nT)
         self.air_writer = AirWriter(plant)
@@ -280,26 +358,31 @@ class _Run:
         writer = InputWriter(plant, plant.registry.surfaces)
         commands = CommandStage(plant, self.commands, writer, self.controller, config, self.references)
         actuator = ActuatorStage(writer, commands.surfaces, self.actuators, self.steps,
-                                 1.0 / (self.frame_rate * self.steps), commands.surface_targets[0])
-        rows, applied = [], []
+                                 1.0 / (self.frame_rate * self.steps),
+                                 commands.surface_targets[0].tolist())
+        # the log grows as flat arrays of doubles (8 bytes a value, no per-frame Python objects)
+        rows, applied, seen_values = array("d"), array("d"), array("d")
         zero = (0.0,) * len(_APPLIED)
         attitude = [reader.index[n] for n in ("phi", "theta", "psi")]
         i_V, s_V = reader.index["V_s"], reader.scale("V_s")
         i_h, s_h = reader.index["h"], reader.scale("h")
         first, last = reader.state_slice
-        delay, seen_outputs = None, []
+        delay, seen_names = None, None
         status, message = "completed", ""
         times, windy, controlled = self.times.tolist(), air.windy, self.controller is not None
         row = reader.read()
         for k in range(self.frames):
-            rows.append(row)                               # log
-            applied.append(air.in_effect if windy else zero)   # the gust this row's air data saw
+            rows.extend(row)                               # log
+            in_effect = air.in_effect if windy else zero   # the gust this row's air data saw
+            applied.extend(in_effect)
             seen = None
             if controlled:                                 # sensors, through the delay line
-                measured = self._frame_sensors(reader, row, applied[k], noise, k)
-                seen_outputs.append(measured)
+                measured = self._frame_sensors(reader, row, in_effect, noise, k)
+                if seen_names is None:
+                    seen_names = list(measured)
+                seen_values.extend([measured[n] for n in seen_names])
                 if delay is None:
-                    delay = SensorDelay(self.delay, self._frame_sensors(reader, row, applied[k], None, k))
+                    delay = SensorDelay(self.delay, self._frame_sensors(reader, row, in_effect, None, k))
                 seen = delay.push(measured)
             V = row[i_V] * s_V
             if not (V > 0.0 and row[i_h] * s_h >= 0.0) or math.isnan(sum(row[first:last])):
@@ -315,12 +398,14 @@ class _Run:
             actuator.frame(targets, direct)                # servos and JSBSim steps
             row = reader.read()                            # frame read
         actuator.finish()
-        measured = ({n: np.array([m[n] for m in seen_outputs]) for n in seen_outputs[0]}
-                    if seen_outputs else None)
-        done = len(rows)
-        return self._log(reader, np.array(rows, dtype=float).reshape(done, len(reader.signals)),
-                         np.array(applied, dtype=float).reshape(done, len(_APPLIED)), noise, status,
-                         message, measured)
+        done = len(applied) // len(_APPLIED)
+        measured = None
+        if seen_names:
+            table = np.frombuffer(seen_values, dtype=float).reshape(done, len(seen_names))
+            measured = {n: table[:, i].copy() for i, n in enumerate(seen_names)}
+        return self._log(reader, np.frombuffer(rows, dtype=float).reshape(done, len(reader.signals)),
+                         np.frombuffer(applied, dtype=float).reshape(done, len(_APPLIED)), noise,
+                         status, message, measured)
 
     def _frame_sensors(self, reader, row, applied, noise, k) -> dict:
         """The sensor outputs of one frame (``noise`` None: the true values)."""
@@ -337,7 +422,7 @@ class _Run:
         """The log; ``measured``: the sensor outputs the controller saw, frame by frame (else the
         sensors are evaluated here for the whole run, with the same noise)."""
         plant = self.plant
-        signals = reader.to_si(raw)
+        signals = reader.to_si(raw, in_place=True)
         units = {"time": "s", **{s.name: s.unit for s in reader.logged}}
         descriptions = {"time": "frame time", **{s.name: s.description for s in reader.logged}}
         north, east = plant.local_position(signals["lat"], signals["lon"], signals["h"])

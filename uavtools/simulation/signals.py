@@ -7,21 +7,31 @@ times. The doublet is the UMN flight-code one (``systemid_functions.c``): +A for
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
 from ..errors import InputError
+from ..validate import real_number
+
+#: longest time in a signal, s (a year)
+MAX_TIME_S = 3.2e7
+#: largest |amplitude| (rad or throttle fraction; the run checks it against the input's range)
+MAX_AMPLITUDE = 1e3
 
 __all__ = ["Signal", "Doublet", "Step", "ThreeTwoOneOne", "Sum", "sample"]
 
 
 class Signal:
-    """Base class: ``values(times) -> {input: array}``; ``a + b`` sums signals."""
+    """Base class: ``values(times) -> {input: array}``; ``a + b`` sums signals; ``start_s`` is the
+    time it first acts."""
 
     def values(self, times: np.ndarray) -> dict:
         raise NotImplementedError
+
+    @property
+    def start_s(self) -> float:
+        return float(self.start)
 
     def __add__(self, other: "Signal") -> "Sum":
         return Sum((self, other))
@@ -31,10 +41,12 @@ def _check(name, input_, **numbers):
     if not isinstance(input_, str) or not input_:
         raise InputError(f"{name} input: must be a control input name, not {input_!r}")
     for key, value in numbers.items():
-        if not (isinstance(value, (int, float)) and math.isfinite(value)):
-            raise InputError(f"{name} {key}: must be a finite number, not {value!r}")
-        if key in ("duration", "unit_duration") and value <= 0:
-            raise InputError(f"{name} {key}: must be > 0, not {value}")
+        if key in ("duration", "unit_duration"):
+            real_number(f"{name} {key}", value, low=0.0, low_open=True, high=MAX_TIME_S, unit="s")
+        elif key == "start":
+            real_number(f"{name} {key}", value, low=0.0, high=MAX_TIME_S, unit="s")
+        else:
+            real_number(f"{name} {key}", value, low=-MAX_AMPLITUDE, high=MAX_AMPLITUDE)
 
 
 @dataclass(frozen=True)
@@ -98,6 +110,14 @@ class Sum(Signal):
     """The sum of several signals (on the same or different inputs)."""
 
     parts: Sequence[Signal]
+
+    def __post_init__(self):
+        if not self.parts or not all(isinstance(p, Signal) for p in self.parts):
+            raise InputError("signal sum: parts must be one or more Signals")
+
+    @property
+    def start_s(self) -> float:
+        return min(p.start_s for p in self.parts)
 
     def values(self, times):
         out: dict = {}

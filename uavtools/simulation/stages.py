@@ -52,17 +52,17 @@ class AirStage:
         self.writer = writer
         self.gust = env.gust
         self.dt_frame = frame_period_s
-        self.turb_ned = self.turb_rates = None
+        #: frames x 6: turbulence velocity NED (m/s) and body rates p q r (rad/s), or None
+        self.turbulence = None
         if env.turbulence is not None:
             dryden = DrydenTurbulence(env.turbulence.wind20_mps, trim.state["V_s"], trim.state["h"],
                                       span_m, frame_period_s)
             series = dryden.series(frames, rng)
             c, s = math.cos(env.turbulence.direction_rad), math.sin(env.turbulence.direction_rad)
-            self.turb_ned = np.column_stack([c * series["u"] - s * series["v"],
-                                             s * series["u"] + c * series["v"],
-                                             series["w"]]).tolist()
-            self.turb_rates = np.column_stack([series["p"], series["q"], series["r"]]).tolist()
-        self.windy = self.gust is not None or self.turb_ned is not None
+            self.turbulence = np.column_stack([c * series["u"] - s * series["v"],
+                                               s * series["u"] + c * series["v"], series["w"],
+                                               series["p"], series["q"], series["r"]])
+        self.windy = self.gust is not None or self.turbulence is not None
         self.rates = writer.has_turbulence_rates
         self.offset = (0.0,) * 6        # computed in the previous frame (the UMN Memory)
         self.in_effect = self.offset    # what JSBSim's air data currently include
@@ -87,12 +87,11 @@ class AirStage:
             self.distance = max(self.distance, 0.0) + airspeed * self.dt_frame
             bu, bv, bw = self.gust.body_mps(self.distance)
         tp = tq = tr = 0.0
-        if self.turb_ned is not None:
-            n_, e_, d_ = self.turb_ned[k]
+        if self.turbulence is not None:
+            n_, e_, d_, tp, tq, tr = self.turbulence[k].tolist()
             bu += r11 * n_ + r21 * e_ + r31 * d_
             bv += r12 * n_ + r22 * e_ + r32 * d_
             bw += r13 * n_ + r23 * e_ + r33 * d_
-            tp, tq, tr = self.turb_rates[k]
         self.offset = (bu, bv, bw, tp, tq, tr)
 
 
@@ -143,17 +142,18 @@ class CommandStage:
         columns = {n: commands[:, i] for i, n in enumerate(self.input_names)}
         self.surfaces = list(self.registry.surfaces)
         surface = self.registry.surface_commands(columns) if self.surfaces else {}
-        self.surface_targets = (np.column_stack([surface[s] for s in self.surfaces]).tolist()
-                                if self.surfaces else [[] for _ in range(len(commands))])
+        #: frames x surfaces, frames x direct inputs (arrays: no per-frame Python objects)
+        self.surface_targets = (np.column_stack([surface[s] for s in self.surfaces])
+                                if self.surfaces else np.zeros((len(commands), 0)))
         self.direct_columns = writer.direct_columns
         self.direct_values = (np.column_stack([np.clip(commands[:, i], low, high)
-                                               for i, low, high in self.direct_columns]).tolist()
-                              if self.direct_columns else [[] for _ in range(len(commands))])
+                                               for i, low, high in self.direct_columns])
+                              if self.direct_columns else np.zeros((len(commands), 0)))
 
     def frame(self, k: int, t: float, sensors: Optional[dict]):
-        """(surface targets, direct input values) of frame ``k``."""
+        """(surface targets, direct input values) of frame ``k``, as lists."""
         if self.controller is None:
-            return self.surface_targets[k], self.direct_values[k]
+            return self.surface_targets[k].tolist(), self.direct_values[k].tolist()
         try:
             raw = self.controller.step(t, sensors, self.references)
         except Exception as exc:        # the user's code: report it, keep the log

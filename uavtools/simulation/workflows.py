@@ -16,6 +16,8 @@ from ..errors import InputError
 from ..plotting import pyplot, save_png
 from ..trimming import TrimError, trim
 from ..trimming.solver import plant_for
+from ..trimming.target import MAX_AIRSPEED_MPS
+from ..validate import real_number
 from .runner import DEFAULT_JSBSIM_RATE_HZ, simulate
 from .signals import Doublet
 
@@ -26,6 +28,10 @@ LONGITUDINAL_OUTPUTS = ("V_s", "alpha", "q", "theta", "h")
 LATERAL_OUTPUTS = ("beta", "p", "r", "phi", "psi")
 #: step of the linear responses (the servo output is resampled there, then held)
 _LINEAR_STEP_S = 5e-4
+#: most airspeeds in one sweep (each is a trim and a linearization)
+MAX_SWEEP_POINTS = 1000
+#: longest doublet run, s (a day)
+MAX_RUN_TIME_S = 86400.0
 #: the decoupled model of an input, by its role
 _DECOUPLED = {"pitch": "longitudinal", "thrust": "longitudinal", "roll": "lateral", "yaw": "lateral"}
 
@@ -111,9 +117,9 @@ def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] 
     amplitude : float
         Doublet amplitude, rad (throttle: 0..1 units).
     start, duration : float
-        Doublet start and total length, s.
+        Doublet start and total length, s: the whole doublet within the run.
     run_time : float
-        Simulated time, s.
+        Simulated time, s (at most a day).
     jsbsim_rate : float
         JSBSim steps per second.
     actuators : bool
@@ -134,11 +140,21 @@ def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] 
     if surface not in roles:
         raise InputError(f"surface: {surface!r} is not an input of {plant.aircraft} with a role; "
                          f"choose one of {', '.join(roles) or '(none)'}")
-    for name, value in (("amplitude", amplitude), ("start", start), ("duration", duration),
-                        ("run_time", run_time)):
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-            raise InputError(f"{name}: must be a finite number, not {value!r}")
+    run_time = real_number("run_time", run_time, low=0.0, low_open=True, high=MAX_RUN_TIME_S, unit="s")
+    start = real_number("start", start, low=0.0, high=run_time, high_open=True, unit="s")
+    duration = real_number("duration", duration, low=0.0, low_open=True, high=run_time - start, unit="s")
+    spec = plant.inputs[surface].spec
+    amplitude = real_number("amplitude", amplitude, low=-(spec.maximum - spec.minimum),
+                            high=spec.maximum - spec.minimum, unit=spec.unit)
+    if amplitude == 0.0:
+        raise InputError("amplitude: must not be 0 (a zero doublet excites nothing to compare)")
     result = trim(plant, dict(target or {}))
+    trimmed = result.inputs[surface]
+    if not (spec.minimum <= trimmed - abs(amplitude) and trimmed + abs(amplitude) <= spec.maximum):
+        unit = "" if spec.unit == "1" else f" {spec.unit}"
+        raise InputError(f"amplitude: the doublet {trimmed:.4g} +- {abs(amplitude):g}{unit} leaves the "
+                         f"range of {surface} ({spec.minimum:g}..{spec.maximum:g}{unit}); the linear "
+                         "models cannot follow a saturated input, give a smaller amplitude")
     models = linearize(result)
     signal = Doublet(surface, start, duration, amplitude)
     servos = ServoBank.from_description(plant.interface) if (actuators and plant.interface) else None
@@ -308,9 +324,12 @@ def airspeed_sweep(aircraft: str = "UltraStick25e", speeds: Sequence[float] = ()
     SweepResult
     """
     from ..linearization import linearize
-    speeds = [float(v) for v in speeds]
-    if not speeds or not all(math.isfinite(v) and v > 0 for v in speeds):
-        raise InputError("speeds: give one or more airspeeds > 0 m/s")
+    if isinstance(speeds, (str, bytes)) or not hasattr(speeds, "__len__"):
+        raise InputError(f"speeds: must be a sequence of airspeeds in m/s, not {type(speeds).__name__}")
+    if not 0 < len(speeds) <= MAX_SWEEP_POINTS:
+        raise InputError(f"speeds: give 1..{MAX_SWEEP_POINTS} airspeeds, not {len(speeds)}")
+    speeds = [real_number(f"speeds[{i}]", v, low=0.0, low_open=True, high=MAX_AIRSPEED_MPS, unit="m/s")
+              for i, v in enumerate(speeds)]
     plant = plant_for(aircraft, root, planet)
     show = sys.stderr.isatty() if progress is None else progress
     rows = []

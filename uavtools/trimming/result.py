@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -12,6 +11,7 @@ import numpy as np
 
 from ..describe.controls import ControlRegistry
 from ..errors import EXIT_NO_TRIM, UavtoolsError
+from .. import strict_json
 from ..files import write_atomic, write_text_atomic
 from ..state import DERIVATIVE_NAMES, UNITS
 
@@ -152,7 +152,7 @@ class TrimResult:
         return units
 
     def to_json(self, **kwargs) -> str:
-        return json.dumps(_finite(self.to_dict()), **kwargs)
+        return strict_json.dumps(self.to_dict(), **kwargs)
 
     def save_json(self, path: Union[str, Path]) -> None:
         """Write :meth:`to_json` to a file atomically.
@@ -346,13 +346,3 @@ def _reason(name: str, role, side: str, value: float, what: str) -> str:
         cause = f"{name} cannot go further {'up' if side == 'upper' else 'down'}"
     return f"{name} at {value:g} ({side} limit): " + cause.format(what=what, name=name)
 
-
-def _finite(obj):
-    """NaN/inf -> None so that the JSON stays strict."""
-    if isinstance(obj, dict):
-        return {k: _finite(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_finite(v) for v in obj]
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    return obj

@@ -24,6 +24,7 @@ from ..fdm.initial import initial_condition_of
 from ..fdm.plant import Plant, PlantError, open_plant
 from ..fdm.session import Session
 from ..state import velocity_body
+from ..validate import real_number, whole_number
 from .result import LimitFinding, TrimError, TrimResult
 from .target import DYNAMIC_EQUATIONS, TrimProblem, TrimTargetError, resolve_target
 
@@ -31,6 +32,8 @@ __all__ = ["trim", "DEFAULT_TOLERANCE", "trim_plant", "plant_for"]
 
 #: largest residual (SI: m/s^2, rad/s^2, rad/s, rad) accepted as converged
 DEFAULT_TOLERANCE = 1e-9
+#: loosest tolerance accepted (SI residuals: m/s^2, rad/s^2, rad/s)
+MAX_TOLERANCE = 1e-2
 _G = 9.80665
 _ENGINE_SPEED_SEARCH_START = 500.0     # rad/s
 _ANGLE_LIMIT = 0.5 * math.pi - 1e-6
@@ -64,9 +67,9 @@ def trim(aircraft: Union[str, Session, Plant], target: Optional[Mapping[str, Opt
     planet : {"flat", "wgs84"}
         Non-rotating (UMN) or rotating Earth, when ``aircraft`` is a name.
     tolerance : float
-        Largest residual accepted, SI.
+        Largest residual accepted, SI; finite, in (0, 0.01].
     max_evaluations : int
-        Budget of derivative evaluations.
+        Budget of derivative evaluations, 10..10**6.
 
     Returns
     -------
@@ -79,8 +82,6 @@ def trim(aircraft: Union[str, Session, Plant], target: Optional[Mapping[str, Opt
     TrimError
         No trim within the bounds: carries the best point, its residuals and the active bounds.
     """
-    if not (isinstance(tolerance, (int, float)) and tolerance > 0):
-        raise InputError(f"tolerance: must be a number > 0, not {tolerance!r}")
     started = time.perf_counter()
     plant = plant_for(aircraft, root, planet)
     return trim_plant(plant, target or {}, initial, tolerance=tolerance,
@@ -93,6 +94,9 @@ def plant_for(aircraft: Union[str, Session, Plant], root=None, planet: str = "fl
         return aircraft
     if isinstance(aircraft, Session):
         return Plant(aircraft)
+    if not isinstance(aircraft, str):
+        raise InputError(f"aircraft: must be an aircraft name (str), a Plant or a Session, not "
+                         f"{type(aircraft).__name__} {aircraft!r:.40}")
     return open_plant(aircraft, root, planet)
 
 
@@ -124,6 +128,11 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
     TrimResult
     """
     started = time.perf_counter() if started is None else started
+    tolerance = real_number("tolerance", tolerance, low=0.0, low_open=True, high=MAX_TOLERANCE)
+    max_evaluations = whole_number("max_evaluations", max_evaluations, low=10, high=10 ** 6)
+    if initial is not None and not isinstance(initial, (TrimResult, Mapping)):
+        raise InputError(f"initial: must be a TrimResult or a mapping of field to value, not "
+                         f"{type(initial).__name__}")
     evaluations_before = plant.evaluations
     ic = initial_condition_of(plant.session)
     guess = dict(initial.initial_guess() if isinstance(initial, TrimResult) else (initial or {}))

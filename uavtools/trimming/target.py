@@ -27,6 +27,7 @@ equations, or fewer, is rejected before solving, naming the fields.
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass, field
 from typing import Mapping, Optional, Sequence
 
@@ -47,6 +48,12 @@ RATE_EQUATIONS = ("phidot", "thetadot", "psidot")
 #: the body rate and the attitude target that each replace an Euler-rate requirement
 _RATE_REPLACED_BY = {"phidot": ("p",), "thetadot": ("q",), "psidot": ("r", "phi")}
 _HALF_PI = 0.5 * math.pi
+#: largest airspeed target, m/s (the aircraft models are subsonic)
+MAX_AIRSPEED_MPS = 340.0
+#: largest height target, m (the standard atmosphere of the UMN model ends at 20 km; JSBSim's above)
+MAX_HEIGHT_M = 30000.0
+#: largest steady body or Euler rate, rad/s
+MAX_RATE_RAD_S = 2 * math.pi
 
 
 def target_fields(registry: ControlRegistry) -> tuple[str, ...]:
@@ -146,14 +153,22 @@ def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegis
         if value is None:
             freed.append(name)
             continue
-        try:
-            number = float(value)
-        except (TypeError, ValueError):
-            raise TrimTargetError([name], f"must be a number (SI units, radians), not {value!r}") from None
+        if isinstance(value, bool) or not isinstance(value, numbers.Real):
+            raise TrimTargetError([name], f"must be a number (SI units, radians) or None, not "
+                                          f"{type(value).__name__} {value!r:.40}")
+        number = float(value)
         if not math.isfinite(number):
             raise TrimTargetError([name], f"must be a finite number, not {number}")
         explicit[name] = number
     _check_ranges(explicit)
+    for name, number in explicit.items():
+        if name in inputs:
+            spec = registry[name]
+            if not spec.minimum <= number <= spec.maximum:
+                unit = "" if spec.unit == "1" else f" {spec.unit}"
+                raise TrimTargetError([name], f"input {name} held at {number:g}{unit}, outside its "
+                                              f"range {spec.minimum:g}..{spec.maximum:g}{unit} (the "
+                                              "limits of the actuators it drives)")
 
     combined = registry.combined()
     for name, components in combined.items():
@@ -211,8 +226,16 @@ def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegis
 def _check_ranges(explicit: Mapping[str, float]) -> None:
     if "V_s" in explicit and explicit["V_s"] <= 0.0:
         raise TrimTargetError(["V_s"], f"airspeed must be > 0 m/s, not {explicit['V_s']}")
-    if "h" in explicit and explicit["h"] <= 0.0:
-        raise TrimTargetError(["h"], f"height above ground must be > 0 m, not {explicit['h']}")
+    if "V_s" in explicit and explicit["V_s"] > MAX_AIRSPEED_MPS:
+        raise TrimTargetError(["V_s"], f"airspeed must be at most {MAX_AIRSPEED_MPS:g} m/s (Mach 1 at "
+                                       f"sea level; the models are subsonic), not {explicit['V_s']:g}")
+    if "h" in explicit and not 0.0 < explicit["h"] <= MAX_HEIGHT_M:
+        raise TrimTargetError(["h"], f"height above ground must be in (0, {MAX_HEIGHT_M:g}] m, not "
+                                     f"{explicit['h']:g}")
+    for name in ("p", "q", "r", "phidot", "thetadot", "psidot"):
+        if name in explicit and abs(explicit[name]) > MAX_RATE_RAD_S:
+            raise TrimTargetError([name], f"a steady rate must be within +-{MAX_RATE_RAD_S:g} rad/s "
+                                          f"(one turn a second), not {explicit[name]:g}")
     for name, what in (("phi", "bank"), ("theta", "pitch"), ("alpha", "angle of attack"),
                        ("beta", "sideslip"), ("gamma", "flight-path angle")):
         if name in explicit and abs(explicit[name]) >= _HALF_PI:
