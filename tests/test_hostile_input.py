@@ -28,7 +28,7 @@ import uavtools as ut
 from uavtools import cli
 from uavtools.errors import InputError, UavtoolsError
 
-from conftest import PROJECT, ROOT
+from conftest import ROOT
 
 DATA = Path(str(resources.files("uavtools.describe.data")))
 IN_RUN = dict(duration=2.0)

@@ -25,7 +25,7 @@ import numpy as np
 from ..errors import InputError
 from ..state import OUTPUT_NAMES, STATE_NAMES
 from . import properties as P
-from .controls import ControlInput, control_inputs
+from .controls import control_inputs
 from .engines import engine_model
 from .initial import initial_condition_of
 from .session import DEFAULT_DT_S, DEFAULT_INTEGRATORS, PlantError, Session, open_fdm
