@@ -31,7 +31,15 @@ from uavtools.describe.controls import ControlRegistry
 from uavtools.earth import flat_planet, normal_gravity
 from uavtools.generate.initial_condition import initial_condition_xml
 from uavtools.quantities import parse_quantity
-from uavtools.files import write_atomic, write_text_atomic
+from uavtools.files import remove_stale_temporaries, write_atomic, write_text_atomic
+from uavtools.validate import real_number, whole_number
+from uavtools.control import Baseline, FlightCode, Heading, Lqr, gains_for
+from uavtools.control.blocks import LowPass, PILoop, Washout
+from uavtools.control.cbuild import flightcode_library
+from uavtools.control.metrics import step_metrics, tracking_metrics
+from uavtools.control.references import parse_reference
+from uavtools.control.sil import controller_from, run_sil
+from uavtools.checkcases import run_checkcases
 
 PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.straight_and_level,
           trim_api.climb, trim_api.level_turn, trim_api.climbing_turn, trim_api.sideslip,
@@ -45,7 +53,10 @@ PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.
           AeroTable.__call__, TableAxis.weights, TableLookups, Plant.set_aero_parameter, open_plant,
           icd_rows, signal_catalog, InputWriter, AirWriter, FrameReader, ControlRegistry,
           flat_planet, normal_gravity, initial_condition_xml, parse_quantity, write_atomic,
-          write_text_atomic, SensorSuite.draw_noise, SensorSuite.measure]
+          write_text_atomic, SensorSuite.draw_noise, SensorSuite.measure, remove_stale_temporaries,
+          real_number, whole_number, Baseline, Heading, Lqr, FlightCode, gains_for, LowPass, PILoop,
+          Washout, flightcode_library, step_metrics, tracking_metrics, parse_reference,
+          controller_from, run_sil, run_checkcases]
 
 
 @pytest.mark.parametrize("function", PUBLIC, ids=lambda f: f.__qualname__)

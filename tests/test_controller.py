@@ -11,7 +11,7 @@ import pytest
 
 import uavtools as ut
 from uavtools.describe import load_builtin
-from uavtools.sensors import CHANNELS, SensorSuite
+from uavtools.sensors import CHANNELS, SIL_SENSORS, SensorSuite
 from uavtools.simulation import Doublet, Step, simulate
 
 DEG = math.pi / 180
@@ -55,7 +55,8 @@ def test_the_controller_sees_the_sensors_of_the_frame_two_frames_before(level):
     recorder = Recorder(lambda t: {"aileron": 1 * DEG} if 0.2 <= t < 0.6 else {})
     log = simulate(trim=level, controller=recorder, duration=1.0, seed=9)
     assert recorder.config.sensor_delay_frames == 2 and recorder.config.frame_period_s == 0.02
-    assert recorder.config.sensor_names == CHANNELS
+    assert recorder.config.sensor_names[:19] == SIL_SENSORS
+    assert set(recorder.config.sensor_names) == set(CHANNELS)
     assert recorder.times == pytest.approx(list(log.time), abs=1e-12)
     for k in range(2, len(log)):
         for name in CHANNELS:

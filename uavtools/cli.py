@@ -40,6 +40,8 @@ _FIELD_OPTIONS = {
     "trim": {"tolerance": "--tolerance"},
     "linearize": {"tolerance": "--tolerance", "relative_step": "--step"},
     "sweep": {"speeds": "--V_s"},
+    "sil": {"duration": "--time", "controller_rate": "--controller-rate", "env.gust": "--gust-start",
+            "references": "--reference", "tolerance": "--tolerance"},
 }
 
 
@@ -374,14 +376,10 @@ def _cmd_inputs(args) -> int:
 def _cmd_simulate(args) -> int:
     import numpy as np
 
-    from .environment import DiscreteGust, Environment, SteadyWind, Turbulence
     from .simulation import Doublet, simulate
     plant = _plant_for(args)
     result = _trim_for(args, plant)
-    env = Environment(
-        wind=SteadyWind(args.wind_speed, args.wind_from) if args.wind_speed else None,
-        gust=DiscreteGust(args.gust_start, (args.gust_length,) * 3, tuple(args.gust)) if args.gust else None,
-        turbulence=Turbulence(args.turbulence) if args.turbulence else None)
+    env = _environment(args)
     signal = None
     if args.doublet:
         name, text = args.doublet
@@ -411,6 +409,85 @@ def _cmd_simulate(args) -> int:
         print(f"uavtools: error: {log.message}", file=sys.stderr)
         return EXIT_NO_TRIM
     return 0
+
+
+def _environment(args):
+    """The Environment of the --wind-speed/--wind-from, --gust and --turbulence options."""
+    from .environment import DiscreteGust, Environment, SteadyWind, Turbulence
+    return Environment(
+        wind=SteadyWind(args.wind_speed, args.wind_from) if args.wind_speed else None,
+        gust=DiscreteGust(args.gust_start, (args.gust_length,) * 3, tuple(args.gust)) if args.gust else None,
+        turbulence=Turbulence(args.turbulence) if args.turbulence else None)
+
+
+def _cmd_sil(args) -> int:
+    from .control.references import combine, parse_reference
+    from .control.sil import run_sil
+    plant = _plant_for(args)
+    references = combine(parse_reference(text) for text in args.reference) if args.reference else None
+    try:
+        result = run_sil(plant, args.controller, target=_target_from(args, plant), references=references,
+                         duration=args.time, env=_environment(args), seed=args.seed,
+                         controller_rate=args.controller_rate, sensor_delay_frames=args.sensor_delay)
+    except UavtoolsError as exc:
+        from .trimming import TrimError
+        if isinstance(exc, TrimError):
+            print(f"uavtools: error: {exc}", file=sys.stderr)
+            raise _NoTrim from None
+        raise
+    log = result.log
+    if args.csv:
+        log.save_csv(args.csv)
+    if args.npz:
+        log.save_npz(args.npz)
+    if args.plot:
+        result.write_plots(args.plot)
+    if args.json:
+        _print_json(result.to_dict())
+    else:
+        print(f"{result.trim.aircraft} with {result.controller}: {log.status} {log.message} "
+              f"({len(log)} frames, {len(log) / log.metadata['frame_rate_hz']:g} s)")
+        print(f"  {'loop':<6} {'rms error':>10} {'max error':>10} {'rise s':>8} {'overshoot %':>12} {'settling s':>11}")
+        for loop, m in result.metrics.items():
+            scale = 180 / math.pi if loop in ("phi", "theta", "psi") else 1.0
+            step = m["step"] or {}
+
+            def show(v, fmt):
+                return format(v, fmt) if v is not None else "-"
+            print(f"  {loop:<6} {m['rms_error'] * scale:>10.4g} {m['max_error'] * scale:>10.4g} "
+                  f"{show(step.get('rise_time_s'), '8.3f'):>8} {show(step.get('overshoot_pct'), '12.2f'):>12} "
+                  f"{show(step.get('settling_time_s'), '11.3f'):>11}")
+        print("  (angles in deg, h in m, ias in m/s; step metrics of each loop's first step)")
+    if log.status != "completed":
+        print(f"uavtools: error: {log.message}", file=sys.stderr)
+        return EXIT_NO_TRIM
+    return 0
+
+
+def _cmd_checkcases(args) -> int:
+    from .checkcases import run_checkcases
+    report = run_checkcases(args.aircraft or None, root=args.root, folder=args.folder, update=args.update)
+    if args.json:
+        _print_json(report.to_dict())
+    else:
+        if args.update:
+            print("updated: " + ", ".join(report.updated))
+            title = (f"{len(report.rows)} numbers changed from the stored cases by more than half "
+                     "their tolerance")
+        else:
+            title = f"{report.checked} numbers checked"
+        print(f"check cases: {title}; {'all within tolerance' if report.ok else 'FAILED'}")
+        if report.rows:
+            print(f"  {'aircraft':<14} {'case':<8} {'quantity':<34} {'stored':>15} {'now':>15} "
+                  f"{'difference':>11} {'limit':>9}")
+        for r in report.rows:
+            def show(v, fmt):
+                return format(v, fmt) if isinstance(v, float) else str(v)
+            mark = "" if r["ok"] else "  <- beyond"
+            print(f"  {r['aircraft']:<14} {r['case']:<8} {r['quantity']:<34} {show(r['stored'], '15.9g'):>15} "
+                  f"{show(r['now'], '15.9g'):>15} {show(r['difference'], '11.2e'):>11} "
+                  f"{show(r['limit'], '9.1e'):>9}{mark}")
+    return 0 if (report.ok or args.update) else EXIT_FAILURE
 
 
 def format_trim(result) -> str:
@@ -460,9 +537,26 @@ def _tolerance_type():
     return _quantity_type("--tolerance", "1", False, 0.0, MAX_TOLERANCE, low_open=True)
 
 
-def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentParser:
+def _add_environment_options(p: argparse.ArgumentParser) -> None:
     from .environment import MAX_TURBULENCE_WIND20_MPS
     from .environment.winds import MAX_GUST_LENGTH_M, MAX_WIND_MPS
+    p.add_argument("--wind-speed", type=_quantity_type("--wind-speed", "m/s", False, 0.0, MAX_WIND_MPS),
+                   default=0.0, help=f"steady wind, m/s (0..{MAX_WIND_MPS:g})")
+    p.add_argument("--wind-from", type=_quantity_type("--wind-from", "rad", False, -2 * math.pi, 2 * math.pi),
+                   default=0.0, help="direction the wind blows from, rad (or e.g. 30deg)")
+    p.add_argument("--gust", type=_quantity_type("--gust", "m/s", False, -MAX_WIND_MPS, MAX_WIND_MPS),
+                   nargs=3, metavar=("U", "V", "W"), help="1-cosine gust on the body axes, m/s")
+    p.add_argument("--gust-start", type=_quantity_type("--gust-start", "s", False, 0.0), default=1.0,
+                   help="gust start, s (within the run; default 1)")
+    p.add_argument("--gust-length", type=_quantity_type("--gust-length", "m", False, 0.0, MAX_GUST_LENGTH_M),
+                   default=10.0, help="gust length, m (default 10)")
+    p.add_argument("--turbulence", type=_quantity_type("--turbulence", "m/s", False, 0.0,
+                                                       MAX_TURBULENCE_WIND20_MPS),
+                   default=0.0, help="Dryden: wind speed at 20 ft, m/s (MIL-F-8785C: light 7.7, "
+                                     f"moderate 15.4, severe 23.2; at most {MAX_TURBULENCE_WIND20_MPS:g})")
+
+
+def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentParser:
     parser = _Parser(prog="uavtools", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"uavtools {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
@@ -575,26 +669,55 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
                    help="doublet start, s (within the run; default 1)")
     p.add_argument("--doublet-duration", type=_positive("--doublet-duration"), default=1.0,
                    help="doublet length, s (default 1)")
-    p.add_argument("--wind-speed", type=_quantity_type("--wind-speed", "m/s", False, 0.0, MAX_WIND_MPS),
-                   default=0.0, help=f"steady wind, m/s (0..{MAX_WIND_MPS:g})")
-    p.add_argument("--wind-from", type=_quantity_type("--wind-from", "rad", False, -2 * math.pi, 2 * math.pi),
-                   default=0.0, help="direction the wind blows from, rad (or e.g. 30deg)")
-    p.add_argument("--gust", type=_quantity_type("--gust", "m/s", False, -MAX_WIND_MPS, MAX_WIND_MPS),
-                   nargs=3, metavar=("U", "V", "W"), help="1-cosine gust on the body axes, m/s")
-    p.add_argument("--gust-start", type=_quantity_type("--gust-start", "s", False, 0.0), default=1.0,
-                   help="gust start, s (within the run; default 1)")
-    p.add_argument("--gust-length", type=_quantity_type("--gust-length", "m", False, 0.0, MAX_GUST_LENGTH_M),
-                   default=10.0, help="gust length, m (default 10)")
-    p.add_argument("--turbulence", type=_quantity_type("--turbulence", "m/s", False, 0.0,
-                                                       MAX_TURBULENCE_WIND20_MPS),
-                   default=0.0, help="Dryden: wind speed at 20 ft, m/s (MIL-F-8785C: light 7.7, "
-                                     f"moderate 15.4, severe 23.2; at most {MAX_TURBULENCE_WIND20_MPS:g})")
+    _add_environment_options(p)
     p.add_argument("--no-actuators", action="store_true", help="surfaces follow the commands at once")
     p.add_argument("--no-sensors", action="store_true", help="no sensor outputs")
     p.add_argument("--csv", type=Path, help="write the log as CSV")
     p.add_argument("--npz", type=Path, help="write the log as NPZ")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_simulate)
+
+    p = commands.add_parser("sil", help="software in the loop: a flight-control law flies the aircraft",
+                            description="Trim, then fly with a controller in the loop (UMN SIL_Sim): "
+                                        "the UMN baseline, heading or LQR law in Python or C, a "
+                                        "controller library (.so, the C ABI of uavtools_controller.h) "
+                                        "or package.module:Class. Prints the tracking metrics; writes "
+                                        "the log and plots.")
+    p.add_argument("aircraft", nargs="?", default="UltraStick25e")
+    _add_target_options(p, input_names)
+    p.add_argument("--controller", default="baseline",
+                   help="baseline, heading, lqr (Python), baseline-c, heading-c, lqr-c (C), a .so "
+                        "path or package.module:Class (default baseline)")
+    p.add_argument("--reference", action="append", default=[], metavar="SPEC",
+                   help="reference command (repeatable): NAME=step:AMPLITUDE@START, "
+                        "NAME=doublet:AMPLITUDE@START:DURATION (NAME phi, theta, psi, h, ias, ...; "
+                        "e.g. phi=step:10deg@1), or umn-phi-steps (the default), doublet-phi-theta")
+    p.add_argument("--time", "--duration", dest="time", type=_positive("--time"), default=60.0,
+                   help="simulated time, s (default 60)")
+    p.add_argument("--controller-rate", type=_quantity_type("--controller-rate", "1", False, 0.0, 1e5, True),
+                   default=None, help="controller rate, Hz (default the 50 Hz frame rate; 50 must be "
+                                      "a whole multiple of it, e.g. 25)")
+    p.add_argument("--sensor-delay", type=_whole_type("--sensor-delay", 0, 1000), default=2,
+                   help="sensor delay in controller samples (UMN: 2)")
+    p.add_argument("--seed", type=_whole_type("--seed", 0, 2 ** 63 - 1), default=0,
+                   help="seed of the run's random numbers")
+    _add_environment_options(p)
+    p.add_argument("--csv", type=Path, help="write the log as CSV")
+    p.add_argument("--npz", type=Path, help="write the log as NPZ")
+    p.add_argument("--plot", type=Path, metavar="DIR", help="write sil_tracking.png and sil_surfaces.png")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_sil)
+
+    p = commands.add_parser("checkcases", help="re-run the stored check cases (UMN model_check) and compare",
+                            description="Re-run trim, modes, a doublet and a SIL run of each aircraft "
+                                        "with stored cases (checkcases/) and compare; exit 1 if a "
+                                        "number is beyond its tolerance. --update stores this run.")
+    p.add_argument("aircraft", nargs="*", help="aircraft (default: every one with stored cases)")
+    p.add_argument("--root", default=None, help="JSBSim root (default: aircraft_xml/)")
+    p.add_argument("--folder", type=Path, default=None, help="stored cases (default: checkcases/)")
+    p.add_argument("--update", action="store_true", help="rewrite the stored cases from this run")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_checkcases)
 
     p = commands.add_parser("icd", help="the list of logged signals as CSV and .xlsx")
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")

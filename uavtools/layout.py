@@ -19,7 +19,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-__all__ = ["default_root", "aircraft_folder", "INTERFACE_FILE", "MAX_INTERFACE_BYTES", "SCRIPT_START_IC"]
+__all__ = ["default_root", "default_checkcases", "aircraft_folder", "INTERFACE_FILE", "MAX_INTERFACE_BYTES", "SCRIPT_START_IC"]
 
 #: the Python-layer interface written beside each generated aircraft
 INTERFACE_FILE = "uavtools.json"
@@ -42,6 +42,14 @@ def default_root() -> Path:
     if (checkout / "pyproject.toml").is_file() and (checkout / "aircraft_xml").is_dir():
         return checkout / "aircraft_xml"
     return Path.cwd() / "aircraft_xml"
+
+
+def default_checkcases() -> Path:
+    """The stored check cases (``checkcases/`` of the project, as ``aircraft_xml/``)."""
+    checkout = Path(__file__).resolve().parents[1]
+    if (checkout / "pyproject.toml").is_file() and (checkout / "checkcases").is_dir():
+        return checkout / "checkcases"
+    return Path.cwd() / "checkcases"
 
 
 def aircraft_folder(root, aircraft: str) -> Path:

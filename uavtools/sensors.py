@@ -18,7 +18,11 @@ Channels (body axes, SI; the magnetometer in nT):
   passed the NED vector unrotated, a quirk fixed in its 2015 revision; uavtools rotates);
 * air data ``ias`` (the true airspeed, as UMN), ``h`` (height above ground), ``alpha``, ``beta``,
   ``Pd`` (dynamic pressure, kPa) and ``Ps`` (static pressure, kPa);
-* GPS ``lat lon alt`` (rad, rad, m) and ``vn ve vd`` (m/s), noise-free unless configured.
+* GPS ``lat lon alt`` (rad, rad, m) and ``vn ve vd`` (m/s), noise-free unless configured;
+* attitude ``phi theta psi`` (rad): the UMN sensor bus carries the true Euler angles (no noise; the
+  navigation solution the flight code would have).
+
+:data:`SIL_SENSORS` is the UMN flight-software sensor vector (``SIL_Sim``'s 19 inputs, in order).
 """
 
 from __future__ import annotations
@@ -29,13 +33,18 @@ from typing import Mapping, Optional
 
 import numpy as np
 
-__all__ = ["SensorChannel", "SensorSuite", "sensor_truth", "body_to_ned", "CHANNELS", "CHANNEL_UNITS"]
+__all__ = ["SensorChannel", "SensorSuite", "sensor_truth", "body_to_ned", "CHANNELS", "CHANNEL_UNITS",
+           "SIL_SENSORS"]
 
 CHANNEL_UNITS = {"p": "rad/s", "q": "rad/s", "r": "rad/s", "ax": "m/s^2", "ay": "m/s^2",
                  "az": "m/s^2", "hx": "nT", "hy": "nT", "hz": "nT", "ias": "m/s", "h": "m",
                  "alpha": "rad", "beta": "rad", "Pd": "kPa", "Ps": "kPa", "lat": "rad", "lon": "rad",
-                 "alt": "m", "vn": "m/s", "ve": "m/s", "vd": "m/s"}
+                 "alt": "m", "vn": "m/s", "ve": "m/s", "vd": "m/s", "phi": "rad", "theta": "rad",
+                 "psi": "rad"}
 CHANNELS = tuple(CHANNEL_UNITS)
+#: the UMN SIL sensor vector: the 19 values the flight code reads, in its order
+SIL_SENSORS = ("phi", "theta", "psi", "p", "q", "r", "ax", "ay", "az", "h", "ias", "alpha", "beta",
+               "lat", "lon", "alt", "vn", "ve", "vd")
 
 
 @dataclass(frozen=True)
@@ -104,6 +113,27 @@ class SensorSuite:
             noise[name] = rng.standard_normal((frames,)) * c.sigma(frame_period_s) if c.noise_psd else 0.0
         return noise
 
+    def frame_measurer(self, noise: Mapping[str, object]):
+        """A fast ``measure`` for one frame of a closed-loop run: ``f(truth, k)`` -> outputs of
+        frame ``k``, with the same arithmetic as :meth:`measure` (``noise`` from
+        :meth:`draw_noise`)."""
+        if not self.noise_on:
+            return lambda truth, k: {n: truth[n] for n in CHANNELS if n in truth}
+        plan = []
+        for name in CHANNELS:
+            c = self.channels.get(name, SensorChannel(name))
+            n = noise.get(name, 0.0)
+            plan.append((name, c.scale_factor, c.bias, n.tolist() if isinstance(n, np.ndarray) else None,
+                         n if not isinstance(n, np.ndarray) else 0.0))
+
+        def measure(truth, k):
+            out = {}
+            for name, scale, bias, series, constant in plan:
+                if name in truth:
+                    out[name] = scale * truth[name] + bias + (series[k] if series is not None else constant)
+            return out
+        return measure
+
     def measure(self, truth: Mapping[str, object], noise: Mapping[str, object]) -> dict:
         """Sensor outputs for true values (numbers of one frame, or arrays of a whole run).
 
@@ -168,4 +198,5 @@ def sensor_truth(s: Mapping[str, object], field_ned, cos=math.cos, sin=math.sin)
             "hz": R[0][2] * fn + R[1][2] * fe + R[2][2] * fd,
             "ias": s["V_s"], "h": s["h"], "alpha": s["alpha"], "beta": s["beta"],
             "Pd": s["qbar"] / 1000.0, "Ps": s["p_static"] / 1000.0, "lat": s["lat"], "lon": s["lon"],
-            "alt": s["h"], "vn": s["vn"], "ve": s["ve"], "vd": s["vd"]}
+            "alt": s["h"], "vn": s["vn"], "ve": s["ve"], "vd": s["vd"],
+            "phi": s["phi"], "theta": s["theta"], "psi": s["psi"]}

@@ -163,6 +163,17 @@ class ControlRegistry:
             out.setdefault(surface, 0.0)
         return {s: out[s] for s in self.surfaces}
 
+    def surface_plan(self, input_names) -> list:
+        """For every surface, its terms as ``(index into input_names, gain)`` in registry order:
+        ``surface_commands`` of a plain list of numbers, without dictionaries (the per-frame form;
+        same arithmetic, same order)."""
+        index = {n: i for i, n in enumerate(input_names)}
+        plan = []
+        for surface in self.surfaces:
+            plan.append([(index[spec.name], spec.drives[surface]) for spec in self.inputs
+                         if surface in spec.drives and spec.name in index])
+        return plan
+
     def spread_combined(self, values: Mapping[str, float]) -> dict:
         """Inputs with every combined input spread onto its components and then 0 (UMN 2011
         ``trim_UAV``'s ``TrimCondition.Inputs``): the same surface commands, in individual inputs."""

@@ -130,10 +130,24 @@ class FrameReader:
         self.logged = [s for s in self.signals if s.name not in _INTERNAL]
         self._force_columns = [[self.index[f"f{axis}_{part}"] for part in ("aero", "prop")
                                 if f"f{axis}_{part}" in self.index] for axis in "xyz"]
+        self._logged_columns = [(s.name, self.index[s.name], s.scale) for s in self.logged]
+        self._mass_column = self.index["mass"]
 
     def read(self) -> list[float]:
         """One row of raw JSBSim values, in :attr:`signals` order."""
         return [g() for g in self._getters]
+
+    def si_row(self, row) -> dict:
+        """One raw row as SI numbers by name, with ``ax ay az`` (the per-frame form of
+        :meth:`to_si`, without numpy: a closed-loop run calls it every frame)."""
+        out = {name: row[i] * scale for name, i, scale in self._logged_columns}
+        mass = row[self._mass_column]
+        for (name, _, _), columns in zip(SPECIFIC_FORCE, self._force_columns):
+            force = row[columns[0]]
+            for column in columns[1:]:
+                force = force + row[column]
+            out[name] = force / mass * M_PER_FT
+        return out
 
     def scale(self, name: str) -> float:
         """Factor from the raw value of signal ``name`` to SI."""

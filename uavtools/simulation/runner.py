@@ -35,11 +35,12 @@ from ..environment import Environment
 from ..errors import InputError
 from ..fdm.frame import SPECIFIC_FORCE, AirWriter, FrameReader, InputWriter
 from ..fdm.session import DEFAULT_DT_S
-from ..sensors import CHANNEL_UNITS, CHANNELS, SensorSuite, body_to_ned, sensor_truth
+from ..sensors import CHANNEL_UNITS, CHANNELS, SIL_SENSORS, SensorSuite, body_to_ned, sensor_truth
 from ..trimming.result import TrimResult
 from ..trimming.solver import plant_for, trim_plant
 from ..validate import real_number
-from .controller import (DEFAULT_SENSOR_DELAY_FRAMES, ControllerConfig, ControllerError)
+from .controller import (DEFAULT_SENSOR_DELAY_FRAMES, SIL_REFERENCES, ControllerConfig,
+                         ControllerError, command_names)
 from .log import SimulationLog
 from .signals import Signal, sample
 from .stages import ActuatorStage, AirStage, CommandStage, SensorDelay
@@ -73,6 +74,8 @@ _DERIVED = (
     ("mag_d", "nT", "magnetic field down"),
 )
 _APPLIED = ("gust_u", "gust_v", "gust_w", "turb_p", "turb_q", "turb_r")
+#: the sensor channels a controller sees: the UMN SIL vector first, then the others
+CONTROLLER_SENSORS = SIL_SENSORS + tuple(n for n in CHANNELS if n not in SIL_SENSORS)
 
 
 class SimulationError(InputError):
@@ -160,7 +163,8 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
              frame_rate: float = DEFAULT_FRAME_RATE_HZ, seed: int = 0,
              jsbsim_rate: float = DEFAULT_JSBSIM_RATE_HZ, root=None, planet: str = "flat", *,
              controller=None, sensor_delay_frames: int = DEFAULT_SENSOR_DELAY_FRAMES,
-             references: Optional[Mapping[str, float]] = None, plant=None,
+             references: Union[Mapping[str, float], Signal, None] = None, plant=None,
+             controller_rate: Optional[float] = None,
              allow_unconverged_trim: bool = False) -> SimulationLog:
     """Fly the aircraft from a trim.
 
@@ -194,9 +198,14 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
         A flight-control law in the loop (:mod:`uavtools.simulation.controller`); its commands are
         perturbations added to the trim and the open-loop ``inputs``.
     sensor_delay_frames : int
-        Frames between a sensor output and the controller seeing it (UMN: 2).
-    references : mapping, optional
-        Reference commands handed to the controller every frame.
+        Controller samples between a sensor output and the controller seeing it (UMN: 2).
+    references : mapping or Signal, optional
+        Reference commands handed to the controller (names of
+        :data:`~uavtools.simulation.controller.SIL_REFERENCES`, perturbations from the trim):
+        constants, or a signal of time (:mod:`uavtools.control.references`); the others are 0.
+    controller_rate : float, optional
+        The controller's rate, Hz (default the frame rate; the frame rate must be a whole multiple
+        of it: its commands are held between its samples).
     plant : Plant, optional
         The plant to fly (default: the trim's, or one opened from its ``plant_spec``).
     allow_unconverged_trim : bool
@@ -272,8 +281,25 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
         if isinstance(sensor_delay_frames, bool) or not isinstance(sensor_delay_frames, (int, np.integer)) \
                 or sensor_delay_frames < 0:
             raise SimulationError(f"sensor_delay_frames: must be an integer >= 0, not {sensor_delay_frames!r}")
+    every = 1
+    if controller_rate is not None:
+        controller_rate = _number("controller_rate", controller_rate, frame_rate, "Hz")
+        every = round(frame_rate / controller_rate)
+        if abs(every * controller_rate - frame_rate) > 1e-9 * frame_rate:
+            raise SimulationError(f"controller_rate: the frame rate {frame_rate:g} Hz must be a whole "
+                                  f"multiple of it, not {controller_rate:g} Hz")
+    if references is not None:
+        names = (references.values(np.zeros(1)).keys() if isinstance(references, Signal)
+                 else references.keys() if isinstance(references, Mapping) else None)
+        if names is None:
+            raise SimulationError("references: must be a mapping of reference name to value or a "
+                                  f"Signal, not {type(references).__name__}")
+        unknown = [n for n in names if n not in SIL_REFERENCES]
+        if unknown:
+            raise SimulationError(f"references: {', '.join(map(str, unknown))} not reference commands; "
+                                  f"they are {', '.join(SIL_REFERENCES)}")
     run = _Run(plant, trim, inputs, env, sensors, actuators, duration, frame_rate, steps, int(seed),
-               controller, int(sensor_delay_frames), references)
+               controller, int(sensor_delay_frames), references, every)
     return run.fly()
 
 
@@ -296,7 +322,7 @@ class _Run:
     """One run: sets up the stages, flies the frames, assembles the log."""
 
     def __init__(self, plant, trim, inputs, env, sensors, actuators, duration, frame_rate, steps,
-                 seed, controller, delay, references):
+                 seed, controller, delay, references, every=1):
         self.plant, self.trim, self.env = plant, trim, env
         self.sensors, self.actuators = sensors, actuators
         self.frame_rate, self.steps = frame_rate, steps
@@ -314,7 +340,15 @@ class _Run:
                 raise SimulationError(f"inputs: the signal on {name} reaches {peak:g}{unit}, more than "
                                       f"its whole travel ({spec.minimum:g}..{spec.maximum:g}{unit})")
         self.commands = trim.u[None, :] + signal
-        self.controller, self.delay, self.references = controller, delay, references
+        self.controller, self.delay, self.every = controller, delay, every
+        #: frames x SIL_REFERENCES: the reference commands of every frame
+        self.references = np.zeros((self.frames, len(SIL_REFERENCES)))
+        if isinstance(references, Signal):
+            self.references = sample(references, self.times, SIL_REFERENCES)
+        elif references:
+            for name, value in references.items():
+                self.references[:, SIL_REFERENCES.index(name)] = real_number(
+                    f"references {name}", value)
         self.field_ned = tuple(env.magnetic_field.ned_nT)
         self.air_writer = AirWriter(plant)
 
@@ -351,12 +385,19 @@ class _Run:
                        self.rng)
         noise = self.sensors.draw_noise(self.frames, dt_frame, self.rng) if self.sensors else {}
         reader = FrameReader(plant)
-        config = None
+        config = measure = None
         if self.controller is not None:
-            config = ControllerConfig(plant.aircraft, dt_frame, tuple(self.input_names), CHANNELS,
-                                      dict(self.trim.inputs), dict(self.trim.state), self.delay)
+            trim_sensors = self._frame_sensors(reader, reader.read(), (0.0,) * len(_APPLIED), None, 0)
+            config = ControllerConfig(
+                plant.aircraft, dt_frame * self.every, tuple(self.input_names), CONTROLLER_SENSORS,
+                dict(self.trim.inputs), dict(self.trim.state), self.delay,
+                command_names(plant.registry), SIL_REFERENCES,
+                {n: trim_sensors[n] for n in CONTROLLER_SENSORS},
+                {n: (c.spec.minimum, c.spec.maximum) for n, c in plant.inputs.items()}, dt_frame)
+            measure = self.sensors.frame_measurer(noise)
         writer = InputWriter(plant, plant.registry.surfaces)
-        commands = CommandStage(plant, self.commands, writer, self.controller, config, self.references)
+        commands = CommandStage(plant, self.commands, writer, self.controller, config, self.references,
+                                self.every)
         actuator = ActuatorStage(writer, commands.surfaces, self.actuators, self.steps,
                                  1.0 / (self.frame_rate * self.steps),
                                  commands.surface_targets[0].tolist())
@@ -377,13 +418,14 @@ class _Run:
             applied.extend(in_effect)
             seen = None
             if controlled:                                 # sensors, through the delay line
-                measured = self._frame_sensors(reader, row, in_effect, noise, k)
+                measured = self._frame_sensors(reader, row, in_effect, measure, k)
                 if seen_names is None:
                     seen_names = list(measured)
                 seen_values.extend([measured[n] for n in seen_names])
                 if delay is None:
                     delay = SensorDelay(self.delay, self._frame_sensors(reader, row, in_effect, None, k))
-                seen = delay.push(measured)
+                if k % self.every == 0:                    # a controller sample
+                    seen = delay.push(measured)
             V = row[i_V] * s_V
             if not (V > 0.0 and row[i_h] * s_h >= 0.0) or math.isnan(sum(row[first:last])):
                 status, message = "diverged", _divergence(reader, row, times[k])
@@ -407,15 +449,15 @@ class _Run:
                          np.frombuffer(applied, dtype=float).reshape(done, len(_APPLIED)), noise,
                          status, message, measured)
 
-    def _frame_sensors(self, reader, row, applied, noise, k) -> dict:
-        """The sensor outputs of one frame (``noise`` None: the true values)."""
-        s = reader.to_si(row)
+    def _frame_sensors(self, reader, row, applied, measure, k) -> dict:
+        """The sensor outputs of frame ``k`` (``measure`` from SensorSuite.frame_measurer; None:
+        the true values)."""
+        s = reader.si_row(row)
         s.update(zip(_APPLIED, applied))
         truth = sensor_truth(s, self.field_ned)
-        if noise is None:
+        if measure is None:
             return truth
-        return self.sensors.measure(truth, {n: (v[k] if isinstance(v, np.ndarray) else v)
-                                            for n, v in noise.items()})
+        return measure(truth, k)
 
     # --- the log ---------------------------------------------------------------------------------------
     def _log(self, reader, raw, applied, noise, status, message, measured=None) -> SimulationLog:
@@ -457,6 +499,7 @@ class _Run:
         meta = {"aircraft": self.trim.aircraft, "seed": self.seed, "frame_rate_hz": self.frame_rate,
                 "jsbsim_rate_hz": self.frame_rate * self.steps, "environment": repr(self.env),
                 "actuators": self.actuators is not None, "sensors": self.sensors is not None,
-                "controller": type(self.controller).__name__ if self.controller is not None else None}
+                "controller": (getattr(self.controller, "name", None) or type(self.controller).__name__)
+                if self.controller is not None else None}
         return SimulationLog(self.times[:n], signals, units, descriptions, status, message, meta)
 

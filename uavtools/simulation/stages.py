@@ -18,13 +18,15 @@ In every frame, in this order:
 from __future__ import annotations
 
 import math
+import operator
 from typing import Optional
 
 import numpy as np
 
 from ..actuators import servo_step
 from ..environment import DrydenTurbulence
-from .controller import ControllerConfig, ControllerError, checked_commands
+from ..errors import UavtoolsError
+from .controller import ControllerConfig, ControllerError, checked_commands, checked_vector
 
 __all__ = ["AirStage", "CommandStage", "ActuatorStage", "SensorDelay"]
 
@@ -126,16 +128,31 @@ class CommandStage:
     """
 
     def __init__(self, plant, commands: np.ndarray, writer, controller=None,
-                 config: Optional[ControllerConfig] = None, references=None):
+                 config: Optional[ControllerConfig] = None, references: Optional[np.ndarray] = None,
+                 every: int = 1):
         self.registry = plant.registry
         self.input_names = list(plant.input_names)
         self.commands = commands
         self.controller = controller
-        self.references = dict(references or {})
-        self.name = type(controller).__name__ if controller is not None else ""
+        #: frames x reference names, and the names
+        self.references = references
+        self.reference_names = config.reference_names if config is not None else ()
+        self.every = every
+        self.perturbation: list = []
+        self.input_index = {n: i for i, n in enumerate(self.input_names)}
+        self.surface_plan = self.registry.surface_plan(self.input_names)
+        #: the vector form of the protocol (``step_vector``), if the controller has it
+        self.vector = getattr(controller, "step_vector", None) if controller is not None else None
+        if self.vector is not None:
+            self.sensor_vector = operator.itemgetter(*config.sensor_names)
+            self.command_names = tuple(config.command_names)
+            self.command_columns = [self.input_index[n] for n in self.command_names]
+        self.name = (getattr(controller, "name", None) or type(controller).__name__) if controller is not None else ""
         if controller is not None:
             try:
                 controller.reset(config)
+            except UavtoolsError:      # a controller that refuses the configuration, on purpose
+                raise
             except Exception as exc:   # the user's code: report it with the controller's name
                 raise ControllerError(f"controller {self.name}: reset failed: "
                                       f"{type(exc).__name__}: {exc}") from exc
@@ -151,23 +168,45 @@ class CommandStage:
                               if self.direct_columns else np.zeros((len(commands), 0)))
 
     def frame(self, k: int, t: float, sensors: Optional[dict]):
-        """(surface targets, direct input values) of frame ``k``, as lists."""
+        """(surface targets, direct input values) of frame ``k``, as lists; at a controller
+        sample (every ``every`` frames) the controller is called with ``sensors``, and its
+        perturbation holds until the next one."""
         if self.controller is None:
             return self.surface_targets[k].tolist(), self.direct_values[k].tolist()
-        try:
-            raw = self.controller.step(t, sensors, self.references)
-        except Exception as exc:        # the user's code: report it, keep the log
-            raise ControllerError(f"controller {self.name} at t = {t:.3f} s: "
-                                  f"{type(exc).__name__}: {exc}") from exc
-        perturbation = checked_commands(self.name, t, raw, self.input_names)
-        row = self.commands[k].copy()
-        for name, value in perturbation.items():
-            row[self.input_names.index(name)] += value
+        if k % self.every == 0:
+            if self.vector is not None:     # the vector form: no dictionaries on the way
+                try:
+                    raw = self.vector(t, self.sensor_vector(sensors), self.references[k].tolist())
+                except ControllerError:
+                    raise
+                except Exception as exc:
+                    raise ControllerError(f"controller {self.name} at t = {t:.3f} s: "
+                                          f"{type(exc).__name__}: {exc}") from exc
+                self.perturbation = checked_vector(self.name, t, raw, self.command_columns,
+                                                   self.command_names)
+            else:
+                references = dict(zip(self.reference_names, self.references[k].tolist()))
+                try:
+                    raw = self.controller.step(t, sensors, references)
+                except ControllerError:
+                    raise
+                except Exception as exc:        # the user's code: report it, keep the log
+                    raise ControllerError(f"controller {self.name} at t = {t:.3f} s: "
+                                          f"{type(exc).__name__}: {exc}") from exc
+                self.perturbation = [(self.input_index[n], v) for n, v in
+                                     checked_commands(self.name, t, raw, self.input_names).items()]
+        row = self.commands[k].tolist()
+        for i, value in self.perturbation:
+            row[i] += value
         self.commands[k] = row
-        values = dict(zip(self.input_names, row))
-        surface = self.registry.surface_commands(values)
-        return ([surface[s] for s in self.surfaces],
-                [min(max(row[i], low), high) for i, low, high in self.direct_columns])
+        surfaces = []
+        for terms in self.surface_plan:                 # registry.surface_commands, per frame
+            command = None
+            for i, gain in terms:
+                term = row[i] if gain == 1.0 else gain * row[i]
+                command = term if command is None else command + term
+            surfaces.append(0.0 if command is None else command)
+        return surfaces, [min(max(row[i], low), high) for i, low, high in self.direct_columns]
 
 
 class ActuatorStage:

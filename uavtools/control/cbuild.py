@@ -1,0 +1,102 @@
+"""Compile the C flight code into shared libraries, once, with the system C compiler.
+
+The sources live in ``uavtools/control/flightcode/``. A library is built on first use into the user's
+cache (``$UAVTOOLS_CACHE``, else ``$XDG_CACHE_HOME/uavtools``, else ``~/.cache/uavtools``), in a
+folder named by a hash of the sources, the flags and the compiler, so an upgrade or another compiler
+rebuilds it and nothing stale is loaded. The build writes into a temporary folder and renames the
+result into place (two processes building at once both succeed). Flags: C99, ``-O2``, and
+``-ffp-contract=off`` so that no multiply-add is fused: the C laws then compute exactly what their
+Python twins compute.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+from importlib import resources
+from pathlib import Path
+from typing import Optional
+
+from ..errors import UavtoolsError
+
+__all__ = ["FlightCodeBuildError", "flightcode_library", "find_compiler", "SOURCES_DIR", "HEADER", "LAWS_C"]
+
+SOURCES_DIR = Path(str(resources.files("uavtools.control").joinpath("flightcode")))
+#: the ABI header a controller library implements
+HEADER = SOURCES_DIR / "uavtools_controller.h"
+#: law -> its C sources
+LAWS_C = {"baseline": ("baseline.c", "uavtools_attitude.c", "uavtools_blocks.c"),
+          "heading": ("heading.c", "uavtools_attitude.c", "uavtools_blocks.c"),
+          "lqr": ("lqr.c", "uavtools_attitude.c", "uavtools_blocks.c")}
+_FLAGS = ("-std=c99", "-D_DEFAULT_SOURCE", "-O2", "-ffp-contract=off", "-fPIC", "-shared")
+
+
+class FlightCodeBuildError(UavtoolsError):
+    """The C flight code cannot be built (no compiler, or the compiler failed)."""
+
+
+def find_compiler() -> Optional[str]:
+    """``$CC``, else the first of ``cc gcc clang`` on the PATH, or None."""
+    for name in ([os.environ["CC"]] if os.environ.get("CC") else []) + ["cc", "gcc", "clang"]:
+        path = shutil.which(name)
+        if path:
+            return path
+    return None
+
+
+def _cache_dir() -> Path:
+    if os.environ.get("UAVTOOLS_CACHE"):
+        return Path(os.environ["UAVTOOLS_CACHE"])
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "uavtools"
+
+
+def flightcode_library(law: str) -> Path:
+    """The shared library of the C law ``law`` (built on first use).
+
+    Parameters
+    ----------
+    law : str
+        One of :data:`LAWS_C`.
+
+    Returns
+    -------
+    pathlib.Path
+
+    Raises
+    ------
+    FlightCodeBuildError
+        Without a C compiler, or if it fails (its message is quoted).
+    """
+    if law not in LAWS_C:
+        raise FlightCodeBuildError(f"flight code: no C law {law!r}; C laws: {', '.join(LAWS_C)}")
+    compiler = find_compiler()
+    if compiler is None:
+        raise FlightCodeBuildError(
+            f"flight code: no C compiler found ($CC, cc, gcc or clang) to build the C {law} law; "
+            "install one (Debian/Ubuntu: apt-get install gcc) or use the Python law "
+            f"--controller {law}")
+    sources = [SOURCES_DIR / name for name in LAWS_C[law]]
+    digest = hashlib.sha256()
+    for item in [compiler, *_FLAGS] + [p.read_bytes() for p in sorted(SOURCES_DIR.glob("*.[ch]"))]:
+        digest.update(item if isinstance(item, bytes) else item.encode())
+    folder = _cache_dir() / "flightcode" / digest.hexdigest()[:16]
+    library = folder / f"libuavtools_{law}.so"
+    if library.is_file():
+        return library
+    folder.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=folder) as tmp:
+        built = Path(tmp) / library.name
+        command = [compiler, *_FLAGS, f"-I{SOURCES_DIR}", "-o", str(built), *map(str, sources), "-lm"]
+        try:
+            run = subprocess.run(command, capture_output=True, text=True, timeout=120)
+        except (OSError, subprocess.TimeoutExpired) as exc:
+            raise FlightCodeBuildError(f"flight code: {compiler} could not run: {exc}") from None
+        if run.returncode != 0:
+            first = (run.stderr.strip().splitlines() or ["no message"])[0]
+            raise FlightCodeBuildError(f"flight code: building the C {law} law failed: {first}")
+        os.replace(built, library)
+    return library

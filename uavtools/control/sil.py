@@ -1,0 +1,190 @@
+"""Software in the loop: a flight-control law (Python or C) flying the aircraft from a trim, with
+references, environment, sensors and servos; the log, tracking metrics and plots (UMN
+``SIL_Sim`` and its ``plot_and_save``).
+
+Controllers are named as on the command line: ``baseline``, ``heading``, ``lqr`` (Python),
+``baseline-c``, ``heading-c``, ``lqr-c`` (the C flight code, built on first use), a path to a shared
+library implementing the C ABI (``flightcode/uavtools_controller.h``), or ``package.module:Class``
+(a Python class with ``reset`` and ``step``, made without arguments).
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Mapping, Optional, Union
+
+import numpy as np
+
+from ..errors import InputError
+from ..plotting import pyplot, save_png
+from ..simulation.controller import DEFAULT_SENSOR_DELAY_FRAMES, SIL_REFERENCES
+from ..simulation.runner import simulate
+from ..simulation.signals import Signal, sample
+from ..trimming import trim
+from ..trimming.solver import plant_for
+from .cbuild import LAWS_C
+from .clib import FlightCode
+from .laws import LAWS
+from .metrics import LOOPS, tracking_metrics
+from .references import umn_phi_steps
+
+__all__ = ["controller_from", "run_sil", "SilResult", "CONTROLLER_NAMES"]
+
+#: the controllers named on the command line
+CONTROLLER_NAMES = tuple(LAWS) + tuple(f"{law}-c" for law in LAWS_C)
+
+
+def controller_from(spec, gains: Optional[Mapping[str, object]] = None):
+    """The controller named by ``spec`` (see the module notes); an object with ``reset`` and
+    ``step`` is returned as it is.
+
+    Parameters
+    ----------
+    spec : str or controller object
+        ``baseline``, ``heading``, ``lqr``, ``baseline-c``, ``heading-c``, ``lqr-c``, a library path
+        or ``package.module:Class``.
+    gains : mapping, optional
+        The gains of a uavtools law or the parameters of a library (default the aircraft's).
+
+    Returns
+    -------
+    controller
+
+    Raises
+    ------
+    InputError
+        For a name that is none of the forms.
+    """
+    if not isinstance(spec, str):
+        if callable(getattr(spec, "reset", None)) and callable(getattr(spec, "step", None)):
+            return spec
+        raise InputError(f"controller: needs reset(config) and step(t, sensors, references), not "
+                         f"{type(spec).__name__}")
+    if spec in LAWS:
+        return LAWS[spec](gains)
+    if spec.endswith("-c") and spec[:-2] in LAWS_C:
+        return FlightCode(spec[:-2], gains=gains)
+    if spec.endswith((".so", ".dylib", ".dll")) or "/" in spec:
+        path = Path(spec)
+        if not path.is_file():
+            raise InputError(f"--controller: {spec!r} is not a file (a controller library implementing "
+                             "uavtools_controller.h)")
+        return FlightCode(path=path.resolve(), gains=gains)
+    module, sep, attribute = spec.partition(":")
+    if sep and module and attribute:
+        try:
+            cls = getattr(importlib.import_module(module), attribute)
+        except (ImportError, AttributeError) as exc:
+            raise InputError(f"--controller: cannot import {spec!r}: {exc}") from None
+        return controller_from(cls())
+    raise InputError(f"--controller: {spec!r}: give one of {', '.join(CONTROLLER_NAMES)}, a controller "
+                     "library (.so) or package.module:Class")
+
+
+@dataclass
+class SilResult:
+    """A SIL run: the trim, the log, the references of every frame, the tracking metrics."""
+
+    trim: object
+    log: object
+    controller: str
+    references: dict
+    metrics: dict = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        """The JSON object of ``uavtools sil --json`` (SI units, radians)."""
+        return {"aircraft": self.trim.aircraft, "controller": self.controller,
+                "status": self.log.status, "message": self.log.message, "frames": len(self.log),
+                "duration_s": float(len(self.log) / self.log.metadata["frame_rate_hz"]),
+                "trim": {"state": dict(self.trim.state), "inputs": dict(self.trim.inputs)},
+                "references": [n for n, v in self.references.items() if np.any(v != 0.0)],
+                "metrics": self.metrics}
+
+    def write_plots(self, folder: Union[str, Path]) -> list[Path]:
+        """``sil_tracking.png`` (references against responses) and ``sil_surfaces.png``
+        (surface positions and throttle) in ``folder``."""
+        plt = pyplot()
+        folder = Path(folder)
+        log, state = self.log, self.trim.state
+        t = log.time
+        fig, axes = plt.subplots(len(LOOPS), 1, figsize=(8, 10), sharex=True)
+        for ax, (loop, (ref_name, signal)) in zip(axes, LOOPS.items()):
+            scale, unit = (180 / math.pi, "deg") if loop in ("phi", "theta", "psi") else (1.0, "m" if loop == "h" else "m/s")
+            ax.plot(t, log[signal] * scale, label=signal)
+            ax.plot(t, (state[signal] + self.references[ref_name][:len(t)]) * scale, "--", label=ref_name)
+            ax.set_ylabel(f"{loop} [{unit}]")
+            ax.grid(True)
+            ax.legend(loc="upper right", fontsize=7)
+        axes[-1].set_xlabel("time [s]")
+        fig.suptitle(f"{self.trim.aircraft}, {self.controller}: references and responses")
+        written = [save_png(fig, folder / "sil_tracking.png")]
+        surfaces = [n[:-4] for n in log.signals if n.endswith("_pos")]
+        fig, axes = plt.subplots(len(surfaces), 1, figsize=(8, 2 + 1.4 * len(surfaces)), sharex=True,
+                                 squeeze=False)
+        for ax, name in zip(axes[:, 0], surfaces):
+            scale, unit = (1.0, "1") if name == "throttle" else (180 / math.pi, "deg")
+            ax.plot(t, log[f"{name}_pos"] * scale, label="position")
+            if f"cmd_{name}" in log.signals:
+                ax.plot(t, log[f"cmd_{name}"] * scale, "--", label="command")
+            ax.set_ylabel(f"{name} [{unit}]")
+            ax.grid(True)
+            ax.legend(loc="upper right", fontsize=7)
+        axes[-1, 0].set_xlabel("time [s]")
+        fig.suptitle(f"{self.trim.aircraft}, {self.controller}: surfaces and throttle")
+        written.append(save_png(fig, folder / "sil_surfaces.png"))
+        return written
+
+
+def run_sil(aircraft="UltraStick25e", controller="baseline", *, target: Optional[Mapping] = None,
+            references: Union[Signal, Mapping[str, float], None] = None, duration: float = 60.0,
+            env=None, seed: int = 0, controller_rate: Optional[float] = None,
+            sensor_delay_frames: int = DEFAULT_SENSOR_DELAY_FRAMES, gains=None, root=None,
+            planet: str = "flat") -> SilResult:
+    """Trim, then fly with a controller in the loop and measure its tracking.
+
+    Parameters
+    ----------
+    aircraft : str or Plant
+        The aircraft.
+    controller : str or controller object
+        See :func:`controller_from`.
+    target : mapping, optional
+        Trim target (default straight and level at the initial speed).
+    references : Signal or mapping, optional
+        Reference commands (default: UMN ``control_input.mdl``'s phi steps).
+    duration : float
+        Run length, s.
+    env : Environment, optional
+    seed : int
+    controller_rate : float, optional
+        Hz (default the 50 Hz frame rate).
+    sensor_delay_frames : int
+        Controller samples of sensor delay (UMN: 2).
+    gains : mapping, optional
+        The controller's gains (default the aircraft's).
+    root : str or pathlib.Path, optional
+        JSBSim root when ``aircraft`` is a name.
+    planet : {"flat", "wgs84"}
+        The planet, when ``aircraft`` is a name.
+
+    Returns
+    -------
+    SilResult
+    """
+    law = controller_from(controller, gains)
+    name = controller if isinstance(controller, str) else (getattr(law, "name", None) or type(law).__name__)
+    plant = plant_for(aircraft, root, planet)
+    result = trim(plant, dict(target or {}))
+    references = umn_phi_steps() if references is None else references
+    log = simulate(trim=result, plant=plant, env=env, duration=duration, seed=seed, controller=law,
+                   references=references, controller_rate=controller_rate,
+                   sensor_delay_frames=sensor_delay_frames)
+    if isinstance(references, Signal):
+        table = sample(references, log.time, SIL_REFERENCES)
+        values = {n: table[:, i] for i, n in enumerate(SIL_REFERENCES)}
+    else:
+        values = {n: np.full(len(log), float(references.get(n, 0.0))) for n in SIL_REFERENCES}
+    return SilResult(result, log, name, values, tracking_metrics(log, values, result.state))
