@@ -1,7 +1,8 @@
 """Trim benchmark: uavtools' trim against JSBSim's own trim on the same XML, over a grid.
 
-Grid: V_s 12..30 m/s step 2 (FASER, ``--aircraft FASER``: 14..32 m/s), gamma -6..+6 deg step 3,
-psidot 0/10/20/30 deg/s (200 points), plus beta 5 and 10 deg at level flight for every V_s (20
+Grid: V_s 12..30 m/s step 2 (FASER, ``--aircraft FASER``: 14..32 m/s; the Beaver, ``--aircraft
+Beaver``: 35..55 m/s with psidot 0/3/6/9 deg/s), gamma -6..+6 deg step 3, psidot 0/10/20/30 deg/s
+(200 points), plus beta 5 and 10 deg at level flight for every V_s (20
 points). A failed point counts
 as *infeasible* only with a certificate (``TrimError.limits``): a converged trim with the throttle at
 an end and gamma freed, or the elevator at a stop and V_s freed, that reaches less than the target
@@ -12,7 +13,7 @@ Baseline, measured in the same run: JSBSim's ``do_simple_trim`` (full mode, turn
 equivalent bank for psidot) on the same grid, and on a c172x grid where JSBSim's trim works.
 Times are reported as medians and ratios, not enforced.
 
-Run:  python benchmarks/trim_benchmark.py [--aircraft UltraStick25e|FASER] [--json] [--quick]
+Run:  python benchmarks/trim_benchmark.py [--aircraft UltraStick25e|FASER|Beaver] [--json] [--quick]
 """
 
 from __future__ import annotations
@@ -35,14 +36,16 @@ from uavtools.trimming import TrimError, trim
 DEG = math.pi / 180.0
 
 
-SPEEDS = {"UltraStick25e": (12, 30), "FASER": (14, 32)}
+SPEEDS = {"UltraStick25e": (12, 30), "FASER": (14, 32), "Beaver": (35, 55)}
+#: turn rates of the grid, deg/s (the Beaver turns slower: 9 deg/s at 45 m/s is a 35 deg bank)
+TURN_RATES = {"UltraStick25e": (0, 10, 20, 30), "FASER": (0, 10, 20, 30), "Beaver": (0, 3, 6, 9)}
 
 
 def grid(quick: bool = False, aircraft: str = "UltraStick25e"):
     low, high = SPEEDS[aircraft]
     speeds = range(low, high + 1, 2) if not quick else (low, (low + high) // 2, high)
     points = [{"V_s": float(V), "gamma": g * DEG, "psidot": w * DEG}
-              for V in speeds for g in (-6, -3, 0, 3, 6) for w in (0, 10, 20, 30)]
+              for V in speeds for g in (-6, -3, 0, 3, 6) for w in TURN_RATES[aircraft]]
     points += [{"V_s": float(V), "gamma": 0.0, "beta": b * DEG} for V in speeds for b in (5, 10)]
     return points
 

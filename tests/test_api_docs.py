@@ -40,6 +40,7 @@ from uavtools.control.metrics import step_metrics, tracking_metrics
 from uavtools.control.references import parse_reference
 from uavtools.control.sil import controller_from, run_sil
 from uavtools.checkcases import run_checkcases
+from uavtools.derivatives import derivatives
 
 PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.straight_and_level,
           trim_api.climb, trim_api.level_turn, trim_api.climbing_turn, trim_api.sideslip,
@@ -56,7 +57,7 @@ PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.
           write_text_atomic, SensorSuite.draw_noise, SensorSuite.measure, remove_stale_temporaries,
           real_number, whole_number, Baseline, Heading, Lqr, FlightCode, gains_for, LowPass, PILoop,
           Washout, flightcode_library, step_metrics, tracking_metrics, parse_reference,
-          controller_from, run_sil, run_checkcases]
+          controller_from, run_sil, run_checkcases, derivatives]
 
 
 @pytest.mark.parametrize("function", PUBLIC, ids=lambda f: f.__qualname__)

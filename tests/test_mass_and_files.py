@@ -17,7 +17,7 @@ from conftest import PROJECT, ROOT
 
 KG_PER_SLUG = 32.174049 * 0.45359237  # JSBSim: 1 slug = 32.174049 lbm
 SLUGFT2_TO_KGM2 = KG_PER_SLUG * 0.3048 ** 2
-AIRCRAFT = ("FASER", "UltraStick25e", "UltraStick25e_doc2011")
+AIRCRAFT = ("Beaver", "FASER", "UltraStick25e", "UltraStick25e_doc2011")
 
 
 def test_mass_cg_and_inertia_tensor_equal_r765(ultrastick):

@@ -246,7 +246,7 @@ BAD_TARGETS = {
     "negative airspeed": ({"V_s": -5.0}, ["V_s"], "> 0"),
     "bank beyond 90 deg": ({"V_s": 17.0, "phi": 95 * DEG}, ["phi"], "beyond 90 deg"),
     "not a number": ({"V_s": "fast"}, ["V_s"], "must be a number"),
-    "over-determined": ({"V_s": 17.0, "throttle": 0.5}, ["V_s", "throttle"], "over-determined"),
+    "over-determined": ({"V_s": 17.0, "throttle": 0.5, "gamma": 0.0}, ["V_s", "throttle"], "over-determined"),
     "under-determined": ({"V_s": 17.0, "gamma": None}, ["phi"], "under-determined"),
     "below ground": ({"V_s": 17.0, "h": -1.0}, ["h"], "in (0, 30000] m"),
 }

@@ -23,7 +23,10 @@ _SETTLED_RAD = 1e-12
 
 def servo_step(y: float, u: float, omega: float, rate_limit: float, low: float, high: float,
                h: float) -> float:
-    """Exact position after ``h`` seconds from ``y`` with the command ``u`` held."""
+    """Exact position after ``h`` seconds from ``y`` with the command ``u`` held (an infinite
+    ``omega``: no servo dynamics, the command within the limits)."""
+    if omega == math.inf:
+        return min(max(u, low), high)
     e = u - y
     if e == 0.0:
         return min(max(y, low), high)

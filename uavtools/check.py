@@ -114,7 +114,7 @@ def check_aircraft(names: Optional[Sequence[str]] = None, root: Union[str, Path,
     schema_dir : str or pathlib.Path, optional
         Folder of the JSBSim XSDs; default ``$JSBSIM_SCHEMA_DIR``; without one the schema check is
         skipped (and says so).
-    planet : {"flat", "wgs84"}
+    planet : {"flat", "wgs84", "fdc"}
         Planet to load before the aircraft.
 
     Returns

@@ -53,7 +53,7 @@ def compute_cases(aircraft: str, root=None) -> dict:
     models = linearize(result)
     modes = {}
     for m in models.modes():
-        if m.model in ("longitudinal", "lateral"):
+        if m.model in ("longitudinal", "lateral", "symmetric", "asymmetric"):
             modes[f"{m.model}.{m.name}.wn"] = m.wn
             modes[f"{m.model}.{m.name}.zeta"] = m.zeta
     cases["modes"] = modes

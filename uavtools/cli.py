@@ -29,7 +29,7 @@ _FIELD_UNITS = {"V_s": "m/s", "alpha": "rad", "beta": "rad", "gamma": "rad", "ph
                 "p": "rad/s", "q": "rad/s", "r": "rad/s", "h": "m"}
 #: the inputs JSBSim's stock aircraft have (uavtools.fdm.controls), always options
 _STANDARD_INPUTS = ("throttle", "elevator", "rudder", "aileron", "flap")
-_PLANETS = ("flat", "wgs84")
+_PLANETS = ("flat", "wgs84", "fdc")
 #: the API field an error message starts with -> the option of the command that sets it
 _FIELD_OPTIONS = {
     "simulate": {"duration": "--time", "inputs": "--doublet", "env.gust": "--gust-start",
@@ -168,7 +168,8 @@ def _add_target_options(p: argparse.ArgumentParser, input_names: Sequence[str]) 
                    help="JSBSim root (default: aircraft_xml/; 'jsbsim' = the data in the jsbsim wheel)")
     p.add_argument("--planet", choices=_PLANETS, default="flat",
                    help="flat: non-rotating sphere, WGS84 normal gravity of the origin along the "
-                        "vertical (UMN flat Earth, default); wgs84: rotating Earth")
+                        "vertical (UMN flat Earth, default); wgs84: rotating Earth; fdc: Delft FDC's "
+                        "non-rotating Earth, g = 9.80665 (Re/(Re+H))^2")
     p.add_argument("--aero-parameter", action="append", default=[], metavar="NAME=VALUE",
                    help="set a runtime parameter of the aerodynamic model first (repeatable; "
                         "FASER: AsymmetryOn, J_input, J_from_propeller)")
@@ -287,6 +288,8 @@ def _cmd_doublet(args) -> int:
     from .simulation.workflows import doublet_response
     from .trimming import TrimError
     plant = _plant_for(args)
+    if args.surface is None:
+        args.surface = plant.registry.by_role("pitch") or plant.input_names[0]
     if args.surface not in plant.inputs:
         from .errors import InputError
         raise InputError(f"--surface: {args.surface!r} is not an input of {plant.aircraft}; its "
@@ -490,6 +493,38 @@ def _cmd_checkcases(args) -> int:
     return 0 if (report.ok or args.update) else EXIT_FAILURE
 
 
+def _name_values(items, field: str, units: dict) -> dict:
+    """``NAME=VALUE`` options as {name: SI value} (a value may carry a unit of the name's field)."""
+    out = {}
+    for item in items:
+        name, sep, text = item.partition("=")
+        name = name.strip()
+        if not sep or not name:
+            from .errors import InputError
+            raise InputError(f"{field}: {item!r} must be NAME=VALUE")
+        out[name] = parse_quantity(text, units.get(name, "1"), f"{field} {name}")
+    return out
+
+
+def _cmd_xdot(args) -> int:
+    from .derivatives import derivatives
+    from .fdm import open_plant
+    from .state import UNITS
+    from .state_sets import FDC_UNITS
+    plant = open_plant(args.aircraft, args.root, args.planet)
+    state = _name_values(args.state, "--state", {**UNITS, **FDC_UNITS})
+    inputs = _name_values(args.inputs, "--inputs", {n: c.unit for n, c in plant.inputs.items()})
+    result = derivatives(plant, state, inputs, state_set=args.state_set)
+    if args.json:
+        _print_json(result)
+        return 0
+    print(f"state derivatives of {result['aircraft']} ({result['state_set']} state set, SI, rad):")
+    for (name, value), (dname, dvalue) in zip(result["state"].items(), result["derivatives"].items()):
+        print(f"  {name:<13} {value:>16.9g}   {dname:<17} {dvalue:>16.9g}")
+    print("inputs: " + ", ".join(f"{k} = {v:g}" for k, v in result["inputs"].items()))
+    return 0
+
+
 def format_trim(result) -> str:
     """A readable table of a trim result."""
     units = result.units()
@@ -578,7 +613,8 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("--schema-dir", type=Path, default=None,
                    help="folder with JSBSim.xsd etc. (default: $JSBSIM_SCHEMA_DIR; skipped if unset)")
     p.add_argument("--planet", choices=_PLANETS, default="flat",
-                   help="flat: non-rotating sphere (UMN flat Earth); wgs84: JSBSim's rotating Earth")
+                   help="flat: non-rotating sphere (UMN flat Earth); wgs84: JSBSim's rotating Earth; "
+                        "fdc: FDC's non-rotating Earth")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_check)
 
@@ -629,9 +665,9 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
                                         "linear models.")
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")
     _add_target_options(p, input_names)
-    p.add_argument("--surface", default="elevator",
+    p.add_argument("--surface", default=None,
                    help="the input that gets the doublet, one with a role (UMN: elevator, aileron, "
-                        "rudder, throttle; default elevator)")
+                        "rudder, throttle; default the aircraft's pitch input: elevator, deltae)")
     p.add_argument("--amplitude", default="2deg",
                    help="doublet amplitude in the input's unit, e.g. 2deg (throttle: 0..1); default 2deg")
     p.add_argument("--start", type=_positive("--start"), default=1.0, help="doublet start, s (default 1)")
@@ -718,6 +754,22 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("--update", action="store_true", help="rewrite the stored cases from this run")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_checkcases)
+
+    p = commands.add_parser("xdot", help="state derivatives at a given state and inputs (FDC sfun)",
+                            description="Evaluate the state derivatives at a state and inputs, "
+                                        "nothing integrated (FDC: xdot = sfun(t, x, u, 1)).")
+    p.add_argument("aircraft", nargs="?", default="UltraStick25e")
+    p.add_argument("--state", action="append", default=[], metavar="NAME=VALUE",
+                   help="a state value, SI or with a unit (every state of the set, repeatable)")
+    p.add_argument("--inputs", action="append", default=[], metavar="NAME=VALUE",
+                   help="an input value in its unit (repeatable; omitted ones take their trim default)")
+    p.add_argument("--state-set", choices=("fdc", "umn"), default=None,
+                   help="fdc: V alpha beta p q r psi theta phi xe ye H; umn: phi theta psi p q r u v w "
+                        "Xe Ye Ze (default: the aircraft's)")
+    p.add_argument("--root", default=None, help="JSBSim root (default: aircraft_xml/)")
+    p.add_argument("--planet", choices=_PLANETS, default="flat")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_xdot)
 
     p = commands.add_parser("icd", help="the list of logged signals as CSV and .xlsx")
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")

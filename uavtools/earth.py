@@ -38,7 +38,10 @@ _K = 0.00193185265241
 _M = 0.00344978650684
 
 #: the planets a plant can be opened on
-PLANET_NAMES = ("flat", "wgs84")
+PLANET_NAMES = ("flat", "wgs84", "fdc")
+#: FDC (Rauw): standard gravity and the Earth radius of its inverse-square gravity law
+FDC_G0_M_S2 = 9.80665
+FDC_EARTH_RADIUS_M = 6371020.0
 
 
 def normal_gravity(latitude_rad: float, height_m: float = 0.0) -> float:
@@ -93,6 +96,21 @@ class Planet:
 
 WGS84 = Planet("wgs84", WGS84_A_M, _B, WGS84_E2, WGS84_GM_M3_S2, WGS84_OMEGA_RAD_S, 1.08262982131e-3,
                "JSBSim's rotating WGS84 Earth with J2 (its default)", builtin=True)
+
+
+def fdc_planet() -> Planet:
+    """Delft's FDC Earth: flat and non-rotating, with ``g = 9.80665 (Re/(Re + H))^2``, ``Re =
+    6 371 020 m`` (FDC eqs. 3.24-3.31 as ``../shared/reference/beaver.json`` records them): a
+    non-rotating sphere of radius Re with ``GM = g0 Re^2`` and no J2, whose gravity is exactly that law.
+
+    Returns
+    -------
+    Planet
+    """
+    return Planet("fdc", FDC_EARTH_RADIUS_M, FDC_EARTH_RADIUS_M, 0.0,
+                  FDC_G0_M_S2 * FDC_EARTH_RADIUS_M ** 2, 0.0, 0.0,
+                  "FDC Earth: non-rotating sphere of radius 6371020 m, no J2, GM = 9.80665 m/s^2 x "
+                  "Re^2, so that g = 9.80665 (Re/(Re + H))^2 as in the FDC toolbox")
 
 
 def flat_planet(origin_latitude_rad: float) -> Planet:

@@ -30,13 +30,16 @@ from typing import Mapping
 import numpy as np
 
 __all__ = ["STATE_NAMES", "DERIVATIVE_NAMES", "OUTPUT_NAMES", "UNITS", "velocity_body", "wind_axes",
-           "euler_rates", "state_vector"]
+           "euler_rates", "state_vector", "TRIM_FLIGHT_FIELDS"]
 
 STATE_NAMES = ("phi", "theta", "psi", "p", "q", "r", "u", "v", "w", "Xe", "Ye", "Ze", "engine_speed")
 DERIVATIVE_NAMES = ("phidot", "thetadot", "psidot", "pdot", "qdot", "rdot", "udot", "vdot", "wdot",
                     "Xedot", "Yedot", "Zedot", "engine_speed_dot")
 OUTPUT_NAMES = ("V_s", "beta", "alpha", "h", "phi", "theta", "psi", "p", "q", "r", "gamma",
                 "ax", "ay", "az")
+#: the flight fields of a trim target (UMN ``trim_UAV``; the inputs come on top)
+TRIM_FLIGHT_FIELDS = ("V_s", "alpha", "beta", "gamma", "phi", "theta", "psi", "phidot", "thetadot",
+                      "psidot", "p", "q", "r", "h")
 
 UNITS: Mapping[str, str] = {
     "phi": "rad", "theta": "rad", "psi": "rad", "p": "rad/s", "q": "rad/s", "r": "rad/s",

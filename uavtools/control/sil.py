@@ -167,7 +167,7 @@ def run_sil(aircraft="UltraStick25e", controller="baseline", *, target: Optional
         The controller's gains (default the aircraft's).
     root : str or pathlib.Path, optional
         JSBSim root when ``aircraft`` is a name.
-    planet : {"flat", "wgs84"}
+    planet : {"flat", "wgs84", "fdc"}
         The planet, when ``aircraft`` is a name.
 
     Returns

@@ -9,6 +9,7 @@ and the sensors of any aircraft in it come from there, not from a lookup by name
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Mapping, Optional
 
@@ -38,6 +39,10 @@ class AircraftInterface:
         The description's propulsion kind (``electric_propeller``, ``none``, ...).
     origin_latitude_rad : float
         Latitude of the aircraft's start (the flat-Earth origin), rad.
+    state_set : str
+        The state set of its linear models and derivatives (``umn`` or ``fdc``).
+    trim_defaults : mapping of str to float or None
+        Its own defaults of trim flight fields (None: free), over the UMN ones.
     """
 
     name: str
@@ -49,11 +54,14 @@ class AircraftInterface:
     propulsion_kind: str
     origin_latitude_rad: float = 0.0
     extra: Mapping[str, object] = field(default_factory=dict)
+    state_set: str = "umn"
+    trim_defaults: Mapping[str, Optional[float]] = field(default_factory=dict)
 
     def to_dict(self) -> dict:
         return {
             "name": self.name, "title": self.title, "inputs": self.inputs.to_dict(),
-            "actuators": {name: {"bandwidth_hz": a.bandwidth_hz, "rate_limit_rad_s": a.rate_limit_rad_s,
+            "actuators": {name: {"bandwidth_hz": _finite_or_none(a.bandwidth_hz),
+                                 "rate_limit_rad_s": _finite_or_none(a.rate_limit_rad_s),
                                  "position_min_rad": a.position_min_rad,
                                  "position_max_rad": a.position_max_rad, "source": a.source}
                           for name, a in self.actuators.items()},
@@ -68,11 +76,14 @@ class AircraftInterface:
                                      for name, c in self.sensors.channels.items()}},
             "propulsion_kind": self.propulsion_kind,
             "origin_latitude_rad": self.origin_latitude_rad,
+            "state_set": self.state_set,
+            "trim_defaults": dict(self.trim_defaults),
         }
 
     @classmethod
     def from_dict(cls, d: Mapping) -> "AircraftInterface":
-        actuators = {name: Actuator(name, a["bandwidth_hz"], a["rate_limit_rad_s"],
+        actuators = {name: Actuator(name, _none_as_infinite(a["bandwidth_hz"]),
+                                    _none_as_infinite(a["rate_limit_rad_s"]),
                                     a["position_min_rad"], a["position_max_rad"], a.get("source", ""))
                      for name, a in d["actuators"].items()}
         t = d.get("throttle")
@@ -85,4 +96,15 @@ class AircraftInterface:
         sensors = Sensors(bool(s["noise_on"]), float(s["sample_time_s"]), channels, s.get("note", ""))
         return cls(d["name"], d.get("title", d["name"]), ControlRegistry.from_dict(d["inputs"]),
                    actuators, throttle, sensors, d["propulsion_kind"],
-                   float(d.get("origin_latitude_rad", 0.0)))
+                   float(d.get("origin_latitude_rad", 0.0)), state_set=d.get("state_set", "umn"),
+                   trim_defaults={k: (None if v is None else float(v))
+                                  for k, v in d.get("trim_defaults", {}).items()})
+
+
+def _finite_or_none(value: float):
+    """JSON has no infinity: an unlimited servo (no dynamics) is written as null."""
+    return value if math.isfinite(value) else None
+
+
+def _none_as_infinite(value) -> float:
+    return math.inf if value is None else float(value)

@@ -20,12 +20,15 @@ from typing import Any, Iterable, Optional, Union
 import numpy as np
 
 from ..errors import InputError
+from ..state import TRIM_FLIGHT_FIELDS
+from ..state_sets import STATE_SETS
 from .controls import ROLES, ControlRegistry, InputSpec
 from .expressions import Binary, ExpressionError, Number, lookups_in, names_in, parse_expression, substitute
-from .model import (Actuator, AeroTable, AeroTerm, AircraftDescription, ElectricPropulsion,
-                    Geometry, GroundContact, InitialCondition, Location, MassProperties, Motor,
-                    NoPropulsion, Parameter, Polynomial, Propeller, Scalar, Sensor, Sensors, Table1D,
-                    TableAxis, TermsAerodynamics, ThrottleLimits)
+from .model import (Actuator, AeroTable, AeroTerm, AircraftDescription, Analysis,
+                    CoefficientTermsPropulsion, ElectricPropulsion, Geometry, GroundContact,
+                    InitialCondition, Location, MassProperties, Motor, NoPropulsion, Parameter,
+                    Polynomial, Propeller, PropulsionInput, PropulsionQuantity, Scalar, Sensor, Sensors,
+                    Table1D, TableAxis, TermsAerodynamics, ThrottleLimits)
 
 __all__ = ["DescriptionError", "load_description", "builtin_names", "load_builtin",
            "builtin_descriptions", "AERO_VARIABLES", "PROPULSION_KINDS", "MAX_DESCRIPTION_BYTES",
@@ -289,7 +292,7 @@ def _geometry(s: _Section) -> Geometry:
 
 
 def _aerodynamics(s: _Section, geometry: Geometry, base_dir: Optional[Path],
-                  surfaces: tuple = ()) -> TermsAerodynamics:
+                  surfaces: tuple = (), propulsion_names: tuple = ()) -> TermsAerodynamics:
     kind = s.string("kind")
     if kind != "terms":
         s.fail("kind", f"must be 'terms' (coefficients as sums of value*regressor), got {kind!r}")
@@ -321,7 +324,7 @@ def _aerodynamics(s: _Section, geometry: Geometry, base_dir: Optional[Path],
                  "AR": geometry.span.value ** 2 / geometry.area.value, "pi": math.pi}
     constants.update({k: p.value for k, p in parameters.items() if not p.runtime})
     coefficient_names = _FORCE_COEFFICIENTS[force_axes] + _MOMENT_COEFFICIENTS
-    variables = AERO_VARIABLES + tuple(surfaces)
+    variables = AERO_VARIABLES + tuple(surfaces) + tuple(propulsion_names)
     known = set(variables) | set(GEOMETRY_CONSTANTS) | set(parameters)
     for name in parameters:
         if name in set(variables) | set(GEOMETRY_CONSTANTS) | set(tables):
@@ -568,8 +571,84 @@ def _electric_propeller(s: _Section) -> ElectricPropulsion:
     return ElectricPropulsion(motor, propeller, note)
 
 
+def _coefficient_terms(s: _Section) -> CoefficientTermsPropulsion:
+    """``kind = "coefficient_terms"``: propulsion through aerodynamic-coefficient terms (FDC)."""
+    note = s.string("note", "")
+    inputs = {}
+    i_section = s.section("inputs")
+    for name in list(i_section.raw):
+        _name(i_section, name)
+        c = i_section.section(name)
+        command = PropulsionInput(name, c.string("unit"), c.number("minimum"), c.number("maximum"),
+                                  c.source())
+        c.finish()
+        if not command.minimum < command.maximum:
+            c.fail("maximum", f"must exceed minimum ({command.minimum})")
+        inputs[name] = command
+    i_section.finish()
+    if not inputs:
+        s.fail("inputs", "needs at least one propulsion command, e.g. n = { unit = \"rpm\", ... }")
+    parameters = {}
+    p_section = s.section("parameters", {})
+    for name in list(p_section.raw):
+        p = p_section.section(name)
+        parameters[_name(p_section, name)] = Parameter(p.number("value"), p.string("unit"), p.source())
+        p.finish()
+    p_section.finish()
+    known = set(AERO_VARIABLES) | set(GEOMETRY_CONSTANTS) | {"rho"} | set(inputs) | set(parameters)
+    quantities = {}
+    q_section = s.section("quantities")
+    for name in list(q_section.raw):
+        if name in known:
+            q_section.fail(name, "a propulsion quantity needs a name that is not a flight variable, "
+                                 "constant, propulsion command or parameter")
+        q = q_section.section(_name(q_section, name))
+        text = q.string("expression")
+        try:
+            expr = parse_expression(text)
+        except ExpressionError as exc:
+            q.fail("expression", str(exc))
+        unknown = sorted(names_in(expr) - known)
+        if unknown:
+            q.fail("expression", f"unknown name {unknown[0]!r}; allowed: flight variables "
+                                 f"{', '.join(AERO_VARIABLES)}, rho (air density, kg/m^3), constants "
+                                 f"{', '.join(GEOMETRY_CONSTANTS)}, the propulsion commands "
+                                 f"{', '.join(inputs)}, the parameters and the quantities before this one")
+        if lookups_in(expr):
+            q.fail("expression", "table look-ups are not available in propulsion quantities")
+        quantities[name] = PropulsionQuantity(name, text, expr, q.string("unit"), q.source())
+        q.finish()
+        known.add(name)
+    q_section.finish()
+    if not quantities:
+        s.fail("quantities", "needs at least one quantity the aerodynamic terms use (e.g. dpt)")
+    s.finish()
+    return CoefficientTermsPropulsion(inputs, quantities, parameters, note)
+
+
 #: propulsion kind -> loader of its section (each kind is its own dataclass in ``model``)
-PROPULSION_KINDS = {"electric_propeller": _electric_propeller, "none": _no_propulsion}
+PROPULSION_KINDS = {"electric_propeller": _electric_propeller, "none": _no_propulsion,
+                    "coefficient_terms": _coefficient_terms}
+#: the propulsion kinds that are commanded through a throttle actuator (``actuators.throttle``)
+THROTTLE_KINDS = ("electric_propeller",)
+
+
+def _analysis(s: _Section) -> Analysis:
+    """The ``[analysis]`` section: the state set and the aircraft's own trim defaults."""
+    state_set = s.string("state_set", "umn")
+    if state_set not in STATE_SETS:
+        s.fail("state_set", f"must be one of {', '.join(STATE_SETS)}, got {state_set!r}")
+    d = s.section("trim_defaults", {})
+    defaults = {}
+    for name in list(d.raw):
+        if name not in TRIM_FLIGHT_FIELDS:
+            d.fail(name, f"not a trim flight field; fields: {', '.join(TRIM_FLIGHT_FIELDS)}")
+        value = d.get(name)
+        defaults[name] = None if value == "free" else _number(value, d, name)
+    d.finish()
+    note = s.string("note", "")
+    s.finish()
+    return Analysis(state_set, defaults, note)
 
 
 def _identifier(s: _Section, key: str) -> str:
@@ -586,21 +665,29 @@ def _actuators(s: _Section) -> tuple[dict[str, Actuator], Optional[ThrottleLimit
     for name in [k for k in s.raw if k not in (THROTTLE, "source_note")]:
         _name(s, name)
         a = s.section(name)
-        actuator = Actuator(name, a.number("bandwidth", positive=True),
-                            a.number("rate_limit", positive=True),
+        dynamics = a.get("bandwidth", "none"), a.get("rate_limit", "none")
+        if (dynamics[0] == "none") != (dynamics[1] == "none"):
+            a.fail("bandwidth", "give both bandwidth and rate_limit (a servo), or neither / 'none' "
+                                "(no servo dynamics: the surface follows its command)")
+        servo = dynamics[0] != "none"
+        actuator = Actuator(name, a.number("bandwidth", positive=True) if servo else math.inf,
+                            a.number("rate_limit", positive=True) if servo else math.inf,
                             a.number("position_min"), a.number("position_max"), a.source())
         a.finish()
-        _within(a, "bandwidth", actuator.bandwidth_hz, 0.0, PLAUSIBLE["servo_bandwidth"], "Hz",
-                "servo bandwidth")
-        _within(a, "rate_limit", actuator.rate_limit_rad_s, 0.0, PLAUSIBLE["servo_rate"], "rad/s",
-                "servo rate limit")
+        if servo:
+            _within(a, "bandwidth", actuator.bandwidth_hz, 0.0, PLAUSIBLE["servo_bandwidth"], "Hz",
+                    "servo bandwidth")
+            _within(a, "rate_limit", actuator.rate_limit_rad_s, 0.0, PLAUSIBLE["servo_rate"], "rad/s",
+                    "servo rate limit")
         for key, value in (("position_min", actuator.position_min_rad),
                            ("position_max", actuator.position_max_rad)):
             _within(a, key, value, -PLAUSIBLE["surface_travel"], PLAUSIBLE["surface_travel"], "rad",
                     "surface deflection")
-        if not actuator.position_min_rad < 0.0 < actuator.position_max_rad:
-            a.fail("position_max", "position limits must satisfy position_min < 0 < position_max "
-                                   f"(rad), got [{actuator.position_min_rad}, {actuator.position_max_rad}]")
+        if not (actuator.position_min_rad <= 0.0 <= actuator.position_max_rad
+                and actuator.position_min_rad < actuator.position_max_rad):
+            a.fail("position_max", "position limits must satisfy position_min <= 0 <= position_max, "
+                                   f"min < max (rad), got [{actuator.position_min_rad}, "
+                                   f"{actuator.position_max_rad}]")
         actuators[name] = actuator
     throttle = None
     if s.has(THROTTLE):
@@ -613,9 +700,12 @@ def _actuators(s: _Section) -> tuple[dict[str, Actuator], Optional[ThrottleLimit
     return actuators, throttle
 
 
-def _inputs(s: _Section, actuators: dict, throttle: Optional[ThrottleLimits]) -> ControlRegistry:
+def _inputs(s: _Section, actuators: dict, direct: dict) -> ControlRegistry:
     """The ``[inputs]`` registry: each input drives actuators with gains (see
-    :mod:`uavtools.describe.controls`); unit and range follow from the actuators it drives."""
+    :mod:`uavtools.describe.controls`); unit and range follow from the actuators it drives.
+
+    ``direct`` are the propulsion commands (the throttle, the Beaver's ``n`` and ``pz``): name ->
+    (minimum, maximum, unit); an input drives one of them alone."""
     s.string("note", "")
     specs = []
     roles: dict[str, str] = {}
@@ -625,11 +715,9 @@ def _inputs(s: _Section, actuators: dict, throttle: Optional[ThrottleLimits]) ->
         drives_section = i.section("drives")
         drives = {}
         for target in list(drives_section.raw):
-            if target != THROTTLE and target not in actuators:
-                drives_section.fail(target, f"no such actuator; actuators: "
-                                            f"{', '.join(list(actuators) + ([THROTTLE] if throttle else []))}")
-            if target == THROTTLE and throttle is None:
-                drives_section.fail(target, "the aircraft has no throttle actuator (actuators.throttle)")
+            if target not in direct and target not in actuators:
+                drives_section.fail(target, f"no such actuator or propulsion command; actuators: "
+                                            f"{', '.join(list(actuators) + list(direct)) or '(none)'}")
             gain = drives_section.number(target)
             if gain == 0.0:
                 drives_section.fail(target, "a gain must not be 0")
@@ -637,8 +725,9 @@ def _inputs(s: _Section, actuators: dict, throttle: Optional[ThrottleLimits]) ->
         drives_section.finish()
         if not drives:
             i.fail("drives", "must name at least one actuator with its gain, e.g. { elevator = 1.0 }")
-        if THROTTLE in drives and len(drives) > 1:
-            i.fail("drives", "the throttle cannot be driven together with surfaces by one input")
+        if any(t in direct for t in drives) and len(drives) > 1:
+            i.fail("drives", "a propulsion command (throttle, ...) is driven alone by its input, not "
+                             "together with surfaces or another command")
         role = i.get("role", None)
         if role is not None:
             if role not in ROLES:
@@ -649,7 +738,7 @@ def _inputs(s: _Section, actuators: dict, throttle: Optional[ThrottleLimits]) ->
         sense = i.number("pilot_sense", default=1.0)
         if sense not in (1.0, -1.0):
             i.fail("pilot_sense", f"must be +1 or -1, got {sense}")
-        low, high = _input_range(i, drives, actuators, throttle)
+        low, high = _input_range(i, drives, actuators, direct)
         trim = i.get("trim", "free")
         if trim == "free":
             trim = None
@@ -660,7 +749,8 @@ def _inputs(s: _Section, actuators: dict, throttle: Optional[ThrottleLimits]) ->
         linear = i.get("linear_model", True)
         if not isinstance(linear, bool):
             i.fail("linear_model", f"must be true or false, got {linear!r}")
-        unit = "1" if THROTTLE in drives else "rad"
+        target = next(iter(drives))
+        unit = direct[target][2] if target in direct else "rad"
         specs.append(InputSpec(name, unit, low, high, drives, role, sense, trim, linear, i.source()))
         i.finish()
     s.finish()
@@ -673,17 +763,19 @@ def _inputs(s: _Section, actuators: dict, throttle: Optional[ThrottleLimits]) ->
         if len(pilots) > 1:
             s.fail(pilots[1], f"surface {surface!r} is driven by two inputs with a role "
                               f"({', '.join(pilots)}); at most one may carry the pilot command")
-    if throttle is not None and not any(THROTTLE in spec.drives for spec in specs):
-        s.fail("", "the throttle actuator needs an input, e.g. throttle = { drives = { throttle = 1.0 } }")
+    for command in direct:
+        if not any(command in spec.drives for spec in specs):
+            s.fail("", f"the propulsion command {command!r} needs an input, e.g. {command} = "
+                       f"{{ drives = {{ {command} = 1.0 }} }}")
     return registry
 
 
-def _input_range(i: _Section, drives: dict, actuators: dict, throttle) -> tuple[float, float]:
+def _input_range(i: _Section, drives: dict, actuators: dict, direct: dict) -> tuple[float, float]:
     """The range of an input in which every actuator it drives stays within its limits."""
     low, high = -math.inf, math.inf
     for target, gain in drives.items():
-        if target == THROTTLE:
-            a_min, a_max = throttle.position_min, throttle.position_max
+        if target in direct:
+            a_min, a_max = direct[target][0], direct[target][1]
         else:
             a_min, a_max = actuators[target].position_min_rad, actuators[target].position_max_rad
         lo, hi = sorted((a_min / gain, a_max / gain))
@@ -812,23 +904,31 @@ def _from_raw(raw: dict, file: str, source_file: Optional[Path], variant: Option
     mass = _mass_properties(top.section("mass_properties"), geometry)
     actuators, throttle = _actuators(top.section("actuators"))
     propulsion = _propulsion(top.section("propulsion"))
-    if (throttle is None) != isinstance(propulsion, NoPropulsion):
-        top.fail("actuators.throttle", "an aircraft with an engine needs a throttle actuator and one "
-                 f"without (propulsion kind 'none') has none; kind here: {propulsion.kind!r}")
-    inputs = _inputs(top.section("inputs"), actuators, throttle)
+    if (throttle is None) == (propulsion.kind in THROTTLE_KINDS):
+        top.fail("actuators.throttle", "propulsion kinds "
+                 f"{', '.join(THROTTLE_KINDS)} need a throttle actuator and the others have none; "
+                 f"kind here: {propulsion.kind!r}")
+    direct = {THROTTLE: (throttle.position_min, throttle.position_max, "1")} if throttle else {}
+    if isinstance(propulsion, CoefficientTermsPropulsion):
+        direct.update({n: (c.minimum, c.maximum, c.unit) for n, c in propulsion.inputs.items()})
+    inputs = _inputs(top.section("inputs"), actuators, direct)
+    extra = tuple(propulsion.quantities) if isinstance(propulsion, CoefficientTermsPropulsion) else ()
     aero = _aerodynamics(top.section("aerodynamics"), geometry,
-                         source_file.parent if source_file is not None else None, tuple(actuators))
+                         source_file.parent if source_file is not None else None, tuple(actuators),
+                         extra)
     sensors = _sensors(top.section("sensors"))
     contacts, contacts_note = _ground_contacts(top.section("ground_contacts"))
     ic = _initial_condition(top.section("initial_condition"))
+    analysis = _analysis(top.section("analysis", {}))
     top.finish(["aircraft", "mass_properties", "geometry", "aerodynamics", "propulsion",
-                "actuators", "inputs", "sensors", "ground_contacts", "initial_condition", "variants"])
+                "actuators", "inputs", "sensors", "ground_contacts", "initial_condition", "analysis",
+                "variants"])
     _check_layout(top, geometry, mass, aero, propulsion, contacts)
     if variant is not None:
         name = f"{name}_{variant}"
     return AircraftDescription(name, title, data_version, data_date, description, mass, geometry,
                                aero, propulsion, actuators, throttle, sensors, ic, inputs, contacts,
-                               contacts_note, source_file, variant, variant_note)
+                               contacts_note, source_file, variant, variant_note, analysis=analysis)
 
 
 def _check_layout(top: _Section, geometry: Geometry, mass: MassProperties, aero, propulsion,

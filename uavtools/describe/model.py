@@ -22,7 +22,8 @@ from .expressions import Expr
 __all__ = [
     "Scalar", "Location", "Polynomial", "Table1D", "Curve", "MassProperties", "Geometry", "AeroTerm",
     "Parameter", "TableAxis", "AeroTable", "TermsAerodynamics", "Motor", "Propeller", "ElectricPropulsion",
-    "NoPropulsion", "Propulsion", "Actuator", "ThrottleLimits", "Sensor", "Sensors", "GroundContact",
+    "NoPropulsion", "PropulsionInput", "PropulsionQuantity", "CoefficientTermsPropulsion", "Propulsion",
+    "Analysis", "Actuator", "ThrottleLimits", "Sensor", "Sensors", "GroundContact",
     "InitialCondition", "AircraftDescription",
 ]
 
@@ -299,13 +300,65 @@ class NoPropulsion:
     kind = "none"
 
 
+@dataclass(frozen=True)
+class PropulsionInput:
+    """A command of the propulsion other than a throttle (the Beaver's engine speed ``n`` in rpm,
+    manifold pressure ``pz`` in inHg): saturated to its range, in its own unit."""
+
+    name: str
+    unit: str
+    minimum: float
+    maximum: float
+    source: str
+
+
+@dataclass(frozen=True)
+class PropulsionQuantity:
+    """A named quantity of the propulsion model, an expression of the propulsion inputs, the flight
+    variables, the air density ``rho`` (kg/m^3), the parameters and the quantities before it."""
+
+    name: str
+    text: str
+    expr: Expr
+    unit: str
+    source: str
+
+
+@dataclass(frozen=True)
+class CoefficientTermsPropulsion:
+    """``kind = "coefficient_terms"``: an engine that acts through terms of the aerodynamic
+    coefficients only (no thrust force, no engine state), as Delft's FDC Beaver model: the
+    ``quantities`` (e.g. the shaft power ``P`` and the total-pressure increase ``dpt``) are names
+    the aerodynamic terms may use; ``inputs`` are its commands."""
+
+    inputs: Mapping[str, PropulsionInput]
+    quantities: Mapping[str, PropulsionQuantity]
+    parameters: Mapping[str, Parameter] = field(default_factory=dict)
+    note: str = ""
+    kind = "coefficient_terms"
+
+
 #: the propulsion kinds of the description format (a tagged union on ``kind``)
-Propulsion = Union[ElectricPropulsion, NoPropulsion]
+Propulsion = Union[ElectricPropulsion, NoPropulsion, CoefficientTermsPropulsion]
+
+
+@dataclass(frozen=True)
+class Analysis:
+    """How the aircraft is analysed: the state set of its linear models and the derivatives
+    (``"umn"``: phi theta psi p q r u v w Xe Ye Ze; ``"fdc"``: V alpha beta p q r psi theta phi xe ye
+    H), and its own trim defaults of flight fields (e.g. the Beaver's ``beta`` free and ``phi = 0``
+    for wings-level trims)."""
+
+    state_set: str = "umn"
+    trim_defaults: Mapping[str, Optional[float]] = field(default_factory=dict)
+    note: str = ""
 
 
 @dataclass(frozen=True)
 class Actuator:
-    """Servo: first-order lag of bandwidth ``bandwidth_hz``, rate and position limits (rad)."""
+    """Servo: first-order lag of bandwidth ``bandwidth_hz``, rate and position limits (rad); an
+    infinite bandwidth and rate limit: no servo dynamics (the surface follows its command within its
+    limits)."""
 
     name: str
     bandwidth_hz: float
@@ -389,6 +442,7 @@ class AircraftDescription:
     variant: Optional[str] = None
     variant_note: str = ""
     extra: Mapping[str, object] = field(default_factory=dict)
+    analysis: Analysis = field(default_factory=Analysis)
 
     def interface(self):
         """The run-time part of the description (:class:`~uavtools.describe.interface.AircraftInterface`)."""
@@ -396,4 +450,6 @@ class AircraftDescription:
         latitude = self.initial_condition.values.get("latitude")
         return AircraftInterface(self.name, self.title, self.inputs, dict(self.actuators),
                                  self.throttle, self.sensors, self.propulsion.kind,
-                                 latitude.value if latitude is not None else 0.0)
+                                 latitude.value if latitude is not None else 0.0,
+                                 state_set=self.analysis.state_set,
+                                 trim_defaults=dict(self.analysis.trim_defaults))

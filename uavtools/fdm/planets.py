@@ -14,7 +14,7 @@ from typing import Optional
 
 from lxml import etree
 
-from ..earth import PLANET_NAMES, WGS84, Planet, flat_planet
+from ..earth import PLANET_NAMES, WGS84, Planet, fdc_planet, flat_planet
 from ..errors import InputError
 from ..files import remove_stale_temporaries, temporary_name
 from .units import M_PER_FT
@@ -28,6 +28,8 @@ def planet_for(name: str, origin_latitude_rad: float) -> Planet:
         return flat_planet(origin_latitude_rad)
     if name == "wgs84":
         return WGS84
+    if name == "fdc":
+        return fdc_planet()
     raise InputError(f"planet: {name!r} is not known; allowed: {', '.join(PLANET_NAMES)}")
 
 

@@ -78,6 +78,24 @@ def direct_input_rad(name: str) -> str:
     return f"fcs/direct/{name.replace('_', '-')}-rad"
 
 
+def propulsion_input(name: str) -> str:
+    """The property an input of a ``coefficient_terms`` propulsion writes (in its own unit, e.g. rpm)."""
+    return f"uavtools/propulsion/input/{name}"
+
+
+def propulsion_command(name: str) -> str:
+    """A propulsion command after its saturation (``uavtools/propulsion/command/n``)."""
+    return f"uavtools/propulsion/command/{name}"
+
+
+def propulsion_quantity(name: str) -> str:
+    """A quantity of a ``coefficient_terms`` propulsion model (``uavtools/propulsion/dpt``)."""
+    return f"uavtools/propulsion/{name}"
+
+
+#: air density in kg/m^3 (a ``coefficient_terms`` propulsion's ``rho``)
+DENSITY_KGM3 = "uavtools/propulsion/rho-kgm3"
+
 #: JSBSim's standard pilot commands by input role (what JSBSim's trim, scripts and FlightGear
 #: drive): command stem, command, trim command, range of their sum
 PILOT_COMMAND = {

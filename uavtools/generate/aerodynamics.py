@@ -18,6 +18,7 @@ from ..describe.expressions import Binary, Number, names_in, substitute
 from ..describe.model import AircraftDescription
 from ..fdm import properties as P
 from ..fdm.units import M_PER_FT
+from .coefficient_terms import quantity_functions
 from .functions import expression_element, number_text
 from .tables import TableLookups
 from .xmltree import comment, sub
@@ -66,11 +67,15 @@ def aerodynamics_element(d: AircraftDescription) -> etree._Element:
         sub(s, "property", P.TURBULENCE_RATE_RAD_S[rate])
     all_terms = [t for group in (aero.auxiliary, aero.coefficients) for terms in group.values()
                  for t in terms]
-    if any("airspeed" in names_in(t.regressor) for t in all_terms):
+    quantities = (d.propulsion.quantities.values() if d.propulsion.kind == "coefficient_terms" else ())
+    if any("airspeed" in names_in(t.regressor) for t in all_terms) or any(
+            "airspeed" in names_in(q.expr) for q in quantities):
         f = sub(el, "function", name=P.AIRSPEED_MPS)
         product = sub(f, "product")
         sub(product, "property", P.AIRSPEED_FPS)
         sub(product, "value", M_PER_FT)
+    if d.propulsion.kind == "coefficient_terms":     # the propulsion's quantities (P, dpt, ...)
+        quantity_functions(d, el, variables)
     lookups = TableLookups(aero.tables, variables.__getitem__)
     for kind, group in (("auxiliary", aero.auxiliary), ("coefficient", aero.coefficients)):
         for name, terms in group.items():

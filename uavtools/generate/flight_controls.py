@@ -90,8 +90,9 @@ def flight_controls(d: AircraftDescription) -> etree._Element:
             a = sub(channel, "actuator", name=f"{stem}-servo-rad")
             comment(a, f"{actuator.source}")
             sub(a, "input", f"fcs/{stem}-norm-cmd-rad")
-            sub(a, "lag", 2.0 * math.pi * actuator.bandwidth_hz)
-            sub(a, "rate_limit", actuator.rate_limit_rad_s)
+            if math.isfinite(actuator.bandwidth_hz):      # else: no servo dynamics, only the clip
+                sub(a, "lag", 2.0 * math.pi * actuator.bandwidth_hz)
+                sub(a, "rate_limit", actuator.rate_limit_rad_s)
             clip = sub(a, "clipto")
             sub(clip, "min", actuator.position_min_rad)
             sub(clip, "max", actuator.position_max_rad)

@@ -10,6 +10,7 @@ from lxml import etree
 
 from ..describe.controls import InputSpec
 from ..describe.model import AircraftDescription
+from .coefficient_terms import CoefficientTermsPart
 from .electric import ElectricPart
 from .xmltree import comment
 
@@ -41,7 +42,8 @@ class NoPropulsionPart:
 
 
 #: propulsion kind -> its generator part
-PARTS = {"electric_propeller": ElectricPart(), "none": NoPropulsionPart()}
+PARTS = {"electric_propeller": ElectricPart(), "none": NoPropulsionPart(),
+         "coefficient_terms": CoefficientTermsPart()}
 
 
 def propulsion_part(d: AircraftDescription):

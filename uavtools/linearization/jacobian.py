@@ -18,6 +18,8 @@ perturbation eps of a zero-eigenvalue cluster moves the slow modes coupled to it
 
 from __future__ import annotations
 
+import math
+
 from typing import Optional, Sequence
 
 import numpy as np
@@ -26,6 +28,8 @@ __all__ = ["jacobians", "step_sizes", "DEFAULT_RELATIVE_STEP"]
 
 DEFAULT_RELATIVE_STEP = 1e-5
 _ANGLES = {"phi", "theta", "psi"}
+#: outputs whose difference is taken modulo 2 pi (a heading of 0 perturbed by -h reads 2 pi - h)
+_WRAPPED_OUTPUTS = ("psi", "phi")
 _RATES = {"p", "q", "r"}
 _VELOCITIES = {"u", "v", "w"}
 _POSITIONS = {"Xe", "Ye", "Ze"}
@@ -97,9 +101,14 @@ def jacobians(plant, x0: Sequence[float], u0: Sequence[float],
     hx, hu_all = step_sizes(plant.state_names, x0, names, relative_step)
     hu = {n: h for n, h in zip(names, hu_all)}
 
+    wrapped = [i for i, n in enumerate(plant.output_names) if n in _WRAPPED_OUTPUTS]
+
     def column(perturb):
         (fp, yp), (fm, ym), span = perturb
-        return (fp - fm) / span, (yp - ym) / span
+        dy = yp - ym
+        for i in wrapped:       # an angle JSBSim reports in [0, 2 pi) (psi) or (-pi, pi] (phi)
+            dy[i] = math.remainder(dy[i], 2 * math.pi)
+        return (fp - fm) / span, dy / span
 
     A_cols, C_cols = [], []
     for j, h in enumerate(hx):

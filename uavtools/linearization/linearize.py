@@ -5,7 +5,10 @@ from __future__ import annotations
 import time
 from typing import Optional, Sequence
 
+import numpy as np
+
 from ..errors import InputError
+from ..state_sets import fdc_jacobian, state_names
 from ..fdm.plant import Plant
 from ..trimming.result import TrimResult
 from .jacobian import DEFAULT_RELATIVE_STEP, jacobians
@@ -15,7 +18,8 @@ __all__ = ["linearize"]
 
 
 def linearize(trim: TrimResult, *, relative_step: float = DEFAULT_RELATIVE_STEP,
-              plant: Optional[Plant] = None, inputs: Optional[Sequence[str]] = None) -> LinearModels:
+              plant: Optional[Plant] = None, inputs: Optional[Sequence[str]] = None,
+              state_set: Optional[str] = None) -> LinearModels:
     """Linearize about a trimmed point by central differences on JSBSim's derivatives.
 
     Parameters
@@ -32,13 +36,17 @@ def linearize(trim: TrimResult, *, relative_step: float = DEFAULT_RELATIVE_STEP,
         Inputs of the full model, in order; default the aircraft's inputs with ``linear_model``
         set in its registry (UMN: ``throttle elevator rudder l_aileron r_aileron l_flap r_flap
         aileron``).
+    state_set : {"umn", "fdc"}, optional
+        The states of the models (:mod:`uavtools.state_sets`); default the aircraft's (the
+        Beaver's: ``fdc``).
 
     Returns
     -------
     LinearModels
-        ``full`` (states ``phi theta psi p q r u v w Xe Ye Ze engine_speed``, outputs ``V_s beta alpha
-        h phi theta psi p q r gamma ax ay az``) and the truncated ``longitudinal``,
-        ``short_period`` and ``lateral`` models, with transfer functions and mode tables.
+        ``full`` (UMN: states ``phi theta psi p q r u v w Xe Ye Ze engine_speed``; FDC: ``V alpha
+        beta p q r psi theta phi xe ye H``; outputs ``V_s beta alpha h phi theta psi p q r gamma ax
+        ay az``) and the truncated models (UMN: ``longitudinal``, ``short_period``, ``lateral``;
+        FDC: ``symmetric``, ``asymmetric``), with transfer functions and mode tables.
     """
     if not isinstance(trim, TrimResult):
         raise InputError(f"trim: must be a TrimResult (from uavtools.trim), not {type(trim).__name__}")
@@ -54,10 +62,17 @@ def linearize(trim: TrimResult, *, relative_step: float = DEFAULT_RELATIVE_STEP,
     if unknown:
         raise InputError(f"inputs: {', '.join(unknown)} not inputs of {trim.aircraft} "
                          f"({', '.join(plant.input_names)})")
+    if state_set is None:
+        state_set = plant.interface.state_set if plant.interface is not None else "umn"
+    names = state_names(state_set, plant.state_names)       # checks the name
     started = time.perf_counter()
     A, B, C, D = jacobians(plant, trim.x, trim.u, relative_step, input_names=chosen)
+    if state_set == "fdc":
+        G = fdc_jacobian(dict(zip(plant.state_names, trim.x)), plant.state_names)
+        G_inv = np.linalg.inv(G)
+        A, B, C = G @ A @ G_inv, G @ B, C @ G_inv
     elapsed = time.perf_counter() - started
-    return LinearModels.from_full(trim, A, B, C, D, plant.state_names, chosen, plant.output_names,
+    return LinearModels.from_full(trim, A, B, C, D, names, chosen, plant.output_names,
                                   relative_step=relative_step, wall_time_s=elapsed,
                                   input_units={k: c.unit for k, c in plant.inputs.items()},
-                                  registry=plant.registry)
+                                  registry=plant.registry, state_set=state_set)

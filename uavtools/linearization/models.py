@@ -1,7 +1,9 @@
-"""The linear models of one trim: full, longitudinal, short period, lateral-directional.
+"""The linear models of one trim: full, longitudinal, short period, lateral-directional (UMN), or
+full, symmetric and asymmetric (FDC).
 
-The reduced models are cut out of the full one by plain truncation, as UMN ``linearize_UAV`` does
-(``modred`` 'Truncate': the other states are dropped, not residualised):
+The full model is in the aircraft's state set (:mod:`uavtools.state_sets`: ``umn`` or ``fdc``). The
+reduced models are cut out of it by plain truncation, as UMN ``linearize_UAV`` does (``modred``
+'Truncate': the other states are dropped, not residualised). UMN state set:
 
 =================  ==================================  ==================  ==========================
 model              states                              inputs (roles)      outputs
@@ -11,9 +13,16 @@ model              states                              inputs (roles)      outpu
 ``lateral``        v p r phi psi                       roll yaw            beta p r phi psi
 =================  ==================================  ==================  ==========================
 
+FDC state set (the FDC toolbox's sub-models of its ``LINMOD`` result):
+
+=================  ==================================  ==================  ==========================
+``symmetric``      V alpha q theta                     pitch thrust        V_s alpha q theta
+``asymmetric``     beta p r phi                        roll yaw            beta p r phi
+=================  ==================================  ==================  ==========================
+
 The inputs are the aircraft's inputs of those roles (its registry; UMN: elevator, throttle, aileron,
-rudder), those it has; a model exists if the aircraft has the input of its first role.
-(``engine_speed`` only where the aircraft has one as a state.)
+rudder; FDC: deltae, pz, deltaa, deltar), those it has; a model exists if the aircraft has the input
+of its first role. (``engine_speed`` only where the aircraft has one as a state.)
 """
 
 from __future__ import annotations
@@ -30,16 +39,25 @@ import numpy as np
 from .. import strict_json
 from ..files import write_atomic, write_text_atomic
 from ..state import UNITS
+from ..state_sets import FDC_UNITS
 from .modes import Mode, format_modes, identify_modes
 
 __all__ = ["LinearModels", "REDUCED_MODELS", "TRANSFER_FUNCTIONS", "MAT_NAMES"]
 
-REDUCED_MODELS = {
-    "longitudinal": (("u", "w", "q", "theta", "Ze", "engine_speed"), ("pitch", "thrust"),
-                     ("V_s", "alpha", "q", "theta", "h", "ax", "az")),
-    "short_period": (("q", "w"), ("pitch",), ("alpha", "q", "az")),
-    "lateral": (("v", "p", "r", "phi", "psi"), ("roll", "yaw"), ("beta", "p", "r", "phi", "psi")),
+#: state set -> reduced model -> (states, input roles, outputs)
+MODEL_SETS = {
+    "umn": {
+        "longitudinal": (("u", "w", "q", "theta", "Ze", "engine_speed"), ("pitch", "thrust"),
+                         ("V_s", "alpha", "q", "theta", "h", "ax", "az")),
+        "short_period": (("q", "w"), ("pitch",), ("alpha", "q", "az")),
+        "lateral": (("v", "p", "r", "phi", "psi"), ("roll", "yaw"), ("beta", "p", "r", "phi", "psi")),
+    },
+    "fdc": {
+        "symmetric": (("V", "alpha", "q", "theta"), ("pitch", "thrust"), ("V_s", "alpha", "q", "theta")),
+        "asymmetric": (("beta", "p", "r", "phi"), ("roll", "yaw"), ("beta", "p", "r", "phi")),
+    },
 }
+REDUCED_MODELS = MODEL_SETS["umn"]
 #: transfer functions users ask for first: (model, output, input role); keyed "output/input name"
 TRANSFER_FUNCTIONS = (
     ("longitudinal", "theta", "pitch"), ("longitudinal", "q", "pitch"),
@@ -47,9 +65,13 @@ TRANSFER_FUNCTIONS = (
     ("longitudinal", "V_s", "thrust"), ("lateral", "phi", "roll"), ("lateral", "p", "roll"),
     ("lateral", "beta", "roll"), ("lateral", "beta", "yaw"), ("lateral", "r", "yaw"),
     ("lateral", "psi", "yaw"),
+    ("symmetric", "theta", "pitch"), ("symmetric", "q", "pitch"), ("symmetric", "alpha", "pitch"),
+    ("symmetric", "V_s", "thrust"), ("asymmetric", "phi", "roll"), ("asymmetric", "p", "roll"),
+    ("asymmetric", "beta", "yaw"), ("asymmetric", "r", "yaw"),
 )
-#: names of the models in the UMN MATLAB workspace
-MAT_NAMES = {"full": "linmodel", "longitudinal": "longmod", "short_period": "spmod", "lateral": "latmod"}
+#: names of the models in the MATLAB workspace (UMN's, and the FDC sub-models')
+MAT_NAMES = {"full": "linmodel", "longitudinal": "longmod", "short_period": "spmod", "lateral": "latmod",
+             "symmetric": "symmod", "asymmetric": "asymmod"}
 
 
 @dataclass
@@ -60,8 +82,11 @@ class LinearModels:
     ----------
     trim : TrimResult
         The operating point.
-    full, longitudinal, short_period, lateral : control.StateSpace
-        The models (``lateral``/``longitudinal`` absent, None, if the aircraft lacks their inputs).
+    full, longitudinal, short_period, lateral, symmetric, asymmetric : control.StateSpace
+        The models of the state set (None where absent: the other set's, or a model whose inputs
+        the aircraft lacks).
+    state_set : str
+        ``umn`` or ``fdc``.
     units : dict
         Unit of every state, input and output name.
     roles : dict
@@ -74,14 +99,12 @@ class LinearModels:
     """
 
     trim: object
-    full: control.StateSpace
-    longitudinal: Optional[control.StateSpace]
-    short_period: Optional[control.StateSpace]
-    lateral: Optional[control.StateSpace]
+    by_name: dict
     units: dict
     relative_step: float
     wall_time_s: float = 0.0
     roles: dict = field(default_factory=dict)
+    state_set: str = "umn"
     _modes: Optional[list] = field(default=None, repr=False)
 
     # ---------------------------------------------------------------------------------------------
@@ -89,45 +112,49 @@ class LinearModels:
         # python-control's StateSpace does not pickle (it holds a local lambda): send the matrices
         # and the signal names, and rebuild the models on the other side
         state = dict(self.__dict__)
-        for name in ("full", "longitudinal", "short_period", "lateral"):
-            model = state[name]
-            state[name] = None if model is None else {
-                "A": np.asarray(model.A), "B": np.asarray(model.B), "C": np.asarray(model.C),
-                "D": np.asarray(model.D), "states": _names(model, "state"),
-                "inputs": _names(model, "input"), "outputs": _names(model, "output")}
+        state["by_name"] = {name: {
+            "A": np.asarray(model.A), "B": np.asarray(model.B), "C": np.asarray(model.C),
+            "D": np.asarray(model.D), "states": _names(model, "state"),
+            "inputs": _names(model, "input"), "outputs": _names(model, "output")}
+            for name, model in self.by_name.items()}
         return state
 
     def __setstate__(self, state):
-        for name in ("full", "longitudinal", "short_period", "lateral"):
-            m = state[name]
-            if m is not None:
-                state[name] = control.ss(m["A"], m["B"], m["C"], m["D"], states=m["states"],
-                                         inputs=m["inputs"], outputs=m["outputs"], name=name)
+        state["by_name"] = {name: control.ss(m["A"], m["B"], m["C"], m["D"], states=m["states"],
+                                             inputs=m["inputs"], outputs=m["outputs"], name=name)
+                            for name, m in state["by_name"].items()}
         self.__dict__.update(state)
 
     @classmethod
     def from_full(cls, trim, A, B, C, D, state_names, input_names, output_names, *,
                   relative_step: float, wall_time_s: float = 0.0,
-                  input_units: Optional[Mapping[str, str]] = None, registry=None) -> "LinearModels":
+                  input_units: Optional[Mapping[str, str]] = None, registry=None,
+                  state_set: str = "umn") -> "LinearModels":
         full = control.ss(A, B, C, D, states=list(state_names), inputs=list(input_names),
                           outputs=list(output_names), name="full")
         roles = {spec.role: spec.name for spec in (registry or ()) if spec.role}
-        reduced = {}
-        for name, (states, model_roles, outputs) in REDUCED_MODELS.items():
+        by_name = {"full": full}
+        for name, (states, model_roles, outputs) in MODEL_SETS[state_set].items():
             chosen = [roles[r] for r in model_roles if r in roles and roles[r] in input_names]
             present = model_roles[0] in roles and roles[model_roles[0]] in input_names
-            reduced[name] = _truncate(full, name, states, chosen, outputs) if present else None
-        units = {n: UNITS.get(n, "") for n in list(state_names) + list(output_names)}
+            model = _truncate(full, name, states, chosen, outputs) if present else None
+            if model is not None:
+                by_name[name] = model
+        units = {n: UNITS.get(n, FDC_UNITS.get(n, "")) for n in list(state_names) + list(output_names)}
         units.update({n: (input_units or {}).get(n, UNITS.get(n, "")) for n in input_names})
-        return cls(trim, full, reduced["longitudinal"], reduced["short_period"], reduced["lateral"],
-                   units, relative_step, wall_time_s, roles)
+        return cls(trim, by_name, units, relative_step, wall_time_s, roles, state_set)
 
     @property
     def models(self) -> dict:
-        """The models that exist, by name (``full``, ``longitudinal``, ``short_period``, ``lateral``)."""
-        return {name: model for name, model in (("full", self.full), ("longitudinal", self.longitudinal),
-                                                ("short_period", self.short_period),
-                                                ("lateral", self.lateral)) if model is not None}
+        """The models that exist, by name (``full`` and the reduced models of the state set)."""
+        return dict(self.by_name)
+
+    full = property(lambda self: self.by_name["full"], doc="The full model.")
+    longitudinal = property(lambda self: self.by_name.get("longitudinal"))
+    short_period = property(lambda self: self.by_name.get("short_period"))
+    lateral = property(lambda self: self.by_name.get("lateral"))
+    symmetric = property(lambda self: self.by_name.get("symmetric"))
+    asymmetric = property(lambda self: self.by_name.get("asymmetric"))
 
     def modes(self) -> list[Mode]:
         """The mode table of every model (see :mod:`uavtools.linearization.modes`)."""

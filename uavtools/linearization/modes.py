@@ -139,7 +139,12 @@ def _participation(vectors: np.ndarray) -> np.ndarray:
     return share / np.maximum(share.sum(axis=1, keepdims=True), 1e-300)
 
 
+#: FDC state names -> the UMN states they stand in for when a mode is named
+_SYNONYMS = {"V": "u", "alpha": "w", "beta": "v", "H": "Ze", "xe": "Xe", "ye": "Ye"}
+
+
 def _name(share: dict, taken: set) -> str:
+    share = {_SYNONYMS.get(k, k): v for k, v in share.items()}
     dynamic = {"longitudinal": sum(share.get(n, 0.0) for n in _LONGITUDINAL),
                "lateral": sum(share.get(n, 0.0) for n in _LATERAL),
                "engine_speed": share.get("engine_speed", 0.0)}

@@ -11,7 +11,8 @@ from ..plotting import pyplot, save_png
 
 __all__ = ["write_plots"]
 
-_MARKERS = {"full": "o", "longitudinal": "s", "short_period": "^", "lateral": "D"}
+_MARKERS = {"full": "o", "longitudinal": "s", "short_period": "^", "lateral": "D", "symmetric": "s",
+            "asymmetric": "D"}
 
 
 def write_plots(models, folder: Union[str, Path]) -> list[Path]:

@@ -192,7 +192,7 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
         JSBSim steps per second (a whole multiple of ``frame_rate``).
     root : str or pathlib.Path, optional
         JSBSim root when no trim is given.
-    planet : {"flat", "wgs84"}
+    planet : {"flat", "wgs84", "fdc"}
         When no trim is given.
     controller : Controller, optional
         A flight-control law in the loop (:mod:`uavtools.simulation.controller`); its commands are

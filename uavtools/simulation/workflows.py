@@ -33,7 +33,11 @@ MAX_SWEEP_POINTS = 1000
 #: longest doublet run, s (a day)
 MAX_RUN_TIME_S = 86400.0
 #: the decoupled model of an input, by its role
-_DECOUPLED = {"pitch": "longitudinal", "thrust": "longitudinal", "roll": "lateral", "yaw": "lateral"}
+#: state set -> input role -> the decoupled model a doublet on it is compared with
+_DECOUPLED = {"umn": {"pitch": "longitudinal", "thrust": "longitudinal", "roll": "lateral", "yaw": "lateral"},
+              "fdc": {"pitch": "symmetric", "thrust": "symmetric", "roll": "asymmetric", "yaw": "asymmetric"}}
+#: the decoupled models of the state sets (their modes are the sweep's)
+DECOUPLED_MODELS = ("longitudinal", "lateral", "symmetric", "asymmetric")
 
 
 @dataclass
@@ -126,7 +130,7 @@ def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] 
         Pass the doublet through the servos (the linear models then get the servo output).
     root : str or pathlib.Path, optional
         JSBSim root.
-    planet : {"flat", "wgs84"}
+    planet : {"flat", "wgs84", "fdc"}
 
     Returns
     -------
@@ -136,7 +140,7 @@ def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] 
 
     from ..linearization import linearize
     plant = plant_for(aircraft, root, planet)
-    roles = {spec.name: spec.role for spec in plant.registry if spec.role in _DECOUPLED}
+    roles = {spec.name: spec.role for spec in plant.registry if spec.role in _DECOUPLED["umn"]}
     if surface not in roles:
         raise InputError(f"surface: {surface!r} is not an input of {plant.aircraft} with a role; "
                          f"choose one of {', '.join(roles) or '(none)'}")
@@ -161,10 +165,13 @@ def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] 
     log = simulate(trim=result, inputs=signal, duration=run_time, jsbsim_rate=jsbsim_rate,
                    sensors=None, actuators=servos)
     times = log.time
-    decoupled = _DECOUPLED[roles[surface]]
-    outputs = LONGITUDINAL_OUTPUTS if decoupled == "longitudinal" else LATERAL_OUTPUTS
+    decoupled = _DECOUPLED[models.state_set][roles[surface]]
+    outputs = LONGITUDINAL_OUTPUTS if roles[surface] in ("pitch", "thrust") else LATERAL_OUTPUTS
     steady = trim_motion(result, times)
     responses = {"nonlinear": {o: log[o] - steady[o] for o in outputs}}
+    if "psi" in responses["nonlinear"]:        # a heading near 0 wraps at 2 pi in the log
+        responses["nonlinear"]["psi"] = np.remainder(responses["nonlinear"]["psi"] + math.pi,
+                                                     2 * math.pi) - math.pi
     # the linear models get the same servo output, as a continuous signal: the servos run on the
     # frame-held command at a fine step (_LINEAR_STEP_S), the models are discretised exactly there
     frame_rate = log.metadata["frame_rate_hz"]
@@ -173,7 +180,7 @@ def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] 
     fine = np.arange(len(times) * fine_steps) * dt
     command = signal.values(times)[surface]
     deflection = _through_servos(servos, plant.registry, surface, result.inputs, command, fine_steps, dt)
-    if roles[surface] == "thrust":
+    if roles[surface] == "thrust" and plant.engine.has_speed_state:
         # the throttle reaches the propeller speed (integrated inside FGPropeller) one JSBSim step
         # after it is written (measured: the linear match improves from 7.8 % to 2.3 % of the peak)
         delay = int(round(fine_steps * frame_rate / jsbsim_rate))
@@ -185,11 +192,11 @@ def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] 
         response = control.forced_response(control.c2d(model, dt, "zoh"), T=fine, U=u)
         labels = list(model.output_labels)
         responses[name] = {o: np.asarray(response.outputs)[labels.index(o)][::fine_steps]
-                           for o in outputs}
+                           for o in outputs if o in labels}
     errors = {}
     for name in ("full", decoupled):
         errors[name] = {}
-        for o in outputs:
+        for o in responses[name]:       # a decoupled model may lack an output (FDC: h, psi)
             reference = responses["nonlinear"][o]
             peak = float(np.max(np.abs(reference))) or 1.0
             errors[name][o] = float(np.max(np.abs(responses[name][o] - reference)) / peak)
@@ -315,7 +322,7 @@ def airspeed_sweep(aircraft: str = "UltraStick25e", speeds: Sequence[float] = ()
         Other target fields (gamma, psidot, ...), the same at every speed.
     root : str or pathlib.Path, optional
         JSBSim root.
-    planet : {"flat", "wgs84"}
+    planet : {"flat", "wgs84", "fdc"}
     progress : bool, optional
         Show a progress bar on stderr (default: when stderr is a terminal).
 
@@ -343,7 +350,7 @@ def airspeed_sweep(aircraft: str = "UltraStick25e", speeds: Sequence[float] = ()
             row.update(ok=True, alpha=result.state["alpha"], theta=result.state["theta"],
                        engine_speed=result.state["engine_speed"], **dict(result.inputs))
             row["modes"] = {m.name: {"wn": m.wn, "zeta": m.zeta, "real": m.real, "imag": m.imag}
-                            for m in models.modes() if m.model in ("longitudinal", "lateral")
+                            for m in models.modes() if m.model in DECOUPLED_MODELS
                             and m.name not in ("altitude", "heading")}
         except TrimError as exc:
             row["error"] = str(exc)

@@ -64,7 +64,7 @@ def trim(aircraft: Union[str, Session, Plant], target: Optional[Mapping[str, Opt
         initial condition where it has one (UMN: psi and Ze held at their initial values).
     root : str or pathlib.Path, optional
         JSBSim root when ``aircraft`` is a name (``"jsbsim"``: the data in the jsbsim wheel).
-    planet : {"flat", "wgs84"}
+    planet : {"flat", "wgs84", "fdc"}
         Non-rotating (UMN) or rotating Earth, when ``aircraft`` is a name.
     tolerance : float
         Largest residual accepted, SI; finite, in (0, 0.01].
@@ -140,9 +140,11 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
         # V_s defaults to the initial condition's speed (UMN setup: 17 m/s for the Ultra Stick);
         # V_s=None frees it
         target = {**target, "V_s": guess.get("V_s", ic["V_s"])}
+    interface = plant.interface
     problem = resolve_target(target, plant.registry, psi=guess.pop("psi", ic["psi"]),
                              h=guess.pop("h", ic["h"]), engine=plant.engine.has_speed_state,
-                             aircraft=plant.aircraft)
+                             aircraft=plant.aircraft,
+                             defaults=interface.trim_defaults if interface is not None else None)
     system = _System(plant, problem)
     starts = [system.initial_vector(guess, ic)] + system.alternative_starts(guess, ic)
     best, iterations, beyond = None, 0, []

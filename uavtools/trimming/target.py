@@ -8,7 +8,13 @@ The rules (``../shared/notes/umn-sim-model.md`` section 9):
 * defaults ``beta = 0``, ``gamma = 0``, ``phidot = thetadot = psidot = 0``, and every input held at
   its registry ``trim`` value (UMN: the flaps and the individual ailerons at 0) unless targeted
   (:func:`uavtools.trim` also defaults ``V_s`` to the initial condition's airspeed unless ``alpha``
-  is targeted, as the UMN setup defaults it to 17 m/s);
+  is targeted, as the UMN setup defaults it to 17 m/s); an aircraft may replace flight-field
+  defaults with its own for wings-level targets (its description's ``[analysis] trim_defaults``;
+  the Beaver, as FDC trims: ``beta`` free and ``phi = 0``); a turn (``psidot`` or ``r`` not 0), or a
+  target for a field they free (a sideslip ``beta``), keeps the UMN defaults (bank free; in a turn
+  ``beta = 0``: coordinated);
+* a held thrust input (the input with role ``thrust``, e.g. ``--throttle 0.5`` or the Beaver's
+  ``--pz 20``) frees the ``gamma`` default: the flight path then follows from the power;
 * combined inputs (UMN: the aileron, l = -a, r = +a): if one of its components is targeted, a
   combined input that is free by default is held at 0 and its other components become free;
 * forbidden: ``alpha + theta + gamma``, ``alpha + V_s + gamma`` (counting defaults) and a combined
@@ -33,12 +39,12 @@ from typing import Mapping, Optional, Sequence
 
 from ..describe.controls import ControlRegistry
 from ..errors import InputError
+from ..state import TRIM_FLIGHT_FIELDS
 
 __all__ = ["TrimTargetError", "TrimProblem", "resolve_target", "target_fields", "FLIGHT_FIELDS",
            "DEFAULTS", "FLIGHT_VARIABLES", "DYNAMIC_EQUATIONS", "RATE_EQUATIONS"]
 
-FLIGHT_FIELDS = ("V_s", "alpha", "beta", "gamma", "phi", "theta", "psi", "phidot", "thetadot",
-                 "psidot", "p", "q", "r", "h")
+FLIGHT_FIELDS = TRIM_FLIGHT_FIELDS
 #: defaults of the flight fields (the inputs' come from the registry)
 DEFAULTS = {"beta": 0.0, "gamma": 0.0, "phidot": 0.0, "thetadot": 0.0, "psidot": 0.0}
 #: flight variables the solver may move (u, v, w enter through V_s, alpha, beta)
@@ -112,7 +118,8 @@ class TrimProblem:
 
 
 def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegistry, *, psi: float,
-                   h: float, engine: bool = True, aircraft: str = "aircraft") -> TrimProblem:
+                   h: float, engine: bool = True, aircraft: str = "aircraft",
+                   defaults: Optional[Mapping[str, Optional[float]]] = None) -> TrimProblem:
     """Apply the UMN rules to ``target`` and check that it determines a trim.
 
     Parameters
@@ -127,6 +134,8 @@ def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegis
         Whether the aircraft has an engine-speed state.
     aircraft : str
         Name used in messages.
+    defaults : mapping, optional
+        The aircraft's own flight-field defaults (None: free), over :data:`DEFAULTS`.
 
     Returns
     -------
@@ -179,7 +188,16 @@ def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegis
                                   f"the combined {name} ({drives}) cannot be targeted together with "
                                   f"{' and '.join(targeted)} (UMN trim_UAV rule); give either {name} "
                                   f"or {'/'.join(components)}")
-    resolved = {k: v for k, v in DEFAULTS.items() if k not in freed}
+    defaults = dict(defaults or {})
+    turning = any(explicit.get(k, 0.0) != 0.0 for k in ("psidot", "r"))
+    # the aircraft's own defaults are for wings-level targets; a turn, or a target for a field
+    # they free (the Beaver's beta: a sideslip), takes the UMN ones (bank free)
+    own = not turning and not any(k in explicit for k, v in defaults.items() if v is None)
+    flight_defaults = {**DEFAULTS, **(defaults if own else {})}
+    thrust = registry.by_role("thrust")
+    if thrust is not None and thrust in explicit and "gamma" not in explicit:
+        flight_defaults.pop("gamma", None)          # a held thrust: the flight path follows
+    resolved = {k: v for k, v in flight_defaults.items() if k not in freed and v is not None}
     # a targeted component releases its combined input's other components and holds the combined
     # input (if it is free by default) at 0
     released, held = set(), {}

@@ -1,0 +1,102 @@
+"""State derivatives of an aircraft at a given state and inputs, as FDC users get them with
+``xdot = sfun(t, x, u, 1)``: JSBSim evaluates the forces and moments there, nothing is integrated.
+
+The state and the derivatives are in a state set of :mod:`uavtools.state_sets` (``fdc``: ``V alpha
+beta p q r psi theta phi xe ye H`` and ``Vdot ... Hdot``; ``umn``: ``phi theta psi p q r u v w Xe Ye
+Ze`` (+ ``engine_speed``) and ``phidot ... Zedot``), default the aircraft's own (the Beaver's
+``fdc``); SI units and radians; the inputs in the aircraft's units (the Beaver's ``n`` in rpm, ``pz``
+in inHg).
+"""
+
+from __future__ import annotations
+
+from typing import Mapping, Optional
+
+from .errors import InputError
+from .state_sets import FDC_STATES, STATE_SETS, fdc_derivatives, state_names, umn_from_fdc
+from .validate import real_number
+
+__all__ = ["derivatives"]
+
+
+def derivatives(aircraft, state: Mapping[str, float], inputs: Optional[Mapping[str, float]] = None, *,
+                state_set: Optional[str] = None, root=None, planet: str = "flat") -> dict:
+    """The state derivatives at ``state`` with ``inputs``.
+
+    Parameters
+    ----------
+    aircraft : str or Plant
+        The aircraft.
+    state : mapping
+        Every state of the state set, SI units and radians.
+    inputs : mapping, optional
+        Input values by name; an input left out takes its trim default (an input without one must
+        be given).
+    state_set : {"umn", "fdc"}, optional
+        Default: the aircraft's.
+    root : str or pathlib.Path, optional
+        JSBSim root when ``aircraft`` is a name.
+    planet : {"flat", "wgs84", "fdc"}
+        The planet, when ``aircraft`` is a name (``fdc`` for the FDC gravity).
+
+    Returns
+    -------
+    dict
+        ``{"state": {...}, "inputs": {...}, "derivatives": {...}}`` in the state set's names
+        (derivatives named ``<state>dot``).
+
+    Raises
+    ------
+    InputError
+        A state or input that is missing, unknown or not a finite number.
+    """
+    from .trimming.solver import plant_for
+    plant = plant_for(aircraft, root, planet)
+    if state_set is None:
+        state_set = plant.interface.state_set if plant.interface is not None else "umn"
+    if state_set not in STATE_SETS:
+        raise InputError(f"state_set: must be one of {', '.join(STATE_SETS)}, not {state_set!r}")
+    names = state_names(state_set, plant.state_names)
+    if not isinstance(state, Mapping):
+        raise InputError(f"state: must be a mapping of state name to value, not {type(state).__name__}")
+    unknown = [k for k in state if k not in names]
+    missing = [n for n in names if n not in state]
+    if unknown or missing:
+        raise InputError(f"state: the {state_set} state is {' '.join(names)}"
+                         + (f"; unknown: {', '.join(map(str, unknown))}" if unknown else "")
+                         + (f"; missing: {', '.join(missing)}" if missing else ""))
+    x_given = {n: real_number(f"state {n}", state[n]) for n in names}
+    if state_set == "fdc":
+        if not x_given["V"] > 0:
+            raise InputError(f"state V: the airspeed must be > 0 m/s, not {x_given['V']:g}")
+        x_umn = umn_from_fdc(x_given)
+        x_umn.update({n: x_given[n] for n in names if n in plant.state_names and n not in x_umn})
+    else:
+        x_umn = dict(x_given)
+    inputs = dict(inputs or {})
+    unknown = [k for k in inputs if k not in plant.input_names]
+    if unknown:
+        raise InputError(f"inputs: {', '.join(map(str, unknown))} not inputs of {plant.aircraft}; its "
+                         f"inputs: {', '.join(plant.input_names)}")
+    u = {}
+    for name in plant.input_names:
+        spec = plant.inputs[name].spec
+        if name in inputs:
+            value = real_number(f"input {name}", inputs[name], low=spec.minimum, high=spec.maximum,
+                                unit=spec.unit)
+        elif spec.trim is not None:
+            value = spec.trim
+        else:
+            raise InputError(f"inputs: {name} has no default; give it ({spec.minimum:g}..{spec.maximum:g} "
+                             f"{spec.unit})")
+        u[name] = value
+    x_vector = [x_umn[n] for n in plant.state_names]
+    xdot, _ = plant.evaluate(x_vector, [u[n] for n in plant.input_names])
+    xdot_umn = {f"{n}dot": float(v) for n, v in zip(plant.state_names, xdot)}
+    if state_set == "fdc":
+        result = fdc_derivatives(x_umn, xdot_umn)
+        result.update({f"{n}dot": xdot_umn[f"{n}dot"] for n in names if n not in FDC_STATES})
+    else:
+        result = xdot_umn
+    return {"aircraft": plant.aircraft, "state_set": state_set, "state": x_given, "inputs": u,
+            "derivatives": result}
