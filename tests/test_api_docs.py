@@ -40,7 +40,7 @@ from uavtools.control.metrics import step_metrics, tracking_metrics
 from uavtools.control.references import parse_reference
 from uavtools.control.sil import controller_from, run_sil
 from uavtools.checkcases import run_checkcases
-from uavtools.derivatives import derivatives
+from uavtools.state_derivatives import derivatives
 
 PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.straight_and_level,
           trim_api.climb, trim_api.level_turn, trim_api.climbing_turn, trim_api.sideslip,

@@ -21,7 +21,7 @@ from .trimming import (TrimError, TrimResult, TrimTargetError, climb, climbing_t
 
 __version__ = "0.1.0"
 _LAZY = {"linearize": "linearization", "LinearModels": "linearization", "simulate": "simulation",
-         "SimulationLog": "simulation", "Environment": "environment", "derivatives": "derivatives"}
+         "SimulationLog": "simulation", "Environment": "environment", "derivatives": "state_derivatives"}
 __all__ = ["AircraftDescription", "DescriptionError", "UavtoolsError", "InputError", "Plant",
            "PlantSpec", "open_plant", "build", "builtin_descriptions",
            "load_builtin", "load_description", "trim", "TrimResult", "TrimError", "TrimTargetError",

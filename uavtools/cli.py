@@ -507,7 +507,7 @@ def _name_values(items, field: str, units: dict) -> dict:
 
 
 def _cmd_xdot(args) -> int:
-    from .derivatives import derivatives
+    from .state_derivatives import derivatives
     from .fdm import open_plant
     from .state import UNITS
     from .state_sets import FDC_UNITS
