@@ -383,6 +383,13 @@ def _cmd_simulate(args) -> int:
     plant = _plant_for(args)
     result = _trim_for(args, plant)
     env = _environment(args)
+    pace = None
+    if args.flightgear:
+        host, port = _host_port(args.flightgear, "--flightgear")
+        plant.stream_flightgear(host, port, 50.0)
+        pace = 1.0
+        print(f"streaming FGNetFDM to {host}:{port} in real time; view it with: "
+              f"{' '.join(_fgfs_command(plant.aircraft, port))}", file=sys.stderr)
     signal = None
     if args.doublet:
         name, text = args.doublet
@@ -392,9 +399,11 @@ def _cmd_simulate(args) -> int:
                              f"{', '.join(plant.input_names)}")
         signal = Doublet(name, args.doublet_start, args.doublet_duration,
                          parse_quantity(text, plant.inputs[name].unit, "--doublet amplitude"))
-    log = simulate(trim=result, inputs=signal, env=env, duration=args.time, seed=args.seed,
+    log = simulate(trim=result, plant=plant, inputs=signal, env=env, duration=args.time, seed=args.seed,
                    actuators=None if args.no_actuators else "default",
-                   sensors=None if args.no_sensors else "default")
+                   sensors=None if args.no_sensors else "default", pace=pace)
+    if args.flightgear:
+        plant.stop_output()
     if args.csv:
         log.save_csv(args.csv)
     if args.npz:
@@ -522,6 +531,80 @@ def _cmd_xdot(args) -> int:
     for (name, value), (dname, dvalue) in zip(result["state"].items(), result["derivatives"].items()):
         print(f"  {name:<13} {value:>16.9g}   {dname:<17} {dvalue:>16.9g}")
     print("inputs: " + ", ".join(f"{k} = {v:g}" for k, v in result["inputs"].items()))
+    return 0
+
+
+def _cmd_script(args) -> int:
+    from .simulation.jsbsim_script import make_script, parse_signal, write_project_scripts
+    if args.catalog:
+        paths = write_project_scripts(args.out_folder, root=args.root)
+        if args.json:
+            _print_json({"written": [str(p) for p in paths]})
+        else:
+            print("written: " + ", ".join(p.name for p in paths))
+        return 0
+    if args.output is None:
+        from .errors import InputError
+        raise InputError("-o: give the script file to write (NAME.xml), or --catalog")
+    from .fdm import open_plant
+    plant = open_plant(args.aircraft, args.root, "wgs84")
+    units = {n: c.unit for n, c in plant.inputs.items()}
+    signals = [parse_signal("doublet", t, units) for t in args.doublet] + \
+              [parse_signal("step", t, units) for t in args.step]
+    files = make_script(plant, _target_from(args, plant), args.output, signals=signals,
+                        wind_speed_mps=args.wind_speed, wind_from_rad=args.wind_from,
+                        turbulence_w20_mps=args.turbulence or None, end_s=args.end, rate_hz=args.rate,
+                        csv_rate_hz=args.csv_rate, release_s=args.release, root=args.root)
+    if args.json:
+        _print_json({"script": str(files.script), "initial_condition": str(files.initial_condition),
+                     "trim": files.trim.to_dict(), "release_s": files.case.release_s,
+                     "end_s": files.case.end_s, "dt_s": files.case.dt_s})
+    else:
+        print(f"written: {files.script} and {files.initial_condition}")
+        print(f"trim of {files.trim.aircraft} on the rotating WGS84 Earth: V_s "
+              f"{files.trim.state['V_s']:.6g} m/s, h {files.trim.state['h']:.6g} m; released at "
+              f"t = {files.case.release_s:g} s")
+        print(f"run it: mkdir -p out; jsbsim --root {args.root or 'aircraft_xml'} --script "
+              f"{files.script} --outputpath \"$PWD/out\" --simulation-rate {args.rate:g} --nohighlight")
+    return 0
+
+
+def _host_port(text: str, option: str) -> tuple[str, int]:
+    """``HOST:PORT`` (or ``PORT``) -> (host, port); the host defaults to the loopback."""
+    from .errors import InputError
+    host, sep, port = text.rpartition(":")
+    host = host if sep else "127.0.0.1"
+    try:
+        number = int(port)
+    except ValueError:
+        number = 0
+    if not host or not 0 < number < 65536:
+        raise InputError(f"{option}: {text!r}: give HOST:PORT with a port 1..65535, e.g. 127.0.0.1:5550")
+    return host, number
+
+
+def _fgfs_command(aircraft: str, port: int, root=None) -> list[str]:
+    """The fgfs command line that shows a uavtools run streamed to ``port`` (FGNetFDM, UDP)."""
+    from .fdm.session import resolve_root
+    folder = resolve_root(root) / "aircraft"
+    return ["fgfs", f"--fg-aircraft={folder.resolve()}", f"--aircraft={aircraft}", "--fdm=null",
+            f"--native-fdm=socket,in,50,127.0.0.1,{port},udp", "--disable-sound",
+            "--disable-real-weather-fetch", "--disable-terrasync", "--timeofday=noon"]
+
+
+def _cmd_fgfs(args) -> int:
+    command = _fgfs_command(args.aircraft, args.port, args.root)
+    if args.json:
+        _print_json({"command": command})
+    elif not args.launch:
+        print(" ".join(command))
+    if args.launch:
+        import shutil
+        import subprocess
+        if shutil.which("fgfs") is None:
+            from .errors import UavtoolsError
+            raise UavtoolsError("fgfs: FlightGear is not installed (Debian/Ubuntu: apt-get install flightgear)")
+        return subprocess.call(command)
     return 0
 
 
@@ -706,6 +789,9 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("--doublet-duration", type=_positive("--doublet-duration"), default=1.0,
                    help="doublet length, s (default 1)")
     _add_environment_options(p)
+    p.add_argument("--flightgear", nargs="?", const="127.0.0.1:5550", default=None, metavar="HOST:PORT",
+                   help="stream the run to FlightGear (FGNetFDM over UDP, default 127.0.0.1:5550), "
+                        "paced to real time; see 'uavtools fgfs'")
     p.add_argument("--no-actuators", action="store_true", help="surfaces follow the commands at once")
     p.add_argument("--no-sensors", action="store_true", help="no sensor outputs")
     p.add_argument("--csv", type=Path, help="write the log as CSV")
@@ -770,6 +856,46 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("--planet", choices=_PLANETS, default="flat")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_xdot)
+
+    p = commands.add_parser("script", help="a JSBSim script that flies the aircraft from a trim",
+                            description="Trim on the rotating WGS84 Earth the jsbsim program uses and "
+                                        "write a JSBSim script plus its initial-condition file: the "
+                                        "trimmed inputs, the propeller spun up with the airframe "
+                                        "frozen, doublets, steps, wind, JSBSim turbulence, a CSV of "
+                                        "the UMN signals (SI) in --outputpath.")
+    p.add_argument("aircraft", nargs="?", default="UltraStick25e")
+    _add_target_options(p, input_names)
+    p.add_argument("-o", "--output", type=Path, default=None, help="the script file (NAME.xml)")
+    p.add_argument("--doublet", action="append", default=[], metavar="INPUT:AMPLITUDE@START[:DURATION]",
+                   help="a doublet after the release (repeatable), e.g. elevator:2deg@1:1")
+    p.add_argument("--step", action="append", default=[], metavar="INPUT:AMPLITUDE@START",
+                   help="a step after the release (repeatable), e.g. throttle:0.1@2")
+    _add_environment_options(p)
+    p.add_argument("--end", type=_positive("--end", 86400.0), default=60.0,
+                   help="flight after the release, s (default 60)")
+    p.add_argument("--rate", type=_quantity_type("--rate", "1", False, 1.0, 10000.0), default=100.0,
+                   help="JSBSim steps per second (default 100; run with --simulation-rate of it)")
+    p.add_argument("--csv-rate", type=_quantity_type("--csv-rate", "1", False, 0.0, 10000.0, True),
+                   default=50.0, help="CSV rows per second (default 50)")
+    p.add_argument("--release", type=_positive("--release", 60.0), default=4.0,
+                   help="propeller spin-up with the airframe frozen before the release, s (default 4)")
+    p.add_argument("--catalog", action="store_true",
+                   help="write the project's committed scripts (scripts/) instead")
+    p.add_argument("--out-folder", type=Path, default=None, help="with --catalog: the folder (default scripts/)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_script)
+
+    p = commands.add_parser("fgfs", help="the fgfs command that shows 'simulate --flightgear' live",
+                            description="Print (or run, --launch) the FlightGear command that displays "
+                                        "a run streamed by 'uavtools simulate --flightgear': the "
+                                        "aircraft's package, no flight model of its own, the native "
+                                        "FDM socket on the loopback.")
+    p.add_argument("aircraft", nargs="?", default="UltraStick25e")
+    p.add_argument("--port", type=_whole_type("--port", 1, 65535), default=5550)
+    p.add_argument("--root", default=None, help="JSBSim root (default: aircraft_xml/)")
+    p.add_argument("--launch", action="store_true", help="run fgfs instead of printing the command")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_fgfs)
 
     p = commands.add_parser("icd", help="the list of logged signals as CSV and .xlsx")
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")

@@ -193,6 +193,19 @@ class Plant:
             return _standard_surface_positions(self.fdm)
         return {name: self.fdm[prop] for name, prop in link.surface_positions.items()}
 
+    def log_columns(self) -> list[tuple[str, str, float]]:
+        """``(column, JSBSim property, factor to SI)`` of what a JSBSim script of this aircraft
+        logs besides the flight state: each surface position (rad), the throttle after its
+        saturation, the propeller speed (rpm)."""
+        link = self.session.link
+        columns = [(f"{name}_pos_rad", prop, 1.0) for name, prop in
+                   (link.surface_positions.items() if link is not None else ())]
+        if link is not None and link.throttle_position:
+            columns.append(("throttle_pos", link.throttle_position, 1.0))
+        if self.engine.has_speed_state:
+            columns.append(("engine_speed_rpm", P.PROPELLER_RPM, 1.0))
+        return columns
+
     def aero_parameters(self) -> dict[str, float]:
         """The runtime parameters of the aircraft's aerodynamic model and their values.
 
@@ -286,6 +299,40 @@ class Plant:
         f.set_dt(dt_s)
         for name, value in DEFAULT_INTEGRATORS.items():
             f[name] = value
+
+    def stream_flightgear(self, host: str = "127.0.0.1", port: int = 5550, rate_hz: float = 50.0) -> None:
+        """Send JSBSim's FlightGear native-FDM (FGNetFDM, UDP) output to ``host:port`` at
+        ``rate_hz`` of simulated time from now on (:meth:`stop_output` stops it).
+
+        Parameters
+        ----------
+        host : str
+            Where FlightGear listens (``--native-fdm=socket,in,RATE,,PORT,udp``).
+        port : int
+            Its UDP port.
+        rate_hz : float
+            Packets per second of simulated time.
+        """
+        import os
+        import tempfile
+        from lxml import etree
+        from ..files import temporary_name
+        root = etree.Element("output", name=host, type="FLIGHTGEAR", protocol="UDP", port=str(int(port)),
+                             rate=repr(float(rate_hz)))
+        etree.SubElement(root, "time", type="simulation", resolution="1e-6")
+        path = os.path.join(tempfile.gettempdir(), temporary_name("uavtools-fgnetfdm", False, ".xml"))
+        with open(path, "wb") as f:
+            f.write(etree.tostring(root, xml_declaration=True, encoding="UTF-8"))
+        try:
+            if not self.fdm.set_output_directive(path):
+                raise PlantError(f"flightgear: JSBSim refused the FlightGear output to {host}:{port}")
+        finally:
+            os.unlink(path)
+        self.fdm.enable_output()
+
+    def stop_output(self) -> None:
+        """Stop JSBSim's outputs (the FlightGear stream)."""
+        self.fdm.disable_output()
 
     # --- JSBSim calls the engine treatments share ---------------------------------------------------
     def write_inputs(self, u) -> None:

@@ -165,6 +165,12 @@ IC = {
 #: air-mass velocity added to the steady wind (JSBSim subtracts it from the ground velocity), NED, ft/s
 GUST_NED_FPS = ("atmosphere/gust-north-fps", "atmosphere/gust-east-fps", "atmosphere/gust-down-fps")
 WIND_NED_FPS = ("atmosphere/wind-north-fps", "atmosphere/wind-east-fps", "atmosphere/wind-down-fps")
+#: JSBSim's own turbulence: the model selector (3 = Milspec Dryden), the wind at 20 ft and the
+#: probability-of-exceedance severity (0 switches it off)
+TURBULENCE_TYPE = "atmosphere/turb-type"
+TURBULENCE_MILSPEC = 3
+TURBULENCE_W20_FPS = "atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps"
+TURBULENCE_SEVERITY = "atmosphere/turbulence/milspec/severity"
 STATIC_PRESSURE_PSF = "atmosphere/P-psf"
 DENSITY_SLUGFT3 = "atmosphere/rho-slugs_ft3"
 

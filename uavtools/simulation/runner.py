@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 import os
+import time
 from array import array
 from dataclasses import dataclass
 from typing import Mapping, Optional, Union
@@ -164,7 +165,7 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
              jsbsim_rate: float = DEFAULT_JSBSIM_RATE_HZ, root=None, planet: str = "flat", *,
              controller=None, sensor_delay_frames: int = DEFAULT_SENSOR_DELAY_FRAMES,
              references: Union[Mapping[str, float], Signal, None] = None, plant=None,
-             controller_rate: Optional[float] = None,
+             controller_rate: Optional[float] = None, pace: Optional[float] = None,
              allow_unconverged_trim: bool = False) -> SimulationLog:
     """Fly the aircraft from a trim.
 
@@ -206,6 +207,9 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
     controller_rate : float, optional
         The controller's rate, Hz (default the frame rate; the frame rate must be a whole multiple
         of it: its commands are held between its samples).
+    pace : float, optional
+        Run paced to the wall clock, ``pace`` simulated seconds per second (1: real time; for a live
+        view in FlightGear, see ``Plant.stream_flightgear``); default as fast as possible.
     plant : Plant, optional
         The plant to fly (default: the trim's, or one opened from its ``plant_spec``).
     allow_unconverged_trim : bool
@@ -298,8 +302,11 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
         if unknown:
             raise SimulationError(f"references: {', '.join(map(str, unknown))} not reference commands; "
                                   f"they are {', '.join(SIL_REFERENCES)}")
+    if pace is not None:
+        pace = _number("pace", pace, 1e3, "")
     run = _Run(plant, trim, inputs, env, sensors, actuators, duration, frame_rate, steps, int(seed),
                controller, int(sensor_delay_frames), references, every)
+    run.pace = pace
     return run.fly()
 
 
@@ -411,8 +418,14 @@ class _Run:
         delay, seen_names = None, None
         status, message = "completed", ""
         times, windy, controlled = self.times.tolist(), air.windy, self.controller is not None
+        pace = getattr(self, "pace", None)
+        wall_start = time.perf_counter()
         row = reader.read()
         for k in range(self.frames):
+            if pace is not None:                           # paced to the wall clock
+                lag = times[k] / pace - (time.perf_counter() - wall_start)
+                if lag > 0:
+                    time.sleep(lag)
             rows.extend(row)                               # log
             in_effect = air.in_effect if windy else zero   # the gust this row's air data saw
             applied.extend(in_effect)

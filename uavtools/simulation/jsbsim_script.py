@@ -1,0 +1,239 @@
+"""JSBSim command-line runs from trimmed starts: trim on the rotating WGS84 Earth the ``jsbsim``
+program uses (its ``--planet`` option crashes in 1.3.3), then write a script and its
+initial-condition file (:mod:`uavtools.generate.script`).
+
+Run a script from the project folder with the rate it was trimmed and compared at (the wheel's
+``jsbsim`` ignores a script's own ``dt`` and steps at 1/120 s unless ``--simulation-rate`` is
+given; it finds ``--script`` relative to ``--root``; and ``--outputpath`` is taken relative to the
+root too and must exist, so give an absolute one)::
+
+    mkdir -p out
+    jsbsim --root aircraft_xml --script ../scripts/UltraStick25e_cruise.xml \\
+           --outputpath "$PWD/out" --simulation-rate 100 --nohighlight
+
+:data:`PROJECT_SCRIPTS` are the scripts committed under ``scripts/`` (``uavtools script --catalog``
+writes them again).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Mapping, Optional, Sequence, Union
+
+import numpy as np
+
+from ..errors import InputError
+from ..files import write_atomic
+from ..generate.script import ScriptCase, ScriptSignal, script_xml
+from ..layout import default_root
+from ..sensors import body_to_ned
+from ..trimming import trim
+from ..trimming.solver import plant_for
+
+__all__ = ["make_script", "ScriptFiles", "PROJECT_SCRIPTS", "write_project_scripts", "parse_signal",
+           "SCRIPT_RATE_HZ"]
+
+#: JSBSim steps per second of the scripts (the Python runner's default)
+SCRIPT_RATE_HZ = 100.0
+_DEG = math.pi / 180.0
+
+
+@dataclass(frozen=True)
+class ScriptFiles:
+    """What :func:`make_script` wrote, and the trim it flies from."""
+
+    script: Path
+    initial_condition: Path
+    trim: object
+    case: ScriptCase
+
+
+def parse_signal(kind: str, text: str, units: Mapping[str, str]) -> ScriptSignal:
+    """``INPUT:AMPLITUDE@START[:DURATION]`` (a doublet) or ``INPUT:AMPLITUDE@START`` (a step).
+
+    Parameters
+    ----------
+    kind : {"doublet", "step"}
+    text : str
+    units : mapping
+        Input name -> unit (the amplitude may carry a unit of it, e.g. ``elevator:2deg@1:1``).
+
+    Returns
+    -------
+    ScriptSignal
+    """
+    from ..quantities import parse_quantity
+    name, sep, rest = text.partition(":")
+    amplitude_text, at, timing = rest.partition("@")
+    form = f"--{kind} INPUT:AMPLITUDE@START" + (":DURATION" if kind == "doublet" else "")
+    if not (sep and at and name):
+        raise InputError(f"--{kind}: {text!r}: give {form}, e.g. elevator:2deg@1" + (":1" if kind == "doublet" else ""))
+    if name not in units:
+        raise InputError(f"--{kind}: {name!r} is not an input; inputs: {', '.join(units)}")
+    amplitude = parse_quantity(amplitude_text, units[name], f"--{kind} amplitude")
+    times = timing.split(":")
+    start = parse_quantity(times[0], "s", f"--{kind} start")
+    if start < 0:
+        raise InputError(f"--{kind} start: must be >= 0 s, not {start:g}")
+    if kind == "step":
+        if len(times) != 1:
+            raise InputError(f"--step: {text!r}: give {form}")
+        return ScriptSignal("step", name, amplitude, start)
+    duration = parse_quantity(times[1], "s", "--doublet duration") if len(times) == 2 else 1.0
+    if len(times) > 2 or not duration > 0:
+        raise InputError(f"--doublet: {text!r}: give {form} with a duration > 0")
+    return ScriptSignal("doublet", name, amplitude, start, duration)
+
+
+def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, output: Union[str, Path] = "",
+                *, signals: Sequence[ScriptSignal] = (), wind_speed_mps: float = 0.0,
+                wind_from_rad: float = 0.0, turbulence_w20_mps: Optional[float] = None,
+                end_s: float = 60.0, rate_hz: float = SCRIPT_RATE_HZ, csv_rate_hz: float = 50.0,
+                release_s: float = 4.0, root=None, description: str = "",
+                ic_folder: Union[str, Path, None] = None) -> ScriptFiles:
+    """Trim on the rotating WGS84 Earth and write a JSBSim script and its initial condition.
+
+    Parameters
+    ----------
+    aircraft : str or Plant
+        A uavtools aircraft (it needs its interface file: the input properties).
+    target : mapping, optional
+        Trim target (default straight and level at the initial speed).
+    output : str or pathlib.Path
+        The script file (``NAME.xml``); the initial condition goes beside it (``NAME_ic.xml``).
+    signals : sequence of ScriptSignal
+        Doublets and steps, timed from the release.
+    wind_speed_mps, wind_from_rad : float
+        Steady wind from the release on (the start is the trimmed air-relative motion plus it).
+    turbulence_w20_mps : float, optional
+        JSBSim's Milspec Dryden turbulence from the release on (wind at 20 ft, m/s).
+    end_s : float
+        Length of the flight after the release, s.
+    rate_hz : float
+        JSBSim steps per second (run the script with ``--simulation-rate`` of it).
+    csv_rate_hz : float
+        Rows per second of the CSV log.
+    release_s : float
+        Frozen-airframe propeller spin-up before the release, s.
+    root : str or pathlib.Path, optional
+        JSBSim root of the aircraft (default ``aircraft_xml/``).
+    description : str
+        A line for the script's description.
+    ic_folder : str or pathlib.Path, optional
+        Where the script will find its initial condition when it runs (default: beside the script
+        as written; :func:`write_project_scripts` names the project's ``scripts/``).
+
+    Returns
+    -------
+    ScriptFiles
+    """
+    from ..validate import real_number
+    from ..environment.winds import MAX_WIND_MPS, SteadyWind
+    if not str(output).endswith(".xml"):
+        raise InputError(f"-o: the script file must end in .xml, not {str(output)!r}")
+    end_s = real_number("--end", end_s, low=0.0, low_open=True, high=86400.0, unit="s")
+    rate_hz = real_number("--rate", rate_hz, low=1.0, high=10000.0, unit="Hz")
+    csv_rate_hz = real_number("--csv-rate", csv_rate_hz, low=0.0, low_open=True, high=rate_hz, unit="Hz")
+    real_number("--wind-speed", wind_speed_mps, low=0.0, high=MAX_WIND_MPS, unit="m/s")
+    plant = plant_for(aircraft, root, "wgs84")
+    if plant.session.link is None:
+        raise InputError(f"aircraft: {plant.aircraft} has no uavtools interface file (its input "
+                         "properties); scripts are written for uavtools aircraft")
+    for s in signals:
+        if s.input not in plant.inputs:
+            raise InputError(f"signal: {s.input!r} is not an input of {plant.aircraft}")
+        if s.start_s + s.duration_s > end_s:
+            raise InputError(f"signal: the {s.kind} on {s.input} ends at {s.start_s + s.duration_s:g} s, "
+                             f"after the flight (--end {end_s:g} s)")
+    result = trim(plant, dict(target or {}))
+    script = Path(output)
+    ic_path = script.with_name(script.stem + "_ic.xml")
+    state = dict(result.state)
+    wind_ned = SteadyWind(wind_speed_mps, wind_from_rad).ned_mps() if wind_speed_mps else np.zeros(3)
+    if wind_speed_mps:          # the ground velocity = the trimmed air velocity + the wind
+        R = np.array(body_to_ned(state["phi"], state["theta"], state["psi"]))
+        state["u"], state["v"], state["w"] = np.array([state["u"], state["v"], state["w"]]) + R.T @ wind_ned
+    from ..generate.initial_condition import initial_condition_xml
+    values = {k: float(state[k]) for k in ("u", "v", "w", "latitude", "longitude", "phi", "theta",
+                                            "psi", "p", "q", "r")}
+    values["altitude"] = float(state["h"])
+    comments = [f"uavtools trim of {result.aircraft} on the rotating WGS84 Earth: V_s {state['V_s']:.6g} m/s, "
+                f"gamma {state['gamma']:.6g} rad, h {state['h']:.6g} m, max residual "
+                f"{result.max_residual:.1e}" + (f"; plus a steady wind of {wind_speed_mps:g} m/s" if wind_speed_mps else "")]
+    aircraft_dir = Path(plant.session.root) / "aircraft" / plant.aircraft
+    ic_final = (Path(ic_folder) if ic_folder is not None else ic_path.parent) / ic_path.stem
+    initialize = os.path.relpath(ic_final.resolve(), aircraft_dir.resolve())
+    link = plant.session.link
+    case = ScriptCase(
+        plant.aircraft, script.stem,
+        (description or f"{plant.aircraft} from a trim") + f". Trim: V_s {state['V_s']:.6g} m/s, "
+        f"h {state['h']:.6g} m; released at t = {release_s:g} s after the propeller spin-up. Run from the "
+        f"project folder: mkdir -p out; jsbsim --root aircraft_xml --script ../scripts/{script.name} "
+        f"--outputpath \"$PWD/out\" --simulation-rate {rate_hz:g} --nohighlight",
+        initialize, {k: float(v) for k, v in result.inputs.items()},
+        {k: tuple(v) for k, v in link.input_properties.items()}, release_s + end_s, 1.0 / rate_hz,
+        csv_rate_hz, release_s, tuple(signals), tuple(wind_ned) if wind_speed_mps else None,
+        turbulence_w20_mps, logged_extra=_extra_columns(plant))
+    write_atomic(ic_path, initial_condition_xml(script.stem + "_ic", values, comments))
+    write_atomic(script, script_xml(case))
+    return ScriptFiles(script, ic_path, result, case)
+
+
+def _extra_columns(plant) -> tuple:
+    """The surfaces and the propeller speed of the log (the adapter's properties, from the plant)."""
+    return tuple(plant.log_columns())
+
+
+#: the committed scripts: file stem -> (aircraft, keyword arguments of make_script)
+PROJECT_SCRIPTS = {}
+for _aircraft, _speed in (("UltraStick25e", 17.0), ("FASER", 23.0)):
+    _level = {"V_s": _speed}
+    PROJECT_SCRIPTS.update({
+        f"{_aircraft}_cruise": (_aircraft, dict(target=_level, description=f"{_aircraft}: trimmed cruise, hands off")),
+        f"{_aircraft}_elevator_doublet": (_aircraft, dict(
+            target=_level, end_s=20.0, signals=(ScriptSignal("doublet", "elevator", 2 * _DEG, 1.0, 1.0),),
+            description=f"{_aircraft}: 2 deg elevator doublet (1 s) from the trim")),
+        f"{_aircraft}_aileron_doublet": (_aircraft, dict(
+            target=_level, end_s=20.0, signals=(ScriptSignal("doublet", "aileron", 2 * _DEG, 1.0, 1.0),),
+            description=f"{_aircraft}: 2 deg aileron doublet (1 s) from the trim")),
+        f"{_aircraft}_rudder_doublet": (_aircraft, dict(
+            target=_level, end_s=20.0, signals=(ScriptSignal("doublet", "rudder", 2 * _DEG, 1.0, 1.0),),
+            description=f"{_aircraft}: 2 deg rudder doublet (1 s) from the trim")),
+        f"{_aircraft}_wind": (_aircraft, dict(
+            target=_level, wind_speed_mps=3.0, wind_from_rad=30 * _DEG,
+            description=f"{_aircraft}: trimmed cruise in a steady 3 m/s wind from 030")),
+        f"{_aircraft}_turbulence": (_aircraft, dict(
+            target=_level, turbulence_w20_mps=2.0,
+            description=f"{_aircraft}: trimmed cruise in JSBSim's Milspec Dryden turbulence, W20 2 m/s (UMN's)")),
+    })
+
+
+def write_project_scripts(folder: Union[str, Path, None] = None, root=None) -> list[Path]:
+    """Write every script of :data:`PROJECT_SCRIPTS` (and its initial condition) into ``folder``
+    (default the project's ``scripts/``).
+
+    Parameters
+    ----------
+    folder : str or pathlib.Path, optional
+    root : str or pathlib.Path, optional
+        JSBSim root (default ``aircraft_xml/``).
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written.
+    """
+    project_scripts = default_root().parent / "scripts"
+    folder = Path(folder) if folder is not None else project_scripts
+    plants = {}
+    written = []
+    for stem, (aircraft, kwargs) in PROJECT_SCRIPTS.items():
+        if aircraft not in plants:
+            plants[aircraft] = plant_for(aircraft, root, "wgs84")
+        files = make_script(plants[aircraft], output=folder / f"{stem}.xml", root=root,
+                            ic_folder=project_scripts, **kwargs)
+        written += [files.script, files.initial_condition]
+    return written
