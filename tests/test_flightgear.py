@@ -83,3 +83,115 @@ def test_the_fgfs_command_matches_the_stream(capsys):
 def test_a_bad_flightgear_address_is_refused(capsys):
     assert cli.main(["simulate", "--flightgear", "localhost:99999"]) == 2
     assert "--flightgear" in capsys.readouterr().err
+
+
+# --- the FlightGear package ---------------------------------------------------------------------------
+
+from conftest import ROOT  # noqa: E402
+from uavtools.xmlio import parse_xml  # noqa: E402
+
+AIRCRAFT = ("UltraStick25e", "FASER", "Beaver")
+
+
+@pytest.mark.parametrize("aircraft", AIRCRAFT)
+def test_the_aircraft_folder_is_a_flightgear_package(aircraft):
+    folder = ROOT / "aircraft" / aircraft
+    sim = parse_xml(folder / f"{aircraft}-set.xml").getroot().find("sim")
+    assert sim.findtext("flight-model") == "jsb" and sim.findtext("aero") == aircraft
+    assert sim.findtext("description") and sim.findtext("status") and sim.find("authors") is not None
+    model_path = sim.find("model").findtext("path")
+    assert model_path == f"Aircraft/{aircraft}/Models/{aircraft}.xml"
+    model = parse_xml(folder / "Models" / f"{aircraft}.xml").getroot()
+    ac = (folder / "Models" / model.findtext("path")).read_text()
+    assert ac.startswith("AC3Db")
+    objects = set(line.split('"')[1] for line in ac.splitlines() if line.startswith("name "))
+    assert {"fuselage", "wing", "horizontal_tail", "vertical_tail", "elevator", "rudder"} <= objects
+    animated = {a.findtext("object-name"): a for a in model.findall("animation")}
+    assert set(animated) <= objects and {"elevator", "rudder", "l_aileron", "r_aileron"} <= set(animated)
+    for name, animation in animated.items():
+        if animation.findtext("type") == "rotate":
+            assert animation.findtext("property").startswith("/surface-positions/")
+            assert float(animation.findtext("factor")) != 0.0
+    if aircraft != "Beaver":
+        assert animated["propeller"].findtext("type") == "spin"
+        assert animated["propeller"].findtext("property") == "/engines/engine/rpm"
+    from PIL import Image
+    with Image.open(folder / "thumbnail.jpg") as image:
+        assert image.format == "JPEG" and image.size == (171, 128)
+
+
+def test_the_elevator_animation_turns_the_trailing_edge_down_for_a_positive_position():
+    """x aft, z up: a positive rotation about +y takes a point aft of the hinge downwards."""
+    model = parse_xml(ROOT / "aircraft/UltraStick25e/Models/UltraStick25e.xml").getroot()
+    elevator = next(a for a in model.findall("animation") if a.findtext("object-name") == "elevator")
+    assert [float(elevator.find("axis").findtext(k)) for k in "xyz"] == [0.0, 1.0, 0.0]
+    assert float(elevator.findtext("factor")) == pytest.approx(25.0, abs=1e-4)      # +-25 deg
+    rudder = next(a for a in model.findall("animation") if a.findtext("object-name") == "rudder")
+    assert float(rudder.findtext("factor")) < 0                                       # +TEL
+
+
+@pytest.mark.parametrize("aircraft", AIRCRAFT)
+def test_the_folder_loads_as_flightgear_loads_it(aircraft, tmp_path):
+    """FlightGear hands JSBSim the aircraft folder alone: its Engines/ and Systems/ must do."""
+    import shutil
+    import jsbsim
+    shutil.copytree(ROOT / "aircraft" / aircraft, tmp_path / "aircraft" / aircraft)
+    fdm = jsbsim.FGFDMExec(str(tmp_path))
+    fdm.set_debug_level(0)
+    fdm.set_engine_path(str(tmp_path / "no-engines"))
+    fdm.set_systems_path(str(tmp_path / "no-systems"))
+    assert fdm.load_model(aircraft)
+    assert fdm.get_propulsion().get_num_engines() == (0 if aircraft == "Beaver" else 1)
+
+
+@pytest.mark.parametrize("surface, command", [("elevator", "fcs/elevator-cmd-norm"),
+                                              ("rudder", "fcs/rudder-cmd-norm")])
+def test_jsbsim_actuators_follow_the_python_servo_model(surface, command):
+    """The pilot path (what FlightGear drives): JSBSim's actuator (lag 2 pi BW, rate limit, clip)
+    from the same servo parameters as the Python servo; their step responses have the same time
+    constant and rate limit within 2 % (JSBSim at 2 kHz, so that its Tustin lag is the continuous
+    one; the 63 % crossing interpolated between samples)."""
+    from uavtools.actuators import ServoBank
+    dt = 5e-4
+    plant = ut.open_plant("UltraStick25e", dt_s=dt)
+    fdm = plant.fdm
+    spec = ServoBank.from_description(plant.interface).servos[surface]
+    full = max(spec.position_max_rad, -spec.position_min_rad)
+
+    def jsbsim_step(norm, seconds):
+        fdm[command] = 0.0
+        fdm.run_ic()
+        for _ in range(20):
+            fdm.run()
+        start = fdm[f"fcs/{surface}-pos-rad"]
+        fdm[command] = norm
+        values = []
+        for _ in range(int(seconds / dt)):
+            fdm.run()
+            values.append(fdm[f"fcs/{surface}-pos-rad"] - start)
+        return np.array(values)
+
+    def python_step(amplitude, seconds):
+        from uavtools.actuators import servo_step
+        y, out = 0.0, []
+        for _ in range(int(seconds / dt)):
+            y = servo_step(y, amplitude, spec.omega_rad_s, spec.rate_limit_rad_s, -10.0, 10.0, dt)
+            out.append(y)
+        return np.array(out)
+
+    def tau(values, final):
+        k = int(np.argmax(np.abs(values) >= 0.632 * abs(final)))
+        a, b = abs(values[k - 1]), abs(values[k])
+        return (k - 1 + (0.632 * abs(final) - a) / (b - a) + 1) * dt
+
+    small = 0.02 / full                        # 0.02 rad: no rate limiting (0.02 w < rate)
+    j, p = jsbsim_step(small, 0.3), python_step(0.02 * np.sign(fdm[command] or 1.0), 0.3)
+    sign = np.sign(j[-1])
+    assert tau(j, j[-1]) == pytest.approx(tau(p * sign, 0.02 * sign), rel=0.02)
+    assert tau(p, 0.02) == pytest.approx(1 / spec.omega_rad_s, rel=0.02)
+    big = 0.4 / full                           # 0.4 rad: rate limited for most of the way
+    j, p = jsbsim_step(big, 0.3), python_step(0.4, 0.3)
+    slope_j = np.max(np.abs(np.diff(j))) / dt
+    slope_p = np.max(np.abs(np.diff(p))) / dt
+    assert slope_j == pytest.approx(spec.rate_limit_rad_s, rel=0.02)
+    assert slope_p == pytest.approx(spec.rate_limit_rad_s, rel=0.02)

@@ -21,7 +21,10 @@ __all__ = ["parse_xml", "SchemaSet", "schema_dir_from_env", "ROOT_SCHEMAS"]
 #: which reuses JSBSimCommon.xsd's table type.
 ROOT_SCHEMAS = {"fdm_config": "JSBSim.xsd", "planet": "JSBSim.xsd", "system": "JSBSimSystem.xsd",
                 "runscript": "JSBSimScript.xsd", "electric_engine": "uavtools",
-                "propeller": "uavtools", "initialize": "uavtools"}
+                "propeller": "uavtools", "initialize": "uavtools",
+                # FlightGear's property lists (-set.xml, the model file): no schema exists; they
+                # are checked for being well-formed only
+                "PropertyList": None}
 
 _UAVTOOLS_XSD = """<?xml version="1.0" encoding="UTF-8"?>
 <xs:schema xmlns:xs="http://www.w3.org/2001/XMLSchema">
@@ -124,6 +127,8 @@ class SchemaSet:
         tag = doc.getroot().tag
         if tag not in ROOT_SCHEMAS:
             return [f"{path}: root element <{tag}> has no schema; known: {', '.join(ROOT_SCHEMAS)}"]
+        if ROOT_SCHEMAS[tag] is None:
+            return []
         schema = self._schema(ROOT_SCHEMAS[tag])
         if schema.validate(doc):
             return []

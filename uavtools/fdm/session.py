@@ -138,6 +138,9 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
         known = sorted(p.name for p in (root_path / "aircraft").glob("*") if p.is_dir())
         raise LoadError(f"aircraft: {aircraft!r} is not in {root_path / 'aircraft'}; "
                         f"available: {', '.join(known) or '(none)'}")
+    # before the model: JSBSim discretises its FCS filters (the actuators' lags) with the step at
+    # load time, so a step set afterwards would make them run at the wrong speed
+    fdm.set_dt(dt_s)
     try:
         loaded = fdm.load_model(aircraft)
     except Exception as exc:      # JSBSim's own exceptions (an XML parse error, a bad element)

@@ -23,6 +23,7 @@ from .aerodynamics import aerodynamics_element
 from .flight_controls import external_inputs, flight_controls
 from .functions import number_text
 from .initial_condition import initial_condition_xml
+from .flightgear import flightgear_files
 from .interface import interface_json
 from .propulsion import propulsion_part
 from .xmltree import comment, location, serialize, sub
@@ -45,6 +46,7 @@ def aircraft_files(d: AircraftDescription) -> dict[str, bytes]:
     files.update({f"{base}/{rel}": serialize(el) for rel, el in part.files(d).items()
                   if not rel.startswith("Engines/")})
     files[f"{base}/{SCRIPT_START_IC}.xml"] = _initial_condition(d)
+    files.update({f"{base}/{rel}": content for rel, content in flightgear_files(d).items()})
     files[f"{base}/{INTERFACE_FILE}"] = interface_json(d, [rel[len(base) + 1:] for rel in files])
     return files
 

@@ -116,6 +116,15 @@ def flight_controls(d: AircraftDescription) -> etree._Element:
         sub(n, "input", P.surface_position_rad(name))
         sub(n, "gain", 1.0 / max(actuator.position_max_rad, -actuator.position_min_rad))
         sub(n, "output", P.surface_position_norm(name))
+    if "aileron" in d.actuators and not {"l_aileron", "r_aileron"} & set(d.actuators):
+        # one aileron deflection for both wings (the Beaver's deltaa: + rolls left wing down, the
+        # right aileron down): FlightGear animates the left and the right one
+        channel = sub(root, "channel", name="aileron-sides")
+        for side, gain in (("left", -1.0), ("right", 1.0)):
+            g = sub(channel, "pure_gain", name=f"{side}-aileron-position-norm")
+            sub(g, "input", P.surface_position_norm("aileron"))
+            sub(g, "gain", gain)
+            sub(g, "output", P.surface_position_norm(f"{side[0]}_aileron"))
     flaps = d.inputs.by_role("flap")
     flap_surfaces = [s for s in d.inputs[flaps].drives if s in d.actuators] if flaps else []
     if len(flap_surfaces) > 1:

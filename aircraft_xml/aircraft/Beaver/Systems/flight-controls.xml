@@ -128,4 +128,16 @@
       <output>fcs/flap-pos-norm</output>
     </pure_gain>
   </channel>
+  <channel name="aileron-sides">
+    <pure_gain name="left-aileron-position-norm">
+      <input>fcs/aileron-pos-norm</input>
+      <gain>-1</gain>
+      <output>fcs/left-aileron-pos-norm</output>
+    </pure_gain>
+    <pure_gain name="right-aileron-position-norm">
+      <input>fcs/aileron-pos-norm</input>
+      <gain>1</gain>
+      <output>fcs/right-aileron-pos-norm</output>
+    </pure_gain>
+  </channel>
 </system>
