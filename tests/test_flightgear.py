@@ -195,3 +195,29 @@ def test_jsbsim_actuators_follow_the_python_servo_model(surface, command):
     slope_p = np.max(np.abs(np.diff(p))) / dt
     assert slope_j == pytest.approx(spec.rate_limit_rad_s, rel=0.02)
     assert slope_p == pytest.approx(spec.rate_limit_rad_s, rel=0.02)
+
+
+# --- the real client -------------------------------------------------------------------------------------
+
+def _flightgear_here() -> bool:
+    import os
+    import shutil
+    path = os.environ.get("PATH", "") + os.pathsep + "/usr/games"
+    return all(shutil.which(p, path=path) for p in ("fgfs", "Xvfb", "dbus-run-session"))
+
+
+@pytest.mark.flightgear
+@pytest.mark.skipif(not _flightgear_here(), reason="FlightGear, Xvfb or dbus-run-session not installed "
+                    "(apt-get install flightgear xvfb dbus-x11): the real-client check cannot run here")
+@pytest.mark.parametrize("aircraft", ["UltraStick25e", "FASER"])
+def test_flightgear_flies_the_package_hands_off_for_60_s(aircraft, tmp_path):
+    import json
+    import subprocess
+    import sys
+    from conftest import PROJECT
+    run = subprocess.run([sys.executable, str(PROJECT / "scripts" / "flightgear_check.py"), aircraft,
+                          "--seconds", "60", "--out", str(tmp_path), "--json"],
+                         capture_output=True, text=True, timeout=1200)
+    report = json.loads(run.stdout)
+    assert report["status"] == "flew", report["status"]
+    assert report["ok"], [(r["t_s"], r["airspeed_kt"], r["altitude_ft"], r["roll_deg"]) for r in report["samples"]]
