@@ -4,7 +4,7 @@
   <!-- speeds and height in ft, converted exactly (JSBSim's own m->ft factor has 9 digits) -->
   <ubody unit="FT/SEC">61.32665111234685</ubody>
   <vbody unit="FT/SEC">8.061917346651649</vbody>
-  <wbody unit="FT/SEC">3.395108983653237</wbody>
+  <wbody unit="FT/SEC">3.395108983653238</wbody>
   <latitude unit="RAD" type="geodetic">0.7806130936710227</latitude>
   <longitude unit="RAD">-1.6244654309790518</longitude>
   <altitude unit="FT">328.08398949908826</altitude>

@@ -97,7 +97,11 @@ AIRCRAFT = ("UltraStick25e", "FASER", "Beaver")
 def test_the_aircraft_folder_is_a_flightgear_package(aircraft):
     folder = ROOT / "aircraft" / aircraft
     sim = parse_xml(folder / f"{aircraft}-set.xml").getroot().find("sim")
-    assert sim.findtext("flight-model") == "jsb" and sim.findtext("aero") == aircraft
+    # FlightGear 2020.3 flies the propeller aircraft (inertia below its 1e-3 slug ft^2 floor) from
+    # the compensated variant; the Beaver has no propeller model
+    aero = aircraft if aircraft == "Beaver" else f"{aircraft}-jsb2020"
+    assert sim.findtext("flight-model") == "jsb" and sim.findtext("aero") == aero
+    assert (folder / f"{aero}.xml").is_file()
     assert sim.findtext("description") and sim.findtext("status") and sim.find("authors") is not None
     model_path = sim.find("model").findtext("path")
     assert model_path == f"Aircraft/{aircraft}/Models/{aircraft}.xml"
@@ -221,3 +225,176 @@ def test_flightgear_flies_the_package_hands_off_for_60_s(aircraft, tmp_path):
     report = json.loads(run.stdout)
     assert report["status"] == "flew", report["status"]
     assert report["ok"], [(r["t_s"], r["airspeed_kt"], r["altitude_ft"], r["roll_deg"]) for r in report["samples"]]
+
+
+# --- FlightGear 2020.3's JSBSim: the NAME-jsb2020 variant -------------------------------------------------
+
+from uavtools.generate.jsbsim2020 import JSBSIM_2020_PROPELLER_IXX_FLOOR  # noqa: E402
+
+
+def _copy_aircraft(aircraft: str, root, *, as_name: str = None, aero: str = None, propeller_ixx=None,
+                   without_sense_property: bool = False):
+    """A JSBSim root holding a copy of the aircraft folder (``aircraft/<as_name>/``) whose
+    ``<as_name>.xml`` is the generated ``<aero>.xml``; optionally with the propeller inertia of
+    FlightGear 2020.3's floor, and with the version-flag property renamed so that the compensation is
+    active as it is in JSBSim 2020.3 (which has no ``propulsion/engine/propeller-sense``)."""
+    import re
+    import shutil
+    as_name = as_name or aircraft
+    folder = root / "aircraft" / as_name
+    shutil.copytree(ROOT / "aircraft" / aircraft, folder)
+    if as_name != aircraft:
+        (folder / f"{aircraft}.xml").rename(folder / f"{as_name}.xml")
+        (folder / f"{aircraft}-jsb2020.xml").rename(folder / f"{as_name}-jsb2020.xml")
+    if aero:
+        (folder / f"{as_name}.xml").write_bytes((ROOT / "aircraft" / aircraft / f"{aero}.xml").read_bytes())
+    if propeller_ixx is not None:
+        for engine in (folder / "Engines").glob("*.xml"):
+            text = engine.read_text()
+            if "<propeller" in text:
+                engine.write_text(re.sub(r"<ixx unit=\"SLUG\*FT2\">[^<]*</ixx>",
+                                         f"<ixx unit=\"SLUG*FT2\">{propeller_ixx!r}</ixx>", text))
+    if without_sense_property:
+        system = folder / "Systems" / "jsbsim2020-propeller.xml"
+        system.write_text(system.read_text().replace("propulsion/engine/propeller-sense",
+                                                     "uavtools/test/no-propeller-sense"))
+    return root
+
+
+@pytest.mark.parametrize("aircraft", ["UltraStick25e", "FASER"])
+def test_the_compensation_cancels_the_floored_propeller_inertia(aircraft, tmp_path):
+    """JSBSim 2020.3 emulated in the wheel: the propeller inertia at its 1e-3 slug ft^2 floor and
+    the compensation active. Its extra gyroscopic moment is dM = +dH r, dN = -dH q with
+    dH = (1e-3 - Ixx) omega (H = Ixx omega along +x for sense -1, multiplier -1); without the
+    compensation the angular accelerations differ from the generated aircraft's by exactly
+    J^-1 (0, dM, dN), with it they are the generated aircraft's."""
+    plant = ut.open_plant(aircraft)
+    result = ut.trim(plant)
+    x = {n: result.state[n] for n in plant.state_names}
+    x.update(p=0.1, q=0.2, r=0.3)
+    u = dict(result.inputs)
+    floor = JSBSIM_2020_PROPELLER_IXX_FLOOR
+    nominal = ut.derivatives(plant, x, u)["derivatives"]
+    floored = ut.derivatives(aircraft, x, u, root=_copy_aircraft(aircraft, tmp_path / "floored",
+                                                                 propeller_ixx=floor))["derivatives"]
+    fixed = ut.derivatives(aircraft, x, u, root=_copy_aircraft(
+        aircraft, tmp_path / "fixed", aero=f"{aircraft}-jsb2020", propeller_ixx=floor,
+        without_sense_property=True))["derivatives"]
+    # the hand calculation of the extra moment
+    engines = list((ROOT / "aircraft" / aircraft / "Engines").glob("*.xml"))
+    prop = next(parse_xml(e).getroot() for e in engines if parse_xml(e).getroot().tag == "propeller")
+    ixx = float(prop.findtext("ixx"))
+    dH = (floor - ixx) * x["engine_speed"]                                   # slug ft^2 / s
+    dM, dN = dH * x["r"], -dH * x["q"]                                        # ft lbf
+    from uavtools.describe import builtin_descriptions
+    from uavtools.fdm.units import KGM2_PER_SLUGFT2
+    m = next(d for d in builtin_descriptions() if d.name == aircraft).mass_properties
+    J = np.array([[m.Ixx.value, 0.0, -m.Ixz.value],            # Ixz = int(xz dm), the tensor's -J13
+                  [0.0, m.Iyy.value, 0.0],
+                  [-m.Ixz.value, 0.0, m.Izz.value]]) / KGM2_PER_SLUGFT2
+    expected = np.linalg.solve(J, [0.0, dM, dN])
+    rates = ("pdot", "qdot", "rdot")
+    got = np.array([floored[k] - nominal[k] for k in rates])
+    assert got == pytest.approx(expected, rel=1e-6, abs=1e-9)
+    assert abs(got[1]) > 0.1                                                  # not a small effect
+    for k in nominal:
+        if k != "engine_speeddot":                                            # the rotor's own inertia
+            assert fixed[k] == pytest.approx(nominal[k], rel=1e-9, abs=1e-9), k
+
+
+def _flight_scripts(aircraft: str, root, release_s: float):
+    """A script that trims, releases at ``release_s``, banks the aircraft with a 0.5 s aileron pulse
+    and flies hands off for 60 s, for the
+    aircraft and (a copy naming ``<aircraft>-jsb2020`` as the aircraft) for its variant."""
+    from lxml import etree
+    from uavtools.generate.script import ScriptSignal
+    from uavtools.simulation.jsbsim_script import make_script
+    (root / "aircraft" / f"{aircraft}-jsb2020").mkdir(parents=True)
+    for f in (root / "aircraft" / aircraft).iterdir():          # JSBSim finds NAME in aircraft/NAME/
+        target = root / "aircraft" / f"{aircraft}-jsb2020" / f.name
+        target.symlink_to(f, target_is_directory=f.is_dir())
+    files = make_script(aircraft, None, root / "scripts" / "plain.xml", root=root, release_s=release_s,
+                        end_s=60.0, signals=[ScriptSignal("step", "aileron", math.radians(3), 1.0),
+                                             ScriptSignal("step", "aileron", 0.0, 1.5)])
+    tree = etree.parse(str(files.script))
+    tree.getroot().find("use").set("aircraft", f"{aircraft}-jsb2020")
+    tree.getroot().find("output").set("name", "variant.csv")
+    extra = etree.SubElement(tree.getroot().find("output"), "property", caption="active")
+    extra.text = "fcs/jsbsim2020/active"
+    variant = root / "scripts" / "variant.xml"
+    tree.write(str(variant))
+    return files.script, variant
+
+
+def _wheel_jsbsim(script, root, out):
+    """The log of the wheel's ``jsbsim`` program (JSBSim 1.3.3) flying ``script``."""
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+    program = shutil.which("jsbsim", path=str(Path(sys.executable).parent)) or shutil.which("jsbsim")
+    run = subprocess.run([program, "--root", str(root), "--script", str(script), "--outputpath", str(out),
+                          "--simulation-rate", "100", "--nohighlight"], capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
+    return np.genfromtxt(out / f"{script.stem}.csv", delimiter=",", names=True)
+
+
+@pytest.mark.parametrize("aircraft", ["UltraStick25e", "FASER"])
+def test_the_variant_flies_bit_for_bit_as_the_aircraft_in_newer_jsbsim(aircraft, tmp_path):
+    """In the wheel's JSBSim the sense property exists, the compensation is 0, and the variant's
+    log equals the aircraft's bit for bit."""
+    root = tmp_path / "root"
+    _copy_aircraft(aircraft, root)
+    plain, variant = _flight_scripts(aircraft, root, release_s=4.0)
+    a, b = _wheel_jsbsim(plain, root, tmp_path), _wheel_jsbsim(variant, root, tmp_path)
+    assert len(a) > 50 * 60 and np.all(b["active"] == 0.0)                   # 60 s logged at 50 Hz
+    assert np.ptp(a["phi_rad"]) > math.radians(5)                            # the pulse banked it
+    for name in a.dtype.names:
+        assert np.array_equal(a[name], b[name]), name
+
+
+def _jsbsim_2020() -> str:
+    """FlightGear 2020.3's JSBSim program (Debian's flightgear package installs it as JSBSim)."""
+    import os
+    import shutil
+    import subprocess
+    path = shutil.which("JSBSim", path=os.environ.get("PATH", "") + os.pathsep + "/usr/games")
+    if path is None:
+        return ""
+    version = subprocess.run([path, "--version"], capture_output=True, text=True, timeout=30).stdout
+    return path if "FlightGear 2020.3" in version else ""
+
+
+@pytest.mark.flightgear
+@pytest.mark.skipif(not _jsbsim_2020(), reason="FlightGear 2020.3's JSBSim program is not installed "
+                    "(apt-get install flightgear): the 2020.3 flight check cannot run here")
+@pytest.mark.parametrize("aircraft", ["UltraStick25e", "FASER"])
+def test_jsbsim_2020_flies_the_variant_as_newer_jsbsim_flies_the_aircraft(aircraft, tmp_path):
+    """FlightGear's own JSBSim (2020.3) against the wheel's (1.3.3), the reference: after a 12 deg
+    bank from an aileron pulse, hands off for 30 s, the variant's bank follows the wheel's within 10 %
+    of its peak, while the plain aircraft departs at least five times as far (the Ultra Stick's
+    spiral, made unstable by the floored propeller inertia, dives it into the ground). Released after
+    20 s of spin-up (2020.3's rotor, at the floored inertia, spins up about ten times slower)."""
+    import subprocess
+    release_s, window_s = 20.0, 30.0
+    root = tmp_path / "root"
+    _copy_aircraft(aircraft, root)
+    plain, variant = _flight_scripts(aircraft, root, release_s=release_s)
+    (tmp_path / "wheel").mkdir()
+    reference = _wheel_jsbsim(plain, root, tmp_path / "wheel")
+    departure = {}
+    for script in (plain, variant):
+        run = subprocess.run([_jsbsim_2020(), f"--root={root}", f"--script={script}", "--nohighlight"],
+                             capture_output=True, text=True, timeout=300, cwd=tmp_path)
+        if script is variant:                             # the plain Ultra Stick crashes: JSBSim stops
+            assert run.returncode == 0, run.stdout[-2000:]
+        log = np.genfromtxt(root / f"{script.stem}.csv", delimiter=",", names=True)
+        if script is variant:
+            assert np.all(log["active"] == 1.0)                               # 2020.3: compensating
+        window = (log["Time"] >= release_s + 1.0) & (log["Time"] <= release_s + 1.0 + window_s)
+        wheel_phi = np.interp(log["Time"][window], reference["Time"], reference["phi_rad"])
+        departure[script.stem] = np.max(np.abs(log["phi_rad"][window] - wheel_phi))
+        peak = np.max(np.abs(wheel_phi))
+    assert peak > math.radians(10)                                            # it was banked
+    assert departure["variant"] < 0.1 * peak, np.degrees([departure["variant"], peak])
+    assert departure["plain"] > 5 * departure["variant"], np.degrees([departure["plain"], departure["variant"]])

@@ -14,6 +14,8 @@ The aircraft folder is self-contained (JSBSim and FlightGear find Engines/ and S
 
 from __future__ import annotations
 
+import copy
+
 from lxml import etree
 
 from ..describe.model import AircraftDescription
@@ -25,6 +27,7 @@ from .functions import number_text
 from .initial_condition import initial_condition_xml
 from .flightgear import flightgear_files
 from .interface import interface_json
+from .jsbsim2020 import SYSTEM_NAME, needs_variant, variant_aircraft, variant_name, variant_system
 from .propulsion import propulsion_part
 from .xmltree import comment, location, serialize, sub
 
@@ -38,7 +41,11 @@ def aircraft_files(d: AircraftDescription) -> dict[str, bytes]:
     """All files of aircraft ``d``, keyed by path relative to the JSBSim root."""
     base = f"aircraft/{d.name}"
     part = propulsion_part(d)
-    files = {f"{base}/{d.name}.xml": serialize(_aircraft(d))}
+    aircraft = _aircraft(d)
+    files = {f"{base}/{d.name}.xml": serialize(copy.deepcopy(aircraft))}
+    if needs_variant(d):            # FlightGear 2020.3's JSBSim (see uavtools.generate.jsbsim2020)
+        files[f"{base}/{variant_name(d)}.xml"] = serialize(variant_aircraft(d, aircraft))
+        files[f"{base}/Systems/{SYSTEM_NAME}.xml"] = serialize(variant_system(d))
     files.update({f"{base}/{rel}": serialize(el) for rel, el in part.files(d).items()
                   if rel.startswith("Engines/")})
     files[f"{base}/Systems/external-inputs.xml"] = serialize(external_inputs(d))

@@ -46,6 +46,19 @@ def _weight_matrix(axis: TableAxis, points) -> np.ndarray:
     return np.array([axis.weights(x) for x in points])
 
 
+def _weighted_sum(weights: np.ndarray, values: np.ndarray, axis: int) -> np.ndarray:
+    """``sum_i weights[j, i] * values[..., i, ...]`` along ``axis``, as separately rounded products
+    added in breakpoint order: the same digits with every numpy and BLAS (``tensordot`` goes
+    through BLAS, whose kernels fuse multiply-adds differently from one build to the next, and the
+    generated XML must be byte-identical wherever it is built)."""
+    moved = np.moveaxis(values, axis, 0)
+    total = np.zeros((weights.shape[0],) + moved.shape[1:])
+    for i in range(weights.shape[1]):
+        w = weights[:, i].reshape((-1,) + (1,) * (moved.ndim - 1))
+        total = total + w * moved[i][np.newaxis]
+    return np.moveaxis(total, 0, axis)
+
+
 class TableLookups:
     """Builds the elements of the table look-ups of one aerodynamics section.
 
@@ -140,7 +153,7 @@ class TableLookups:
         points = [extended_breakpoints(a) for a in axes]
         extended = values
         for n, (axis, x) in enumerate(zip(axes, points)):
-            extended = np.moveaxis(np.tensordot(_weight_matrix(axis, x), extended, axes=(1, n)), 0, n)
+            extended = _weighted_sum(_weight_matrix(axis, x), extended, n)
         table = etree.Element("table")
         if len(axes) == 1:
             sub(table, "independentVar", self._argument(arguments[0]))

@@ -12,7 +12,8 @@
     </authors>
     <status>development</status>
     <flight-model>jsb</flight-model>
-    <aero>FASER</aero>
+    <!-- the FlightGear 2020.3 variant of the flight model (uavtools.generate.jsbsim2020): it cancels the extra gyroscopic moment of that JSBSim's propeller-inertia floor -->
+    <aero>FASER-jsb2020</aero>
     <minimum-fg-version>2020.3</minimum-fg-version>
     <model>
       <path>Aircraft/FASER/Models/FASER.xml</path>

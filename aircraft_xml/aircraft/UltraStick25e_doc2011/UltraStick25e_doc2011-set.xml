@@ -12,7 +12,8 @@
     </authors>
     <status>development</status>
     <flight-model>jsb</flight-model>
-    <aero>UltraStick25e_doc2011</aero>
+    <!-- the FlightGear 2020.3 variant of the flight model (uavtools.generate.jsbsim2020): it cancels the extra gyroscopic moment of that JSBSim's propeller-inertia floor -->
+    <aero>UltraStick25e_doc2011-jsb2020</aero>
     <minimum-fg-version>2020.3</minimum-fg-version>
     <model>
       <path>Aircraft/UltraStick25e_doc2011/Models/UltraStick25e_doc2011.xml</path>
