@@ -114,6 +114,7 @@ def main(argv=None) -> int:
             if start_sim is None:
                 start_sim = row["time_s"]
             row["t_s"] = row["time_s"] - start_sim
+            row["wall_s"] = round(time.time() - started, 1)
             samples.append(row)
             if row["t_s"] >= args.seconds:
                 status = "flew"
