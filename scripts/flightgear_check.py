@@ -35,6 +35,42 @@ PROPERTIES = {"time_s": "/sim/time/elapsed-sec", "airspeed_kt": "/velocities/air
               "fdm_initialized": "/sim/fdm-initialized"}
 
 
+def start_xvfb(display=None, timeout_s: float = 60.0):
+    """Start Xvfb (800x600) and wait until it accepts clients; (process, display). Without a
+    ``display`` Xvfb picks a free one (``-displayfd``), so that a second check started while the
+    first one's server is still going away does not find the display taken."""
+    command = ["Xvfb", "-screen", "0", "800x600x24", "-nolisten", "tcp"]
+    read_end, write_end = os.pipe()
+    try:
+        if display is None:
+            command += ["-displayfd", str(write_end)]
+        else:
+            command.insert(1, display)
+        xvfb = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                start_new_session=True, pass_fds=(write_end,))
+        os.close(write_end)
+        write_end = None
+        if display is None:
+            ready, text = time.time() + timeout_s, b""
+            os.set_blocking(read_end, False)
+            while not text.endswith(b"\n") and time.time() < ready and xvfb.poll() is None:
+                try:
+                    text += os.read(read_end, 64)
+                except BlockingIOError:
+                    time.sleep(0.1)
+            if not text.strip().isdigit():
+                xvfb.kill()
+                raise RuntimeError(f"Xvfb did not start (exit {xvfb.poll()})")
+            display = ":" + text.decode().strip()
+        else:
+            time.sleep(2.0)
+        return xvfb, display
+    finally:
+        os.close(read_end)
+        if write_end is not None:
+            os.close(write_end)
+
+
 def read_properties(port: int, paths, deadline_s: float = 20.0) -> dict:
     """One telnet connection: ``data`` mode, one ``get`` per path (one line each), ``quit``."""
     values = {}
@@ -63,8 +99,11 @@ def main(argv=None) -> int:
     parser.add_argument("--seconds", type=float, default=60.0, help="hands-off flight, simulated s")
     parser.add_argument("--out", type=Path, default=None, help="folder for the log, the screenshot, fgfs output")
     parser.add_argument("--port", type=int, default=5501, help="telnet port on the loopback")
-    parser.add_argument("--display", default=":97")
-    parser.add_argument("--load-timeout", type=float, default=600.0, help="s to wait for FlightGear to fly")
+    parser.add_argument("--display", default=None,
+                        help="X display to start Xvfb on (default: a free one, chosen by Xvfb)")
+    parser.add_argument("--load-timeout", type=float, default=1500.0,
+                        help="wall-clock s for loading and the flight (FlightGear under Xvfb with a "
+                             "software renderer flies at about a fifth of real time)")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     path = os.environ.get("PATH", "") + os.pathsep + "/usr/games"      # Debian installs fgfs there
@@ -83,9 +122,8 @@ def main(argv=None) -> int:
     out = args.out or Path(tempfile.mkdtemp(prefix="uavtools-fg-"))
     out.mkdir(parents=True, exist_ok=True)
     fg_home = Path(tempfile.mkdtemp(prefix="uavtools-fghome-"))
-    env = dict(os.environ, DISPLAY=args.display, FG_HOME=str(fg_home), GALLIUM_DRIVER="softpipe")
-    xvfb = subprocess.Popen(["Xvfb", args.display, "-screen", "0", "800x600x24", "-nolisten", "tcp"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    xvfb, display = start_xvfb(args.display)
+    env = dict(os.environ, DISPLAY=display, FG_HOME=str(fg_home), GALLIUM_DRIVER="softpipe")
     command = ["dbus-run-session", "--", shutil.which("fgfs", path=path), f"--fg-aircraft={PROJECT / 'aircraft_xml' / 'aircraft'}",
                f"--aircraft={args.aircraft}", "--in-air", f"--altitude={altitude_ft:.0f}",
                f"--vc={speed_kt:.1f}", f"--heading={heading_deg:.1f}", "--disable-sound",
@@ -122,7 +160,7 @@ def main(argv=None) -> int:
         else:
             status = "timed out"
         if shutil.which("import"):
-            subprocess.run(["import", "-window", "root", "-display", args.display, str(out / "screenshot.png")],
+            subprocess.run(["import", "-window", "root", "-display", display, str(out / "screenshot.png")],
                            timeout=60, capture_output=True)
     finally:
         for process in (fgfs, xvfb):

@@ -221,7 +221,7 @@ def test_flightgear_flies_the_package_hands_off_for_60_s(aircraft, tmp_path):
     from conftest import PROJECT
     run = subprocess.run([sys.executable, str(PROJECT / "scripts" / "flightgear_check.py"), aircraft,
                           "--seconds", "60", "--out", str(tmp_path), "--json"],
-                         capture_output=True, text=True, timeout=1200)
+                         capture_output=True, text=True, timeout=2400)
     report = json.loads(run.stdout)
     assert report["status"] == "flew", report["status"]
     assert report["ok"], [(r["t_s"], r["airspeed_kt"], r["altitude_ft"], r["roll_deg"]) for r in report["samples"]]
