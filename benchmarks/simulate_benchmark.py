@@ -32,6 +32,8 @@ def main(argv=None) -> int:
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--jsbsim-rate", type=float, default=None,
                         help="JSBSim steps per second (default: the project default)")
+    parser.add_argument("--breakdown", action="store_true",
+                        help="the per-frame cost of each stage of the everything-on run instead")
     args = parser.parse_args(argv)
     from uavtools.simulation.runner import DEFAULT_JSBSIM_RATE_HZ
     rate = args.jsbsim_rate or DEFAULT_JSBSIM_RATE_HZ
@@ -59,6 +61,15 @@ def main(argv=None) -> int:
         assert log.status == "completed", log.message
         return elapsed
 
+    if args.breakdown:
+        breakdown = per_frame_breakdown(lambda: run(True), int(round(DURATION_S * 50.0)))
+        if args.json:
+            print(json.dumps({"per_frame_us": breakdown}))
+        else:
+            print("everything on, per frame (us; stage timers cost about 0.1 us each, subtracted):")
+            for k, v in breakdown.items():
+                print(f"  {k:<28} {v:7.2f}")
+        return 0
     times = {"bare_jsbsim": [], "everything_off": [], "everything_on": []}
     for _ in range(args.repeat):
         times["bare_jsbsim"].append(bare())
@@ -77,6 +88,59 @@ def main(argv=None) -> int:
         print(f"  {k:<15} {median[k] * 1e3:8.1f} ms   real-time factor {rtf[k]:7.0f}   "
               f"x{report['slowdown_vs_bare'][k]:.2f} of bare JSBSim")
     return 0
+
+
+def per_frame_breakdown(run, frames: int) -> dict:
+    """Wall time per frame of each stage of the per-frame loop, from timers around the stage
+    methods (JSBSim's steps timed inside the actuator stage), the timers' own cost subtracted."""
+    from uavtools.fdm import frame as frame_module
+    from uavtools.simulation import stages
+    totals, calls = {}, {}
+
+    def timed(name, function):
+        def wrapper(*a, **k):
+            started = time.perf_counter()
+            try:
+                return function(*a, **k)
+            finally:
+                totals[name] = totals.get(name, 0.0) + time.perf_counter() - started
+                calls[name] = calls.get(name, 0) + 1
+        return wrapper
+
+    overhead_calls = 200000
+    noop = timed("noop", lambda: None)
+    started = time.perf_counter()
+    for _ in range(overhead_calls):
+        noop()
+    timer_s = (time.perf_counter() - started) / overhead_calls    # a timed call of nothing
+    patched = [(stages.AirStage, "step"), (stages.CommandStage, "frame"), (stages.ActuatorStage, "frame"),
+               (frame_module.FrameReader, "read")]
+    originals = [(cls, name, getattr(cls, name)) for cls, name in patched]
+    init = frame_module.InputWriter.__init__
+
+    def writer_init(self, *a, **k):
+        init(self, *a, **k)
+        self.step = timed("jsbsim steps", self.step)
+    run()                                                        # warm-up
+    try:
+        for cls, name, function in originals:
+            setattr(cls, name, timed(f"{cls.__name__}.{name}", function))
+        frame_module.InputWriter.__init__ = writer_init
+        totals.clear()
+        calls.clear()
+        wall = run()
+    finally:
+        for cls, name, function in originals:
+            setattr(cls, name, function)
+        frame_module.InputWriter.__init__ = init
+    per_frame = {name: (totals[name] - calls[name] * timer_s) / frames * 1e6 for name in totals}
+    steps = per_frame.get("jsbsim steps", 0.0)
+    per_frame["ActuatorStage.frame"] -= steps + calls.get("jsbsim steps", 0) / frames * timer_s * 1e6
+    rest = wall / frames * 1e6 - sum(per_frame.values()) - sum(calls.values()) / frames * timer_s * 1e6
+    per_frame["loop, log, checks, set-up"] = rest
+    per_frame["total"] = wall / frames * 1e6
+    return {("servos (ActuatorStage.frame without the steps)" if k == "ActuatorStage.frame" else k): v
+            for k, v in per_frame.items()}
 
 
 if __name__ == "__main__":

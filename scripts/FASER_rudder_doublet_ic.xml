@@ -1,17 +1,17 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <initialize name="FASER_rudder_doublet_ic">
-  <!-- uavtools trim of FASER on the rotating WGS84 Earth: V_s 23 m/s, gamma 3.53109e-16 rad, h 100 m, max residual 4.3e-11 -->
+  <!-- uavtools trim of FASER on the rotating WGS84 Earth: V_s 23 m/s, gamma 2.35406e-17 rad, h 100 m, max residual 4.5e-12 -->
   <!-- speeds and height in ft, converted exactly (JSBSim's own m->ft factor has 9 digits) -->
-  <ubody unit="FT/SEC">75.20771205024487</ubody>
+  <ubody unit="FT/SEC">75.20771205024495</ubody>
   <vbody unit="FT/SEC">0</vbody>
-  <wbody unit="FT/SEC">6.157000780160406</wbody>
+  <wbody unit="FT/SEC">6.157000780159382</wbody>
   <latitude unit="RAD" type="geodetic">0.7806130936710227</latitude>
   <longitude unit="RAD">-1.6244654309790518</longitude>
   <altitude unit="FT">328.08398949908826</altitude>
-  <phi unit="RAD">-0.00024216475599799132</phi>
-  <theta unit="RAD">0.08168445031040328</theta>
+  <phi unit="RAD">-0.00024216475600837494</phi>
+  <theta unit="RAD">0.0816844503103894</theta>
   <psi unit="RAD">2.705260340591211</psi>
-  <p unit="RAD/SEC">-1.5188916086427732e-21</p>
-  <q unit="RAD/SEC">-9.720802055654095e-22</q>
-  <r unit="RAD/SEC">-2.5382684800427618e-21</r>
+  <p unit="RAD/SEC">2.7905805503912555e-21</p>
+  <q unit="RAD/SEC">-4.888757673654457e-22</q>
+  <r unit="RAD/SEC">-2.7705567796112167e-21</r>
 </initialize>

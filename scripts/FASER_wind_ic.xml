@@ -1,17 +1,17 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <initialize name="FASER_wind_ic">
-  <!-- uavtools trim of FASER on the rotating WGS84 Earth: V_s 23 m/s, gamma -1.29473e-16 rad, h 100 m, max residual 4.9e-11; plus a steady wind of 3 m/s -->
+  <!-- uavtools trim of FASER on the rotating WGS84 Earth: V_s 23 m/s, gamma 3.29568e-16 rad, h 100 m, max residual 1.1e-11; plus a steady wind of 3 m/s -->
   <!-- speeds and height in ft, converted exactly (JSBSim's own m->ft factor has 9 digits) -->
-  <ubody unit="FT/SEC">80.8343257205469</ubody>
-  <vbody unit="FT/SEC">8.062408335760107</vbody>
-  <wbody unit="FT/SEC">6.619585024405423</wbody>
+  <ubody unit="FT/SEC">80.83432572054703</ubody>
+  <vbody unit="FT/SEC">8.062408335760106</vbody>
+  <wbody unit="FT/SEC">6.619585024404013</wbody>
   <latitude unit="RAD" type="geodetic">0.7806130936710227</latitude>
   <longitude unit="RAD">-1.6244654309790518</longitude>
   <altitude unit="FT">328.08398949908826</altitude>
-  <phi unit="RAD">-0.00024216475599782327</phi>
-  <theta unit="RAD">0.08168445031041068</theta>
+  <phi unit="RAD">-0.00024216475600199813</phi>
+  <theta unit="RAD">0.08168445031039304</theta>
   <psi unit="RAD">2.705260340591211</psi>
-  <p unit="RAD/SEC">2.8091288876365474e-21</p>
-  <q unit="RAD/SEC">1.5658429764298024e-21</q>
-  <r unit="RAD/SEC">7.921072716272048e-22</r>
+  <p unit="RAD/SEC">1.5348041982986636e-21</p>
+  <q unit="RAD/SEC">1.857456169358454e-22</q>
+  <r unit="RAD/SEC">-3.15675096868657e-21</r>
 </initialize>

@@ -42,8 +42,12 @@ def test_a_controller_command_acts_like_the_same_open_loop_signal(level):
     """A controller that adds 2 deg of elevator from t = 0.5 s gives the run of the open-loop step
     of 2 deg at 0.5 s, bit for bit: its command acts in the JSBSim steps of its own frame."""
     step = Recorder(lambda t: {"elevator": 2 * DEG} if t >= 0.5 else {})
-    closed = simulate(trim=level, controller=step, duration=2.0, seed=4)
-    opened = simulate(trim=level, inputs=Step("elevator", 0.5, 2 * DEG), duration=2.0, seed=4)
+    # each run on a plant of its own with the same history (JSBSim's IC keeps a wind of round-off
+    # size, about 1e-12 ft/s, from the values written before, so a second run on one plant can
+    # start a few units in the last place away)
+    closed = simulate(trim=level, plant=level.plant_spec.open(), controller=step, duration=2.0, seed=4)
+    opened = simulate(trim=level, plant=level.plant_spec.open(), inputs=Step("elevator", 0.5, 2 * DEG),
+                      duration=2.0, seed=4)
     for name in ("q", "theta", "alpha", "V_s", "elevator_pos", "cmd_elevator"):
         assert np.array_equal(closed[name], opened[name]), name
     assert closed.metadata["controller"] == "Recorder"

@@ -326,21 +326,31 @@ def test_c172x_eigenvalues_match_fglinearization():
     result = ut.trim("c172x", {"V_s": 45.0, "h": 1000.0}, root="jsbsim")
     ours = [complex(m.real, m.imag) for m in linearize(result).modes()
             if m.model == "full" and m.wn > 1e-4]
-    # FGLinearization runs on a fresh plant: its altitude column comes from 1e-4 ft steps with the
-    # piston engine re-converged by GetSteadyState each time, and depends on what ran on the plant
-    # before (measured on the same trim: -5.433e-4 fresh, -5.655e-4 after another linearization,
-    # no altitude root at all after another trim); the other modes do not move
+    # FGLinearization's altitude column comes from 1e-4 ft steps with the piston engine
+    # re-converged by GetSteadyState (0.5 s steps, 1e-4 lbf) each time, and depends on the engine
+    # state it starts from: measured at this trim, -5.19e-4 on a fresh plant (and the spiral,
+    # coupled to it, -0.01314), no altitude root at all on the next call, -5.433e-4 on the third
+    # (spiral -0.01243). So: three calls on one plant, and in one of them every mode agrees
     plant = ut.open_plant("c172x", "jsbsim")
     plant.apply(result.x, result.u)
     dt = plant.fdm.get_delta_t()
+    calls = []
     try:
-        theirs = np.linalg.eigvals(np.array(jsbsim.FGLinearization(plant.fdm).system_matrix))
+        for _ in range(3):
+            calls.append(np.linalg.eigvals(np.array(jsbsim.FGLinearization(plant.fdm).system_matrix)))
+            plant.fdm.set_dt(dt)
     finally:
         plant.fdm.set_dt(dt)
     assert len(ours) == 6        # altitude, spiral, phugoid, Dutch roll, roll, short period
-    for lam in ours:
-        nearest = theirs[np.argmin(np.abs(theirs - lam))]
-        assert abs(nearest - lam) <= 0.01 * abs(lam), (lam, nearest)
+
+    def worst(theirs):
+        return max(np.min(np.abs(theirs - lam)) / abs(lam) for lam in ours)
+    assert min(worst(theirs) for theirs in calls) <= 0.01, [worst(t) for t in calls]
+    # the fast modes (short period, roll, Dutch roll) agree in every call
+    for theirs in calls:
+        for lam in ours:
+            if abs(lam) > 1.0:
+                assert np.min(np.abs(theirs - lam)) <= 0.01 * abs(lam), lam
 
 
 def test_modes_are_named_from_their_eigenvectors(level):

@@ -10,6 +10,8 @@ import sys
 
 import numpy as np
 import pytest
+
+import uavtools as ut
 from scipy.io import loadmat
 
 from uavtools.fdm.session import DEFAULT_DT_S, open_fdm
@@ -310,3 +312,70 @@ def test_cli_bad_input_exits_non_zero_with_one_line(case):
     lines = [line for line in run.stderr.splitlines() if line.strip()]
     assert len(lines) == 1 and lines[0].startswith("uavtools")
     assert "Traceback" not in run.stderr
+
+
+# --- the Newton-Broyden solver and continuation ------------------------------------------------------
+
+def test_the_plain_float_solve_equals_lapack():
+    """The solver's own Gaussian elimination (plain floats, the same bits on any processor)
+    against LAPACK on random well-conditioned systems of the trim's size."""
+    from uavtools.trimming.solver import _solve
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        A = rng.normal(size=(11, 11)) + 5 * np.eye(11)
+        b = rng.normal(size=11)
+        assert _solve(A, b) == pytest.approx(np.linalg.solve(A, b), rel=1e-12, abs=1e-13)
+    assert _solve(np.zeros((3, 3)), np.ones(3)) is None
+    B = rng.normal(size=(11, 4))
+    assert _solve(A, B) == pytest.approx(np.linalg.solve(A, B), rel=1e-12, abs=1e-13)
+
+
+def test_the_inverse_broyden_update_meets_the_secant_condition():
+    """H+ y = s (the inverse maps the residual change along the step back to the step), and H+ is
+    the inverse of Broyden's update J + (y - J s) s^T / (s^T s) of J = H^-1."""
+    from uavtools.trimming.solver import _inverse, _inverse_broyden
+    rng = np.random.default_rng(4)
+    J = rng.normal(size=(5, 5)) + 3 * np.eye(5)
+    s, y = rng.normal(size=5), rng.normal(size=5)
+    H = _inverse(J)
+    assert H @ J == pytest.approx(np.eye(5), abs=1e-12)
+    updated = _inverse_broyden(H, s, y)
+    assert updated @ y == pytest.approx(s, rel=1e-10, abs=1e-12)
+    broyden = J + np.outer(y - J @ s, s) / (s @ s)
+    assert updated == pytest.approx(np.linalg.inv(broyden), rel=1e-9, abs=1e-11)
+
+
+def test_a_trim_from_its_neighbour_takes_fewer_evaluations_and_lands_on_the_cold_trim(plant):
+    """Continuation: the trim at 17.2 m/s started from the 17.1 m/s one (its Jacobian borrowed)
+    equals the cold trim at 17.2 m/s within the trim tolerance's reach, with fewer evaluations."""
+    neighbour = ut.trim(plant, {"V_s": 17.1})
+    assert neighbour.solver_jacobian is not None
+    warm = ut.trim(plant, {"V_s": 17.2}, initial=neighbour)
+    cold = ut.trim(plant, {"V_s": 17.2})
+    assert warm.converged and cold.converged and warm.max_residual <= 1e-9
+    assert warm.evaluations < cold.evaluations / 2, (warm.evaluations, cold.evaluations)
+    for name in ("alpha", "theta", "engine_speed"):
+        assert warm.state[name] == pytest.approx(cold.state[name], rel=1e-8, abs=1e-10), name
+    for name, value in cold.inputs.items():
+        assert warm.inputs[name] == pytest.approx(value, rel=1e-8, abs=1e-10), name
+
+
+def test_a_neighbour_of_another_target_shape_lends_no_jacobian(plant):
+    """A level trim's Jacobian has other unknowns and equations than a trim at a held throttle with
+    gamma free: that one starts from differences, and lands where a cold start does."""
+    level = ut.trim(plant, {"V_s": 17.0})
+    held = {"V_s": 17.0, "throttle": 0.6, "gamma": None}
+    climb_ = ut.trim(plant, held, initial=level)
+    assert climb_.solver_jacobian[:2] != level.solver_jacobian[:2]
+    cold = ut.trim(plant, held)
+    assert climb_.state["gamma"] == pytest.approx(cold.state["gamma"], abs=1e-9)
+
+
+def test_the_sweep_reports_points_per_second_and_continues_from_neighbours():
+    from uavtools.simulation.workflows import airspeed_sweep
+    sweep = airspeed_sweep("UltraStick25e", [16.0, 16.5, 17.0, 17.5, 18.0], progress=False)
+    assert all(r["ok"] for r in sweep.rows)
+    assert sweep.wall_time_s > 0 and sweep.points_per_second == pytest.approx(5 / sweep.wall_time_s)
+    assert sweep.to_dict()["points_per_second"] == sweep.points_per_second
+    # every trim and linearization counted: a linearization alone is 2 (states + inputs) evaluations
+    assert sweep.evaluations > 5 * 2 * (13 + 8)

@@ -338,6 +338,8 @@ def _cmd_sweep(args) -> int:
             print(f"{row['V_s']:6.2f} {math.degrees(row['alpha']):10.3f} "
                   f"{row.get(thrust, math.nan):9.4f} {math.degrees(row.get(pitch, math.nan)):13.3f}  "
                   f"{modes}")
+        print(f"{len(result.rows)} points in {result.wall_time_s:.3g} s ({result.points_per_second:.4g} "
+              f"points/s, {result.evaluations / len(result.rows):.3g} JSBSim evaluations a point)")
     return 0 if any(r["ok"] for r in result.rows) else EXIT_NO_TRIM
 
 

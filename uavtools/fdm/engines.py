@@ -41,7 +41,8 @@ _PLACEMENT_TOLERANCE = 4.5e-16
 _PLACEMENT_STEPS = 12
 #: quasi-steady engines: frozen-airframe step, and the settling test (relative change of speed and
 #: power per step, held for a few steps in a row), within a step budget
-QUASI_STEADY_STEP_S = 0.1
+QUASI_STEADY_STEP_S = 0.5
+_QUASI_STEADY_FAST_STEPS = 400
 _QUASI_STEADY_TOLERANCE = 1e-14
 _QUASI_STEADY_STEPS = 20000
 #: mixture command held for piston engines (full rich, as the stock c172x scripts and JSBSim's
@@ -94,18 +95,21 @@ class PlacedPropeller(NoEngine):
         if self.thrust_input is None:
             raise PlantError(f"aircraft: {plant.aircraft} has an electric engine but no input with "
                              "the role 'thrust' to drive it")
+        pm = plant.fdm.get_property_manager()
+        self._rpm, self._engine_hp, self._propeller_ftlbps = (
+            pm.get_node(prop, True).get_double_value
+            for prop in (P.PROPELLER_RPM, P.ENGINE_POWER_HP, P.PROPELLER_POWER_FTLBPS))
         self.inertia_slugft2 = None
         self._measure_inertia()
 
     # --- JSBSim's propeller ---------------------------------------------------------------------------
     def speed_rad_s(self) -> float:
-        return self.plant.fdm[P.PROPELLER_RPM] / _RPM_PER_RAD_S
+        return self._rpm() / _RPM_PER_RAD_S
 
     def excess_torque_ftlbf(self) -> float:
         """FGPropeller's ExcessTorque at the state last evaluated, ft lbf."""
-        f = self.plant.fdm
-        omega = f[P.PROPELLER_RPM] / _RPM_PER_RAD_S
-        available = f[P.ENGINE_POWER_HP] * _FTLBF_PER_HP_S - f[P.PROPELLER_POWER_FTLBPS]
+        omega = self._rpm() / _RPM_PER_RAD_S
+        available = self._engine_hp() * _FTLBF_PER_HP_S - self._propeller_ftlbps()
         return available / (omega if omega > _OMEGA_FLOOR_RAD_S else 1.0)
 
     def speed_derivative(self) -> float:
@@ -149,8 +153,8 @@ class PlacedPropeller(NoEngine):
         if not math.isfinite(omega_rad_s) or omega_rad_s < 0.0:
             raise PlantError(f"engine_speed: {omega_rad_s} rad/s is not a speed >= 0")
         plant = self.plant
-        target_rpm = omega_rad_s * _RPM_PER_RAD_S
-        if plant.fdm[P.PROPELLER_RPM] == target_rpm:
+        # already there (as placed before: within the placement tolerance): nothing to move
+        if abs(omega_rad_s - self.speed_rad_s()) <= _PLACEMENT_TOLERANCE * max(omega_rad_s, 1.0):
             return
         setter = self._setter_inputs(u)
         plant.write_inputs(setter)
@@ -206,32 +210,42 @@ class QuasiSteadyEngine(NoEngine):
 
     def __init__(self, plant):
         super().__init__(plant)
+        pm = plant.fdm.get_property_manager()
+        self._rpm, self._power = (pm.get_node(prop, True).get_double_value
+                                  for prop in (P.PROPELLER_RPM, P.ENGINE_POWER_HP))
         self.start()
 
     def impose(self, x, u) -> None:
         """Frozen-airframe steps until speed and power stop changing.
 
-        The steady state is the fixed point of the step whatever its length; the length,
-        ``QUASI_STEADY_STEP_S``, is a fifth of the 0.5 s JSBSim's own ``GetSteadyState`` uses, which
-        is stable for propellers of the stock aircraft's size.
+        The steady state is the fixed point of the step whatever its length. The length is
+        ``QUASI_STEADY_STEP_S``, the 0.5 s of JSBSim's own ``GetSteadyState``, which is stable for
+        propellers of the stock aircraft's size (the c172x: about 20 steps from a neighbouring
+        evaluation, against 114 at 0.1 s); where it does not settle within
+        ``_QUASI_STEADY_FAST_STEPS`` the march goes on at a fifth of it.
         """
         plant = self.plant
-        f = plant.fdm
         plant.run_ic()
-        previous = (f[P.PROPELLER_RPM], f[P.ENGINE_POWER_HP])
-        calm = 0
-        for _ in range(_QUASI_STEADY_STEPS):
-            plant.frozen_step(QUASI_STEADY_STEP_S)
-            if not f[P.ENGINE_RUNNING]:
-                self.start()
-            now = (f[P.PROPELLER_RPM], f[P.ENGINE_POWER_HP])
-            change = max(abs(a - b) / max(abs(a), 1.0) for a, b in zip(now, previous))
-            previous = now
-            calm = calm + 1 if change <= _QUASI_STEADY_TOLERANCE else 0
-            if calm >= 3:
-                return
-        raise PlantError("engine: no steady state within "
-                         f"{_QUASI_STEADY_STEPS} frozen-airframe steps")
+        rpm, power = self._rpm, self._power
+        running = plant.fdm.get_property_manager().get_node(P.ENGINE_RUNNING, True).get_double_value
+        previous = (rpm(), power())
+        calm, steps = 0, 0
+        with plant.frozen() as step:
+            for dt, budget in ((QUASI_STEADY_STEP_S, _QUASI_STEADY_FAST_STEPS),
+                               (QUASI_STEADY_STEP_S / 5, _QUASI_STEADY_STEPS)):
+                for _ in range(budget):
+                    step(dt)
+                    steps += 1
+                    if not running():
+                        self.start()
+                    now = (rpm(), power())
+                    change = max(abs(a - b) / max(abs(a), 1.0) for a, b in zip(now, previous))
+                    previous = now
+                    calm = calm + 1 if change <= _QUASI_STEADY_TOLERANCE else 0
+                    if calm >= 3:
+                        return
+                calm = 0
+        raise PlantError(f"engine: no steady state within {steps} frozen-airframe steps")
 
     def start(self) -> None:
         """Mixture rich and every engine running."""

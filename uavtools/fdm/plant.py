@@ -15,6 +15,8 @@ picklable recipe to open the same plant in another process.
 
 from __future__ import annotations
 
+import contextlib
+
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -134,6 +136,7 @@ class Plant:
         self.input_names = tuple(self.inputs)
         self.output_names = OUTPUT_NAMES
         self.evaluations = 0
+        self._bind_nodes()
         self.engine = engine_model(self)
         self.state_names = STATE_NAMES if self.engine.has_speed_state else STATE_NAMES[:-1]
 
@@ -335,12 +338,30 @@ class Plant:
         self.fdm.disable_output()
 
     # --- JSBSim calls the engine treatments share ---------------------------------------------------
+    def _bind_nodes(self) -> None:
+        """The property nodes an evaluation reads and writes, looked up once: a node's own setter
+        or getter costs a fifth of ``fdm[name]``, which finds the node by its path every time."""
+        pm = self.fdm.get_property_manager()
+
+        def node(prop):
+            return pm.get_node(prop, True)
+
+        self._ic_setters = [node(P.IC[k]).set_double_value for k in _IC_AIRFRAME_KEYS]
+        self._input_setters = [[node(prop).set_double_value for prop in control.properties]
+                               for control in self.inputs.values()]
+        self._integrator_nodes = [node(n) for n in P.INTEGRATORS]
+        self._derivative_getters = ([node(n).get_double_value for n in P.EULER_RATES_RAD_S + P.ANGULAR_ACCEL_RAD_S2],
+                                    [node(n).get_double_value for n in P.BODY_ACCEL_FPS2 + P.VELOCITY_NED_FPS])
+        self._output_getters = [node(n).get_double_value for n in
+                                (P.AIRSPEED_FPS, P.BETA_RAD, P.ALPHA_RAD, P.H_AGL_FT, *P.ATTITUDE_RAD,
+                                 *P.BODY_RATES_RAD_S, P.GAMMA_RAD, *P.TOTAL_FORCE_LBS, P.MASS_SLUGS)]
+
     def write_inputs(self, u) -> None:
         """Write inputs (``input_names`` order) to their properties."""
-        f = self.fdm
-        for control, value in zip(self.inputs.values(), u):
-            for prop in control.properties:
-                f[prop] = float(value)
+        for setters, value in zip(self._input_setters, u):
+            value = float(value)
+            for setter in setters:
+                setter(value)
 
     def run_ic(self) -> None:
         """``run_ic()`` with the trim status set (actuators pass-through, nothing integrated)."""
@@ -352,13 +373,39 @@ class Plant:
         finally:
             f.set_trim_status(False)
 
+    @contextlib.contextmanager
+    def frozen(self):
+        """Airframe integrators off and the trim status set for a series of frozen steps; yields
+        ``step(dt_s)`` (one JSBSim step of that length: only the engine moves). The integrators,
+        the status and the step are restored at the end."""
+        f = self.fdm
+        nodes = self._integrator_nodes
+        saved = [n.get_double_value() for n in nodes]
+        dt_saved = f.get_delta_t()
+        for n in nodes:
+            n.set_double_value(0.0)
+        f.set_trim_status(True)
+        set_dt, run = f.set_dt, f.run
+
+        def step(dt_s: float) -> None:
+            set_dt(dt_s)
+            run()
+        try:
+            yield step
+        finally:
+            f.set_trim_status(False)
+            f.set_dt(dt_saved)
+            for n, value in zip(nodes, saved):
+                n.set_double_value(value)
+
     def frozen_step(self, dt_s: float) -> None:
         """One JSBSim step of ``dt_s`` with the airframe frozen: only the engine moves."""
         f = self.fdm
-        saved = [f[n] for n in P.INTEGRATORS]
+        nodes = self._integrator_nodes
+        saved = [n.get_double_value() for n in nodes]
         dt_saved = f.get_delta_t()
-        for n in P.INTEGRATORS:
-            f[n] = 0
+        for n in nodes:
+            n.set_double_value(0.0)
         f.set_dt(dt_s)
         f.set_trim_status(True)
         try:
@@ -366,27 +413,18 @@ class Plant:
         finally:
             f.set_trim_status(False)
             f.set_dt(dt_saved)
-            for n, value in zip(P.INTEGRATORS, saved):
-                f[n] = value
+            for n, value in zip(nodes, saved):
+                n.set_double_value(value)
 
     # ---------------------------------------------------------------------------------------------
     def _write_airframe(self, x) -> None:
-        f = self.fdm
         phi, theta, psi, p, q, r, u, v, w, north, east, down = (float(a) for a in x[:12])
         h = -down
         lat, lon = self.geodetic(north, east, h)
-        f[P.IC["latitude_rad"]] = lat
-        f[P.IC["longitude_rad"]] = lon
-        f[P.IC["height_agl_ft"]] = h / M_PER_FT
-        f[P.IC["phi_rad"]] = phi
-        f[P.IC["theta_rad"]] = theta
-        f[P.IC["psi_rad"]] = psi
-        f[P.IC["u_fps"]] = u / M_PER_FT
-        f[P.IC["v_fps"]] = v / M_PER_FT
-        f[P.IC["w_fps"]] = w / M_PER_FT
-        f[P.IC["p_rad_s"]] = p
-        f[P.IC["q_rad_s"]] = q
-        f[P.IC["r_rad_s"]] = r
+        # in _IC_AIRFRAME_KEYS order
+        for setter, value in zip(self._ic_setters, (lat, lon, h / M_PER_FT, phi, theta, psi, u / M_PER_FT,
+                                                    v / M_PER_FT, w / M_PER_FT, p, q, r)):
+            setter(value)
 
     def geodetic(self, north_m: float, east_m: float, h_m: float) -> tuple[float, float]:
         """Latitude and longitude of a point ``north_m``, ``east_m`` from the origin (the planet's
@@ -404,24 +442,25 @@ class Plant:
                 (longitude_rad - self.origin_longitude_rad) * normal * math.cos(self.origin_latitude_rad))
 
     def _derivatives(self) -> np.ndarray:
-        f = self.fdm
-        values = [f[n] for n in P.EULER_RATES_RAD_S]
-        values += [f[n] for n in P.ANGULAR_ACCEL_RAD_S2]
-        values += [f[n] * M_PER_FT for n in P.BODY_ACCEL_FPS2]
-        values += [f[n] * M_PER_FT for n in P.VELOCITY_NED_FPS]
+        angular, linear = self._derivative_getters
+        values = [g() for g in angular]
+        values += [g() * M_PER_FT for g in linear]
         if self.engine.has_speed_state:
             values.append(self.engine.speed_derivative())
         return np.array(values)
 
     def _outputs(self) -> np.ndarray:
-        f = self.fdm
+        V, beta, alpha, h, phi, theta, psi, p, q, r, gamma, fx, fy, fz, mass = (g() for g in self._output_getters)
         # specific force in JSBSim's own units (lbf / slug = ft/s^2), converted once: JSBSim's slug
         # (32.174049 lbm) is 1.4e-8 off lbf s^2/ft, so N / kg would be 1.4e-8 off its dynamics
-        scale = M_PER_FT / f[P.MASS_SLUGS]
-        return np.array([
-            f[P.AIRSPEED_FPS] * M_PER_FT, f[P.BETA_RAD], f[P.ALPHA_RAD], f[P.H_AGL_FT] * M_PER_FT,
-            *(f[n] for n in P.ATTITUDE_RAD), *(f[n] for n in P.BODY_RATES_RAD_S), f[P.GAMMA_RAD],
-            *(f[n] * scale for n in P.TOTAL_FORCE_LBS)])
+        scale = M_PER_FT / mass
+        return np.array([V * M_PER_FT, beta, alpha, h * M_PER_FT, phi, theta, psi, p, q, r, gamma,
+                         fx * scale, fy * scale, fz * scale])
+
+
+#: the initial-condition properties an evaluation writes, in :meth:`Plant._write_airframe` order
+_IC_AIRFRAME_KEYS = ("latitude_rad", "longitude_rad", "height_agl_ft", "phi_rad", "theta_rad", "psi_rad",
+                     "u_fps", "v_fps", "w_fps", "p_rad_s", "q_rad_s", "r_rad_s")
 
 
 def _standard_surface_positions(fdm) -> dict[str, float]:

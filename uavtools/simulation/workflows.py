@@ -3,8 +3,10 @@ linearization sweep over airspeed (example2)."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import sys
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Mapping, Optional, Sequence, Union
@@ -247,15 +249,27 @@ class SweepResult:
         ``error``.
     roles : dict
         Role -> input name (the thrust, pitch, roll and yaw inputs the plots show).
+    wall_time_s : float
+        Time the sweep took.
+    evaluations : int
+        JSBSim derivative evaluations, trims and linearizations together.
     """
 
     aircraft: str
     speeds: list
     rows: list
     roles: dict = field(default_factory=dict)
+    wall_time_s: float = 0.0
+    evaluations: int = 0
+
+    @property
+    def points_per_second(self) -> float:
+        """Trim + linearization points per second of wall time."""
+        return len(self.rows) / self.wall_time_s if self.wall_time_s > 0 else math.inf
 
     def to_dict(self) -> dict:
-        return {"aircraft": self.aircraft, "rows": self.rows}
+        return {"aircraft": self.aircraft, "rows": self.rows, "wall_time_s": self.wall_time_s,
+                "points_per_second": self.points_per_second, "evaluations": self.evaluations}
 
     def write_plots(self, folder: Union[str, Path]) -> list[Path]:
         """``sweep_trim.png`` and ``sweep_modes.png``.
@@ -340,12 +354,14 @@ def airspeed_sweep(aircraft: str = "UltraStick25e", speeds: Sequence[float] = ()
     plant = plant_for(aircraft, root, planet)
     show = sys.stderr.isatty() if progress is None else progress
     rows = []
-    previous = None
+    started, evaluations_before = time.perf_counter(), plant.evaluations
+    previous = before = None
     for i, V in enumerate(speeds):
         row = {"V_s": V, "ok": False}
         try:
-            result = trim(plant, {**dict(target or {}), "V_s": V}, initial=previous)
-            previous = result
+            result = trim(plant, {**dict(target or {}), "V_s": V},
+                          initial=_continued(previous, before, V))
+            previous, before = result, previous
             models = linearize(result)
             row.update(ok=True, alpha=result.state["alpha"], theta=result.state["theta"],
                        engine_speed=result.state["engine_speed"], **dict(result.inputs))
@@ -354,6 +370,7 @@ def airspeed_sweep(aircraft: str = "UltraStick25e", speeds: Sequence[float] = ()
                             and m.name not in ("altitude", "heading")}
         except TrimError as exc:
             row["error"] = str(exc)
+            before = None                        # the next point starts from the last trim
         rows.append(row)
         if show:
             done = int(30 * (i + 1) / len(speeds))
@@ -362,4 +379,23 @@ def airspeed_sweep(aircraft: str = "UltraStick25e", speeds: Sequence[float] = ()
     if show:
         sys.stderr.write("\n")
     roles = {spec.role: spec.name for spec in plant.registry if spec.role}
-    return SweepResult(plant.aircraft, speeds, rows, roles)
+    return SweepResult(plant.aircraft, speeds, rows, roles, wall_time_s=time.perf_counter() - started,
+                       evaluations=plant.evaluations - evaluations_before)
+
+
+def _continued(previous, before, V: float):
+    """The start of the trim at airspeed ``V`` from its neighbours (continuation): the last
+    trim's state and inputs extrapolated linearly in airspeed through the one before it, with
+    the last trim's Jacobian (None: a cold start)."""
+    if previous is None or before is None or previous.state["V_s"] == before.state["V_s"]:
+        return previous
+    slope = (V - previous.state["V_s"]) / (previous.state["V_s"] - before.state["V_s"])
+    state = dict(previous.state)
+    for key in _CONTINUED_STATE:
+        state[key] = previous.state[key] + slope * (previous.state[key] - before.state[key])
+    inputs = {k: v + slope * (v - before.inputs[k]) for k, v in previous.inputs.items()}
+    return dataclasses.replace(previous, state=state, inputs=inputs)
+
+
+#: the trim state extrapolated along a sweep (the unknowns a trim can have)
+_CONTINUED_STATE = ("phi", "theta", "p", "q", "r", "V_s", "alpha", "beta", "engine_speed")

@@ -84,6 +84,9 @@ class TrimResult:
     registry: ControlRegistry = field(repr=False, compare=False, default=None)
     plant_spec: object = field(repr=False, compare=False, default=None)
     plant: object = field(repr=False, compare=False, default=None)
+    #: (unknowns, equations, Jacobian of the residuals) the solver ended with: the start of a
+    #: neighbouring trim's Newton iteration (:func:`uavtools.trim` with ``initial=`` this result)
+    solver_jacobian: object = field(repr=False, compare=False, default=None)
 
     def __getstate__(self):
         state = dict(self.__dict__)

@@ -11,6 +11,7 @@ the bounds that are active say why.
 
 from __future__ import annotations
 
+import itertools
 import math
 import time
 from pathlib import Path
@@ -37,6 +38,12 @@ MAX_TOLERANCE = 1e-2
 _G = 9.80665
 _ENGINE_SPEED_SEARCH_START = 500.0     # rad/s
 _ANGLE_LIMIT = 0.5 * math.pi - 1e-6
+#: Newton-Broyden: iterations, step halvings, the residual it aims at (a fraction of the
+#: tolerance, so that a trim is as tight as Powell's method leaves it), forward-difference step
+_NEWTON_ITERATIONS = 30
+_NEWTON_HALVINGS = 8
+_NEWTON_MARGIN = 1e-2
+_JACOBIAN_STEP = 1e-7
 _BOUNDS = {"phi": (-_ANGLE_LIMIT, _ANGLE_LIMIT), "theta": (-_ANGLE_LIMIT, _ANGLE_LIMIT),
            "alpha": (-_ANGLE_LIMIT, _ANGLE_LIMIT), "beta": (-_ANGLE_LIMIT, _ANGLE_LIMIT),
            "V_s": (0.1, math.inf), "p": (-math.inf, math.inf), "q": (-math.inf, math.inf),
@@ -146,9 +153,21 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
                              aircraft=plant.aircraft,
                              defaults=interface.trim_defaults if interface is not None else None)
     system = _System(plant, problem)
-    starts = [system.initial_vector(guess, ic)] + system.alternative_starts(guess, ic)
+    first = system.initial_vector(guess, ic)
+    # the other starts only when they are needed (each balances the engine: several evaluations)
+    starts = itertools.chain([first], system.alternative_starts(guess, ic))
     best, iterations, beyond = None, 0, []
-    for z0 in starts:
+    # Newton with Broyden updates from the first start (with the neighbour's Jacobian when
+    # ``initial`` is a result of the same problem shape); Powell's hybrid method where it fails
+    jacobian = None
+    stored = getattr(initial, "solver_jacobian", None)
+    if stored is not None and stored[0] == system.unknowns and stored[1] == system.equations:
+        jacobian = stored[2]
+    newton = system.newton(first, jacobian, tolerance)
+    if newton is not None:
+        best, jacobian = newton
+        iterations += best.iterations
+    for z0 in (starts if newton is None else ()):
         solution = system.hybrid(z0, max_evaluations)
         iterations += solution.iterations
         if system.inside(solution.x) and system.converged(solution, tolerance):
@@ -157,9 +176,9 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
         candidate = system.clipped(solution)
         if best is None or system.worst(candidate) < system.worst(best):
             best = candidate
-    else:
+    if best is None or not (system.inside(best.x) and system.converged(best, tolerance)):
         # no trim inside the limits: would one exist with the surfaces unlimited?
-        free = system.hybrid(starts[0], max_evaluations, surfaces_limited=False)
+        free = system.hybrid(first, max_evaluations, surfaces_limited=False)
         iterations += free.iterations
         if system.converged(free, tolerance):
             beyond = system.beyond_limits(free.x)
@@ -175,6 +194,8 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
         limits = _limit_analysis(plant, target, problem, tolerance) if diagnose else []
         raise TrimError(result, system.active_bounds(best.x), tolerance, beyond=beyond,
                         limits=limits)
+    if newton is not None:
+        result.solver_jacobian = (system.unknowns, system.equations, jacobian)
     return result
 
 
@@ -322,9 +343,10 @@ class _System:
         margin = 1e-9 * np.maximum(1.0, np.abs(z))
         return np.clip(z, self.low + margin, self.high - margin)
 
-    def alternative_starts(self, guess, ic) -> list:
-        return [self.initial_vector(guess, ic, alpha=a, throttle=t)
-                for a, t in ((0.12, 0.8), (0.0, 0.25), (0.2, 1.0))]
+    def alternative_starts(self, guess, ic):
+        """Three more starting points (made one at a time, as the caller asks for them)."""
+        for a, t in ((0.12, 0.8), (0.0, 0.25), (0.2, 1.0)):
+            yield self.initial_vector(guess, ic, alpha=a, throttle=t)
 
     def _balanced_engine_speed(self, z) -> float:
         """Speed at which the engine torque balances the propeller at the starting point.
@@ -356,6 +378,90 @@ class _System:
         return _ENGINE_SPEED_SEARCH_START
 
     # --- solving -----------------------------------------------------------------------------------
+    def newton(self, z0, jacobian: Optional[np.ndarray], tolerance: float,
+               max_iterations: int = _NEWTON_ITERATIONS):
+        """Newton's method with Broyden's updates, inside the bounds.
+
+        The Jacobian is ``jacobian`` (a neighbouring trim's) or forward differences at ``z0``; it
+        is inverted once, and Broyden's ("good") update is applied to the inverse
+        (Sherman-Morrison), so a step costs one evaluation and a matrix-vector product. Each step
+        is halved until the weighted residual norm falls (at most ``_NEWTON_HALVINGS`` times; a
+        Jacobian that is not this point's forward differences gets two, then is replaced by
+        them). Iterates until the largest residual is below ``_NEWTON_MARGIN * tolerance`` or
+        stops falling; (solution, the last forward-difference Jacobian) when the largest residual
+        is then at most ``tolerance``, else None (the caller falls back to Powell's hybrid method).
+        """
+        z = np.asarray(z0, dtype=float)
+        if not self.inside(z):
+            return None
+        weights = self._weights()
+        try:
+            F = self.residual(z)
+            differences = (np.array(jacobian, dtype=float) if jacobian is not None
+                           else self.forward_jacobian(z, F))
+        except PlantError:
+            return None
+        H = _inverse(differences)
+        if H is None:
+            return None
+        norm = _norm(F * weights)
+        fresh = jacobian is None              # H inverts the forward differences at z
+        iteration = 0
+        for iteration in range(max_iterations):
+            worst = float(np.max(np.abs(F)))
+            if worst <= _NEWTON_MARGIN * tolerance:
+                break
+            dz = -_matvec(H, F)
+            if not np.all(np.isfinite(dz)):
+                return None
+            step, accepted = 1.0, None
+            for _ in range(_NEWTON_HALVINGS if fresh else 2):
+                z_new = z + step * dz
+                if self.inside(z_new):
+                    try:
+                        F_new = self.residual(z_new)
+                    except PlantError:
+                        F_new = None
+                    if F_new is not None and np.all(np.isfinite(F_new)):
+                        norm_new = _norm(F_new * weights)
+                        if norm_new < norm:
+                            accepted = z_new, F_new, norm_new
+                            break
+                step *= 0.5
+            if accepted is None:
+                if fresh or worst <= tolerance:
+                    break                 # no descent: done if already within the tolerance
+                try:                      # an updated or borrowed Jacobian misled: differences here
+                    differences = self.forward_jacobian(z, F)
+                except PlantError:
+                    return None
+                H, fresh = _inverse(differences), True
+                if H is None:
+                    return None
+                continue
+            fresh = False
+            z_new, F_new, norm = accepted
+            H = _inverse_broyden(H, z_new - z, F_new - F)
+            if H is None:
+                return None
+            z, F = z_new, F_new
+        if not float(np.max(np.abs(F))) <= tolerance:
+            return None
+        # the differences, not the Broyden-updated inverse: updates correct it only along the
+        # steps taken, and a neighbour's first step goes elsewhere
+        return _Solution(z, F, iteration + 1), differences
+
+    def forward_jacobian(self, z, F) -> np.ndarray:
+        """Forward differences of the residual at ``z`` (steps 1e-7 of each unknown's size, into
+        the bounds)."""
+        J = np.empty((len(F), len(z)))
+        for i in range(len(z)):
+            h = _JACOBIAN_STEP * max(1.0, abs(float(z[i])))
+            zz = z.copy()
+            zz[i] = z[i] + h if z[i] + h <= self.high[i] else z[i] - h
+            J[:, i] = (self.residual(zz) - F) / (zz[i] - z[i])
+        return J
+
     def hybrid(self, z0, max_evaluations, surfaces_limited: bool = True) -> "_Solution":
         """Powell's hybrid method (MINPACK ``hybrd``) on the residual continued outside the bounds.
 
@@ -458,6 +564,64 @@ class _System:
         return TrimResult.from_evaluation(self.plant, self.problem, x, u, xdot, y, residuals,
                                           converged=converged, iterations=iterations,
                                           evaluations=evaluations, wall_time_s=wall_time_s)
+
+
+# The small dense algebra of the Newton iteration without BLAS or LAPACK, whose kernels numpy
+# picks by processor: elementwise numpy operations (each product and difference rounded on its
+# own) and math.fsum (correctly rounded sums), so that a trim gives the same bits on every machine
+# (the committed JSBSim scripts hold trimmed values and are regenerated byte for byte).
+
+def _solve(A: np.ndarray, b: np.ndarray) -> Optional[np.ndarray]:
+    """``A X = B`` (``B`` a vector or a matrix of right-hand sides) by Gaussian elimination with
+    partial pivoting; None if ``A`` is singular."""
+    M = np.array(A, dtype=float)
+    rhs = np.array(b, dtype=float)
+    vector = rhs.ndim == 1
+    if vector:
+        rhs = rhs[:, None]
+    n = len(M)
+    for k in range(n):
+        pivot = k + int(np.argmax(np.abs(M[k:, k])))
+        if M[pivot, k] == 0.0 or not math.isfinite(M[pivot, k]):
+            return None
+        if pivot != k:
+            M[[k, pivot]] = M[[pivot, k]]
+            rhs[[k, pivot]] = rhs[[pivot, k]]
+        factors = M[k + 1:, k] / M[k, k]
+        M[k + 1:, k:] -= factors[:, None] * M[k, k:]
+        rhs[k + 1:] -= factors[:, None] * rhs[k]
+    X = np.zeros_like(rhs)
+    for i in range(n - 1, -1, -1):
+        X[i] = (rhs[i] - np.array([math.fsum(c) for c in (M[i, i + 1:, None] * X[i + 1:]).T])) / M[i, i]
+    return X[:, 0] if vector else X
+
+
+def _inverse(A: np.ndarray) -> Optional[np.ndarray]:
+    """``A^-1``, or None if ``A`` is singular."""
+    return _solve(A, np.eye(len(A)))
+
+
+def _matvec(M: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """``M v`` with correctly rounded row sums."""
+    v = np.asarray(v, dtype=float)
+    return np.array([math.fsum(row) for row in M * v])
+
+
+def _inverse_broyden(H: np.ndarray, step: np.ndarray, change: np.ndarray) -> Optional[np.ndarray]:
+    """Broyden's good update of the inverse Jacobian ``H`` (Sherman-Morrison):
+    ``H + (s - H y) s^T H / (s^T H y)``; None where the update is singular."""
+    s_ = np.asarray(step, dtype=float)
+    Hy = _matvec(H, change)
+    sH = _matvec(H.T, s_)
+    denominator = math.fsum(s_ * Hy)
+    if denominator == 0.0 or not math.isfinite(denominator):
+        return None
+    return H + ((s_ - Hy) / denominator)[:, None] * sH[None, :]
+
+
+def _norm(v: np.ndarray) -> float:
+    v = np.asarray(v, dtype=float)
+    return math.sqrt(math.fsum(v * v))
 
 
 class _Solution:
