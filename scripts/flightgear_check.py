@@ -147,7 +147,8 @@ def main(argv=None) -> int:
             except OSError:
                 continue
             row = {k: _number(v) for k, v in values.items()}
-            if not row.get("fdm_initialized") or row.get("time_s") is None:
+            # flying: the FDM initialised and its first frame run (before it, the airspeed reads 0)
+            if not row.get("fdm_initialized") or row.get("time_s") is None or not row.get("airspeed_kt"):
                 continue
             if start_sim is None:
                 start_sim = row["time_s"]
