@@ -33,7 +33,7 @@ from typing import Mapping, Optional
 
 import numpy as np
 
-__all__ = ["SensorChannel", "SensorSuite", "sensor_truth", "body_to_ned", "CHANNELS", "CHANNEL_UNITS",
+__all__ = ["SensorChannel", "SensorSuite", "sensor_truth", "body_to_ned", "ned_to_body", "CHANNELS", "CHANNEL_UNITS",
            "SIL_SENSORS"]
 
 CHANNEL_UNITS = {"p": "rad/s", "q": "rad/s", "r": "rad/s", "ax": "m/s^2", "ay": "m/s^2",
@@ -167,6 +167,27 @@ def body_to_ned(phi, theta, psi, cos=math.cos, sin=math.sin):
     return ((ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp),
             (ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp),
             (-st, sf * ct, cf * ct))
+
+
+def ned_to_body(phi: float, theta: float, psi: float, ned) -> tuple[float, float, float]:
+    """A NED vector in body axes, ``R_b->n^T v``, in plain floats (the same digits on every
+    machine: a BLAS matrix product rounds differently from one numpy build to the next).
+
+    Parameters
+    ----------
+    phi, theta, psi : float
+        3-2-1 Euler angles, rad.
+    ned : sequence of float
+        The vector's north, east and down components.
+
+    Returns
+    -------
+    tuple of float
+        Its body x, y and z components.
+    """
+    R = body_to_ned(phi, theta, psi)
+    n, e, d = (float(a) for a in ned)
+    return tuple(R[0][i] * n + R[1][i] * e + R[2][i] * d for i in range(3))
 
 
 def sensor_truth(s: Mapping[str, object], field_ned, cos=math.cos, sin=math.sin) -> dict:

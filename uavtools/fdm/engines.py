@@ -211,8 +211,9 @@ class QuasiSteadyEngine(NoEngine):
     def __init__(self, plant):
         super().__init__(plant)
         pm = plant.fdm.get_property_manager()
-        self._rpm, self._power = (pm.get_node(prop, True).get_double_value
-                                  for prop in (P.PROPELLER_RPM, P.ENGINE_POWER_HP))
+        self._rpm, self._power, self._running = (pm.get_node(prop, True).get_double_value
+                                                 for prop in (P.PROPELLER_RPM, P.ENGINE_POWER_HP,
+                                                              P.ENGINE_RUNNING))
         self.start()
 
     def impose(self, x, u) -> None:
@@ -226,8 +227,7 @@ class QuasiSteadyEngine(NoEngine):
         """
         plant = self.plant
         plant.run_ic()
-        rpm, power = self._rpm, self._power
-        running = plant.fdm.get_property_manager().get_node(P.ENGINE_RUNNING, True).get_double_value
+        rpm, power, running = self._rpm, self._power, self._running
         previous = (rpm(), power())
         calm, steps = 0, 0
         with plant.frozen() as step:

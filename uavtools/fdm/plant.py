@@ -400,21 +400,8 @@ class Plant:
 
     def frozen_step(self, dt_s: float) -> None:
         """One JSBSim step of ``dt_s`` with the airframe frozen: only the engine moves."""
-        f = self.fdm
-        nodes = self._integrator_nodes
-        saved = [n.get_double_value() for n in nodes]
-        dt_saved = f.get_delta_t()
-        for n in nodes:
-            n.set_double_value(0.0)
-        f.set_dt(dt_s)
-        f.set_trim_status(True)
-        try:
-            f.run()
-        finally:
-            f.set_trim_status(False)
-            f.set_dt(dt_saved)
-            for n, value in zip(nodes, saved):
-                n.set_double_value(value)
+        with self.frozen() as step:
+            step(dt_s)
 
     # ---------------------------------------------------------------------------------------------
     def _write_airframe(self, x) -> None:

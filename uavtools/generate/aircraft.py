@@ -14,8 +14,6 @@ The aircraft folder is self-contained (JSBSim and FlightGear find Engines/ and S
 
 from __future__ import annotations
 
-import copy
-
 from lxml import etree
 
 from ..describe.model import AircraftDescription
@@ -42,7 +40,7 @@ def aircraft_files(d: AircraftDescription) -> dict[str, bytes]:
     base = f"aircraft/{d.name}"
     part = propulsion_part(d)
     aircraft = _aircraft(d)
-    files = {f"{base}/{d.name}.xml": serialize(copy.deepcopy(aircraft))}
+    files = {f"{base}/{d.name}.xml": serialize(aircraft)}
     if needs_variant(d):            # FlightGear 2020.3's JSBSim (see uavtools.generate.jsbsim2020)
         files[f"{base}/{variant_name(d)}.xml"] = serialize(variant_aircraft(d, aircraft))
         files[f"{base}/Systems/{SYSTEM_NAME}.xml"] = serialize(variant_system(d))

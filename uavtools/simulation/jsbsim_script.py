@@ -29,7 +29,7 @@ from ..errors import InputError
 from ..files import write_atomic
 from ..generate.script import ScriptCase, ScriptSignal, script_xml
 from ..layout import default_root
-from ..sensors import body_to_ned
+from ..sensors import ned_to_body
 from ..trimming import trim
 from ..trimming.solver import plant_for
 
@@ -154,12 +154,10 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
     state = dict(result.state)
     wind_ned = SteadyWind(wind_speed_mps, wind_from_rad).ned_mps() if wind_speed_mps else np.zeros(3)
     if wind_speed_mps:          # the ground velocity = the trimmed air velocity + the wind
-        # R^T w written out (a BLAS matmul would round differently from one numpy build to the next,
-        # and the committed scripts must come out byte for byte)
-        R = body_to_ned(state["phi"], state["theta"], state["psi"])
-        for i, name in enumerate(("u", "v", "w")):
-            state[name] = float(state[name]) + (R[0][i] * float(wind_ned[0]) + R[1][i] * float(wind_ned[1])
-                                                + R[2][i] * float(wind_ned[2]))
+        # plain floats: the committed scripts must come out byte for byte
+        wind_body = ned_to_body(state["phi"], state["theta"], state["psi"], wind_ned)
+        for name, component in zip(("u", "v", "w"), wind_body):
+            state[name] = float(state[name]) + component
     from ..generate.initial_condition import initial_condition_xml
     values = {k: float(state[k]) for k in ("u", "v", "w", "latitude", "longitude", "phi", "theta",
                                             "psi", "p", "q", "r")}

@@ -36,7 +36,7 @@ from ..environment import Environment
 from ..errors import InputError
 from ..fdm.frame import SPECIFIC_FORCE, AirWriter, FrameReader, InputWriter
 from ..fdm.session import DEFAULT_DT_S
-from ..sensors import CHANNEL_UNITS, CHANNELS, SIL_SENSORS, SensorSuite, body_to_ned, sensor_truth
+from ..sensors import CHANNEL_UNITS, CHANNELS, SIL_SENSORS, SensorSuite, ned_to_body, sensor_truth
 from ..trimming.result import TrimResult
 from ..trimming.solver import plant_for, trim_plant
 from ..validate import real_number
@@ -374,8 +374,7 @@ class _Run:
         plant, trim = self.plant, self.trim
         self.wind_ned = self.env.wind.ned_mps() if self.env.wind else np.zeros(3)
         x0 = trim.x.copy()
-        R = np.array(body_to_ned(*x0[:3]))
-        x0[6:9] = x0[6:9] + R.T @ self.wind_ned
+        x0[6:9] = x0[6:9] + np.array(ned_to_body(*x0[:3], self.wind_ned))
         self.air_writer.calm()
         self.air_writer.set_steady_wind(self.wind_ned)
         plant.apply(x0, trim.u)

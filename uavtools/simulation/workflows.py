@@ -17,6 +17,7 @@ from ..actuators import ServoBank
 from ..errors import InputError
 from ..plotting import pyplot, save_png
 from ..trimming import TrimError, trim
+from ..trimming.result import GUESS_KEYS
 from ..trimming.solver import plant_for
 from ..trimming.target import MAX_AIRSPEED_MPS
 from ..validate import real_number
@@ -391,11 +392,8 @@ def _continued(previous, before, V: float):
         return previous
     slope = (V - previous.state["V_s"]) / (previous.state["V_s"] - before.state["V_s"])
     state = dict(previous.state)
-    for key in _CONTINUED_STATE:
+    for key in GUESS_KEYS:
         state[key] = previous.state[key] + slope * (previous.state[key] - before.state[key])
     inputs = {k: v + slope * (v - before.inputs[k]) for k, v in previous.inputs.items()}
     return dataclasses.replace(previous, state=state, inputs=inputs)
 
-
-#: the trim state extrapolated along a sweep (the unknowns a trim can have)
-_CONTINUED_STATE = ("phi", "theta", "p", "q", "r", "V_s", "alpha", "beta", "engine_speed")

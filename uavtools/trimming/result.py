@@ -17,7 +17,8 @@ from ..state import DERIVATIVE_NAMES, UNITS
 
 __all__ = ["TrimResult", "TrimError", "LimitFinding"]
 
-_GUESS_KEYS = ("phi", "theta", "p", "q", "r", "V_s", "alpha", "beta", "engine_speed")
+#: the state fields a trim can solve for (what a result hands the next trim as its guess)
+GUESS_KEYS = ("phi", "theta", "p", "q", "r", "V_s", "alpha", "beta", "engine_speed")
 
 
 @dataclass
@@ -132,7 +133,7 @@ class TrimResult:
 
     def initial_guess(self) -> dict:
         """This point as an ``initial`` for another trim (also holds its psi and h)."""
-        guess = {k: self.state[k] for k in _GUESS_KEYS}
+        guess = {k: self.state[k] for k in GUESS_KEYS}
         guess.update(self.inputs)
         guess.update(psi=self.state["psi"], h=self.state["h"])
         return guess
