@@ -3,9 +3,12 @@
 * everything on: Dryden turbulence, a 1-cosine gust, steady wind, sensors, servos, an elevator
   doublet, logging;
 * everything off: no environment, no sensors, no servos (logging stays: it is the output);
-* bare JSBSim: ``fdm.run()`` alone at the same JSBSim rate, from the same trim (the baseline).
+* bare JSBSim: ``fdm.run()`` alone at the same JSBSim rate and integrators, from the same trim
+  (the baseline).
 
-Medians of ``--repeat`` runs, measured in the same process; ratios to the baseline.
+The three runs alternate ``--repeat`` times in the same process. Medians and the least of the
+runs are reported, with their ratios to the baseline: on a machine shared with other work the
+least time of each (the run another process disturbed least) gives the steadier ratio.
 
 Run:  python benchmarks/simulate_benchmark.py [--json] [--repeat N] [--jsbsim-rate HZ]
 """
@@ -29,7 +32,7 @@ DURATION_S = 60.0
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="print one JSON object")
-    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--repeat", type=int, default=9)
     parser.add_argument("--jsbsim-rate", type=float, default=None,
                         help="JSBSim steps per second (default: the project default)")
     parser.add_argument("--breakdown", action="store_true",
@@ -46,7 +49,7 @@ def main(argv=None) -> int:
         plant = result.plant
         plant.apply(result.x, result.u)
         fdm = plant.fdm
-        fdm.set_dt(1.0 / rate)
+        plant.set_integration(1.0 / rate)
         started = time.perf_counter()
         for _ in range(int(round(DURATION_S * rate))):
             fdm.run()
@@ -76,17 +79,21 @@ def main(argv=None) -> int:
         times["everything_off"].append(run(False))
         times["everything_on"].append(run(True))
     median = {k: statistics.median(v) for k, v in times.items()}
+    least = {k: min(v) for k, v in times.items()}
     rtf = {k: DURATION_S / v for k, v in median.items()}
     report = {"jsbsim_rate_hz": rate, "frame_rate_hz": 50.0, "duration_s": DURATION_S,
-              "median_wall_s": median, "real_time_factor": rtf,
-              "slowdown_vs_bare": {k: median[k] / median["bare_jsbsim"] for k in median}}
+              "median_wall_s": median, "least_wall_s": least, "real_time_factor": rtf,
+              "slowdown_vs_bare": {k: median[k] / median["bare_jsbsim"] for k in median},
+              "slowdown_vs_bare_least": {k: least[k] / least["bare_jsbsim"] for k in least}}
     if args.json:
         print(json.dumps(report))
         return 0
-    print(f"60 s Ultra Stick run, 50 Hz frames, JSBSim at {rate:g} Hz (medians of {args.repeat}):")
+    print(f"60 s Ultra Stick run, 50 Hz frames, JSBSim at {rate:g} Hz ({args.repeat} runs each, "
+          "alternating):")
     for k in ("bare_jsbsim", "everything_off", "everything_on"):
-        print(f"  {k:<15} {median[k] * 1e3:8.1f} ms   real-time factor {rtf[k]:7.0f}   "
-              f"x{report['slowdown_vs_bare'][k]:.2f} of bare JSBSim")
+        print(f"  {k:<15} median {median[k] * 1e3:7.1f} ms (real-time factor {rtf[k]:5.0f}, "
+              f"x{report['slowdown_vs_bare'][k]:.2f} of bare JSBSim); least {least[k] * 1e3:7.1f} ms "
+              f"(x{report['slowdown_vs_bare_least'][k]:.2f})")
     return 0
 
 

@@ -13,6 +13,11 @@ Baseline, measured in the same run: JSBSim's ``do_simple_trim`` (full mode, turn
 equivalent bank for psidot) on the same grid, and on a c172x grid where JSBSim's trim works.
 Times are reported as medians and ratios, not enforced.
 
+The floor: the cost of one evaluation (JSBSim's ``run_ic`` and the property reads and writes of
+the plant), measured on its own with the propeller already at the speed asked for and with it
+placed afresh, times the evaluations a median trim makes of each kind; the median trim over that
+floor is the solver's own overhead (its algebra and bookkeeping in Python).
+
 Run:  python benchmarks/trim_benchmark.py [--aircraft UltraStick25e|FASER|Beaver] [--json] [--quick]
 """
 
@@ -54,10 +59,12 @@ def run_uavtools(points, plant):
     rows = []
     for target in points:
         started = time.perf_counter()
+        placed = getattr(plant.engine, "placements", 0)
         try:
             result = trim(plant, target)
             rows.append({"target": target, "ok": True, "time_s": result.wall_time_s,
-                         "max_residual": result.max_residual, "evaluations": result.evaluations})
+                         "max_residual": result.max_residual, "evaluations": result.evaluations,
+                         "placements": getattr(plant.engine, "placements", 0) - placed})
         except TrimError as error:
             elapsed = time.perf_counter() - started
             rows.append({"target": target, "ok": False, "time_s": elapsed,
@@ -73,6 +80,45 @@ def run_jsbsim(points, session, ic):
                               latitude=ic["latitude"], longitude=ic["longitude"])
         rows.append({"target": target, "ok": outcome.success, "time_s": outcome.wall_time_s})
     return rows
+
+
+def evaluation_cost(plant, repeat: int = 2000) -> dict:
+    """Seconds per evaluation at the straight-and-level trim, alternating between two neighbouring
+    points as a trim's differences do: an electric aircraft's with the propeller already at the
+    speed asked for (only the airframe state changes) and with it placed afresh (the speed
+    alternating by 1e-6 of itself); another engine's with the throttle alternating by 1e-6 (the
+    engine marched to its new equilibrium). The least of 5 runs."""
+    result = trim(plant, {"V_s": 17.0 if plant.engine.has_speed_state else 45.0})
+    x, u = result.x.tolist(), result.u.tolist()
+    x_other, u_other = list(x), list(u)
+    x_other[6] *= 1.0 + 1e-6                      # body u
+    speed = list(x)
+    if plant.engine.has_speed_state:
+        speed[-1] *= 1.0 + 1e-6
+    else:
+        u_other[plant.input_names.index(plant.registry.by_role("thrust"))] *= 1.0 + 1e-6
+
+    def best(points):
+        runs = []
+        for _ in range(5):
+            started = time.perf_counter()
+            for k in range(repeat):
+                plant.evaluate(*points[k % 2])
+            runs.append((time.perf_counter() - started) / repeat)
+        return min(runs)
+    if not plant.engine.has_speed_state:
+        return {"evaluation_s": best(((x, u), (x, u_other)))}
+    return {"evaluation_s": best(((x, u), (x_other, u))), "placed_evaluation_s": best(((x, u), (speed, u)))}
+
+
+def floor_of(rows, cost) -> float:
+    """The median trim's evaluations times the cost of one (placed ones at their own cost)."""
+    solved = [r for r in rows if r["ok"]]
+    if not solved:
+        return float("nan")
+    n = statistics.median(r["evaluations"] for r in solved)
+    placed = statistics.median(r.get("placements", 0) for r in solved)
+    return (n - placed) * cost["evaluation_s"] + placed * cost.get("placed_evaluation_s", 0.0)
 
 
 def percentile(values, q):
@@ -120,6 +166,9 @@ def main(argv=None) -> int:
     ic = initial_condition_of(plant.session)
     theirs = run_jsbsim(points, open_fdm(args.aircraft), ic)
     ultrastick = summary(ours, theirs)
+    cost = evaluation_cost(plant)
+    ultrastick.update(evaluation_cost=cost, floor_s=floor_of(ours, cost),
+                      median_placements=statistics.median(r.get("placements", 0) for r in ours if r["ok"]))
 
     c172_points = [{"V_s": float(V), "gamma": g * DEG} for V in (35, 40, 45, 50, 55)
                    for g in (-3, 0, 3)][: 3 if args.quick else None]
@@ -128,6 +177,8 @@ def main(argv=None) -> int:
     c172_theirs = run_jsbsim(c172_points, open_fdm("c172x", root="jsbsim"),
                              {"h": 1000.0, "psi": 0.0, "latitude": 0.0, "longitude": 0.0})
     c172 = summary(c172_ours, c172_theirs)
+    cost = evaluation_cost(c172_plant, repeat=50)
+    c172.update(evaluation_cost=cost, floor_s=floor_of(c172_ours, cost), median_placements=0)
     report = {args.aircraft: ultrastick, "c172x": c172}
     if args.json:
         print(json.dumps(report))
@@ -143,6 +194,13 @@ def main(argv=None) -> int:
               f"({100 * s['jsbsim_success_rate_on_feasible']:.1f} % of those uavtools trims), median "
               f"{1e3 * s['jsbsim_median_s']:.1f} ms")
         print(f"  time ratio uavtools / JSBSim (medians): {s['time_ratio_uavtools_to_jsbsim']:.2f}")
+        cost = s["evaluation_cost"]
+        placed = (f", {1e6 * cost['placed_evaluation_s']:.0f} us with the propeller placed"
+                  if "placed_evaluation_s" in cost else "")
+        print(f"  one evaluation: {1e6 * cost['evaluation_s']:.0f} us{placed}; floor of the median "
+              f"trim ({s['uavtools_median_evaluations']:.0f} evaluations, {s['median_placements']:.0f} "
+              f"placed) {1e3 * s['floor_s']:.2f} ms; median / floor "
+              f"{s['uavtools_median_s'] / s['floor_s']:.2f}")
         for target in s["solver_failures"]:
             print(f"  solver failure: {target}")
     return 0

@@ -1,17 +1,17 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <initialize name="FASER_cruise_ic">
-  <!-- uavtools trim of FASER on the rotating WGS84 Earth: V_s 23 m/s, gamma 5.88515e-17 rad, h 100 m, max residual 1.6e-11 -->
+  <!-- uavtools trim of FASER on the rotating WGS84 Earth: V_s 23 m/s, gamma 2.35406e-17 rad, h 100 m, max residual 2.5e-12 -->
   <!-- speeds and height in ft, converted exactly (JSBSim's own m->ft factor has 9 digits) -->
-  <ubody unit="FT/SEC">75.20771205024505</ubody>
+  <ubody unit="FT/SEC">75.20771205024506</ubody>
   <vbody unit="FT/SEC">0</vbody>
-  <wbody unit="FT/SEC">6.157000780158164</wbody>
+  <wbody unit="FT/SEC">6.157000780158017</wbody>
   <latitude unit="RAD" type="geodetic">0.7806130936710227</latitude>
   <longitude unit="RAD">-1.6244654309790518</longitude>
   <altitude unit="FT">328.08398949908826</altitude>
-  <phi unit="RAD">-0.00024216475602046713</phi>
-  <theta unit="RAD">0.08168445031037312</theta>
+  <phi unit="RAD">-0.0002421647560203617</phi>
+  <theta unit="RAD">0.08168445031037133</theta>
   <psi unit="RAD">2.705260340591211</psi>
-  <p unit="RAD/SEC">-5.157013651800423e-22</p>
-  <q unit="RAD/SEC">4.902711623074941e-22</q>
-  <r unit="RAD/SEC">-3.0220218959380054e-21</r>
+  <p unit="RAD/SEC">-9.23493349825749e-22</p>
+  <q unit="RAD/SEC">-1.0285572811998524e-21</q>
+  <r unit="RAD/SEC">-7.8806742103981e-22</r>
 </initialize>

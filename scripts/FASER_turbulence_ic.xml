@@ -1,17 +1,17 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <initialize name="FASER_turbulence_ic">
-  <!-- uavtools trim of FASER on the rotating WGS84 Earth: V_s 23 m/s, gamma -1.17703e-16 rad, h 100 m, max residual 1.2e-11 -->
+  <!-- uavtools trim of FASER on the rotating WGS84 Earth: V_s 23 m/s, gamma 2.82487e-16 rad, h 100 m, max residual 1.8e-12 -->
   <!-- speeds and height in ft, converted exactly (JSBSim's own m->ft factor has 9 digits) -->
-  <ubody unit="FT/SEC">75.2077120502449</ubody>
+  <ubody unit="FT/SEC">75.20771205024495</ubody>
   <vbody unit="FT/SEC">0</vbody>
-  <wbody unit="FT/SEC">6.157000780160027</wbody>
+  <wbody unit="FT/SEC">6.157000780159205</wbody>
   <latitude unit="RAD" type="geodetic">0.7806130936710227</latitude>
   <longitude unit="RAD">-1.6244654309790518</longitude>
   <altitude unit="FT">328.08398949908826</altitude>
-  <phi unit="RAD">-0.00024216475599676316</phi>
-  <theta unit="RAD">0.08168445031039781</theta>
+  <phi unit="RAD">-0.00024216475600281193</phi>
+  <theta unit="RAD">0.08168445031038743</theta>
   <psi unit="RAD">2.705260340591211</psi>
-  <p unit="RAD/SEC">-1.3139895048400243e-21</p>
-  <q unit="RAD/SEC">1.0080058510323652e-21</q>
-  <r unit="RAD/SEC">2.345845951021421e-21</r>
+  <p unit="RAD/SEC">-1.3546700994083165e-21</p>
+  <q unit="RAD/SEC">2.7262480930626452e-22</q>
+  <r unit="RAD/SEC">-3.07418699234459e-21</r>
 </initialize>

@@ -1,17 +1,17 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <initialize name="UltraStick25e_rudder_doublet_ic">
-  <!-- uavtools trim of UltraStick25e on the rotating WGS84 Earth: V_s 17 m/s, gamma 1.19434e-16 rad, h 100 m, max residual 7.9e-11 -->
+  <!-- uavtools trim of UltraStick25e on the rotating WGS84 Earth: V_s 17 m/s, gamma 1.91094e-16 rad, h 100 m, max residual 1.3e-10 -->
   <!-- speeds and height in ft, converted exactly (JSBSim's own m->ft factor has 9 digits) -->
-  <ubody unit="FT/SEC">55.6897678065027</ubody>
+  <ubody unit="FT/SEC">55.68976780650271</ubody>
   <vbody unit="FT/SEC">0</vbody>
-  <wbody unit="FT/SEC">3.0691810124078613</wbody>
+  <wbody unit="FT/SEC">3.069181012407793</wbody>
   <latitude unit="RAD" type="geodetic">0.7806130936710227</latitude>
   <longitude unit="RAD">-1.6244654309790518</longitude>
   <altitude unit="FT">328.08398949908826</altitude>
-  <phi unit="RAD">-0.0018937653063174323</phi>
-  <theta unit="RAD">0.0550563220005711</theta>
+  <phi unit="RAD">-0.0018937653063213374</phi>
+  <theta unit="RAD">0.05505632200056993</theta>
   <psi unit="RAD">2.705260340591211</psi>
-  <p unit="RAD/SEC">-2.2115561155673098e-21</p>
-  <q unit="RAD/SEC">-9.301762830701769e-22</q>
-  <r unit="RAD/SEC">-1.1262048319552062e-21</r>
+  <p unit="RAD/SEC">-2.2234192681480034e-21</p>
+  <q unit="RAD/SEC">1.2129068234647918e-21</q>
+  <r unit="RAD/SEC">-1.174122860437382e-21</r>
 </initialize>

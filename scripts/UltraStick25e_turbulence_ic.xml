@@ -1,17 +1,17 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <initialize name="UltraStick25e_turbulence_ic">
-  <!-- uavtools trim of UltraStick25e on the rotating WGS84 Earth: V_s 17 m/s, gamma 5.01622e-16 rad, h 100 m, max residual 7.8e-11 -->
+  <!-- uavtools trim of UltraStick25e on the rotating WGS84 Earth: V_s 17 m/s, gamma 3.34415e-16 rad, h 100 m, max residual 1.1e-10 -->
   <!-- speeds and height in ft, converted exactly (JSBSim's own m->ft factor has 9 digits) -->
-  <ubody unit="FT/SEC">55.689767806502665</ubody>
+  <ubody unit="FT/SEC">55.68976780650265</ubody>
   <vbody unit="FT/SEC">0</vbody>
-  <wbody unit="FT/SEC">3.0691810124085266</wbody>
+  <wbody unit="FT/SEC">3.0691810124086096</wbody>
   <latitude unit="RAD" type="geodetic">0.7806130936710227</latitude>
   <longitude unit="RAD">-1.6244654309790518</longitude>
   <altitude unit="FT">328.08398949908826</altitude>
-  <phi unit="RAD">-0.0018937653063118226</phi>
-  <theta unit="RAD">0.05505632200058348</theta>
+  <phi unit="RAD">-0.0018937653063205034</phi>
+  <theta unit="RAD">0.05505632200058451</theta>
   <psi unit="RAD">2.705260340591211</psi>
-  <p unit="RAD/SEC">3.116102413808945e-21</p>
-  <q unit="RAD/SEC">1.5159417328895622e-21</q>
-  <r unit="RAD/SEC">2.046741689735903e-21</r>
+  <p unit="RAD/SEC">-1.985372148164108e-21</p>
+  <q unit="RAD/SEC">4.365554482920981e-22</q>
+  <r unit="RAD/SEC">4.836218811156142e-22</r>
 </initialize>

@@ -150,3 +150,26 @@ def test_turbulence_reaches_the_air_relative_velocity(level):
     inertial = np.arctan2(log["w"], log["u"])
     expected = np.arctan2(log["w"] + log["gust_w"], log["u"] + log["gust_u"]) - inertial
     assert np.max(np.abs((log["alpha"] - inertial) - expected)) < 2e-3 * np.max(np.abs(expected)) + 1e-6
+
+
+def test_the_turbulence_design_made_once_per_condition_is_not_shared_mutably():
+    """The filters of a flight condition are designed once (cached); each DrydenTurbulence still
+    owns its intensities, and a series from the cache equals one from a fresh design bit for bit."""
+    from uavtools.environment import dryden
+    first = DrydenTurbulence(2.0, V, H, B, T)
+    cached = first.series(400, np.random.default_rng(7))
+    first.intensities["sigma_u"] = -1.0
+    dryden._design.cache_clear()
+    dryden._series_filters.cache_clear()
+    fresh = DrydenTurbulence(2.0, V, H, B, T)
+    assert fresh.intensities["sigma_u"] > 0
+    again = fresh.series(400, np.random.default_rng(7))
+    assert all(np.array_equal(cached[k], again[k]) for k in "uvwpqr")
+
+
+def test_a_gust_compares_and_pickles_by_its_fields():
+    import pickle
+    gust = DiscreteGust(1.0, (10.0, 20.0, 5.0), (1.0, -2.0, 3.0))
+    assert gust == DiscreteGust(1.0, (10.0, 20.0, 5.0), (1.0, -2.0, 3.0))
+    assert pickle.loads(pickle.dumps(gust)) == gust
+    assert gust.body_mps(20.0) == (1.0, -2.0, 3.0) and gust.body_mps(19.0)[1] != -2.0

@@ -379,3 +379,38 @@ def test_the_sweep_reports_points_per_second_and_continues_from_neighbours():
     assert sweep.to_dict()["points_per_second"] == sweep.points_per_second
     # every trim and linearization counted: a linearization alone is 2 (states + inputs) evaluations
     assert sweep.evaluations > 5 * 2 * (13 + 8)
+
+
+def test_a_trim_reports_the_last_evaluation_the_solver_made(plant):
+    """The result is the evaluation the Newton iteration converged on when JSBSim still holds it
+    (no second evaluation at the same point; one when the last step tried was rejected), and it
+    equals a fresh evaluation there to a tenth of the trim tolerance (the propeller lands within
+    a few units in the last place of its speed: 1e-11 rad/s^2 in its acceleration)."""
+    extra = []
+    for target in (level_turn(18.0, 20 * DEG), climb(15.0, 0.05), straight_and_level(20.0),
+                   straight_and_level(17.0)):
+        before = plant.evaluations
+        result = trim(plant, target)
+        extra.append(plant.evaluations - before - result.evaluations)
+        xdot, _ = plant.evaluate(result.x, result.u)
+        assert np.max(np.abs(xdot - np.array(list(result.derivatives.values())))) <= 1e-10
+    assert set(extra) <= {0, 1} and 0 in extra, extra
+
+
+def test_the_balanced_engine_speed_is_the_root_of_the_engine_acceleration(plant):
+    """The start's engine speed (secant method, 1e-3 of the speed) against the root that brentq
+    finds to 1e-9 rad/s on the same JSBSim engine-speed derivative."""
+    from scipy.optimize import brentq
+    problem = resolve_target({"V_s": 20.0, "gamma": 3 * DEG}, plant.registry, psi=0.0, h=100.0,
+                             engine=True, aircraft=plant.aircraft)
+    system = _System(plant, problem)
+    z = system.initial_vector({}, {"V_s": 20.0})
+    k = system.unknowns.index("engine_speed")
+
+    def omega_dot(omega):
+        zz = z.copy()
+        zz[k] = omega
+        return plant.evaluate(*system.state_and_inputs(zz))[0][12]
+    exact = brentq(omega_dot, 0.5 * z[k], 2.0 * z[k], xtol=1e-9)
+    assert abs(z[k] - exact) <= 1e-3 * exact
+    assert omega_dot(0.5 * z[k]) > 0 > omega_dot(2.0 * z[k])

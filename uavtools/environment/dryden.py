@@ -25,6 +25,7 @@ wrong intensity.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -133,26 +134,10 @@ class DrydenTurbulence:
         if self.height_m > LOW_ALTITUDE_LIMIT_M:
             raise InputError(f"turbulence height_m: {self.height_m:g} m is above 1000 ft AGL, where "
                              "MIL-F-8785C's medium/high-altitude model applies (not implemented)")
-        self.intensities = dryden_low_altitude(self.height_m, self.wind20_mps)
-        V, b, T = self.airspeed_mps, self.span_m, self.sample_time_s
-        i = self.intensities
-        self._channels = []
-        if self.wind20_mps == 0:
-            return
-        # u: first order
-        A, B, C = _first_order(i["sigma_u"] * math.sqrt(2 * i["L_u"] / (math.pi * V)), i["L_u"] / V)
-        self._channels.append(("u",) + (A, B, C))
-        # v with r (+r form), w with q (+q form)
-        A, B, C = _dryden_second_order(i["sigma_v"], i["L_v"], V, 3 * b / (math.pi * V))
-        self._channels.append(("v r",) + (A, B, C))
-        A, B, C = _dryden_second_order(i["sigma_w"], i["L_w"], V, 4 * b / (math.pi * V))
-        self._channels.append(("w q",) + (A, B, C))
-        # p: first order
-        gain = i["sigma_w"] * math.sqrt(0.8 / V) * (math.pi / (4 * b)) ** (1 / 6) / i["L_w"] ** (1 / 3)
-        A, B, C = _first_order(gain, 4 * b / (math.pi * V))
-        self._channels.append(("p",) + (A, B, C))
-        self._discrete = [(names, *_discretise(A, B, math.pi, T), C)
-                          for names, A, B, C in self._channels]
+        intensities, channels, discrete = _design(
+            float(self.wind20_mps), float(self.airspeed_mps), float(self.height_m),
+            float(self.span_m), float(self.sample_time_s))
+        self.intensities, self._channels, self._discrete = dict(intensities), list(channels), list(discrete)
 
     def standard_deviations(self) -> dict:
         """Stationary standard deviations of u v w (m/s) and p q r (rad/s) of the discrete series."""
@@ -172,21 +157,67 @@ class DrydenTurbulence:
         drawn from the stationary distribution to within e^-20); ``scipy.signal.lfilter`` does the
         recursion.
         """
-        from scipy.signal import lfilter, ss2tf
+        from scipy.signal import lfilter
         out = {n: np.zeros(frames) for n in ("u", "v", "w", "p", "q", "r")}
         if not self._channels or frames == 0:
             return out
-        for names, Phi, Q, C in self._discrete:
-            n = Phi.shape[0]
-            L = np.linalg.cholesky(Q + 1e-30 * np.eye(n))
-            slowest = max(-1.0 / np.log(np.max(np.abs(np.linalg.eigvals(Phi)))), 1.0)
-            lead = int(math.ceil(20 * slowest))
+        for (names, Phi, Q, C), (n, lead, filters) in zip(
+                self._discrete, _series_filters(float(self.wind20_mps), float(self.airspeed_mps),
+                                                float(self.height_m), float(self.span_m),
+                                                float(self.sample_time_s))):
             noise = rng.standard_normal((lead + frames, n))
-            for name, row in zip(names.split(), C):
+            for name, per_input in zip(names.split(), filters):
                 y = np.zeros(lead + frames)
-                for j in range(n):
-                    num, den = ss2tf(Phi, L[:, [j]], row[None, :], np.zeros((1, 1)))
-                    y += lfilter(num[0], den, noise[:, j])
+                for j, (num, den) in enumerate(per_input):
+                    y += lfilter(num, den, noise[:, j])
                 # x_{k+1} = Phi x_k + L e_k: the output at k sees the noise up to k - 1
                 out[name] = np.concatenate([[0.0], y[:-1]])[lead:]
         return out
+
+
+@functools.lru_cache(maxsize=64)
+def _design(wind20_mps: float, V: float, height_m: float, b: float, T: float):
+    """Intensities, continuous filters (names, A, B, C) and their exact discretisation (names, Phi,
+    Q, C) of one flight condition, made once per condition (a campaign or a benchmark flies the
+    same condition many times; the arrays are only read)."""
+    intensities = dryden_low_altitude(height_m, wind20_mps)
+    i = intensities
+    channels = []
+    if wind20_mps == 0:
+        return intensities, channels, []
+    # u: first order
+    A, B, C = _first_order(i["sigma_u"] * math.sqrt(2 * i["L_u"] / (math.pi * V)), i["L_u"] / V)
+    channels.append(("u",) + (A, B, C))
+    # v with r (+r form), w with q (+q form)
+    A, B, C = _dryden_second_order(i["sigma_v"], i["L_v"], V, 3 * b / (math.pi * V))
+    channels.append(("v r",) + (A, B, C))
+    A, B, C = _dryden_second_order(i["sigma_w"], i["L_w"], V, 4 * b / (math.pi * V))
+    channels.append(("w q",) + (A, B, C))
+    # p: first order
+    gain = i["sigma_w"] * math.sqrt(0.8 / V) * (math.pi / (4 * b)) ** (1 / 6) / i["L_w"] ** (1 / 3)
+    A, B, C = _first_order(gain, 4 * b / (math.pi * V))
+    channels.append(("p",) + (A, B, C))
+    discrete = [(names, *_discretise(A, B, math.pi, T), C) for names, A, B, C in channels]
+    return intensities, channels, discrete
+
+
+@functools.lru_cache(maxsize=64)
+def _series_filters(wind20_mps: float, V: float, height_m: float, b: float, T: float):
+    """Per discrete channel: its order, the lead-in (20 of its slowest time constants, in samples)
+    and, per output and noise input, the transfer function (num, den) that ``lfilter`` runs."""
+    from scipy.signal import ss2tf
+    out = []
+    for names, Phi, Q, C in _design(wind20_mps, V, height_m, b, T)[2]:
+        n = Phi.shape[0]
+        L = np.linalg.cholesky(Q + 1e-30 * np.eye(n))
+        slowest = max(-1.0 / np.log(np.max(np.abs(np.linalg.eigvals(Phi)))), 1.0)
+        lead = int(math.ceil(20 * slowest))
+        filters = []
+        for row in C:
+            per_input = []
+            for j in range(n):
+                num, den = ss2tf(Phi, L[:, [j]], row[None, :], np.zeros((1, 1)))
+                per_input.append((num[0], den))
+            filters.append(per_input)
+        out.append((n, lead, filters))
+    return out

@@ -76,11 +76,13 @@ class DiscreteGust:
                 raise InputError(f"gust {name}: needs three values [x, y, z], got {values!r:.40}")
             for v in values:
                 _finite(f"gust {name}", v, low, high, unit)
+        object.__setattr__(self, "_longest_m", float(max(self.length_m)))
+        object.__setattr__(self, "_full_mps", tuple(float(a) for a in self.amplitude_mps))
 
     def body_mps(self, distance_m: float) -> tuple[float, float, float]:
         """Gust velocity (u, v, w) after flying ``distance_m`` since the start (negative: not yet)."""
-        if distance_m >= max(self.length_m):
-            return tuple(float(a) for a in self.amplitude_mps)
+        if distance_m >= self._longest_m:         # the gust fully developed (most frames)
+            return self._full_mps
         out = []
         for length, amplitude in zip(self.length_m, self.amplitude_mps):
             if distance_m < 0:

@@ -100,6 +100,8 @@ class PlacedPropeller(NoEngine):
             pm.get_node(prop, True).get_double_value
             for prop in (P.PROPELLER_RPM, P.ENGINE_POWER_HP, P.PROPELLER_POWER_FTLBPS))
         self.inertia_slugft2 = None
+        #: evaluations that had to move the propeller (a diagnostic: each costs a ``run_ic`` and a step)
+        self.placements = 0
         self._measure_inertia()
 
     # --- JSBSim's propeller ---------------------------------------------------------------------------
@@ -156,6 +158,7 @@ class PlacedPropeller(NoEngine):
         # already there (as placed before: within the placement tolerance): nothing to move
         if abs(omega_rad_s - self.speed_rad_s()) <= _PLACEMENT_TOLERANCE * max(omega_rad_s, 1.0):
             return
+        self.placements += 1
         setter = self._setter_inputs(u)
         plant.write_inputs(setter)
         try:

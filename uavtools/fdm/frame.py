@@ -11,6 +11,7 @@ the numeric core never sees a property string.
 from __future__ import annotations
 
 import math
+import operator
 from dataclasses import dataclass
 from typing import Sequence
 
@@ -135,7 +136,7 @@ class FrameReader:
 
     def read(self) -> list[float]:
         """One row of raw JSBSim values, in :attr:`signals` order."""
-        return [g() for g in self._getters]
+        return list(map(operator.call, self._getters))
 
     def si_row(self, row) -> dict:
         """One raw row as SI numbers by name, with ``ax ay az`` (the per-frame form of

@@ -406,7 +406,7 @@ class Plant:
     # ---------------------------------------------------------------------------------------------
     def _write_airframe(self, x) -> None:
         phi, theta, psi, p, q, r, u, v, w, north, east, down = (x.tolist() if isinstance(x, np.ndarray)
-                                                                 else [float(a) for a in x])[:12]
+                                                                 else list(map(float, x)))[:12]
         h = -down
         lat, lon = self.geodetic(north, east, h)
         # in _IC_AIRFRAME_KEYS order

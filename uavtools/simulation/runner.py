@@ -410,7 +410,7 @@ class _Run:
         # the log grows as flat arrays of doubles (8 bytes a value, no per-frame Python objects)
         rows, applied, seen_values = array("d"), array("d"), array("d")
         zero = (0.0,) * len(_APPLIED)
-        attitude = [reader.index[n] for n in ("phi", "theta", "psi")]
+        i_phi, i_theta, i_psi = (reader.index[n] for n in ("phi", "theta", "psi"))
         i_V, s_V = reader.index["V_s"], reader.scale("V_s")
         i_h, s_h = reader.index["h"], reader.scale("h")
         first, last = reader.state_slice
@@ -418,16 +418,19 @@ class _Run:
         status, message = "completed", ""
         times, windy, controlled = self.times.tolist(), air.windy, self.controller is not None
         pace = getattr(self, "pace", None)
+        # the stages' per-frame methods bound once (the loop below runs every frame)
+        read, air_step, command_frame, actuate = reader.read, air.step, commands.frame, actuator.frame
+        log_row, log_applied, isnan = rows.extend, applied.extend, math.isnan
         wall_start = time.perf_counter()
-        row = reader.read()
+        row = read()
         for k in range(self.frames):
             if pace is not None:                           # paced to the wall clock
                 lag = times[k] / pace - (time.perf_counter() - wall_start)
                 if lag > 0:
                     time.sleep(lag)
-            rows.extend(row)                               # log
+            log_row(row)                                   # log
             in_effect = air.in_effect if windy else zero   # the gust this row's air data saw
-            applied.extend(in_effect)
+            log_applied(in_effect)
             seen = None
             if controlled:                                 # sensors, through the delay line
                 measured = self._frame_sensors(reader, row, in_effect, measure, k)
@@ -439,18 +442,19 @@ class _Run:
                 if k % self.every == 0:                    # a controller sample
                     seen = delay.push(measured)
             V = row[i_V] * s_V
-            if not (V > 0.0 and row[i_h] * s_h >= 0.0) or math.isnan(sum(row[first:last])):
+            if not (V > 0.0 and row[i_h] * s_h >= 0.0) or isnan(sum(row[first:last])):
                 status, message = "diverged", _divergence(reader, row, times[k])
                 break
+            t = times[k]
             if windy:                                      # environment
-                air.step(k, times[k], row[attitude[0]], row[attitude[1]], row[attitude[2]], V)
+                air_step(k, t, row[i_phi], row[i_theta], row[i_psi], V)
             try:                                           # controller
-                targets, direct = commands.frame(k, times[k], seen)
+                targets, direct = command_frame(k, t, seen)
             except ControllerError as exc:
                 status, message = "controller error", str(exc)
                 break
-            actuator.frame(targets, direct)                # servos and JSBSim steps
-            row = reader.read()                            # frame read
+            actuate(targets, direct)                       # servos and JSBSim steps
+            row = read()                                   # frame read
         actuator.finish()
         done = len(applied) // len(_APPLIED)
         measured = None

@@ -64,6 +64,8 @@ class AirStage:
             self.turbulence = np.column_stack([c * series["u"] - s * series["v"],
                                                s * series["u"] + c * series["v"], series["w"],
                                                series["p"], series["q"], series["r"]])
+        #: the turbulence rows as lists (no numpy call per frame)
+        self._turbulence_rows = self.turbulence.tolist() if self.turbulence is not None else None
         self.windy = self.gust is not None or self.turbulence is not None
         self.rates = writer.has_turbulence_rates
         self.offset = (0.0,) * 6        # computed in the previous frame (the UMN Memory)
@@ -89,8 +91,8 @@ class AirStage:
             self.distance = max(self.distance, 0.0) + airspeed * self.dt_frame
             bu, bv, bw = self.gust.body_mps(self.distance)
         tp = tq = tr = 0.0
-        if self.turbulence is not None:
-            n_, e_, d_, tp, tq, tr = self.turbulence[k].tolist()
+        if self._turbulence_rows is not None:
+            n_, e_, d_, tp, tq, tr = self._turbulence_rows[k]
             bu += r11 * n_ + r21 * e_ + r31 * d_
             bv += r12 * n_ + r22 * e_ + r32 * d_
             bw += r13 * n_ + r23 * e_ + r33 * d_
@@ -166,13 +168,16 @@ class CommandStage:
         self.direct_values = (np.column_stack([np.clip(commands[:, i], low, high)
                                                for i, low, high in self.direct_columns])
                               if self.direct_columns else np.zeros((len(commands), 0)))
+        #: open loop: both as lists of rows, made once (a frame hands out its rows)
+        self._open_loop_rows = ((self.surface_targets.tolist(), self.direct_values.tolist())
+                                if controller is None else None)
 
     def frame(self, k: int, t: float, sensors: Optional[dict]):
         """(surface targets, direct input values) of frame ``k``, as lists; at a controller
         sample (every ``every`` frames) the controller is called with ``sensors``, and its
         perturbation holds until the next one."""
-        if self.controller is None:
-            return self.surface_targets[k].tolist(), self.direct_values[k].tolist()
+        if self._open_loop_rows is not None:
+            return self._open_loop_rows[0][k], self._open_loop_rows[1][k]
         if k % self.every == 0:
             if self.vector is not None:     # the vector form: no dictionaries on the way
                 try:
@@ -244,13 +249,20 @@ class ActuatorStage:
             self.y = list(first_targets)
         for setter, value in zip(self.writer.surface_setters, self.y):
             setter(value)
+        self._direct_written = None
 
     def frame(self, targets, direct_values) -> None:
         """Write the propulsion (and other direct) inputs, move the servos and step JSBSim."""
-        for direct_setters, value in zip(self.direct_setters, direct_values):
-            for setter in direct_setters:
-                setter(value)
+        if direct_values != self._direct_written:        # written when they change
+            for direct_setters, value in zip(self.direct_setters, direct_values):
+                for setter in direct_setters:
+                    setter(value)
+            self._direct_written = direct_values
         y, setters, step, dt = self.y, self.writer.surface_setters, self.writer.step, self.dt
+        if y == targets:                                  # every surface at its command: steps only
+            for _ in range(self.steps):
+                step()
+            return
         if self.servo_args is not None:
             # JSBSim's run() first integrates with the forces of the previous run, then evaluates
             # the forces at the new state: the position written before a run is the one at the end

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import operator
 import time
 from pathlib import Path
 from typing import Mapping, Optional, Union
@@ -37,6 +38,7 @@ DEFAULT_TOLERANCE = 1e-9
 MAX_TOLERANCE = 1e-2
 _G = 9.80665
 _ENGINE_SPEED_SEARCH_START = 500.0     # rad/s
+_SECANT_STEPS = 8
 _ANGLE_LIMIT = 0.5 * math.pi - 1e-6
 #: Newton-Broyden: iterations, step halvings, the residual it aims at (a fraction of the
 #: tolerance, so that a trim is as tight as Powell's method leaves it), forward-difference step
@@ -288,14 +290,16 @@ class _System:
             low.append(lo)
             high.append(hi)
         self.low, self.high = np.array(low), np.array(high)
+        self._bounds = list(zip(low, high))
+        self._last = None
+        self._fixed = {**problem.fixed_flight, **problem.fixed_inputs}
         self._rates = [(_INDEX[k], v) for k, v in problem.rate_targets.items()]
         self._dynamic = [_INDEX[k] for k in DYNAMIC_EQUATIONS] + ([12] if problem.engine else [])
 
     # --- z <-> (x, u) -----------------------------------------------------------------------------
     def values(self, z) -> dict:
-        values = dict(self.problem.fixed_flight)
-        values.update(self.problem.fixed_inputs)
-        values.update(zip(self.unknowns, (float(a) for a in z)))
+        values = dict(self._fixed)
+        values.update(zip(self.unknowns, z.tolist() if isinstance(z, np.ndarray) else map(float, z)))
         return values
 
     def state_and_inputs(self, z) -> tuple[np.ndarray, np.ndarray]:
@@ -308,8 +312,19 @@ class _System:
         return np.array(x), self.plant.input_vector(v)
 
     def residual(self, z) -> np.ndarray:
-        x, u = self.state_and_inputs(z)
-        xdot, y = self.plant.evaluate(x, u)
+        v = self.values(z)                # state_and_inputs as lists (this runs every evaluation)
+        u, vv, w = velocity_body(v["V_s"], v["alpha"], v["beta"])
+        x = [v["phi"], v["theta"], self.problem.psi, v["p"], v["q"], v["r"], u, vv, w,
+             0.0, 0.0, -self.problem.h]
+        if self.problem.engine:
+            x.append(v["engine_speed"])
+        xdot, y = self.plant.evaluate(x, [v.get(n, 0.0) for n in self.plant.input_names])
+        r = self._residual_of(xdot, y)
+        # the last evaluation, which result() reuses when the trim ends on it (as JSBSim holds it)
+        self._last = (np.array(z, dtype=float), self.plant.evaluations, xdot, y, r)
+        return r
+
+    def _residual_of(self, xdot, y) -> np.ndarray:
         r = [xdot[i] for i in self._dynamic]
         r += [xdot[i] - value for i, value in self._rates]
         if self.problem.gamma is not None:
@@ -351,19 +366,37 @@ class _System:
     def _balanced_engine_speed(self, z) -> float:
         """Speed at which the engine torque balances the propeller at the starting point.
 
-        Searched outwards from ``_ENGINE_SPEED_SEARCH_START`` by factors of 1.3 until the
-        engine-speed derivative changes sign, then ``brentq`` in that bracket (independent of the
-        plant's history, so that a trim is deterministic).
+        The secant method on JSBSim's engine-speed derivative from ``_ENGINE_SPEED_SEARCH_START``
+        and 1.3 times it, to 1e-3 of the speed (the Newton iteration refines it); where a secant
+        step leaves a factor of 4 of the last speed or does not settle in ``_SECANT_STEPS``, a
+        search outwards by factors of 1.3 until the derivative changes sign, then ``brentq`` in
+        that bracket. Independent of the plant's history, so that a trim is deterministic.
         """
         k = self.unknowns.index("engine_speed")
+        start = _ENGINE_SPEED_SEARCH_START
+        seen = {}
 
         def omega_dot(omega):
-            zz = z.copy()
-            zz[k] = omega
-            x, u = self.state_and_inputs(zz)
-            return self.plant.evaluate(x, u)[0][12]
-        low = _ENGINE_SPEED_SEARCH_START
+            if omega not in seen:
+                zz = z.copy()
+                zz[k] = omega
+                x, u = self.state_and_inputs(zz)
+                seen[omega] = self.plant.evaluate(x, u)[0][12]
+            return seen[omega]
         try:
+            a = start
+            b = 1.3 * a
+            f_a, f_b = omega_dot(a), omega_dot(b)
+            for _ in range(_SECANT_STEPS):
+                if f_b == f_a:
+                    break
+                c = b - f_b * (b - a) / (f_b - f_a)
+                if not (0.25 * b <= c <= 4.0 * b):
+                    break
+                if abs(c - b) <= max(0.5, 1e-3 * c):
+                    return c
+                a, f_a, b, f_b = b, f_b, c, omega_dot(c)
+            low = start
             f_low = omega_dot(low)
             factor = 1.3 if f_low > 0 else 1 / 1.3
             for _ in range(30):
@@ -375,7 +408,7 @@ class _System:
                 low, f_low = high, f_high
         except (ValueError, RuntimeError, PlantError):
             pass
-        return _ENGINE_SPEED_SEARCH_START
+        return start
 
     # --- solving -----------------------------------------------------------------------------------
     def newton(self, z0, jacobian: Optional[np.ndarray], tolerance: float,
@@ -391,39 +424,43 @@ class _System:
         stops falling; (solution, the last forward-difference Jacobian) when the largest residual
         is then at most ``tolerance``, else None (the caller falls back to Powell's hybrid method).
         """
-        z = np.asarray(z0, dtype=float)
+        # plain lists of floats in the loop: a numpy call on ten numbers costs more than the
+        # arithmetic (the same operations in the same order: the same bits)
+        z = np.asarray(z0, dtype=float).tolist()
         if not self.inside(z):
             return None
-        weights = self._weights()
+        weights = self._weights().tolist()
         try:
-            F = self.residual(z)
+            F = self.residual(z).tolist()
             differences = (np.array(jacobian, dtype=float) if jacobian is not None
-                           else self.forward_jacobian(z, F))
+                           else self.forward_jacobian(np.array(z), np.array(F)))
         except PlantError:
             return None
         H = _inverse(differences)
         if H is None:
             return None
-        norm = _norm(F * weights)
+        H = H.tolist()
+        norm = _weighted_norm(F, weights)
         fresh = jacobian is None              # H inverts the forward differences at z
+        isfinite, mul, fsum = math.isfinite, operator.mul, math.fsum
         iteration = 0
         for iteration in range(max_iterations):
-            worst = float(np.max(np.abs(F)))
+            worst = max(map(abs, F))
             if worst <= _NEWTON_MARGIN * tolerance:
                 break
-            dz = -_matvec(H, F)
-            if not np.all(np.isfinite(dz)):
+            dz = [-fsum(map(mul, row, F)) for row in H]
+            if not all(map(isfinite, dz)):
                 return None
             step, accepted = 1.0, None
             for _ in range(_NEWTON_HALVINGS if fresh else 2):
-                z_new = z + step * dz
+                z_new = [a + step * d for a, d in zip(z, dz)]
                 if self.inside(z_new):
                     try:
-                        F_new = self.residual(z_new)
+                        F_new = self.residual(z_new).tolist()
                     except PlantError:
                         F_new = None
-                    if F_new is not None and np.all(np.isfinite(F_new)):
-                        norm_new = _norm(F_new * weights)
+                    if F_new is not None and all(map(isfinite, F_new)):
+                        norm_new = _weighted_norm(F_new, weights)
                         if norm_new < norm:
                             accepted = z_new, F_new, norm_new
                             break
@@ -432,21 +469,23 @@ class _System:
                 if fresh or worst <= tolerance:
                     break                 # no descent: done if already within the tolerance
                 try:                      # an updated or borrowed Jacobian misled: differences here
-                    differences = self.forward_jacobian(z, F)
+                    differences = self.forward_jacobian(np.array(z), np.array(F))
                 except PlantError:
                     return None
                 H, fresh = _inverse(differences), True
                 if H is None:
                     return None
+                H = H.tolist()
                 continue
             fresh = False
             z_new, F_new, norm = accepted
-            H = _inverse_broyden(H, z_new - z, F_new - F)
+            H = _broyden_rows(H, [a - b for a, b in zip(z_new, z)], [a - b for a, b in zip(F_new, F)])
             if H is None:
                 return None
             z, F = z_new, F_new
-        if not float(np.max(np.abs(F))) <= tolerance:
+        if not max(map(abs, F)) <= tolerance:
             return None
+        z, F = np.array(z), np.array(F)
         # the differences, not the Broyden-updated inverse: updates correct it only along the
         # steps taken, and a neighbour's first step goes elsewhere
         return _Solution(z, F, iteration + 1), differences
@@ -519,7 +558,9 @@ class _System:
         return np.minimum(np.maximum(z, self.low + margin), self.high - margin)
 
     def inside(self, z) -> bool:
-        return bool(np.all(np.isfinite(z)) and np.all(z >= self.low) and np.all(z <= self.high))
+        """Every unknown finite and within its bounds."""
+        values = z.tolist() if isinstance(z, np.ndarray) else z
+        return all(low <= a <= high and math.isfinite(a) for a, (low, high) in zip(values, self._bounds))
 
     def _extended_residual(self, z, low, high) -> np.ndarray:
         """The residual continued linearly outside the bounds, so the unbounded solver can probe
@@ -528,7 +569,10 @@ class _System:
         if not np.all(np.isfinite(z)):
             return np.full(len(self.equations), 1e10)
         inner = np.minimum(np.maximum(z, low), high)
-        r = self.residual(inner)
+        try:
+            r = self.residual(inner)
+        except PlantError:          # JSBSim cannot be put there (an engine speed it cannot reach)
+            return np.full(len(self.equations), 1e10)
         outside = z - inner
         if np.any(outside):
             r = r + np.resize(np.abs(outside).sum() * 1e3, r.shape)
@@ -559,8 +603,14 @@ class _System:
 
     def result(self, z, *, converged, iterations, evaluations, wall_time_s) -> TrimResult:
         x, u = self.state_and_inputs(z)
-        xdot, y = self.plant.evaluate(x, u)
-        residuals = dict(zip(self.equations, (float(a) for a in self.residual(z))))
+        last = getattr(self, "_last", None)
+        if (last is not None and last[1] == self.plant.evaluations
+                and np.array_equal(last[0], np.asarray(z, dtype=float))):
+            xdot, y, r = last[2:]             # JSBSim still holds the evaluation at z
+        else:
+            xdot, y = self.plant.evaluate(x, u)
+            r = self._residual_of(xdot, y)
+        residuals = dict(zip(self.equations, (float(a) for a in r)))
         return TrimResult.from_evaluation(self.plant, self.problem, x, u, xdot, y, residuals,
                                           converged=converged, iterations=iterations,
                                           evaluations=evaluations, wall_time_s=wall_time_s)
@@ -573,27 +623,36 @@ class _System:
 
 def _solve(A: np.ndarray, b: np.ndarray) -> Optional[np.ndarray]:
     """``A X = B`` (``B`` a vector or a matrix of right-hand sides) by Gaussian elimination with
-    partial pivoting; None if ``A`` is singular."""
-    M = np.array(A, dtype=float)
-    rhs = np.array(b, dtype=float)
+    partial pivoting; None if ``A`` is singular. Plain Python floats: at the trim's size (about
+    10 unknowns) a tenth of the time numpy's per-call overhead takes."""
+    M = np.asarray(A, dtype=float).tolist()
+    rhs = np.asarray(b, dtype=float)
     vector = rhs.ndim == 1
-    if vector:
-        rhs = rhs[:, None]
+    R = (rhs[:, None] if vector else rhs).tolist()
     n = len(M)
     for k in range(n):
-        pivot = k + int(np.argmax(np.abs(M[k:, k])))
-        if M[pivot, k] == 0.0 or not math.isfinite(M[pivot, k]):
+        pivot = max(range(k, n), key=lambda i: abs(M[i][k]))
+        Mkk = M[pivot][k]
+        if Mkk == 0.0 or not math.isfinite(Mkk):
             return None
         if pivot != k:
-            M[[k, pivot]] = M[[pivot, k]]
-            rhs[[k, pivot]] = rhs[[pivot, k]]
-        factors = M[k + 1:, k] / M[k, k]
-        M[k + 1:, k:] -= factors[:, None] * M[k, k:]
-        rhs[k + 1:] -= factors[:, None] * rhs[k]
-    X = np.zeros_like(rhs)
+            M[k], M[pivot] = M[pivot], M[k]
+            R[k], R[pivot] = R[pivot], R[k]
+        Mk, Rk = M[k], R[k]
+        for i in range(k + 1, n):
+            Mi, Ri = M[i], R[i]
+            factor = Mi[k] / Mkk
+            for j in range(k, n):
+                Mi[j] -= factor * Mk[j]
+            for j in range(len(Ri)):
+                Ri[j] -= factor * Rk[j]
+    X = [None] * n
     for i in range(n - 1, -1, -1):
-        X[i] = (rhs[i] - np.array([math.fsum(c) for c in (M[i, i + 1:, None] * X[i + 1:]).T])) / M[i, i]
-    return X[:, 0] if vector else X
+        Mi = M[i]
+        X[i] = [(R[i][m] - math.fsum([Mi[j] * X[j][m] for j in range(i + 1, n)])) / Mi[i]
+                for m in range(len(R[i]))]
+    out = np.array(X)
+    return out[:, 0] if vector else out
 
 
 def _inverse(A: np.ndarray) -> Optional[np.ndarray]:
@@ -603,25 +662,45 @@ def _inverse(A: np.ndarray) -> Optional[np.ndarray]:
 
 def _matvec(M: np.ndarray, v: np.ndarray) -> np.ndarray:
     """``M v`` with correctly rounded row sums."""
-    v = np.asarray(v, dtype=float)
-    return np.array([math.fsum(row) for row in M * v])
+    return _matvec_rows(np.asarray(M, dtype=float).tolist(), np.asarray(v, dtype=float).tolist())
+
+
+def _matvec_rows(rows: list, v: list) -> np.ndarray:
+    """``M v`` for ``M`` given as a list of rows, with correctly rounded row sums."""
+    mul, fsum = operator.mul, math.fsum
+    return np.array([fsum(map(mul, row, v)) for row in rows])
 
 
 def _inverse_broyden(H: np.ndarray, step: np.ndarray, change: np.ndarray) -> Optional[np.ndarray]:
     """Broyden's good update of the inverse Jacobian ``H`` (Sherman-Morrison):
     ``H + (s - H y) s^T H / (s^T H y)``; None where the update is singular."""
-    s_ = np.asarray(step, dtype=float)
-    Hy = _matvec(H, change)
-    sH = _matvec(H.T, s_)
-    denominator = math.fsum(s_ * Hy)
+    rows = _broyden_rows(np.asarray(H, dtype=float).tolist(), np.asarray(step, dtype=float).tolist(),
+                         np.asarray(change, dtype=float).tolist())
+    return None if rows is None else np.array(rows)
+
+
+def _broyden_rows(rows: list, s_: list, y: list) -> Optional[list]:
+    """:func:`_inverse_broyden` on lists (``rows`` the inverse's rows, ``s_`` the step, ``y`` the
+    change of the residual)."""
+    mul, fsum = operator.mul, math.fsum
+    Hy = [fsum(map(mul, row, y)) for row in rows]
+    sH = [fsum(map(mul, column, s_)) for column in zip(*rows)]
+    denominator = fsum(map(mul, s_, Hy))
     if denominator == 0.0 or not math.isfinite(denominator):
         return None
-    return H + ((s_ - Hy) / denominator)[:, None] * sH[None, :]
+    return [[h + c * b for h, b in zip(row, sH)]
+            for row, c in zip(rows, [(a - b) / denominator for a, b in zip(s_, Hy)])]
+
+
+def _weighted_norm(v: np.ndarray, weights: list) -> float:
+    """The 2-norm of ``v`` weighted elementwise (correctly rounded sum)."""
+    w = [a * b for a, b in zip(v.tolist() if isinstance(v, np.ndarray) else v, weights)]
+    return math.sqrt(math.fsum(map(operator.mul, w, w)))
 
 
 def _norm(v: np.ndarray) -> float:
-    v = np.asarray(v, dtype=float)
-    return math.sqrt(math.fsum(v * v))
+    vv = np.asarray(v, dtype=float).tolist()
+    return math.sqrt(math.fsum(map(operator.mul, vv, vv)))
 
 
 class _Solution:
