@@ -1,17 +1,17 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <initialize name="UltraStick25e_wind_ic">
-  <!-- uavtools trim of UltraStick25e on the rotating WGS84 Earth: V_s 17 m/s, gamma -2.4683e-16 rad, h 100 m, max residual 1.6e-10; plus a steady wind of 3 m/s -->
+  <!-- uavtools trim of UltraStick25e on the rotating WGS84 Earth: V_s 17 m/s, gamma 2.78679e-16 rad, h 100 m, max residual 1.0e-10; plus a steady wind of 3 m/s -->
   <!-- speeds and height in ft, converted exactly (JSBSim's own m->ft factor has 9 digits) -->
   <ubody unit="FT/SEC">61.326651112346944</ubody>
   <vbody unit="FT/SEC">8.061917346651645</vbody>
-  <wbody unit="FT/SEC">3.395108983651781</wbody>
+  <wbody unit="FT/SEC">3.3951089836516717</wbody>
   <latitude unit="RAD" type="geodetic">0.7806130936710227</latitude>
   <longitude unit="RAD">-1.6244654309790518</longitude>
   <altitude unit="FT">328.08398949908826</altitude>
-  <phi unit="RAD">-0.0018937653063183266</phi>
-  <theta unit="RAD">0.05505632200057749</theta>
+  <phi unit="RAD">-0.0018937653063144178</phi>
+  <theta unit="RAD">0.055056322000576426</theta>
   <psi unit="RAD">2.705260340591211</psi>
-  <p unit="RAD/SEC">-1.2718430240776117e-21</p>
-  <q unit="RAD/SEC">6.568152244603007e-22</q>
-  <r unit="RAD/SEC">-1.2802516592090939e-21</r>
+  <p unit="RAD/SEC">-2.2997932203846187e-21</p>
+  <q unit="RAD/SEC">2.6842673694539144e-22</q>
+  <r unit="RAD/SEC">-9.071421506017054e-22</r>
 </initialize>

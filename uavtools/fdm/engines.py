@@ -9,7 +9,11 @@
   explicit Euler step ``dOmega = Q_excess / I_prop * dt``. ``Q_excess`` (engine power minus the power
   the propeller absorbs, over Omega) is read from JSBSim before the step, so ``dt`` follows from the
   wanted ``dOmega`` (negative ``dt`` lowers the speed). Repeating once or twice lands on the wanted
-  speed to within a few units in the last place. The propeller's polar inertia ``I_prop`` is
+  speed to within a few units in the last place. When JSBSim still holds the plant's last
+  ``run_ic`` (nothing stepped since), the step is taken at the end of the thrust input where the
+  engine gives no power: ``Q_excess`` is then minus the propeller's torque, which JSBSim reports at
+  that state and speed, so the placement needs no ``run_ic`` of its own (it is checked, and done
+  the general way where it does not land). The propeller's polar inertia ``I_prop`` is
   measured the same way, once, from one such step. The engine-speed derivative is JSBSim's own
   ``Q_excess / I_prop``: the quantity FGPropeller integrates.
 * **any other JSBSim engine** (the piston engine of the stock ``c172x``, turbines):
@@ -100,9 +104,14 @@ class PlacedPropeller(NoEngine):
             pm.get_node(prop, True).get_double_value
             for prop in (P.PROPELLER_RPM, P.ENGINE_POWER_HP, P.PROPELLER_POWER_FTLBPS))
         self.inertia_slugft2 = None
-        #: evaluations that had to move the propeller (a diagnostic: each costs a ``run_ic`` and a step)
+        #: evaluations that had to move the propeller (a diagnostic: each costs a step, and a
+        #: ``run_ic`` where JSBSim does not hold the last evaluation)
         self.placements = 0
+        self._thrust_column = plant.input_names.index(self.thrust_input)
         self._measure_inertia()
+        #: the end of the thrust input where the engine gives no power, if one does (the engine's
+        #: power measured there from the loaded state)
+        self._idle = self._idle_end()
 
     # --- JSBSim's propeller ---------------------------------------------------------------------------
     def speed_rad_s(self) -> float:
@@ -149,6 +158,19 @@ class PlacedPropeller(NoEngine):
         else:
             raise PlantError("could not measure the propeller inertia: no excess torque at this state")
 
+    def _idle_end(self):
+        """The end of the thrust input at which the engine gives exactly no power, or None."""
+        plant = self.plant
+        control = plant.inputs[self.thrust_input]
+        u = plant.input_vector({})
+        for end in (control.minimum, control.maximum):
+            u[self._thrust_column] = end
+            plant.write_inputs(u)
+            plant.run_ic()
+            if self._engine_hp() == 0.0:
+                return float(end)
+        return None
+
     # --- placing the speed ------------------------------------------------------------------------------
     def impose(self, x, u) -> None:
         omega_rad_s = float(x[-1])
@@ -159,11 +181,24 @@ class PlacedPropeller(NoEngine):
         if abs(omega_rad_s - self.speed_rad_s()) <= _PLACEMENT_TOLERANCE * max(omega_rad_s, 1.0):
             return
         self.placements += 1
-        setter = self._setter_inputs(u)
-        plant.write_inputs(setter)
+        k = self._thrust_column
+        inertia = self.inertia_slugft2
         try:
+            if self._idle is not None and plant.holds_run_ic():
+                # JSBSim still holds the last run_ic (its airframe state and speed, nothing stepped
+                # since), so one step at the idle end of the thrust input, where the engine gives
+                # no power, applies the propeller's torque there, which JSBSim reports: the step
+                # that lands is known without another run_ic (checked: else the general way)
+                plant.write_input(k, self._idle)
+                omega0 = self.speed_rad_s()
+                q = -self._propeller_ftlbps() / (omega0 if omega0 > _OMEGA_FLOOR_RAD_S else 1.0)
+                if q != 0.0:
+                    plant.frozen_step((omega_rad_s - omega0) * inertia / q)
+                    if abs(omega_rad_s - self.speed_rad_s()) <= _PLACEMENT_TOLERANCE * max(omega_rad_s, 1.0):
+                        return
+            setter = self._setter_inputs(u)
+            plant.write_input(k, setter[k])
             plant.run_ic()
-            inertia = self.inertia_slugft2
             for step in range(_PLACEMENT_STEPS):
                 error_rad_s = omega_rad_s - self.speed_rad_s()
                 if abs(error_rad_s) <= _PLACEMENT_TOLERANCE * max(omega_rad_s, 1.0):
@@ -173,7 +208,7 @@ class PlacedPropeller(NoEngine):
                 q = self.excess_torque_ftlbf()
                 if q == 0.0:
                     setter = self._setter_inputs(u, far_end=False)
-                    plant.write_inputs(setter)
+                    plant.write_input(k, setter[k])
                     plant.run_ic()
                     q = self.excess_torque_ftlbf()
                 if q == 0.0:
@@ -183,7 +218,7 @@ class PlacedPropeller(NoEngine):
                 raise PlantError(f"engine_speed: could not place the propeller at {omega_rad_s} rad/s "
                                  f"(reached {self.speed_rad_s()} rad/s)")
         finally:
-            plant.write_inputs(u)
+            plant.write_input(k, u[k])
 
     def reset(self, u) -> None:
         """Take the propeller to exactly 0 rpm (FGPropeller clamps there), so that the same (x, u)

@@ -136,6 +136,7 @@ class Plant:
         self.input_names = tuple(self.inputs)
         self.output_names = OUTPUT_NAMES
         self.evaluations = 0
+        self._run_ic_time = None
         self._bind_nodes()
         self.engine = engine_model(self)
         self.state_names = STATE_NAMES if self.engine.has_speed_state else STATE_NAMES[:-1]
@@ -270,6 +271,12 @@ class Plant:
         y : numpy.ndarray
             Outputs in ``output_names`` order, SI.
         """
+        xdot, y = self.evaluate_lists(x, u)
+        return np.array(xdot), np.array(y)
+
+    def evaluate_lists(self, x: Sequence[float], u: Sequence[float]) -> tuple[list, list]:
+        """:meth:`evaluate` with the derivatives and outputs as lists of floats (for a solver that
+        works on plain lists: no numpy call per evaluation)."""
         self.session.activate()
         self.evaluations += 1
         self._write_airframe(x)
@@ -363,15 +370,28 @@ class Plant:
             for setter in setters:
                 setter(value)
 
+    def write_input(self, k: int, value: float) -> None:
+        """Write input number ``k`` (``input_names`` order) to its properties."""
+        value = float(value)
+        for setter in self._input_setters[k]:
+            setter(value)
+
     def run_ic(self) -> None:
         """``run_ic()`` with the trim status set (actuators pass-through, nothing integrated)."""
         f = self.fdm
+        self._run_ic_time = None
         f.set_trim_status(True)
         try:
             if not f.run_ic():
                 raise PlantError("JSBSim's run_ic() failed")
         finally:
             f.set_trim_status(False)
+        self._run_ic_time = f.get_sim_time()
+
+    def holds_run_ic(self) -> bool:
+        """Whether JSBSim's last pass through its models was this plant's last :meth:`run_ic`
+        (no step since: neither a frozen step, which clears it, nor a run, which moves the time)."""
+        return self._run_ic_time is not None and self.fdm.get_sim_time() == self._run_ic_time
 
     @contextlib.contextmanager
     def frozen(self):
@@ -379,6 +399,7 @@ class Plant:
         ``step(dt_s)`` (one JSBSim step of that length: only the engine moves). The integrators,
         the status and the step are restored at the end."""
         f = self.fdm
+        self._run_ic_time = None
         nodes = self._integrator_nodes
         saved = [n.get_double_value() for n in nodes]
         dt_saved = f.get_delta_t()
@@ -429,21 +450,21 @@ class Plant:
         return ((latitude_rad - self.origin_latitude_rad) * meridian,
                 (longitude_rad - self.origin_longitude_rad) * normal * math.cos(self.origin_latitude_rad))
 
-    def _derivatives(self) -> np.ndarray:
+    def _derivatives(self) -> list:
         angular, linear = self._derivative_getters
         values = [g() for g in angular]
         values += [g() * M_PER_FT for g in linear]
         if self.engine.has_speed_state:
             values.append(self.engine.speed_derivative())
-        return np.array(values)
+        return values
 
-    def _outputs(self) -> np.ndarray:
+    def _outputs(self) -> list:
         V, beta, alpha, h, phi, theta, psi, p, q, r, gamma, fx, fy, fz, mass = (g() for g in self._output_getters)
         # specific force in JSBSim's own units (lbf / slug = ft/s^2), converted once: JSBSim's slug
         # (32.174049 lbm) is 1.4e-8 off lbf s^2/ft, so N / kg would be 1.4e-8 off its dynamics
         scale = M_PER_FT / mass
-        return np.array([V * M_PER_FT, beta, alpha, h * M_PER_FT, phi, theta, psi, p, q, r, gamma,
-                         fx * scale, fy * scale, fz * scale])
+        return [V * M_PER_FT, beta, alpha, h * M_PER_FT, phi, theta, psi, p, q, r, gamma,
+                fx * scale, fy * scale, fz * scale]
 
 
 #: the initial-condition properties an evaluation writes, in :meth:`Plant._write_airframe` order

@@ -293,6 +293,7 @@ class _System:
         self._bounds = list(zip(low, high))
         self._last = None
         self._fixed = {**problem.fixed_flight, **problem.fixed_inputs}
+        self._layout = self._plan()
         self._rates = [(_INDEX[k], v) for k, v in problem.rate_targets.items()]
         self._dynamic = [_INDEX[k] for k in DYNAMIC_EQUATIONS] + ([12] if problem.engine else [])
 
@@ -303,25 +304,43 @@ class _System:
         return values
 
     def state_and_inputs(self, z) -> tuple[np.ndarray, np.ndarray]:
-        v = self.values(z)
-        u, vv, w = velocity_body(v["V_s"], v["alpha"], v["beta"])
-        x = [v["phi"], v["theta"], self.problem.psi, v["p"], v["q"], v["r"], u, vv, w,
-             0.0, 0.0, -self.problem.h]
+        x, u = self._state_and_input_lists(z)
+        return np.array(x), np.array(u)
+
+    def _plan(self):
+        """Where each state and input comes from: ``(base, scatter)`` per vector, ``base`` the fixed
+        values (a list) and ``scatter`` the (position, unknown index) pairs; made once."""
+        names = ("phi", "theta", "p", "q", "r", "V_s", "alpha", "beta", "engine_speed")
+        index = {n: i for i, n in enumerate(self.unknowns)}
+        flight = [self._fixed.get(n, 0.0) for n in names]
+        flight_scatter = [(j, index[n]) for j, n in enumerate(names) if n in index]
+        inputs = [float(self._fixed.get(n, 0.0)) for n in self.plant.input_names]
+        input_scatter = [(j, index[n]) for j, n in enumerate(self.plant.input_names) if n in index]
+        return flight, flight_scatter, inputs, input_scatter
+
+    def _state_and_input_lists(self, z) -> tuple[list, list]:
+        zl = z.tolist() if isinstance(z, np.ndarray) else [float(a) for a in z]
+        flight, flight_scatter, inputs, input_scatter = self._layout
+        f = flight.copy()
+        for j, i in flight_scatter:
+            f[j] = zl[i]
+        u = inputs.copy()
+        for j, i in input_scatter:
+            u[j] = zl[i]
+        phi, theta, p, q, r, V, alpha, beta, omega = f
+        ub, vb, wb = velocity_body(V, alpha, beta)
+        x = [phi, theta, self.problem.psi, p, q, r, ub, vb, wb, 0.0, 0.0, -self.problem.h]
         if self.problem.engine:
-            x.append(v["engine_speed"])
-        return np.array(x), self.plant.input_vector(v)
+            x.append(omega)
+        return x, u
 
     def residual(self, z) -> np.ndarray:
-        v = self.values(z)                # state_and_inputs as lists (this runs every evaluation)
-        u, vv, w = velocity_body(v["V_s"], v["alpha"], v["beta"])
-        x = [v["phi"], v["theta"], self.problem.psi, v["p"], v["q"], v["r"], u, vv, w,
-             0.0, 0.0, -self.problem.h]
-        if self.problem.engine:
-            x.append(v["engine_speed"])
-        xdot, y = self.plant.evaluate(x, [v.get(n, 0.0) for n in self.plant.input_names])
+        x, u = self._state_and_input_lists(z)
+        xdot, y = self.plant.evaluate_lists(x, u)
         r = self._residual_of(xdot, y)
         # the last evaluation, which result() reuses when the trim ends on it (as JSBSim holds it)
-        self._last = (np.array(z, dtype=float), self.plant.evaluations, xdot, y, r)
+        self._last = (list(z.tolist() if isinstance(z, np.ndarray) else z), self.plant.evaluations,
+                      xdot, y, r)
         return r
 
     def _residual_of(self, xdot, y) -> np.ndarray:
@@ -603,9 +622,9 @@ class _System:
 
     def result(self, z, *, converged, iterations, evaluations, wall_time_s) -> TrimResult:
         x, u = self.state_and_inputs(z)
-        last = getattr(self, "_last", None)
+        last = self._last
         if (last is not None and last[1] == self.plant.evaluations
-                and np.array_equal(last[0], np.asarray(z, dtype=float))):
+                and last[0] == np.asarray(z, dtype=float).tolist()):
             xdot, y, r = last[2:]             # JSBSim still holds the evaluation at z
         else:
             xdot, y = self.plant.evaluate(x, u)
@@ -630,6 +649,7 @@ def _solve(A: np.ndarray, b: np.ndarray) -> Optional[np.ndarray]:
     vector = rhs.ndim == 1
     R = (rhs[:, None] if vector else rhs).tolist()
     n = len(M)
+    mul, fsum = operator.mul, math.fsum
     for k in range(n):
         pivot = max(range(k, n), key=lambda i: abs(M[i][k]))
         Mkk = M[pivot][k]
@@ -638,19 +658,18 @@ def _solve(A: np.ndarray, b: np.ndarray) -> Optional[np.ndarray]:
         if pivot != k:
             M[k], M[pivot] = M[pivot], M[k]
             R[k], R[pivot] = R[pivot], R[k]
-        Mk, Rk = M[k], R[k]
+        tail, Rk = M[k][k:], R[k]
         for i in range(k + 1, n):
-            Mi, Ri = M[i], R[i]
+            Mi = M[i]
             factor = Mi[k] / Mkk
-            for j in range(k, n):
-                Mi[j] -= factor * Mk[j]
-            for j in range(len(Ri)):
-                Ri[j] -= factor * Rk[j]
+            M[i] = Mi[:k] + [a - factor * b for a, b in zip(Mi[k:], tail)]
+            R[i] = [a - factor * b for a, b in zip(R[i], Rk)]
     X = [None] * n
     for i in range(n - 1, -1, -1):
         Mi = M[i]
-        X[i] = [(R[i][m] - math.fsum([Mi[j] * X[j][m] for j in range(i + 1, n)])) / Mi[i]
-                for m in range(len(R[i]))]
+        row = Mi[i + 1:]
+        columns = zip(*X[i + 1:]) if i + 1 < n else ([] for _ in R[i])
+        X[i] = [(r - fsum(map(mul, row, column))) / Mi[i] for r, column in zip(R[i], columns)]
     out = np.array(X)
     return out[:, 0] if vector else out
 
