@@ -333,13 +333,13 @@ def test_the_plain_float_solve_equals_lapack():
 def test_the_inverse_broyden_update_meets_the_secant_condition():
     """H+ y = s (the inverse maps the residual change along the step back to the step), and H+ is
     the inverse of Broyden's update J + (y - J s) s^T / (s^T s) of J = H^-1."""
-    from uavtools.trimming.solver import _inverse, _inverse_broyden
+    from uavtools.trimming.solver import _broyden_rows, _inverse
     rng = np.random.default_rng(4)
     J = rng.normal(size=(5, 5)) + 3 * np.eye(5)
     s, y = rng.normal(size=5), rng.normal(size=5)
     H = _inverse(J)
     assert H @ J == pytest.approx(np.eye(5), abs=1e-12)
-    updated = _inverse_broyden(H, s, y)
+    updated = np.array(_broyden_rows(H.tolist(), s.tolist(), y.tolist()))
     assert updated @ y == pytest.approx(s, rel=1e-10, abs=1e-12)
     broyden = J + np.outer(y - J @ s, s) / (s @ s)
     assert updated == pytest.approx(np.linalg.inv(broyden), rel=1e-9, abs=1e-11)

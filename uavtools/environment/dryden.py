@@ -134,9 +134,10 @@ class DrydenTurbulence:
         if self.height_m > LOW_ALTITUDE_LIMIT_M:
             raise InputError(f"turbulence height_m: {self.height_m:g} m is above 1000 ft AGL, where "
                              "MIL-F-8785C's medium/high-altitude model applies (not implemented)")
-        intensities, channels, discrete = _design(
-            float(self.wind20_mps), float(self.airspeed_mps), float(self.height_m),
-            float(self.span_m), float(self.sample_time_s))
+        #: the flight condition, the key of the filter designs made once per condition
+        self._condition = (float(self.wind20_mps), float(self.airspeed_mps), float(self.height_m),
+                           float(self.span_m), float(self.sample_time_s))
+        intensities, channels, discrete = _design(*self._condition)
         self.intensities, self._channels, self._discrete = dict(intensities), list(channels), list(discrete)
 
     def standard_deviations(self) -> dict:
@@ -161,10 +162,7 @@ class DrydenTurbulence:
         out = {n: np.zeros(frames) for n in ("u", "v", "w", "p", "q", "r")}
         if not self._channels or frames == 0:
             return out
-        for (names, Phi, Q, C), (n, lead, filters) in zip(
-                self._discrete, _series_filters(float(self.wind20_mps), float(self.airspeed_mps),
-                                                float(self.height_m), float(self.span_m),
-                                                float(self.sample_time_s))):
+        for (names, _, _, _), (n, lead, filters) in zip(self._discrete, _series_filters(*self._condition)):
             noise = rng.standard_normal((lead + frames, n))
             for name, per_input in zip(names.split(), filters):
                 y = np.zeros(lead + frames)

@@ -126,15 +126,22 @@ class PlacedPropeller(NoEngine):
     def speed_derivative(self) -> float:
         return self.excess_torque_ftlbf() / self.inertia_slugft2
 
-    def _setter_inputs(self, u, far_end: bool = True) -> list:
-        """Inputs for placing the speed: the thrust input at the end far from the present one
-        (``far_end``) or at the near end, where the excess torque is large."""
-        u = list(u)
-        k = self.plant.input_names.index(self.thrust_input)
+    def _setter_value(self, u, far_end: bool = True) -> float:
+        """The thrust input for placing the speed: the end of its range far from its value in
+        ``u`` (``far_end``) or the near end, where the excess torque is large."""
         control = self.plant.inputs[self.thrust_input]
-        low_half = u[k] < 0.5 * (control.minimum + control.maximum)
-        u[k] = control.maximum if low_half == far_end else control.minimum
+        low_half = u[self._thrust_column] < 0.5 * (control.minimum + control.maximum)
+        return control.maximum if low_half == far_end else control.minimum
+
+    def _setter_inputs(self, u, far_end: bool = True) -> list:
+        """``u`` with the thrust input at :meth:`_setter_value`."""
+        u = list(u)
+        u[self._thrust_column] = self._setter_value(u, far_end)
         return u
+
+    def _landed(self, omega_rad_s: float) -> bool:
+        """Whether the propeller is at ``omega_rad_s`` within the placement tolerance."""
+        return abs(omega_rad_s - self.speed_rad_s()) <= _PLACEMENT_TOLERANCE * max(omega_rad_s, 1.0)
 
     def _measure_inertia(self) -> None:
         """I_prop = Q_excess dt / dOmega from one frozen step (exact: the step is explicit Euler).
@@ -177,8 +184,7 @@ class PlacedPropeller(NoEngine):
         if not math.isfinite(omega_rad_s) or omega_rad_s < 0.0:
             raise PlantError(f"engine_speed: {omega_rad_s} rad/s is not a speed >= 0")
         plant = self.plant
-        # already there (as placed before: within the placement tolerance): nothing to move
-        if abs(omega_rad_s - self.speed_rad_s()) <= _PLACEMENT_TOLERANCE * max(omega_rad_s, 1.0):
+        if self._landed(omega_rad_s):       # already there (placed before): nothing to move
             return
         self.placements += 1
         k = self._thrust_column
@@ -194,21 +200,19 @@ class PlacedPropeller(NoEngine):
                 q = -self._propeller_ftlbps() / (omega0 if omega0 > _OMEGA_FLOOR_RAD_S else 1.0)
                 if q != 0.0:
                     plant.frozen_step((omega_rad_s - omega0) * inertia / q)
-                    if abs(omega_rad_s - self.speed_rad_s()) <= _PLACEMENT_TOLERANCE * max(omega_rad_s, 1.0):
+                    if self._landed(omega_rad_s):
                         return
-            setter = self._setter_inputs(u)
-            plant.write_input(k, setter[k])
+            plant.write_input(k, self._setter_value(u))
             plant.run_ic()
             for step in range(_PLACEMENT_STEPS):
-                error_rad_s = omega_rad_s - self.speed_rad_s()
-                if abs(error_rad_s) <= _PLACEMENT_TOLERANCE * max(omega_rad_s, 1.0):
+                if self._landed(omega_rad_s):
                     break
+                error_rad_s = omega_rad_s - self.speed_rad_s()
                 if step:
                     plant.run_ic()             # Q_excess at the speed reached
                 q = self.excess_torque_ftlbf()
                 if q == 0.0:
-                    setter = self._setter_inputs(u, far_end=False)
-                    plant.write_input(k, setter[k])
+                    plant.write_input(k, self._setter_value(u, far_end=False))
                     plant.run_ic()
                     q = self.excess_torque_ftlbf()
                 if q == 0.0:

@@ -298,11 +298,6 @@ class _System:
         self._dynamic = [_INDEX[k] for k in DYNAMIC_EQUATIONS] + ([12] if problem.engine else [])
 
     # --- z <-> (x, u) -----------------------------------------------------------------------------
-    def values(self, z) -> dict:
-        values = dict(self._fixed)
-        values.update(zip(self.unknowns, z.tolist() if isinstance(z, np.ndarray) else map(float, z)))
-        return values
-
     def state_and_inputs(self, z) -> tuple[np.ndarray, np.ndarray]:
         x, u = self._state_and_input_lists(z)
         return np.array(x), np.array(u)
@@ -461,13 +456,13 @@ class _System:
         H = H.tolist()
         norm = _weighted_norm(F, weights)
         fresh = jacobian is None              # H inverts the forward differences at z
-        isfinite, mul, fsum = math.isfinite, operator.mul, math.fsum
+        isfinite = math.isfinite
         iteration = 0
         for iteration in range(max_iterations):
             worst = max(map(abs, F))
             if worst <= _NEWTON_MARGIN * tolerance:
                 break
-            dz = [-fsum(map(mul, row, F)) for row in H]
+            dz = [-a for a in _matvec_rows(H, F)]
             if not all(map(isfinite, dz)):
                 return None
             step, accepted = 1.0, None
@@ -679,30 +674,18 @@ def _inverse(A: np.ndarray) -> Optional[np.ndarray]:
     return _solve(A, np.eye(len(A)))
 
 
-def _matvec(M: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """``M v`` with correctly rounded row sums."""
-    return _matvec_rows(np.asarray(M, dtype=float).tolist(), np.asarray(v, dtype=float).tolist())
-
-
-def _matvec_rows(rows: list, v: list) -> np.ndarray:
+def _matvec_rows(rows: list, v: list) -> list:
     """``M v`` for ``M`` given as a list of rows, with correctly rounded row sums."""
     mul, fsum = operator.mul, math.fsum
-    return np.array([fsum(map(mul, row, v)) for row in rows])
-
-
-def _inverse_broyden(H: np.ndarray, step: np.ndarray, change: np.ndarray) -> Optional[np.ndarray]:
-    """Broyden's good update of the inverse Jacobian ``H`` (Sherman-Morrison):
-    ``H + (s - H y) s^T H / (s^T H y)``; None where the update is singular."""
-    rows = _broyden_rows(np.asarray(H, dtype=float).tolist(), np.asarray(step, dtype=float).tolist(),
-                         np.asarray(change, dtype=float).tolist())
-    return None if rows is None else np.array(rows)
+    return [fsum(map(mul, row, v)) for row in rows]
 
 
 def _broyden_rows(rows: list, s_: list, y: list) -> Optional[list]:
-    """:func:`_inverse_broyden` on lists (``rows`` the inverse's rows, ``s_`` the step, ``y`` the
-    change of the residual)."""
+    """Broyden's good update of the inverse Jacobian ``H`` (Sherman-Morrison), on lists:
+    ``H + (s - H y) s^T H / (s^T H y)`` (``rows`` the rows of ``H``, ``s_`` the step, ``y`` the
+    change of the residual); None where the update is singular."""
     mul, fsum = operator.mul, math.fsum
-    Hy = [fsum(map(mul, row, y)) for row in rows]
+    Hy = _matvec_rows(rows, y)
     sH = [fsum(map(mul, column, s_)) for column in zip(*rows)]
     denominator = fsum(map(mul, s_, Hy))
     if denominator == 0.0 or not math.isfinite(denominator):
@@ -715,11 +698,6 @@ def _weighted_norm(v: np.ndarray, weights: list) -> float:
     """The 2-norm of ``v`` weighted elementwise (correctly rounded sum)."""
     w = [a * b for a, b in zip(v.tolist() if isinstance(v, np.ndarray) else v, weights)]
     return math.sqrt(math.fsum(map(operator.mul, w, w)))
-
-
-def _norm(v: np.ndarray) -> float:
-    vv = np.asarray(v, dtype=float).tolist()
-    return math.sqrt(math.fsum(map(operator.mul, vv, vv)))
 
 
 class _Solution:
