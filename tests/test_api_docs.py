@@ -41,6 +41,11 @@ from uavtools.control.references import parse_reference
 from uavtools.control.sil import controller_from, run_sil
 from uavtools.checkcases import run_checkcases
 from uavtools.state_derivatives import derivatives
+from uavtools.campaigns import campaign, load_spec
+from uavtools.campaigns.cases import case_environment, check_case, dispersed_description, run_case, run_chunk
+from uavtools.campaigns.spec import spec_from_dict
+from uavtools.campaigns.store import open_folder, read_records, write_table
+from uavtools.campaigns.report import summarize, write_plots as write_campaign_plots
 
 PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.straight_and_level,
           trim_api.climb, trim_api.level_turn, trim_api.climbing_turn, trim_api.sideslip,
@@ -57,7 +62,9 @@ PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.
           write_text_atomic, SensorSuite.draw_noise, SensorSuite.measure, remove_stale_temporaries,
           real_number, whole_number, Baseline, Heading, Lqr, FlightCode, gains_for, LowPass, PILoop,
           Washout, flightcode_library, step_metrics, tracking_metrics, parse_reference,
-          controller_from, run_sil, run_checkcases, derivatives]
+          controller_from, run_sil, run_checkcases, derivatives, campaign, load_spec, case_environment,
+          check_case, dispersed_description, run_case, run_chunk, spec_from_dict, open_folder,
+          read_records, write_table, summarize, write_campaign_plots]
 
 
 @pytest.mark.parametrize("function", PUBLIC, ids=lambda f: f.__qualname__)

@@ -343,6 +343,46 @@ def _cmd_sweep(args) -> int:
     return 0 if any(r["ok"] for r in result.rows) else EXIT_NO_TRIM
 
 
+def _cmd_campaign(args) -> int:
+    from .campaigns import campaign, describe_parameters
+    if args.parameters:
+        rows = describe_parameters()
+        if args.json:
+            _print_json({"parameters": rows})
+        else:
+            for r in rows:
+                print(f"  {r['name']:<26} {r['stage']:<12} {r['unit'] or '-':<8} {r['description']}")
+        return 0
+    if args.spec is None:
+        from .errors import InputError
+        raise InputError("SPEC: give the campaign specification (a TOML file), or --parameters")
+    out = args.out if args.out is not None else Path(f"{args.spec.stem}-results")
+    try:
+        result = campaign(args.spec, out, workers=args.workers, dask=args.dask, resume=args.resume,
+                          progress=False if args.json else None, plots=not args.no_plots)
+    except KeyboardInterrupt:
+        print(f"uavtools: interrupted; the finished cases are recorded in {out}: finish with "
+              f"'uavtools campaign {args.spec} --out {out} --resume'", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    summary = result.summary()
+    if args.json:
+        _print_json(result.to_dict())
+    else:
+        print(f"campaign {result.spec.name}: {result.spec.case_count} {result.spec.kind} cases, "
+              f"{result.ran} run now in {result.wall_time_s:.3g} s ({result.cases_per_second:.3g} cases/s, "
+              f"{result.executor}, {result.workers} worker{'s' if result.workers > 1 else ''})")
+        print("  status: " + ", ".join(f"{k} {v}" for k, v in sorted(summary["status"].items())))
+        print(f"  {'result (ok cases, SI)':<40} {'mean':>11} {'std':>11} {'min':>11} {'max':>11}")
+        for name, m in summary["metrics"].items():
+            print(f"  {name:<40} {m['mean']:>11.5g} {m['std']:>11.5g} {m['min']:>11.5g} {m['max']:>11.5g}")
+        print(f"  records, results.parquet, summary.json and plots in {result.folder}")
+    if result.missing:
+        print(f"uavtools: error: {len(result.missing)} cases not run ({'; '.join(result.reasons) or 'interrupted'}); "
+              f"run again with --resume", file=sys.stderr)
+        return EXIT_FAILURE
+    return 0
+
+
 def _cmd_icd(args) -> int:
     from .fdm import open_plant
     from .simulation.icd import icd_rows, write_icd
@@ -898,6 +938,19 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("--launch", action="store_true", help="run fgfs instead of printing the command")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_fgfs)
+
+    p = commands.add_parser("campaign", help="envelope sweeps and Monte Carlo runs from a TOML specification")
+    p.add_argument("spec", nargs="?", type=Path, default=None, help="the campaign specification (TOML)")
+    p.add_argument("--out", type=Path, default=None, help="results folder (default: SPEC-results)")
+    p.add_argument("--workers", type=int, default=None, help="local worker processes (default: every core)")
+    p.add_argument("--dask", default=None, metavar="SCHEDULER_ADDRESS",
+                   help="run on a Dask cluster (tcp://host:8786) instead of local processes")
+    p.add_argument("--resume", action="store_true", help="finish the campaign in --out: run the cases "
+                   "with no record")
+    p.add_argument("--no-plots", action="store_true", help="no PNG plots at the end")
+    p.add_argument("--parameters", action="store_true", help="list the parameters a campaign can disperse")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_campaign)
 
     p = commands.add_parser("icd", help="the list of logged signals as CSV and .xlsx")
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")

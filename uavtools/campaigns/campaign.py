@@ -1,0 +1,193 @@
+""":func:`campaign`: expand a specification, run its cases on an executor, keep every record."""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Optional, Union
+
+from .. import strict_json
+from ..errors import InputError
+from ..files import write_text_atomic
+from ..validate import whole_number
+from .cases import check_case
+from .executors import run_dask, run_processes, run_serial
+from .report import summarize, write_plots
+from .spec import CampaignSpec, load_spec
+from .store import flat_row, open_folder, read_records, write_record, write_table
+
+__all__ = ["campaign", "CampaignResult"]
+
+
+@dataclass
+class CampaignResult:
+    """The records of a campaign, and how it ran.
+
+    Attributes
+    ----------
+    spec : CampaignSpec
+    records : list of dict
+        One per case that has a record, in index order (see :func:`uavtools.campaigns.cases.run_case`).
+    missing : list of str
+        Ids of cases with no record (lost with a dead worker, or interrupted): ``--resume`` runs them.
+    folder : pathlib.Path or None
+    executor : str
+        ``serial``, ``processes`` or ``dask``.
+    workers : int
+    ran : int
+        Cases run by this call (the others were recorded before: ``--resume``).
+    wall_time_s : float
+    reasons : list of str
+        Why cases are missing.
+    """
+
+    spec: CampaignSpec
+    records: list
+    missing: list
+    folder: Optional[Path]
+    executor: str
+    workers: int
+    ran: int
+    wall_time_s: float
+    reasons: list = field(default_factory=list)
+
+    @property
+    def rows(self) -> list[dict]:
+        """The records as flat rows (the columns of ``results.parquet``)."""
+        return [flat_row(r) for r in self.records]
+
+    @property
+    def cases_per_second(self) -> float:
+        return self.ran / self.wall_time_s if self.wall_time_s > 0 else float("inf")
+
+    def summary(self) -> dict:
+        """:func:`uavtools.campaigns.report.summarize` of the rows."""
+        return summarize(self.rows)
+
+    def to_dict(self) -> dict:
+        return {"name": self.spec.name, "kind": self.spec.kind, "cases": self.spec.case_count,
+                "recorded": len(self.records), "missing": self.missing, "ran": self.ran,
+                "executor": self.executor, "workers": self.workers, "wall_time_s": self.wall_time_s,
+                "cases_per_second": self.cases_per_second, "folder": str(self.folder) if self.folder else None,
+                "reasons": self.reasons, "summary": self.summary()}
+
+    def write_plots(self, folder: Union[str, Path]) -> list[Path]:
+        """The PNG plots of :func:`uavtools.campaigns.report.write_plots`."""
+        return write_plots(folder, self.rows, [d.name for d in self.spec.dispersions],
+                           [d.name for d in self.spec.dispersions if d.grid is not None], self.spec.name)
+
+
+class _Progress:
+    """A one-line progress bar with ETA on stderr (only on a terminal, unless asked)."""
+
+    def __init__(self, total: int, show: Optional[bool]):
+        self.total, self.done = total, 0
+        self.show = sys.stderr.isatty() if show is None else show
+        self.started = time.perf_counter()
+
+    def add(self, n: int) -> None:
+        self.done += n
+        if not self.show or not self.total:
+            return
+        elapsed = time.perf_counter() - self.started
+        eta = elapsed / self.done * (self.total - self.done) if self.done else float("nan")
+        bar = int(30 * self.done / self.total)
+        sys.stderr.write(f"\r[{'#' * bar}{'.' * (30 - bar)}] {self.done}/{self.total} cases, "
+                         f"{elapsed:.0f} s, ETA {eta:.0f} s ")
+        sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.show and self.total:
+            sys.stderr.write("\n")
+
+
+def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int] = None,
+             dask=None, resume: bool = False, progress: Optional[bool] = None,
+             plots: bool = True) -> CampaignResult:
+    """Run a campaign: every case of ``spec``, on local processes or a Dask cluster.
+
+    Parameters
+    ----------
+    spec : str, pathlib.Path, mapping or CampaignSpec
+        A TOML file, its tables, or a loaded spec (:mod:`uavtools.campaigns.spec`).
+    out : str or pathlib.Path, optional
+        The results folder (:mod:`uavtools.campaigns.store`); None keeps the records in memory only.
+    workers : int, optional
+        Local worker processes (default: every core; 1 runs the cases in this process).
+    dask : str or distributed.Client, optional
+        Run on this Dask scheduler (``tcp://host:8786``) instead of local processes.
+    resume : bool
+        Continue the campaign in ``out``: run only the cases with no record.
+    progress : bool, optional
+        Progress bar on stderr (default: when stderr is a terminal).
+    plots : bool
+        Write ``plots/*.png`` into ``out`` at the end.
+
+    Returns
+    -------
+    CampaignResult
+
+    Raises
+    ------
+    InputError
+        For a wrong specification (naming its field), a results folder that holds another campaign,
+        an unreachable Dask scheduler.
+    KeyboardInterrupt
+        After cancelling the cases not started: the finished ones are recorded, ``resume`` goes on.
+    """
+    spec = load_spec(spec)
+    if workers is None:
+        workers = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    workers = whole_number("workers", workers, low=1, high=4096)
+    if resume and out is None:
+        raise InputError("resume: needs the results folder (out) of the campaign to resume")
+    cases = spec.cases()
+    if cases:
+        check_case(spec, cases[0])
+    folder = open_folder(out, spec, resume) if out is not None else None
+    recorded = read_records(folder, (c.case_id for c in cases)) if folder is not None else {}
+    chunks: dict[int, list] = {}
+    for case in cases:
+        chunks.setdefault(case.chunk, []).append(case)
+    work = [(members, [c.case_id for c in members if c.case_id in recorded])
+            for members in chunks.values() if any(c.case_id not in recorded for c in members)]
+    todo = sum(len(m) - len(r) for m, r in work)
+    records = dict(recorded)
+    bar = _Progress(todo, progress)
+    ran = 0
+
+    def on_records(batch):
+        nonlocal ran
+        for record in batch:
+            if folder is not None and not (folder / "cases" / f"{record['case_id']}.json").exists():
+                write_record(folder, record)       # a worker that could not see the folder
+            records[record["case_id"]] = record
+        ran += len(batch)
+        bar.add(len(batch))
+
+    started = time.perf_counter()
+    target = str(folder) if folder is not None else None
+    try:
+        if dask is not None:
+            executor, report = "dask", run_dask(spec, work, target, on_records, dask)
+        elif workers == 1 or len(work) <= 1:
+            executor, report = "serial", run_serial(spec, work, target, on_records)
+        else:
+            executor, report = "processes", run_processes(spec, work, target, on_records,
+                                                          min(workers, len(work)))
+    finally:
+        bar.close()
+    wall = time.perf_counter() - started
+    ordered = [records[c.case_id] for c in cases if c.case_id in records]
+    missing = [c.case_id for c in cases if c.case_id not in records]
+    result = CampaignResult(spec, ordered, missing, folder, executor,
+                            1 if executor == "serial" else workers, ran, wall, report.reasons)
+    if folder is not None:
+        write_table(folder / "results.parquet", ordered)
+        write_text_atomic(folder / "summary.json", strict_json.dumps(result.to_dict()) + "\n")
+        if plots and ordered:
+            result.write_plots(folder / "plots")
+    return result
