@@ -46,6 +46,11 @@ from uavtools.campaigns.cases import case_environment, check_case, dispersed_des
 from uavtools.campaigns.spec import spec_from_dict
 from uavtools.campaigns.store import open_folder, read_records, write_table
 from uavtools.campaigns.report import summarize, write_plots as write_campaign_plots
+from uavtools.pil import parse_link, run_pil
+from uavtools.pil.bridge import LinkController
+from uavtools.pil.flightcode import serve_flightcode
+from uavtools.pil.mavlink import MavlinkController
+from uavtools.pil.packets import decode, encode
 
 PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.straight_and_level,
           trim_api.climb, trim_api.level_turn, trim_api.climbing_turn, trim_api.sideslip,
@@ -64,7 +69,8 @@ PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.
           Washout, flightcode_library, step_metrics, tracking_metrics, parse_reference,
           controller_from, run_sil, run_checkcases, derivatives, campaign, load_spec, case_environment,
           check_case, dispersed_description, run_case, run_chunk, spec_from_dict, open_folder,
-          read_records, write_table, summarize, write_campaign_plots]
+          read_records, write_table, summarize, write_campaign_plots, parse_link, run_pil, LinkController,
+          serve_flightcode, MavlinkController, decode, encode]
 
 
 @pytest.mark.parametrize("function", PUBLIC, ids=lambda f: f.__qualname__)

@@ -40,6 +40,7 @@ _FIELD_OPTIONS = {
     "trim": {"tolerance": "--tolerance"},
     "linearize": {"tolerance": "--tolerance", "relative_step": "--step"},
     "sweep": {"speeds": "--V_s"},
+    "pil": {"duration": "--time", "env.gust": "--gust-start", "references": "--reference"},
     "sil": {"duration": "--time", "controller_rate": "--controller-rate", "env.gust": "--gust-start",
             "references": "--reference", "tolerance": "--tolerance"},
 }
@@ -380,6 +381,102 @@ def _cmd_campaign(args) -> int:
         print(f"uavtools: error: {len(result.missing)} cases not run ({'; '.join(result.reasons) or 'interrupted'}); "
               f"run again with --resume", file=sys.stderr)
         return EXIT_FAILURE
+    return 0
+
+
+def _cmd_pil(args) -> int:
+    from .control.references import combine, parse_reference
+    from .pil import parse_link, run_pil
+    parse_link(args.link)                       # a bad --link fails before the trim
+    plant = _plant_for(args)
+    references = combine(parse_reference(text) for text in args.reference) if args.reference else None
+    if not args.json:
+        print(f"waiting for the flight software on {args.link} (e.g. 'uavtools flightcode --link "
+              f"{args.link}')", file=sys.stderr)
+    try:
+        result = run_pil(plant, args.link, wire=args.wire, target=_target_from(args, plant),
+                         references=references, duration=args.time, env=_environment(args), seed=args.seed,
+                         frame_rate=args.frame_rate, paced=not args.lockstep,
+                         sensor_delay_frames=args.sensor_delay, failsafe_after_s=args.failsafe_after,
+                         failsafe_throttle=args.failsafe_throttle, connect_timeout_s=args.connect_timeout,
+                         mavlink_channels=_mavlink_channels(args.mavlink_channels))
+    except UavtoolsError as exc:
+        from .trimming import TrimError
+        if isinstance(exc, TrimError):
+            print(f"uavtools: error: {exc}", file=sys.stderr)
+            raise _NoTrim from None
+        raise
+    if args.csv:
+        result.log.save_csv(args.csv)
+    if args.json:
+        _print_json(result.to_dict())
+    else:
+        link = result.link
+        print(f"{result.trim.aircraft} PIL over {args.link} ({result.wire}, "
+              f"{'paced' if result.paced else 'lock-step'}): {result.log.status} {result.log.message} "
+              f"({len(result.log)} frames)")
+        print(f"  sensor packets {link['sensor_packets']}, commands answered {link['commands_answered']}, "
+              f"lost {link['commands_lost']}, late {link['commands_late']}, out of order "
+              f"{link['commands_out_of_order']}, rejected {sum(link['packets_rejected'].values())}")
+        lat, late = link["latency_s"], link["frame_lateness_s"]
+        print(f"  loop latency ms: median {lat['median'] * 1e3:.3f}, p99 {lat['p99'] * 1e3:.3f}, max "
+              f"{lat['max'] * 1e3:.3f}; frame lateness ms: p99 {late['p99'] * 1e3:.3f}, max "
+              f"{late['max'] * 1e3:.3f}; frames late {link['frames_late']}")
+        for e in link["events"]:
+            print(f"  t = {e['t']:8.3f} s  {e['event']}")
+    if result.log.status != "completed":
+        print(f"uavtools: error: {result.log.message}", file=sys.stderr)
+        return EXIT_NO_TRIM
+    return 0
+
+
+def _mavlink_channels(text):
+    """``--mavlink-channels 0=aileron,1=elevator:-1,...`` -> {channel: (input, scale)}."""
+    if text is None:
+        return None
+    from .errors import InputError
+    out = {}
+    for item in text.split(","):
+        channel, sep, rest = item.partition("=")
+        name, _, scale = rest.partition(":")
+        try:
+            index, factor = int(channel), float(scale) if scale else 1.0
+        except ValueError:
+            index, factor = -1, 0.0
+        if not sep or not name or not 0 <= index < 16 or not math.isfinite(factor):
+            raise InputError(f"--mavlink-channels: {item!r}: give CHANNEL=INPUT[:SCALE] with a channel "
+                             "0..15, e.g. 0=aileron,1=elevator,2=rudder,3=throttle")
+        out[index] = (name, factor)
+    return out
+
+
+def _cmd_flightcode(args) -> int:
+    from .control.sil import controller_from
+    from .pil.flightcode import serve_flightcode
+    from .pil.links import parse_link
+    address = parse_link(args.link)
+    if args.build_board is not None:
+        from .control.cbuild import board_program
+        from .errors import InputError
+        law = args.controller[:-2] if args.controller.endswith("-c") else args.controller
+        if address.kind != "udp":
+            raise InputError("--build-board: the board program speaks UDP; give --link udp:HOST:PORT")
+        program, parameters = board_program(law, args.build_board, args.aircraft)
+        run = [str(program), address.host, str(address.port), str(parameters)]
+        if args.json:
+            _print_json({"program": str(program), "parameters": str(parameters), "run": run})
+        else:
+            print(f"built {program} with the {args.aircraft} gains in {parameters}; run it:\n  {' '.join(run)}")
+        return 0
+    controller = controller_from(args.controller)
+    if not args.json:
+        print(f"flight code {args.controller} on {address}: waiting for the simulation", file=sys.stderr)
+    report = serve_flightcode(address, controller, idle_timeout_s=args.idle_timeout)
+    if args.json:
+        _print_json(dict(report))
+    else:
+        print(f"flight code {args.controller}: {report['configs']} run(s), {report['answered']} sensor "
+              f"packets answered, rejected {report['rejected'] or 'none'}; stopped: {report['reason']}")
     return 0
 
 
@@ -951,6 +1048,58 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("--parameters", action="store_true", help="list the parameters a campaign can disperse")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_campaign)
+
+    p = commands.add_parser("pil", help="processor in the loop: the plant in real time, flight software on a link",
+                            description="Trim, then fly paced to the wall clock, sending the sensor packet "
+                                        "every frame over the link and applying the latest command packet "
+                                        "(UMN-style packet or MAVLink 2 HIL). Reports jitter, latency and "
+                                        "packet loss.")
+    p.add_argument("aircraft", nargs="?", default="UltraStick25e")
+    _add_target_options(p, input_names)
+    p.add_argument("--link", default="udp:127.0.0.1:5600",
+                   help="udp:HOST:PORT (bound here; default udp:127.0.0.1:5600, the loopback) or "
+                        "serial:DEVICE:BAUD")
+    p.add_argument("--wire", choices=("umn", "mavlink"), default="umn", help="wire format (default umn)")
+    p.add_argument("--lockstep", action="store_true", help="not paced: every frame waits for its answer "
+                   "(the SIL run, bit for bit; UMN wire)")
+    p.add_argument("--time", "--duration", dest="time", type=_positive("--time"), default=60.0,
+                   help="simulated time, s (default 60)")
+    p.add_argument("--frame-rate", type=_quantity_type("--frame-rate", "1", False, 0.0, 1000.0, True),
+                   default=50.0, help="frames (sensor packets) per second (default 50)")
+    p.add_argument("--reference", action="append", default=[], metavar="SPEC",
+                   help="reference command sent to the flight code (as for 'sil'; default umn-phi-steps)")
+    p.add_argument("--sensor-delay", type=_whole_type("--sensor-delay", 0, 1000), default=2,
+                   help="sensor delay before the link, frames (UMN: 2)")
+    p.add_argument("--failsafe-after", type=_quantity_type("--failsafe-after", "s", False, 0.0, 3600.0, True),
+                   default=0.5, help="time without a fresh command before the failsafe, s (default 0.5)")
+    p.add_argument("--failsafe-throttle", type=_quantity_type("--failsafe-throttle", "1", False, 0.0, 1.0),
+                   default=None, help="failsafe throttle, 0..1 (default its trim value)")
+    p.add_argument("--connect-timeout", type=_quantity_type("--connect-timeout", "s", False, 0.0, 3600.0, True),
+                   default=30.0, help="how long to wait for the flight software, s (default 30)")
+    p.add_argument("--mavlink-channels", default=None, metavar="MAP",
+                   help="MAVLink HIL_ACTUATOR_CONTROLS channel -> input: CHANNEL=INPUT[:SCALE],... "
+                        "(default 0=aileron,1=elevator,2=rudder,3=throttle)")
+    p.add_argument("--seed", type=_whole_type("--seed", 0, 2 ** 63 - 1), default=0,
+                   help="seed of the run's random numbers")
+    _add_environment_options(p)
+    p.add_argument("--csv", type=Path, help="write the log as CSV")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_pil)
+
+    p = commands.add_parser("flightcode", help="run a SIL controller as external flight software on a PIL link")
+    p.add_argument("--link", default="udp:127.0.0.1:5600",
+                   help="the simulation's link: udp:HOST:PORT or serial:DEVICE:BAUD (default udp:127.0.0.1:5600)")
+    p.add_argument("--controller", default="baseline",
+                   help="baseline, heading, lqr (Python), baseline-c, heading-c, lqr-c (C), a .so path or "
+                        "package.module:Class (default baseline)")
+    p.add_argument("--idle-timeout", type=_quantity_type("--idle-timeout", "s", False, 0.0, 1e6, True),
+                   default=10.0, help="stop after this long without a packet, s (default 10)")
+    p.add_argument("--build-board", type=Path, default=None, metavar="DIR",
+                   help="build the C law (--controller baseline-c, heading-c, lqr-c) as a standalone "
+                        "program that speaks the UMN-style packet over UDP, as a flight board would, into DIR")
+    p.add_argument("--aircraft", default="UltraStick25e", help="--build-board: whose gains (default UltraStick25e)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_flightcode)
 
     p = commands.add_parser("icd", help="the list of logged signals as CSV and .xlsx")
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")

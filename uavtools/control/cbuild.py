@@ -22,7 +22,7 @@ from typing import Optional
 
 from ..errors import UavtoolsError
 
-__all__ = ["FlightCodeBuildError", "flightcode_library", "find_compiler", "SOURCES_DIR", "HEADER", "LAWS_C"]
+__all__ = ["FlightCodeBuildError", "flightcode_library", "board_program", "find_compiler", "SOURCES_DIR", "HEADER", "LAWS_C"]
 
 SOURCES_DIR = Path(str(resources.files("uavtools.control").joinpath("flightcode")))
 #: the ABI header a controller library implements
@@ -100,3 +100,59 @@ def flightcode_library(law: str) -> Path:
             raise FlightCodeBuildError(f"flight code: building the C {law} law failed: {first}")
         os.replace(built, library)
     return library
+
+
+def board_program(law: str, out_dir, aircraft: str = "UltraStick25e") -> tuple[Path, Path]:
+    """The C law ``law`` as a standalone flight program (``pil_board.c``: the UMN-style PIL packet
+    over UDP) and its parameters file, written into ``out_dir``.
+
+    Parameters
+    ----------
+    law : str
+        One of :data:`LAWS_C`.
+    out_dir : str or pathlib.Path
+        Where the program ``uavtools_board_<law>`` and ``<aircraft>_<law>.parameters`` go.
+    aircraft : str
+        The aircraft whose gains the parameters file holds.
+
+    Returns
+    -------
+    (pathlib.Path, pathlib.Path)
+        The program and the parameters file. Run: ``PROGRAM HOST PORT PARAMETERS``.
+
+    Raises
+    ------
+    FlightCodeBuildError
+        Without a C compiler, or if it fails.
+    """
+    from ..files import write_text_atomic
+    from .clib import flatten_gains
+    from .gains import gains_for
+    if law not in LAWS_C:
+        raise FlightCodeBuildError(f"flight code: no C law {law!r}; C laws: {', '.join(LAWS_C)}")
+    compiler = find_compiler()
+    if compiler is None:
+        raise FlightCodeBuildError("flight code: no C compiler found ($CC, cc, gcc or clang) to build the "
+                                   "board program; install one (Debian/Ubuntu: apt-get install gcc)")
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    program = out / f"uavtools_board_{law}"
+    sources = [SOURCES_DIR / "pil_board.c"] + [SOURCES_DIR / name for name in LAWS_C[law]]
+    with tempfile.TemporaryDirectory(dir=out) as tmp:
+        built = Path(tmp) / program.name
+        command = [compiler, "-std=c99", "-D_DEFAULT_SOURCE", "-O2", "-ffp-contract=off", f"-I{SOURCES_DIR}",
+                   "-o", str(built), *map(str, sources), "-lm"]
+        try:
+            run = subprocess.run(command, capture_output=True, text=True, timeout=120)
+        except (OSError, subprocess.TimeoutExpired) as exc:
+            raise FlightCodeBuildError(f"flight code: {compiler} could not run: {exc}") from None
+        if run.returncode != 0:
+            first = (run.stderr.strip().splitlines() or ["no message"])[0]
+            raise FlightCodeBuildError(f"flight code: building the board program failed: {first}")
+        os.replace(built, program)
+    gains = gains_for(law, aircraft)
+    if law == "heading":
+        gains = {**gains_for("baseline", aircraft), **gains}
+    parameters = out / f"{aircraft}_{law}.parameters"
+    write_text_atomic(parameters, "".join(f"{name} {value!r}\n" for name, value in flatten_gains(gains).items()))
+    return program, parameters

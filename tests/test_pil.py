@@ -1,0 +1,393 @@
+"""Processor in the loop: packets, links, lock-step and paced runs, failsafe, MAVLink, serial."""
+
+import os
+import random
+import socket
+import struct
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+from uavtools.cli import main
+from uavtools.control.sil import run_sil
+from uavtools.environment import Environment, Turbulence
+from uavtools.pil import packets as pk
+from uavtools.pil import run_pil
+from uavtools.pil.links import parse_link
+
+SIGNALS = ("phi", "theta", "psi", "V_s", "h", "p", "q", "r", "elevator_pos", "throttle_pos")
+
+
+def _free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _flightcode(port: int, controller: str = "baseline") -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-m", "uavtools", "flightcode", "--link", f"udp:127.0.0.1:{port}",
+                             "--controller", controller, "--idle-timeout", "20", "--json"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+# --- packets ------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("kind, values, text", [
+    (pk.SENSORS, tuple(np.linspace(-3, 3, 31)), ""), (pk.COMMANDS, (0.1, -0.2, 0.0, 1e-9, -1e3, 0.5, 2.0), ""),
+    (pk.HELLO, (), ""), (pk.BYE, (), ""), (pk.CONFIG, (), '{"a": [1, 2.5, "x"]}')])
+def test_packets_round_trip_every_field(kind, values, text):
+    data = pk.encode(kind, 123456789, 12.345, values, ack=4242, text=text)
+    p = pk.decode(data)
+    assert (p.kind, p.sequence, p.ack, p.time_s, p.values, p.text) == (kind, 123456789, 4242, 12.345, values, text)
+    assert len(data) == pk.HEADER_BYTES + (len(text.encode()) if kind == pk.CONFIG else 8 * len(values)) + 2
+
+
+def test_the_crc_is_ccitt_false():
+    assert pk.crc16(b"123456789") == 0x29B1        # the CRC-16/CCITT-FALSE check value
+
+
+def test_fuzzed_packets_are_rejected_with_a_reason():
+    rng = random.Random(7)
+    good = pk.encode(pk.COMMANDS, 5, 1.0, [0.1] * 7, ack=5)
+    cases = [bytes(rng.randrange(256) for _ in range(rng.randrange(0, 200))) for _ in range(2000)]
+    cases += [good[:n] for n in range(len(good))] + [good + b"\0"]
+    for _ in range(2000):
+        flipped = bytearray(good)
+        i = rng.randrange(len(flipped))
+        flipped[i] ^= 1 << rng.randrange(8)
+        cases.append(bytes(flipped))
+    wrong_version = bytearray(good)
+    wrong_version[2] = 9
+    cases.append(bytes(wrong_version))
+    reasons = {}
+    for data in cases:
+        with pytest.raises(pk.PacketError) as info:
+            pk.decode(data, expected_count=7)
+        reasons[info.value.reason] = reasons.get(info.value.reason, 0) + 1
+    assert {"short", "long", "magic", "version", "crc"} <= set(reasons)
+
+
+def test_the_stream_framer_recovers_every_good_frame_from_garbage():
+    rng = random.Random(3)
+    frames = [pk.encode(pk.COMMANDS, k, k * 0.02, [k * 0.1] * 7, ack=k) for k in range(1, 200)]
+    stream = bytearray()
+    for f in frames:
+        stream += bytes(rng.randrange(256) for _ in range(rng.randrange(0, 40)))
+        stream += f
+    framer = pk.StreamFramer(expected_count=7)
+    got = []
+    for start in range(0, len(stream), 37):            # fed in pieces that split frames
+        got += framer.feed(bytes(stream[start:start + 37]))
+    assert [p.sequence for p in got] == list(range(1, 200))
+
+
+# --- lock-step and paced runs -----------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def sil_reference():
+    env = Environment(turbulence=Turbulence(2.0))
+    return env, run_sil("UltraStick25e", "baseline", duration=6.0, env=env, seed=4)
+
+
+def test_lockstep_pil_is_the_sil_run(sil_reference):
+    env, sil = sil_reference
+    port = _free_port()
+    fc = _flightcode(port)
+    try:
+        pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=6.0, env=env, seed=4, paced=False)
+    finally:
+        out, err = fc.communicate(timeout=30)
+    assert fc.returncode == 0, err
+    assert pil.link["commands_lost"] == 0 and pil.link["commands_answered"] == len(pil.log)
+    for k in SIGNALS:
+        assert np.max(np.abs(pil.log[k] - sil.log[k])) <= 1e-9 * max(1.0, np.max(np.abs(sil.log[k]))), k
+
+
+def test_paced_pil_runs_in_real_time_and_matches_where_every_answer_was_in_time(sil_reference):
+    env, sil = sil_reference
+    port = _free_port()
+    fc = _flightcode(port)
+    try:
+        started = time.perf_counter()
+        pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=6.0, env=env, seed=4, paced=True,
+                      answer_wait_s=0.015)
+        wall = time.perf_counter() - started
+    finally:
+        fc.communicate(timeout=30)
+    assert wall > 5.9                                   # paced to the wall clock
+    link = pil.link
+    assert link["commands_lost"] + link["commands_late"] + link["commands_answered"] >= link["sensor_packets"] - 1
+    assert 0 < link["latency_s"]["median"] < 0.015
+    states = pil.log["link_state"]
+    late_frames = np.flatnonzero(states != 0)
+    if link["commands_late"] == 0 and late_frames.size == 0:
+        # every frame had its own answer in time: the paced run is the SIL run
+        for k in SIGNALS:
+            assert np.max(np.abs(pil.log[k] - sil.log[k])) <= 1e-9 * max(1.0, np.max(np.abs(sil.log[k]))), k
+    else:
+        # an answer came a frame late: the runs agree until then
+        first = min([late_frames[0]] if late_frames.size else [len(states)])
+        first = min(first, len(states))
+        assert first > 0
+        for k in SIGNALS:
+            np.testing.assert_allclose(pil.log[k][:first], sil.log[k][:first], rtol=1e-9, atol=1e-9)
+
+
+def test_killing_the_flight_code_holds_then_fails_safe_and_a_restart_resumes(tmp_path):
+    port = _free_port()
+    fc = _flightcode(port)
+    result = {}
+
+    def run():
+        result["pil"] = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=9.0, paced=True,
+                                failsafe_after_s=0.5, failsafe_throttle=0.3, answer_wait_s=0.01)
+    thread = threading.Thread(target=run)
+    thread.start()
+    time.sleep(3.5)
+    fc.kill()
+    fc.wait()
+    time.sleep(2.5)
+    fc2 = _flightcode(port)
+    thread.join(timeout=60)
+    fc2.communicate(timeout=30)
+    pil = result["pil"]
+    states = pil.log["link_state"]
+    dt = 1.0 / 50.0
+    failsafe = np.flatnonzero(states == 2)
+    assert failsafe.size, pil.link["events"]
+    k_f = failsafe[0]
+    ok_before = np.flatnonzero(states[:k_f] == 0)
+    k_ok = ok_before[-1]                                       # the last frame with a fresh command
+    # held from the first frame without a fresh command, the hold reported after 3 such frames,
+    # the failsafe 0.5 s after the last fresh command
+    assert np.all(states[k_ok + 1:k_f] == 1)
+    assert (k_f - k_ok) * dt == pytest.approx(0.5, abs=1e-9)
+    events = {e["event"].split(":")[0]: e["t"] for e in pil.link["events"]}
+    assert events["no fresh command"] == pytest.approx(pil.log.time[k_ok + 3], abs=1e-9)
+    # in the failsafe: surfaces at trim, throttle at 0.3
+    trim = pil.trim.inputs
+    span = slice(k_f + 1, failsafe[-1])
+    assert np.allclose(pil.log["cmd_elevator"][span], trim["elevator"], atol=1e-12)
+    assert np.allclose(pil.log["cmd_throttle"][span], 0.3, atol=1e-12)
+    # the restarted flight code was configured again and took over
+    assert np.flatnonzero(states == 0)[-1] == len(states) - 1
+    events = [e["event"] for e in pil.link["events"]]
+    assert any("said hello" in e for e in events) and events[-1] == "commands received again"
+    assert pil.log.status == "completed"
+
+
+def test_corrupt_packets_never_move_a_surface():
+    port = _free_port()
+    stop = threading.Event()
+
+    def hostile():
+        """Says hello, takes the configuration, then answers with corrupt packets only."""
+        rng = random.Random(1)
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        s.bind(("127.0.0.1", 0))
+        s.settimeout(0.05)
+        configured = False
+        while not stop.is_set():
+            if not configured:
+                s.sendto(pk.encode(pk.HELLO, 0), ("127.0.0.1", port))
+            try:
+                data, _ = s.recvfrom(65536)
+            except socket.timeout:
+                continue
+            p = pk.decode(data)
+            if p.kind == pk.CONFIG:
+                s.sendto(pk.encode(pk.HELLO, 0, ack=p.sequence), ("127.0.0.1", port))
+                configured = True
+            elif p.kind == pk.SENSORS:
+                good = bytearray(pk.encode(pk.COMMANDS, p.sequence, p.time_s, [0.5] * 7, ack=p.sequence))
+                choice = rng.randrange(4)
+                if choice == 0:
+                    good[rng.randrange(len(good))] ^= 0xFF           # corrupt: bad CRC (or header)
+                elif choice == 1:
+                    good = good[:rng.randrange(len(good))]           # truncated
+                elif choice == 2:
+                    good[2] = 7                                      # wrong version
+                else:
+                    good = bytearray(rng.randrange(256) for _ in range(rng.randrange(1, 120)))
+                s.sendto(bytes(good), ("127.0.0.1", port))
+        s.close()
+    thread = threading.Thread(target=hostile, daemon=True)
+    thread.start()
+    try:
+        pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=2.0, paced=True, failsafe_after_s=100.0)
+    finally:
+        stop.set()
+    assert pil.log.status == "completed"
+    assert pil.link["commands_answered"] == 0 and sum(pil.link["packets_rejected"].values()) >= 90
+    for name in ("elevator", "throttle", "rudder"):
+        assert np.all(pil.log[f"cmd_{name}"] == pil.trim.inputs[name]), name
+
+
+# --- MAVLink ------------------------------------------------------------------------------------------------
+def test_mavlink_hil_sensor_at_the_frame_rate_and_actuator_controls_move_the_surfaces():
+    mavutil = pytest.importorskip("pymavlink.mavutil")
+    port = _free_port()
+    received = []
+    stop = threading.Event()
+
+    def peer():
+        m = mavutil.mavlink_connection(f"udpout:127.0.0.1:{port}", source_system=2, dialect="common")
+        last = 0.0
+        while not stop.is_set():
+            if time.time() - last > 0.2:
+                m.mav.heartbeat_send(1, 0, 0, 0, 4)
+                last = time.time()
+            msg = m.recv_match(blocking=True, timeout=0.05)
+            if msg is None or msg.get_type() != "HIL_SENSOR":
+                continue
+            received.append((msg.time_usec, msg.xgyro, msg.abs_pressure, msg.diff_pressure, msg.zacc))
+            controls = [0.0] * 16
+            controls[1] = 0.5 if msg.time_usec >= 1_000_000 else 0.0       # elevator from 1 s
+            controls[3] = 0.6
+            m.mav.hil_actuator_controls_send(msg.time_usec, controls, 0, 0)
+        m.close()
+    thread = threading.Thread(target=peer, daemon=True)
+    thread.start()
+    try:
+        pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", wire="mavlink", duration=3.0, answer_wait_s=0.01)
+    finally:
+        stop.set()
+        thread.join(timeout=5)
+    log = pil.log
+    assert len(received) == len(log)                       # one HIL_SENSOR a frame
+    times = np.array([r[0] for r in received]) * 1e-6
+    np.testing.assert_allclose(times, log.time, atol=1e-6)
+    # the sensors pass the SIL delay line (2 frames) before the link; MAVLink floats are float32
+    d = 2
+    got = np.array([r[1:] for r in received])[d:]
+    np.testing.assert_allclose(got[:, 0], log["sensor_p"][:-d], rtol=1e-6, atol=1e-7)
+    np.testing.assert_allclose(got[:, 1], log["sensor_Ps"][:-d] * 10.0, rtol=1e-6)     # kPa -> hPa
+    np.testing.assert_allclose(got[:, 2], log["sensor_Pd"][:-d] * 10.0, rtol=1e-6, atol=1e-6)
+    np.testing.assert_allclose(got[:, 3], log["sensor_az"][:-d], rtol=1e-6)
+    # the controls: elevator 0.5 of its largest deflection from 1 s, throttle 0.6
+    from uavtools.fdm import open_plant
+    elevator = open_plant("UltraStick25e").inputs["elevator"]
+    deflection = 0.5 * max(abs(elevator.minimum), abs(elevator.maximum))
+    late = log.time > 2.0
+    np.testing.assert_allclose(log["cmd_elevator"][late], deflection, atol=1e-9)
+    np.testing.assert_allclose(log["cmd_throttle"][late], 0.6, atol=1e-9)
+    assert abs(log["elevator_pos"][-1] - deflection) < 0.02 * abs(deflection)   # the servo got there
+
+
+# --- serial ---------------------------------------------------------------------------------------------------
+def test_a_serial_link_on_a_pseudo_terminal_pair():
+    pytest.importorskip("serial")
+    import termios
+    import tty
+    master, slave = os.openpty()
+    tty.setraw(master)
+    tty.setraw(slave)
+    path = os.ttyname(slave)
+    stop = threading.Event()
+
+    def board():
+        framer = pk.StreamFramer()
+        seq = 0
+        while not stop.is_set():
+            os.write(master, pk.encode(pk.HELLO, 0)) if seq == 0 else None
+            try:
+                import select
+                ready, _, _ = select.select([master], [], [], 0.05)
+                if not ready:
+                    continue
+                data = os.read(master, 4096)
+            except OSError:
+                return
+            for p in framer.feed(data):
+                if p.kind == pk.CONFIG:
+                    os.write(master, pk.encode(pk.HELLO, 0, ack=p.sequence))
+                    seq = 1
+                elif p.kind == pk.SENSORS:
+                    seq += 1
+                    os.write(master, pk.encode(pk.COMMANDS, seq, p.time_s, [0.0, 0.01, 0, 0, 0, 0, 0],
+                                               ack=p.sequence))
+    thread = threading.Thread(target=board, daemon=True)
+    thread.start()
+    try:
+        pil = run_pil("UltraStick25e", f"serial:{path}:115200", duration=2.0, paced=False)
+    finally:
+        stop.set()
+        thread.join(timeout=5)
+        os.close(master)
+        os.close(slave)
+    assert pil.link["commands_answered"] == len(pil.log)
+    assert np.allclose(pil.log["cmd_elevator"][1:], pil.trim.inputs["elevator"] + 0.01)
+    del termios
+
+
+# --- command line -------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("link, message", [("udp:example.com:5", "not an IP address"),
+                                           ("udp:127.0.0.1:99999", "port must be"),
+                                           ("tcp:1", "udp:HOST:PORT or serial")])
+def test_a_bad_link_is_one_line_and_exit_2(link, message, capsys):
+    assert main(["pil", "--link", link, "--time", "1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0]
+
+
+def test_no_flight_software_is_a_clear_error(capsys):
+    port = _free_port()
+    assert main(["pil", "--link", f"udp:127.0.0.1:{port}", "--time", "1", "--connect-timeout", "0.3",
+                 "--json"]) == 2
+    assert "no flight software answered" in capsys.readouterr().err
+
+
+def test_parse_link_defaults_to_the_loopback():
+    assert parse_link("udp:5600").host == "127.0.0.1"
+    assert struct.calcsize("<2sBBIIdH") == pk.HEADER_BYTES
+
+
+# --- the C law as a standalone board program ---------------------------------------------------------
+def test_the_c_board_program_flies_the_sil_run(tmp_path, sil_reference):
+    from uavtools.control.cbuild import board_program, find_compiler
+    if find_compiler() is None:
+        pytest.skip("no C compiler ($CC, cc, gcc or clang): the board program cannot be built")
+    env, _ = sil_reference
+    sil = run_sil("UltraStick25e", "baseline-c", duration=6.0, env=env, seed=4)
+    program, parameters = board_program("baseline", tmp_path, "UltraStick25e")
+    port = _free_port()
+    board = subprocess.Popen([str(program), "127.0.0.1", str(port), str(parameters)], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True)
+    try:
+        pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=6.0, env=env, seed=4, paced=False,
+                      connect_timeout_s=20)
+    finally:
+        out, err = board.communicate(timeout=30)
+    assert board.returncode == 0, err
+    assert '"answered": 300' in out
+    for k in SIGNALS:
+        assert np.max(np.abs(pil.log[k] - sil.log[k])) <= 1e-9 * max(1.0, np.max(np.abs(sil.log[k]))), k
+
+
+def test_the_board_program_drops_corrupt_packets(tmp_path):
+    from uavtools.control.cbuild import board_program, find_compiler
+    if find_compiler() is None:
+        pytest.skip("no C compiler ($CC, cc, gcc or clang): the board program cannot be built")
+    program, parameters = board_program("baseline", tmp_path, "UltraStick25e")
+    sim = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    sim.bind(("127.0.0.1", 0))
+    sim.settimeout(5)
+    board = subprocess.Popen([str(program), "127.0.0.1", str(sim.getsockname()[1]), str(parameters)],
+                             stdout=subprocess.PIPE, text=True)
+    try:
+        data, peer = sim.recvfrom(65536)
+        assert pk.decode(data).kind == pk.HELLO
+        rng = random.Random(5)
+        for _ in range(300):                          # garbage before any configuration
+            sim.sendto(bytes(rng.randrange(256) for _ in range(rng.randrange(1, 300))), peer)
+        good = bytearray(pk.encode(pk.SENSORS, 1, 0.0, [0.0] * 31))
+        good[30] ^= 0x10                              # a bad CRC
+        sim.sendto(bytes(good), peer)
+        sim.sendto(pk.encode(pk.BYE, 1), peer)
+        out, _ = board.communicate(timeout=10)
+    finally:
+        sim.close()
+    assert board.returncode == 0 and '"answered": 0' in out
+    assert int(out.split('"rejected": ')[1].split("}")[0]) >= 290

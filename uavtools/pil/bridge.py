@@ -1,0 +1,281 @@
+"""The simulation's end of a PIL link: a controller (the protocol of
+:mod:`uavtools.simulation.controller`) whose commands come from flight software over a link.
+
+Every controller sample it sends the sensor packet (the 19 SIL sensors and the 12 references) and
+applies the latest command packet received:
+
+* **lock-step** (``paced=False``): it waits for the command that answers this very sensor packet
+  (up to ``answer_timeout_s``), so the run is the SIL run of the same controller, bit for bit;
+* **paced** (``paced=True``, with the runner paced to the wall clock): it waits at most
+  ``answer_wait_s`` for that answer, then goes on with the latest command it has.
+
+Faults: with no fresh command the last one is held (reported after ``hold_frames`` frames); ``failsafe_after_s`` of simulated time without
+one sets every command to its trim (perturbation 0) and the throttle to ``failsafe_throttle``
+(absolute; default its trim value); a fresh command ends it. A packet that does not decode is
+dropped and counted by reason, never applied. A hello from a new address (the flight software
+restarted) gets the configuration again. Every change of state is an event of the report.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict
+from typing import Optional
+
+import numpy as np
+
+from ..errors import InputError
+from ..sensors import SIL_SENSORS
+from ..simulation.controller import SIL_REFERENCES, ControllerConfig
+from . import packets as pk
+
+__all__ = ["LinkController", "LinkStatistics", "config_to_json", "config_from_json", "receive_packets",
+           "LINK_STATES"]
+
+#: link states, as logged in ``link_state``
+LINK_STATES = {"ok": 0, "hold": 1, "failsafe": 2}
+
+
+def config_to_json(config: ControllerConfig) -> str:
+    """The controller configuration the flight software is reset with (the 19 SIL sensors)."""
+    d = asdict(config)
+    d["sensor_names"] = list(SIL_SENSORS)
+    d["trim_sensors"] = {k: v for k, v in config.trim_sensors.items() if k in SIL_SENSORS}
+    return json.dumps(d)
+
+
+def config_from_json(text: str) -> ControllerConfig:
+    """The inverse of :func:`config_to_json`."""
+    d = json.loads(text)
+    for key in ("input_names", "sensor_names", "command_names", "reference_names"):
+        d[key] = tuple(d[key])
+    d["input_ranges"] = {k: tuple(v) for k, v in d["input_ranges"].items()}
+    return ControllerConfig(**d)
+
+
+def receive_packets(link, framer: Optional[pk.StreamFramer], rejected: dict) -> list[tuple]:
+    """Every packet waiting on ``link`` as ``(packet, sender, receive time)``; the ones that do not
+    decode are counted in ``rejected`` by reason."""
+    out = []
+    for data, sender in link.receive():
+        now = time.perf_counter()
+        if framer is not None:
+            for packet in framer.feed(data):
+                out.append((packet, sender, now))
+            for reason, n in framer.rejected.items():
+                rejected[reason] = rejected.get(reason, 0) + n
+            framer.rejected.clear()
+            continue
+        try:
+            out.append((pk.decode(data), sender, now))
+        except pk.PacketError as exc:
+            rejected[exc.reason] = rejected.get(exc.reason, 0) + 1
+    return out
+
+
+class LinkStatistics:
+    """What a PIL user needs to trust a run (all times in seconds)."""
+
+    def __init__(self):
+        self.sent = 0
+        self.answered = 0
+        self.late = 0
+        self.out_of_order = 0
+        self.duplicates = 0
+        self.rejected: dict[str, int] = {}
+        self.latencies: list[float] = []
+        self.lateness: list[float] = []
+        self.events: list[tuple[float, str]] = []
+
+    def to_dict(self, frame_period_s: float) -> dict:
+        lat = np.array(self.latencies) if self.latencies else np.array([np.nan])
+        late = np.array(self.lateness) if self.lateness else np.array([0.0])
+        return {"sensor_packets": self.sent, "commands_answered": self.answered,
+                "commands_lost": self.sent - self.answered, "commands_late": self.late,
+                "commands_out_of_order": self.out_of_order, "commands_duplicate": self.duplicates,
+                "packets_rejected": dict(self.rejected),
+                "latency_s": {"median": float(np.median(lat)), "p99": float(np.percentile(lat, 99)),
+                              "max": float(np.max(lat))},
+                "frame_lateness_s": {"p99": float(np.percentile(late, 99)), "max": float(np.max(late))},
+                "frames_late": int(np.sum(late > frame_period_s)),
+                "events": [{"t": t, "event": e} for t, e in self.events]}
+
+
+class LinkController:
+    """A controller whose commands come from flight software over ``link`` (see the module notes).
+
+    Parameters
+    ----------
+    link : UdpLink or SerialLink
+        Opened with ``serve=True``.
+    paced : bool
+        Paced (wait at most ``answer_wait_s`` for an answer) or lock-step (wait for it).
+    answer_wait_s : float
+        Paced: the longest wait for the answer to this frame's sensor packet, s.
+    answer_timeout_s : float
+        Lock-step: the longest wait for an answer, s (then the frame goes on without one).
+    connect_timeout_s : float
+        How long :meth:`reset` waits for the flight software, s.
+    failsafe_after_s : float
+        Simulated time without a fresh command before the failsafe, s.
+    failsafe_throttle : float, optional
+        The throttle (absolute) of the failsafe; default its trim value.
+    hold_frames : int
+        Frames without a fresh command before the hold is reported (the last command is held
+        from the first).
+    """
+
+    name = "pil"
+
+    def __init__(self, link, paced: bool = False, answer_wait_s: float = 0.005,
+                 answer_timeout_s: float = 2.0, connect_timeout_s: float = 30.0,
+                 failsafe_after_s: float = 0.5, failsafe_throttle: Optional[float] = None,
+                 hold_frames: int = 3):
+        self.link, self.paced, self.hold_frames = link, paced, hold_frames
+        self.answer_wait_s, self.answer_timeout_s = answer_wait_s, answer_timeout_s
+        self.connect_timeout_s, self.failsafe_after_s = connect_timeout_s, failsafe_after_s
+        self.failsafe_throttle = failsafe_throttle
+        self.framer = pk.StreamFramer() if link.stream else None
+        self.stats = LinkStatistics()
+        self.states: list[int] = []
+
+    # --- set-up ---------------------------------------------------------------------------------------
+    def reset(self, config: ControllerConfig) -> None:
+        self.config = config
+        self.commands_order = tuple(config.command_names)
+        self.n_commands = len(self.commands_order)
+        self.config_text = config_to_json(config)
+        self.config_sequence = 0
+        self.sequence, self.sent_at = 0, {}
+        self.latest = [0.0] * self.n_commands
+        self.latest_ack, self.fresh_t = 0, None
+        self.state, self.misses = "ok", 0
+        self.failsafe = [0.0] * self.n_commands
+        if "throttle" in self.commands_order:
+            trim = config.trim_inputs.get("throttle", 0.0)
+            safe = trim if self.failsafe_throttle is None else self.failsafe_throttle
+            low, high = config.input_ranges.get("throttle", (-np.inf, np.inf))
+            if not low <= safe <= high:
+                raise InputError(f"--failsafe-throttle: {safe} is outside the throttle's range "
+                                 f"[{low:g}, {high:g}]")
+            self.failsafe[self.commands_order.index("throttle")] = safe - trim
+        self.wall_start = None
+        deadline = time.perf_counter() + self.connect_timeout_s
+        configured = False
+        while time.perf_counter() < deadline and not configured:
+            hello = None
+            for packet, sender, _ in receive_packets(self.link, self.framer, self.stats.rejected):
+                if packet.kind == pk.HELLO and packet.ack == 0:
+                    hello = sender                 # several may wait: one configuration for them
+                elif packet.kind == pk.HELLO and packet.ack == self.config_sequence and self.config_sequence:
+                    configured = True
+            if hello is not None and not configured:
+                self._configure(hello)
+            if not configured:
+                time.sleep(0.002)
+        if not configured:
+            raise InputError(f"--link: no flight software answered on {self.link.address} within "
+                             f"{self.connect_timeout_s:g} s (start 'uavtools flightcode --link "
+                             f"{self.link.address}')")
+
+    def _configure(self, sender) -> None:
+        if not self.link.stream:
+            self.link.peer = sender
+        self.config_sequence += 1
+        self.link.send(pk.encode(pk.CONFIG, self.config_sequence, text=self.config_text))
+
+    # --- one sample -----------------------------------------------------------------------------------
+    def step_vector(self, t: float, sensors, references):
+        now = time.perf_counter()
+        if self.wall_start is None:
+            self.wall_start = now - t
+        self.stats.lateness.append(max(0.0, now - self.wall_start - t))
+        self.sequence += 1
+        seq = self.sequence
+        values = [sensors[i] for i in self._sensor_columns] + list(references)
+        self.link.send(pk.encode(pk.SENSORS, seq, t, values))
+        self.sent_at[seq] = time.perf_counter()
+        self.stats.sent += 1
+        wait = self.answer_wait_s if self.paced else self.answer_timeout_s
+        deadline = time.perf_counter() + wait
+        fresh = self._drain(seq, t)
+        while not fresh and time.perf_counter() < deadline:
+            time.sleep(0.0001 if self.paced else 0.00002)
+            fresh = self._drain(seq, t)
+        if fresh:
+            self.fresh_t, self.misses = t, 0
+            self._set_state("ok", t)
+        elif self.fresh_t is None or t - self.fresh_t < self.failsafe_after_s - 1e-9:
+            self.misses += 1
+            if self.misses >= self.hold_frames:
+                self._set_state("hold", t)
+        else:
+            self._set_state("failsafe", t)
+        # the frame's own state: a fresh command, a held one, or the failsafe
+        self.states.append(0 if fresh else LINK_STATES["failsafe" if self.state == "failsafe" else "hold"])
+        return self.failsafe if self.state == "failsafe" else self.latest
+
+    def _drain(self, seq: int, t: float) -> bool:
+        """Apply what has arrived; True when the answer to sensor packet ``seq`` is among it."""
+        fresh = False
+        for packet, sender, received in receive_packets(self.link, self.framer, self.stats.rejected):
+            if packet.kind == pk.HELLO:
+                if packet.ack == 0:               # flight software (re)started: configure it
+                    self._configure(sender)
+                    self.stats.events.append((t, f"flight software said hello from {sender}: configured"))
+                continue
+            if packet.kind != pk.COMMANDS:
+                continue
+            if len(packet.values) != self.n_commands:
+                self.stats.rejected["count"] = self.stats.rejected.get("count", 0) + 1
+                continue
+            if packet.ack <= self.latest_ack:
+                if packet.ack == self.latest_ack:
+                    self.stats.duplicates += 1
+                else:
+                    self.stats.out_of_order += 1
+                continue
+            if packet.ack not in self.sent_at:
+                self.stats.rejected["ack"] = self.stats.rejected.get("ack", 0) + 1
+                continue
+            self.latest_ack = packet.ack
+            self.latest = list(packet.values)
+            self.stats.answered += 1
+            self.stats.latencies.append(received - self.sent_at[packet.ack])
+            if packet.ack == seq:
+                fresh = True
+            else:
+                self.stats.late += 1
+        for old in [k for k in self.sent_at if k < seq - 1000]:
+            del self.sent_at[old]
+        return fresh
+
+    def _set_state(self, state: str, t: float) -> None:
+        if state == self.state:
+            return
+        what = {"ok": "commands received again", "hold": "no fresh command: holding the last one",
+                "failsafe": f"no command for {self.failsafe_after_s:g} s: failsafe (surfaces to trim, "
+                            "throttle to its safe value)"}[state]
+        self.stats.events.append((t, what))
+        self.state = state
+
+    def step(self, t, sensors, references):
+        vector = self.step_vector(t, [sensors[n] for n in self.config.sensor_names],
+                                  [references[n] for n in self.config.reference_names])
+        return dict(zip(self.commands_order, vector))
+
+    @property
+    def _sensor_columns(self):
+        cols = getattr(self, "_columns", None)
+        if cols is None:
+            names = list(self.config.sensor_names)
+            cols = self._columns = [names.index(n) for n in SIL_SENSORS]
+        return cols
+
+    def close(self) -> None:
+        """Tell the flight software the run is over."""
+        self.link.send(pk.encode(pk.BYE, self.sequence + 1))
+
+
+assert len(SIL_SENSORS) == 19 and len(SIL_REFERENCES) == 12

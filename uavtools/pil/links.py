@@ -1,0 +1,167 @@
+"""Links: UDP datagrams or a serial line, with the same interface.
+
+``udp:HOST:PORT``
+    The simulation binds ``HOST:PORT`` (default host 127.0.0.1: nothing listens on another
+    interface unless it is named) and answers the address the flight software last spoke from; the
+    flight software binds an ephemeral port on the same host and sends to ``HOST:PORT``.
+``serial:DEVICE:BAUD``
+    A serial line (pyserial), point to point; frames are found in the byte stream
+    (:class:`~uavtools.pil.packets.StreamFramer`).
+"""
+
+from __future__ import annotations
+
+import ipaddress
+import socket
+from dataclasses import dataclass
+from typing import Optional
+
+from ..errors import InputError
+
+__all__ = ["LinkAddress", "parse_link", "UdpLink", "SerialLink", "open_link"]
+
+MAX_DATAGRAM = 65507
+
+
+@dataclass(frozen=True)
+class LinkAddress:
+    """A parsed ``--link``: ``kind`` ``udp`` (``host``, ``port``) or ``serial`` (``device``, ``baud``)."""
+
+    kind: str
+    host: str = "127.0.0.1"
+    port: int = 0
+    device: str = ""
+    baud: int = 0
+
+    def __str__(self) -> str:
+        return f"udp:{self.host}:{self.port}" if self.kind == "udp" else f"serial:{self.device}:{self.baud}"
+
+
+def parse_link(text: str, field: str = "--link") -> LinkAddress:
+    """A :class:`LinkAddress` from ``udp:HOST:PORT``, ``udp:PORT`` or ``serial:DEVICE:BAUD``.
+
+    Parameters
+    ----------
+    text : str
+    field : str
+        What messages call it.
+
+    Raises
+    ------
+    InputError
+    """
+    if not isinstance(text, str):
+        raise InputError(f"{field}: udp:HOST:PORT or serial:DEVICE:BAUD, not {text!r}")
+    kind, _, rest = text.partition(":")
+    if kind == "udp":
+        host, _, port = rest.rpartition(":")
+        host = host or "127.0.0.1"
+        try:
+            ipaddress.ip_address(host)
+        except ValueError:
+            if host != "localhost":
+                raise InputError(f"{field}: {host!r} is not an IP address (udp:127.0.0.1:PORT)") from None
+            host = "127.0.0.1"
+        if not port.isdigit() or not 0 < int(port) < 65536:
+            raise InputError(f"{field}: the UDP port must be 1..65535, not {port!r}")
+        return LinkAddress("udp", host=host, port=int(port))
+    if kind == "serial":
+        device, _, baud = rest.rpartition(":")
+        if not device or not baud.isdigit() or not 300 <= int(baud) <= 10_000_000:
+            raise InputError(f"{field}: serial:DEVICE:BAUD with a baud rate of 300..10000000, not {text!r}")
+        return LinkAddress("serial", device=device, baud=int(baud))
+    raise InputError(f"{field}: udp:HOST:PORT or serial:DEVICE:BAUD, not {text!r}")
+
+
+class UdpLink:
+    """A UDP socket: ``send(data)`` to the peer, ``receive()`` every datagram waiting.
+
+    Parameters
+    ----------
+    address : LinkAddress
+    serve : bool
+        True (the simulation): bind the address and answer the last sender. False (the flight
+        software): bind an ephemeral port on the same host and send to the address.
+    """
+
+    stream = False
+
+    def __init__(self, address: LinkAddress, serve: bool):
+        family = socket.AF_INET6 if ":" in address.host else socket.AF_INET
+        self.sock = socket.socket(family, socket.SOCK_DGRAM)
+        self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 1 << 20)
+        try:
+            self.sock.bind((address.host, address.port) if serve else (address.host, 0))
+        except OSError as exc:
+            self.sock.close()
+            raise InputError(f"--link: cannot bind {address}: {exc.strerror}") from None
+        self.sock.setblocking(False)
+        self.peer: Optional[tuple] = None if serve else (address.host, address.port)
+        self.address = address
+
+    def fileno(self) -> int:
+        return self.sock.fileno()
+
+    def send(self, data: bytes) -> bool:
+        """Send to the peer; False when there is none yet (or the send failed)."""
+        if self.peer is None:
+            return False
+        try:
+            self.sock.sendto(data, self.peer)
+            return True
+        except OSError:         # e.g. the peer's port is closed (ICMP unreachable): it is lost
+            return False
+
+    def receive(self) -> list[tuple[bytes, tuple]]:
+        """Every datagram waiting, with its sender."""
+        out = []
+        while True:
+            try:
+                out.append(self.sock.recvfrom(MAX_DATAGRAM))
+            except (BlockingIOError, InterruptedError):
+                return out
+            except OSError:          # ICMP port unreachable of an earlier send, on some systems
+                continue
+
+    def close(self) -> None:
+        self.sock.close()
+
+
+class SerialLink:
+    """A serial line through pyserial (``receive()`` gives the bytes read, as one chunk)."""
+
+    stream = True
+
+    def __init__(self, address: LinkAddress):
+        try:
+            import serial
+        except ImportError:
+            raise InputError("--link serial: needs pyserial (pip install pyserial)") from None
+        try:
+            self.port = serial.Serial(address.device, address.baud, timeout=0, write_timeout=0)
+        except (serial.SerialException, OSError) as exc:
+            raise InputError(f"--link: cannot open {address.device}: {exc}") from None
+        self.address = address
+        self.peer = address.device
+
+    def fileno(self) -> int:
+        return self.port.fileno()
+
+    def send(self, data: bytes) -> bool:
+        try:
+            self.port.write(data)
+            return True
+        except Exception:            # a full output buffer (write timeout 0): the packet is lost
+            return False
+
+    def receive(self) -> list[tuple[bytes, str]]:
+        waiting = self.port.in_waiting
+        return [(self.port.read(waiting), self.peer)] if waiting else []
+
+    def close(self) -> None:
+        self.port.close()
+
+
+def open_link(address: LinkAddress, serve: bool):
+    """The :class:`UdpLink` or :class:`SerialLink` of ``address``."""
+    return UdpLink(address, serve) if address.kind == "udp" else SerialLink(address)

@@ -1,0 +1,132 @@
+""":func:`run_pil`: the plant paced to the wall clock (or in lock-step), flight software on a link."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Mapping, Optional
+
+import numpy as np
+
+from ..errors import InputError
+from ..simulation import SimulationLog, simulate
+from ..simulation.controller import DEFAULT_SENSOR_DELAY_FRAMES
+from ..simulation.runner import DEFAULT_JSBSIM_RATE_HZ
+from ..trimming import TrimResult, trim
+from ..trimming.solver import plant_for
+from .bridge import LinkController
+from .links import LinkAddress, open_link, parse_link
+
+__all__ = ["run_pil", "PilResult", "pil_jsbsim_rate"]
+
+
+def pil_jsbsim_rate(frame_rate: float) -> float:
+    """The smallest whole multiple of ``frame_rate`` that is at least JSBSim's 100 Hz."""
+    return frame_rate * max(1, math.ceil(DEFAULT_JSBSIM_RATE_HZ / frame_rate - 1e-9))
+
+
+@dataclass
+class PilResult:
+    """A PIL run: the trim, the log (with ``link_state`` per frame: 0 a fresh command, 1 the last
+    one held, 2 the failsafe) and the link's statistics (:meth:`LinkStatistics.to_dict`)."""
+
+    trim: TrimResult
+    log: SimulationLog
+    link: dict
+    wire: str
+    paced: bool
+
+    def to_dict(self) -> dict:
+        return {"aircraft": self.trim.aircraft, "wire": self.wire, "paced": self.paced,
+                "status": self.log.status, "message": self.log.message, "frames": len(self.log),
+                "link": self.link}
+
+
+def run_pil(aircraft="UltraStick25e", link="udp:127.0.0.1:5600", *, wire: str = "umn",
+            target: Optional[Mapping] = None, references=None, duration: float = 60.0, env=None,
+            seed: int = 0, frame_rate: float = 50.0, paced: bool = True,
+            sensor_delay_frames: int = DEFAULT_SENSOR_DELAY_FRAMES, failsafe_after_s: float = 0.5,
+            failsafe_throttle: Optional[float] = None, connect_timeout_s: float = 30.0,
+            answer_wait_s: float = 0.005, mavlink_channels=None, root=None,
+            jsbsim_rate: Optional[float] = None) -> PilResult:
+    """Trim, then fly with the flight software on ``link`` closing the loop.
+
+    Parameters
+    ----------
+    aircraft : str or Plant
+    link : str or LinkAddress
+        ``udp:HOST:PORT`` (bound here; default loopback) or ``serial:DEVICE:BAUD``.
+    wire : {"umn", "mavlink"}
+        The UMN-style packet (:mod:`uavtools.pil.packets`) or MAVLink 2 HIL (:mod:`uavtools.pil.mavlink`).
+    target : mapping, optional
+        Trim target (default straight and level at the initial speed).
+    references : Signal or mapping, optional
+        Reference commands sent to the flight software (default: UMN phi steps; UMN wire only).
+    duration : float
+        s.
+    env : Environment, optional
+    seed : int
+    frame_rate : float
+        Hz (50 default); the sensor packet goes out every frame.
+    paced : bool
+        Paced to the wall clock (True), or lock-step: every frame waits for the answer to its
+        sensor packet, which gives the SIL run of the same controller (UMN wire only).
+    sensor_delay_frames : int
+        The SIL sensor delay the run adds before the link, frames.
+    failsafe_after_s : float
+        Simulated time without a fresh command before the failsafe, s.
+    failsafe_throttle : float, optional
+        Failsafe throttle (absolute; default its trim value).
+    connect_timeout_s : float
+        How long to wait for the flight software, s.
+    answer_wait_s : float
+        Paced: the longest wait for this frame's answer, s.
+    mavlink_channels : mapping, optional
+        MAVLink: ``{channel: (input, scale)}`` (default :data:`uavtools.pil.mavlink.DEFAULT_CHANNELS`).
+    root : str or pathlib.Path, optional
+        JSBSim root when ``aircraft`` is a name.
+    jsbsim_rate : float, optional
+        JSBSim steps per second (default the smallest whole multiple of ``frame_rate`` of at least
+        100 Hz: 100 at 50 Hz frames, 200 at 200 Hz).
+
+    Returns
+    -------
+    PilResult
+    """
+    from ..control.references import umn_phi_steps
+    address = link if isinstance(link, LinkAddress) else parse_link(link)
+    if wire not in ("umn", "mavlink"):
+        raise InputError(f"--wire: umn or mavlink, not {wire!r}")
+    if wire == "mavlink" and not paced:
+        raise InputError("--lockstep: the MAVLink HIL protocol has no lock-step; use the UMN wire")
+    if jsbsim_rate is None:
+        jsbsim_rate = pil_jsbsim_rate(frame_rate)
+    plant = plant_for(aircraft, root)
+    result = trim(plant, dict(target or {}))
+    channel = open_link(address, serve=True)
+    try:
+        if wire == "umn":
+            controller = LinkController(channel, paced=paced, failsafe_after_s=failsafe_after_s,
+                                        failsafe_throttle=failsafe_throttle,
+                                        connect_timeout_s=connect_timeout_s, answer_wait_s=answer_wait_s)
+        else:
+            from .mavlink import MavlinkController
+            controller = MavlinkController(channel, failsafe_after_s=failsafe_after_s,
+                                           failsafe_throttle=failsafe_throttle,
+                                           connect_timeout_s=connect_timeout_s, channels=mavlink_channels,
+                                           answer_wait_s=answer_wait_s)
+        log = simulate(trim=result, plant=plant, env=env, duration=duration, seed=seed,
+                       frame_rate=frame_rate, controller=controller,
+                       references=umn_phi_steps() if references is None else references,
+                       sensor_delay_frames=sensor_delay_frames, pace=1.0 if paced else None,
+                       jsbsim_rate=jsbsim_rate)
+        controller.close()
+    finally:
+        channel.close()
+    states = np.array(controller.states[:len(log)], dtype=float)
+    if len(states) < len(log):
+        states = np.concatenate([states, np.full(len(log) - len(states), np.nan)])
+    log.signals["link_state"] = states
+    log.units["link_state"] = "1"
+    log.descriptions["link_state"] = "PIL link: 0 a fresh command this frame, 1 the last one held, 2 failsafe"
+    return PilResult(result, log, controller.stats.to_dict(1.0 / frame_rate), wire, paced)
