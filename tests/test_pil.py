@@ -118,7 +118,7 @@ def test_paced_pil_runs_in_real_time_and_matches_where_every_answer_was_in_time(
         fc.communicate(timeout=30)
     assert wall > 5.9                                   # paced to the wall clock
     link = pil.link
-    assert link["commands_lost"] + link["commands_late"] + link["commands_answered"] >= link["sensor_packets"] - 1
+    assert link["sensor_packets"] == len(pil.log) and link["commands_answered"] >= 0.9 * len(pil.log)
     assert 0 < link["latency_s"]["median"] < 0.015
     states = pil.log["link_state"]
     late_frames = np.flatnonzero(states != 0)
@@ -141,15 +141,15 @@ def test_killing_the_flight_code_holds_then_fails_safe_and_a_restart_resumes(tmp
     result = {}
 
     def run():
-        result["pil"] = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=9.0, paced=True,
+        result["pil"] = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=14.0, paced=True,
                                 failsafe_after_s=0.5, failsafe_throttle=0.3, answer_wait_s=0.01)
     thread = threading.Thread(target=run)
     thread.start()
     time.sleep(3.5)
     fc.kill()
     fc.wait()
-    time.sleep(2.5)
-    fc2 = _flightcode(port)
+    time.sleep(2.0)
+    fc2 = _flightcode(port)          # a second or two to start: it takes over well before 14 s
     thread.join(timeout=60)
     fc2.communicate(timeout=30)
     pil = result["pil"]
@@ -235,11 +235,13 @@ def test_mavlink_hil_sensor_at_the_frame_rate_and_actuator_controls_move_the_sur
     def peer():
         m = mavutil.mavlink_connection(f"udpout:127.0.0.1:{port}", source_system=2, dialect="common")
         last = 0.0
-        while not stop.is_set():
+        while True:
             if time.time() - last > 0.2:
                 m.mav.heartbeat_send(1, 0, 0, 0, 4)
                 last = time.time()
             msg = m.recv_match(blocking=True, timeout=0.05)
+            if msg is None and stop.is_set():
+                break                               # the run is over and everything sent was read
             if msg is None or msg.get_type() != "HIL_SENSOR":
                 continue
             received.append((msg.time_usec, msg.xgyro, msg.abs_pressure, msg.diff_pressure, msg.zacc))
