@@ -206,14 +206,16 @@ def test_resume_refuses_another_spec_and_a_rerun_refuses_the_folder(tmp_path):
 
 
 def test_temporaries_are_never_read_back(tmp_path):
+    from uavtools.files import temporary_name
     (tmp_path / "cases").mkdir()
-    (tmp_path / "cases" / ".c000001.json.123.abc.uavtools.tmp").write_text('{"case_id": "c000001"')
+    # a whole record still under its temporary name (the rename has not happened) is not read
+    (tmp_path / "cases" / temporary_name("c000001.json")).write_text('{"case_id": "c000001"}')
+    (tmp_path / "cases" / temporary_name("c000003.json", hidden=False)).write_text('{"case_id": "c000003"}')
     (tmp_path / "cases" / "c000002.json").write_text('{"case_id": "c000002", "status": "ok"}')
     assert list(read_records(tmp_path)) == ["c000002"]
 
 
 def test_a_killed_worker_loses_only_its_case_and_resume_reruns_it(tmp_path, monkeypatch):
-    sys.path.insert(0, str(HERE))
     monkeypatch.syspath_prepend(str(HERE))
     marker = tmp_path / "killed"
     spec = _sil_spec(samples=2, chunk_size=1, controller="campaign_controllers:KillOnce")
@@ -268,3 +270,12 @@ def test_the_example_specs_load():
     for path in sorted((HERE.parent / "campaigns").glob("*.toml")):
         spec = load_spec(path)
         assert spec.case_count >= 1, path
+
+
+def test_the_digest_follows_the_order_of_the_grids():
+    a = load_spec({"case": {"kind": "trim"}, "dispersions": {"target.V_s": {"grid": [15.0, 17.0]},
+                                                             "target.h": {"grid": [50.0, 100.0]}}})
+    b = load_spec({"case": {"kind": "trim"}, "dispersions": {"target.h": {"grid": [50.0, 100.0]},
+                                                             "target.V_s": {"grid": [15.0, 17.0]}}})
+    assert a.cases()[1].parameters != b.cases()[1].parameters
+    assert a.digest != b.digest

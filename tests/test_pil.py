@@ -3,7 +3,6 @@
 import os
 import random
 import socket
-import struct
 import subprocess
 import sys
 import threading
@@ -97,6 +96,9 @@ def test_lockstep_pil_is_the_sil_run(sil_reference):
     fc = _flightcode(port)
     try:
         pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=6.0, env=env, seed=4, paced=False)
+    except BaseException:
+        fc.kill()
+        raise
     finally:
         out, err = fc.communicate(timeout=30)
     assert fc.returncode == 0, err
@@ -114,6 +116,9 @@ def test_paced_pil_runs_in_real_time_and_matches_where_every_answer_was_in_time(
         pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=6.0, env=env, seed=4, paced=True,
                       answer_wait_s=0.015)
         wall = time.perf_counter() - started
+    except BaseException:
+        fc.kill()
+        raise
     finally:
         fc.communicate(timeout=30)
     assert wall > 5.9                                   # paced to the wall clock
@@ -128,54 +133,151 @@ def test_paced_pil_runs_in_real_time_and_matches_where_every_answer_was_in_time(
             assert np.max(np.abs(pil.log[k] - sil.log[k])) <= 1e-9 * max(1.0, np.max(np.abs(sil.log[k]))), k
     else:
         # an answer came a frame late: the runs agree until then
-        first = min([late_frames[0]] if late_frames.size else [len(states)])
-        first = min(first, len(states))
-        assert first > 0
-        for k in SIGNALS:
-            np.testing.assert_allclose(pil.log[k][:first], sil.log[k][:first], rtol=1e-9, atol=1e-9)
+        first = late_frames[0] if late_frames.size else len(states)
+        for k in SIGNALS:       # the frame whose command was late still flew the same state
+            np.testing.assert_allclose(pil.log[k][:first + 1], sil.log[k][:first + 1], rtol=1e-9, atol=1e-9)
 
 
-def test_killing_the_flight_code_holds_then_fails_safe_and_a_restart_resumes(tmp_path):
+def _serve_in_thread(port: int, max_packets=None) -> threading.Thread:
+    from uavtools.control.sil import controller_from
+    from uavtools.pil.flightcode import serve_flightcode
+    thread = threading.Thread(target=serve_flightcode, args=(parse_link(f"udp:127.0.0.1:{port}"),
+                                                             controller_from("baseline")),
+                              kwargs={"idle_timeout_s": 20.0, "max_packets": max_packets}, daemon=True)
+    thread.start()
+    return thread
+
+
+def test_a_silent_flight_code_holds_then_fails_safe_and_a_restart_resumes():
+    """The flight code stops answering after 150 sensor packets (its last command answers frame
+    149) and a new one starts 2 s later: deterministic in simulated time."""
+    port = _free_port()
+    first = _serve_in_thread(port, max_packets=150)
+    result = {}
+
+    def run():
+        result["pil"] = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=10.0, paced=True,
+                                failsafe_after_s=0.5, failsafe_throttle=0.3, answer_wait_s=0.01)
+    runner = threading.Thread(target=run)
+    runner.start()
+    first.join(timeout=60)
+    time.sleep(2.0)
+    second = _serve_in_thread(port)
+    runner.join(timeout=60)
+    second.join(timeout=30)
+    pil = result["pil"]
+    states, dt = pil.log["link_state"], 1.0 / 50.0
+    k_last = 149                                             # the last frame with a new command
+    assert states[k_last] == 0 or pil.link["commands_late"] > 0
+    k_f = np.flatnonzero(states == 2)[0]
+    assert np.all(states[k_last + 1:k_f] == 1)               # held from the first frame without one
+    assert (k_f - k_last) * dt == pytest.approx(0.5, abs=1e-9)
+    events = [(e["t"], e["event"]) for e in pil.link["events"]]
+    hold = next(t for t, e in events if e.startswith("no new command:"))
+    assert hold == pytest.approx(pil.log.time[k_last + 3], abs=1e-9)    # reported after 3 frames
+    # in the failsafe: surfaces at trim, throttle at 0.3, until the new flight code took over
+    k_back = k_f + np.flatnonzero(states[k_f:] == 0)[0]
+    span = slice(k_f + 1, k_back)
+    assert np.all(states[span] == 2)
+    assert np.allclose(pil.log["cmd_elevator"][span], pil.trim.inputs["elevator"], atol=1e-12)
+    assert np.allclose(pil.log["cmd_throttle"][span], 0.3, atol=1e-12)
+    assert any("said hello" in e for _, e in events)
+    assert pil.log.status == "completed"
+
+
+def test_killing_the_flight_code_process_fails_safe(tmp_path):
     port = _free_port()
     fc = _flightcode(port)
     result = {}
 
     def run():
-        result["pil"] = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=14.0, paced=True,
-                                failsafe_after_s=0.5, failsafe_throttle=0.3, answer_wait_s=0.01)
+        result["pil"] = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=8.0, paced=True,
+                                failsafe_after_s=0.5, failsafe_throttle=0.3)
     thread = threading.Thread(target=run)
     thread.start()
-    time.sleep(3.5)
+    time.sleep(4.0)
     fc.kill()
     fc.wait()
-    time.sleep(2.0)
-    fc2 = _flightcode(port)          # a second or two to start: it takes over well before 14 s
     thread.join(timeout=60)
-    fc2.communicate(timeout=30)
     pil = result["pil"]
     states = pil.log["link_state"]
-    dt = 1.0 / 50.0
-    failsafe = np.flatnonzero(states == 2)
-    assert failsafe.size, pil.link["events"]
-    k_f = failsafe[0]
-    ok_before = np.flatnonzero(states[:k_f] == 0)
-    k_ok = ok_before[-1]                                       # the last frame with a fresh command
-    # held from the first frame without a fresh command, the hold reported after 3 such frames,
-    # the failsafe 0.5 s after the last fresh command
-    assert np.all(states[k_ok + 1:k_f] == 1)
-    assert (k_f - k_ok) * dt == pytest.approx(0.5, abs=1e-9)
-    events = {e["event"].split(":")[0]: e["t"] for e in pil.link["events"]}
-    assert events["no fresh command"] == pytest.approx(pil.log.time[k_ok + 3], abs=1e-9)
-    # in the failsafe: surfaces at trim, throttle at 0.3
-    trim = pil.trim.inputs
-    span = slice(k_f + 1, failsafe[-1])
-    assert np.allclose(pil.log["cmd_elevator"][span], trim["elevator"], atol=1e-12)
-    assert np.allclose(pil.log["cmd_throttle"][span], 0.3, atol=1e-12)
-    # the restarted flight code was configured again and took over
-    assert np.flatnonzero(states == 0)[-1] == len(states) - 1
-    events = [e["event"] for e in pil.link["events"]]
-    assert any("said hello" in e for e in events) and events[-1] == "commands received again"
-    assert pil.log.status == "completed"
+    assert states[-1] == 2 and pil.log.status == "completed"
+    # whenever the kill landed, the failsafe came 0.5 s after the last new command
+    k_f = np.flatnonzero(states == 2)[0]
+    assert np.all(states[k_f:] == 2)
+    assert np.allclose(pil.log["cmd_throttle"][k_f + 1:], 0.3, atol=1e-12)
+
+
+def test_a_flight_code_that_is_always_a_frame_late_never_trips_the_failsafe():
+    port = _free_port()
+    stop = threading.Event()
+
+    def late_board():
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        s.bind(("127.0.0.1", 0))
+        s.settimeout(0.05)
+        pending, seq = None, 0
+        while not stop.is_set():
+            if seq == 0:
+                s.sendto(pk.encode(pk.HELLO, 0), ("127.0.0.1", port))
+            try:
+                data, _ = s.recvfrom(65536)
+            except socket.timeout:
+                continue
+            p = pk.decode(data)
+            if p.kind == pk.CONFIG:
+                s.sendto(pk.encode(pk.HELLO, 0, ack=p.sequence), ("127.0.0.1", port))
+                seq = 1
+            elif p.kind == pk.SENSORS:
+                if pending is not None:        # answer the previous packet only now: a frame late
+                    seq += 1
+                    s.sendto(pk.encode(pk.COMMANDS, seq, pending.time_s, [0.0, 0.01, 0, 0, 0, 0, 0],
+                                       ack=pending.sequence), ("127.0.0.1", port))
+                pending = p
+        s.close()
+    thread = threading.Thread(target=late_board, daemon=True)
+    thread.start()
+    try:
+        pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=3.0, paced=True, answer_wait_s=0.002)
+    finally:
+        stop.set()
+    assert not np.any(pil.log["link_state"] == 2), pil.link["events"]
+    assert pil.link["commands_late"] >= 0.9 * len(pil.log)
+    assert np.allclose(pil.log["cmd_elevator"][10:], pil.trim.inputs["elevator"] + 0.01)
+
+
+def test_a_flight_code_that_never_answers_fails_safe_after_the_timeout_from_the_start():
+    port = _free_port()
+    stop = threading.Event()
+
+    def mute():
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        s.bind(("127.0.0.1", 0))
+        s.settimeout(0.05)
+        configured = False
+        while not stop.is_set():
+            if not configured:
+                s.sendto(pk.encode(pk.HELLO, 0), ("127.0.0.1", port))
+            try:
+                data, _ = s.recvfrom(65536)
+            except socket.timeout:
+                continue
+            p = pk.decode(data)
+            if p.kind == pk.CONFIG:
+                s.sendto(pk.encode(pk.HELLO, 0, ack=p.sequence), ("127.0.0.1", port))
+                configured = True
+        s.close()
+    thread = threading.Thread(target=mute, daemon=True)
+    thread.start()
+    try:
+        pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=1.5, paced=True,
+                      failsafe_after_s=0.5, failsafe_throttle=0.0)
+    finally:
+        stop.set()
+    states = pil.log["link_state"]
+    k_f = np.flatnonzero(states == 2)[0]
+    assert pil.log.time[k_f] == pytest.approx(0.5, abs=1e-9)
+    assert np.all(pil.log["cmd_throttle"][k_f + 1:] == 0.0)
 
 
 def test_corrupt_packets_never_move_a_surface():
@@ -343,7 +445,12 @@ def test_no_flight_software_is_a_clear_error(capsys):
 
 def test_parse_link_defaults_to_the_loopback():
     assert parse_link("udp:5600").host == "127.0.0.1"
-    assert struct.calcsize("<2sBBIIdH") == pk.HEADER_BYTES
+    assert parse_link("udp:localhost:5600").host == "127.0.0.1"
+
+
+def test_a_serial_line_too_slow_for_the_frame_rate_is_refused():
+    with pytest.raises(Exception, match="carries 42 sensor packets"):
+        run_pil("UltraStick25e", "serial:/dev/null:115200", duration=1.0, paced=True)
 
 
 # --- the C law as a standalone board program ---------------------------------------------------------
@@ -382,13 +489,16 @@ def test_the_board_program_drops_corrupt_packets(tmp_path):
         data, peer = sim.recvfrom(65536)
         assert pk.decode(data).kind == pk.HELLO
         rng = random.Random(5)
-        for _ in range(300):                          # garbage before any configuration
+        for k in range(300):                          # garbage before any configuration
             sim.sendto(bytes(rng.randrange(256) for _ in range(rng.randrange(1, 300))), peer)
+            if k % 10 == 9:
+                time.sleep(0.002)                     # paced: the board's socket buffer is not the test
         good = bytearray(pk.encode(pk.SENSORS, 1, 0.0, [0.0] * 31))
         good[30] ^= 0x10                              # a bad CRC
         sim.sendto(bytes(good), peer)
+        time.sleep(0.05)
         sim.sendto(pk.encode(pk.BYE, 1), peer)
-        out, _ = board.communicate(timeout=10)
+        out, _ = board.communicate(timeout=30)
     finally:
         sim.close()
     assert board.returncode == 0 and '"answered": 0' in out

@@ -459,8 +459,9 @@ def _cmd_flightcode(args) -> int:
         from .control.cbuild import board_program
         from .errors import InputError
         law = args.controller[:-2] if args.controller.endswith("-c") else args.controller
-        if address.kind != "udp":
-            raise InputError("--build-board: the board program speaks UDP; give --link udp:HOST:PORT")
+        if address.kind != "udp" or ":" in address.host:
+            raise InputError("--build-board: the board program speaks UDP over IPv4; give --link "
+                             "udp:HOST:PORT with an IPv4 host")
         program, parameters = board_program(law, args.build_board, args.aircraft)
         run = [str(program), address.host, str(address.port), str(parameters)]
         if args.json:

@@ -145,8 +145,12 @@ def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int]
     if resume and out is None:
         raise InputError("resume: needs the results folder (out) of the campaign to resume")
     cases = spec.cases()
-    if cases:
-        check_case(spec, cases[0])
+    checked = set()
+    for case in cases:                   # one case of every aircraft: a misnamed term fails now
+        aircraft = case.parameters.get("aircraft", spec.aircraft)
+        if aircraft not in checked:
+            checked.add(aircraft)
+            check_case(spec, case)
     folder = open_folder(out, spec, resume) if out is not None else None
     recorded = read_records(folder, (c.case_id for c in cases)) if folder is not None else {}
     chunks: dict[int, list] = {}
@@ -169,7 +173,7 @@ def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int]
         bar.add(len(batch))
 
     started = time.perf_counter()
-    target = str(folder) if folder is not None else None
+    target = str(folder.resolve()) if folder is not None else None     # workers have their own cwd
     try:
         if dask is not None:
             executor, report = "dask", run_dask(spec, work, target, on_records, dask)
@@ -181,6 +185,8 @@ def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int]
     finally:
         bar.close()
     wall = time.perf_counter() - started
+    if folder is not None:        # records a worker wrote before its chunk was lost count too
+        records.update(read_records(folder, (c.case_id for c in cases if c.case_id not in records)))
     ordered = [records[c.case_id] for c in cases if c.case_id in records]
     missing = [c.case_id for c in cases if c.case_id not in records]
     result = CampaignResult(spec, ordered, missing, folder, executor,

@@ -135,6 +135,9 @@ def _sensors(plant, values: Mapping[str, float]):
     channels = dict(suite.channels)
     for name, value in values.items():
         family, _, channel = name.partition(".")
+        if channel not in channels:
+            raise InputError(f"dispersions.{name}: {plant.aircraft} has no sensor channel {channel!r}; "
+                             f"its channels: {', '.join(channels)}")
         c = channels[channel]
         channels[channel] = (dataclasses.replace(c, bias=c.bias + value) if family == "sensor_bias"
                              else dataclasses.replace(c, scale_factor=c.scale_factor * value))
@@ -163,7 +166,7 @@ class _Plants:
     def __init__(self, spec: CampaignSpec):
         self.spec = spec
         self.plants: dict = {}
-        self.folders: list[Path] = []
+        self.folders: dict[int, Path] = {}      # id(plant) -> its generated JSBSim root
 
     def get(self, case: Case):
         from ..fdm import open_plant
@@ -177,7 +180,10 @@ class _Plants:
         else:
             plant = self._dispersed(aircraft, airframe)
         if len(self.plants) >= 4:      # a grid of airframes: keep a few, not all
-            self.plants.pop(next(iter(self.plants)))
+            evicted = self.plants.pop(next(iter(self.plants)))
+            folder = self.folders.pop(id(evicted), None)
+            if folder is not None:
+                shutil.rmtree(folder, ignore_errors=True)
         self.plants[key] = plant
         return plant
 
@@ -191,17 +197,23 @@ class _Plants:
                              f"not {aircraft!r} in {self.spec.root or 'the project root'}")
         description = dispersed_description(load_builtin(aircraft), airframe)
         folder = Path(tempfile.mkdtemp(prefix="uavtools-airframe-"))
-        self.folders.append(folder)
-        for relative, content in generate_tree([description]).items():
-            path = folder / relative
-            path.parent.mkdir(parents=True, exist_ok=True)
-            path.write_bytes(content)
-        return open_plant(aircraft, folder, self.spec.planet)
+        try:
+            for relative, content in generate_tree([description]).items():
+                path = folder / relative
+                path.parent.mkdir(parents=True, exist_ok=True)
+                path.write_bytes(content)
+            plant = open_plant(aircraft, folder, self.spec.planet)
+        except BaseException:
+            shutil.rmtree(folder, ignore_errors=True)
+            raise
+        self.folders[id(plant)] = folder
+        return plant
 
     def close(self) -> None:
         self.plants.clear()
-        for folder in self.folders:
+        for folder in self.folders.values():
             shutil.rmtree(folder, ignore_errors=True)
+        self.folders.clear()
 
 
 def _trim_record(result) -> dict:

@@ -108,6 +108,8 @@ def run_processes(spec: CampaignSpec, chunks: Sequence[tuple], folder: Optional[
                     on_records(future.result())
                 except BrokenProcessPool:
                     report.lose(cases, "a worker process died")
+                except Exception as exc:       # a chunk that failed as a whole (e.g. a full disk)
+                    report.lose(cases, f"a chunk failed: {type(exc).__name__}: {exc}")
     if interrupted.is_set():
         raise KeyboardInterrupt
     return report
@@ -141,9 +143,14 @@ def run_dask(spec: CampaignSpec, chunks: Sequence[tuple], folder: Optional[str],
         try:
             for future in as_completed(futures):
                 try:
-                    on_records(future.result())
+                    records = future.result()
                 except Exception as exc:      # KilledWorker and the like: the chunk is lost
                     report.lose(futures[future], f"the Dask worker failed ({type(exc).__name__}: {exc})")
+                    continue
+                try:
+                    on_records(records)
+                except Exception as exc:      # here, e.g. a full disk
+                    report.lose(futures[future], f"recording a chunk failed: {type(exc).__name__}: {exc}")
         except BaseException:
             client.cancel(list(futures))
             raise

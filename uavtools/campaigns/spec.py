@@ -377,9 +377,10 @@ def spec_from_dict(raw: Mapping, source: str = "<spec>") -> CampaignSpec:
     text = json.dumps({"campaign": {"name": name, "aircraft": aircraft, "samples": samples, "seed": seed,
                                     "chunk_size": chunk_size, "root": root, "planet": planet},
                        "case": case,
-                       "dispersions": {d.name: ({"grid": list(d.grid)} if d.grid is not None else
-                                                {"distribution": d.distribution, **dict(d.arguments)})
-                                       for d in dispersions}}, sort_keys=True)
+                       # a list: the order of the grids decides which case is which point
+                       "dispersions": [{"name": d.name, **({"grid": list(d.grid)} if d.grid is not None else
+                                                           {"distribution": d.distribution, **dict(d.arguments)})}
+                                       for d in dispersions]}, sort_keys=True)
     return CampaignSpec(name, aircraft, kind, samples, seed, chunk_size, case, tuple(dispersions), root,
                         planet, text)
 

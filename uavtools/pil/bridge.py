@@ -9,9 +9,10 @@ applies the latest command packet received:
 * **paced** (``paced=True``, with the runner paced to the wall clock): it waits at most
   ``answer_wait_s`` for that answer, then goes on with the latest command it has.
 
-Faults: with no fresh command the last one is held (reported after ``hold_frames`` frames); ``failsafe_after_s`` of simulated time without
-one sets every command to its trim (perturbation 0) and the throttle to ``failsafe_throttle``
-(absolute; default its trim value); a fresh command ends it. A packet that does not decode is
+Faults: with no new command the last one is held (reported after ``hold_frames`` frames);
+``failsafe_after_s`` of simulated time without a new command (from the start of the run, or from
+the last command, in time or late) sets every command to its trim (perturbation 0) and the
+throttle to ``failsafe_throttle`` (absolute; default its trim value); a new command ends it. A packet that does not decode is
 dropped and counted by reason, never applied. A hello from a new address (the flight software
 restarted) gets the configuration again. Every change of state is an event of the report.
 """
@@ -92,7 +93,7 @@ class LinkStatistics:
         lat = np.array(self.latencies) if self.latencies else np.array([np.nan])
         late = np.array(self.lateness) if self.lateness else np.array([0.0])
         return {"sensor_packets": self.sent, "commands_answered": self.answered,
-                "commands_lost": self.sent - self.answered, "commands_late": self.late,
+                "commands_lost": max(0, self.sent - self.answered), "commands_late": self.late,
                 "commands_out_of_order": self.out_of_order, "commands_duplicate": self.duplicates,
                 "packets_rejected": dict(self.rejected),
                 "latency_s": {"median": float(np.median(lat)), "p99": float(np.percentile(lat, 99)),
@@ -149,7 +150,7 @@ class LinkController:
         self.config_sequence = 0
         self.sequence, self.sent_at = 0, {}
         self.latest = [0.0] * self.n_commands
-        self.latest_ack, self.fresh_t = 0, None
+        self.latest_ack, self.last_command_t, self.new_command = 0, None, False
         self.state, self.misses = "ok", 0
         self.failsafe = [0.0] * self.n_commands
         if "throttle" in self.commands_order:
@@ -199,22 +200,32 @@ class LinkController:
         self.stats.sent += 1
         wait = self.answer_wait_s if self.paced else self.answer_timeout_s
         deadline = time.perf_counter() + wait
+        self.new_command = False
         fresh = self._drain(seq, t)
         while not fresh and time.perf_counter() < deadline:
             time.sleep(0.0001 if self.paced else 0.00002)
             fresh = self._drain(seq, t)
-        if fresh:
-            self.fresh_t, self.misses = t, 0
+        for old in [k for k in self.sent_at if k < seq - 1000]:
+            del self.sent_at[old]
+        self._advance(t, fresh, self.new_command)
+        return self.failsafe if self.state == "failsafe" else self.latest
+
+    def _advance(self, t: float, fresh: bool, new_command: bool) -> None:
+        """The link state after this frame. Any new command (in time or late) restarts the failsafe
+        timer, which starts with the run; only a frame with no new command counts as missed."""
+        if self.last_command_t is None:
+            self.last_command_t = t                  # the timer starts at the first frame
+        if new_command:
+            self.last_command_t, self.misses = t, 0
             self._set_state("ok", t)
-        elif self.fresh_t is None or t - self.fresh_t < self.failsafe_after_s - 1e-9:
+        elif t - self.last_command_t < self.failsafe_after_s - 1e-9:
             self.misses += 1
             if self.misses >= self.hold_frames:
                 self._set_state("hold", t)
         else:
             self._set_state("failsafe", t)
-        # the frame's own state: a fresh command, a held one, or the failsafe
+        # the frame's own state: its own answer in time, a command held (or late), the failsafe
         self.states.append(0 if fresh else LINK_STATES["failsafe" if self.state == "failsafe" else "hold"])
-        return self.failsafe if self.state == "failsafe" else self.latest
 
     def _drain(self, seq: int, t: float) -> bool:
         """Apply what has arrived; True when the answer to sensor packet ``seq`` is among it."""
@@ -241,21 +252,20 @@ class LinkController:
                 continue
             self.latest_ack = packet.ack
             self.latest = list(packet.values)
+            self.new_command = True
             self.stats.answered += 1
             self.stats.latencies.append(received - self.sent_at[packet.ack])
             if packet.ack == seq:
                 fresh = True
             else:
                 self.stats.late += 1
-        for old in [k for k in self.sent_at if k < seq - 1000]:
-            del self.sent_at[old]
         return fresh
 
     def _set_state(self, state: str, t: float) -> None:
         if state == self.state:
             return
-        what = {"ok": "commands received again", "hold": "no fresh command: holding the last one",
-                "failsafe": f"no command for {self.failsafe_after_s:g} s: failsafe (surfaces to trim, "
+        what = {"ok": "commands received again", "hold": "no new command: holding the last one",
+                "failsafe": f"no new command for {self.failsafe_after_s:g} s: failsafe (surfaces to trim, "
                             "throttle to its safe value)"}[state]
         self.stats.events.append((t, what))
         self.state = state
@@ -274,8 +284,11 @@ class LinkController:
         return cols
 
     def close(self) -> None:
-        """Tell the flight software the run is over."""
-        self.link.send(pk.encode(pk.BYE, self.sequence + 1))
+        """Tell the flight software the run is over (best effort)."""
+        try:
+            self.link.send(pk.encode(pk.BYE, getattr(self, "sequence", 0) + 1))
+        except OSError:
+            pass
 
 
 assert len(SIL_SENSORS) == 19 and len(SIL_REFERENCES) == 12

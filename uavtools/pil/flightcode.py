@@ -3,7 +3,8 @@
 It says hello until the simulation sends the configuration, resets the controller with it, then
 answers every sensor packet with a command packet (``ack`` = the sensor packet's sequence). A bye
 packet, ``idle_timeout_s`` without packets, or ``max_packets`` ends it; a new configuration resets
-the controller again (a new run).
+the controller again (a new run); after ``reconnect_after_s`` without a packet it says hello again,
+so a simulation started later finds it.
 """
 
 from __future__ import annotations
@@ -25,7 +26,8 @@ class FlightcodeReport(dict):
 
 
 def serve_flightcode(address: LinkAddress, controller, *, idle_timeout_s: float = 10.0,
-                     hello_period_s: float = 0.1, max_packets: Optional[int] = None) -> FlightcodeReport:
+                     hello_period_s: float = 0.1, max_packets: Optional[int] = None,
+                     reconnect_after_s: float = 1.0) -> FlightcodeReport:
     """Run ``controller`` as the flight software on the link at ``address``.
 
     Parameters
@@ -35,11 +37,13 @@ def serve_flightcode(address: LinkAddress, controller, *, idle_timeout_s: float 
     controller : controller object
         With ``reset(config)`` and ``step`` or ``step_vector`` (:func:`uavtools.control.sil.controller_from`).
     idle_timeout_s : float
-        Stop after this long without a packet (once configured), s.
+        Stop after this long without a packet, s.
     hello_period_s : float
         Time between hellos while waiting for the configuration, s.
     max_packets : int, optional
         Stop after answering this many sensor packets.
+    reconnect_after_s : float
+        After this long without a packet, say hello again (a new simulation may start), s.
 
     Returns
     -------
@@ -60,9 +64,11 @@ def serve_flightcode(address: LinkAddress, controller, *, idle_timeout_s: float 
                 last_hello = now
             incoming = receive_packets(link, framer, report["rejected"])
             if not incoming:
-                if config is not None and now - last_packet > idle_timeout_s:
+                if now - last_packet > idle_timeout_s:
                     report["reason"] = f"no packet for {idle_timeout_s:g} s"
                     return report
+                if config is not None and now - last_packet > reconnect_after_s:
+                    config = None             # the simulation went quiet: say hello to the next one
                 time.sleep(0.00005)
                 continue
             last_packet = now

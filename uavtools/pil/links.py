@@ -90,8 +90,12 @@ class UdpLink:
         family = socket.AF_INET6 if ":" in address.host else socket.AF_INET
         self.sock = socket.socket(family, socket.SOCK_DGRAM)
         self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 1 << 20)
+        # the flight software's own port: on the loopback when the simulation is there, else on
+        # every interface (a board cannot bind the simulation's address)
+        loopback = ipaddress.ip_address(address.host).is_loopback
+        client = address.host if loopback else ("::" if family == socket.AF_INET6 else "0.0.0.0")
         try:
-            self.sock.bind((address.host, address.port) if serve else (address.host, 0))
+            self.sock.bind((address.host, address.port) if serve else (client, 0))
         except OSError as exc:
             self.sock.close()
             raise InputError(f"--link: cannot bind {address}: {exc.strerror}") from None
@@ -120,8 +124,10 @@ class UdpLink:
                 out.append(self.sock.recvfrom(MAX_DATAGRAM))
             except (BlockingIOError, InterruptedError):
                 return out
-            except OSError:          # ICMP port unreachable of an earlier send, on some systems
-                continue
+            except (ConnectionRefusedError, ConnectionResetError):
+                continue             # ICMP port unreachable of an earlier send, on some systems
+            except OSError:
+                return out
 
     def close(self) -> None:
         self.sock.close()
@@ -138,7 +144,7 @@ class SerialLink:
         except ImportError:
             raise InputError("--link serial: needs pyserial (pip install pyserial)") from None
         try:
-            self.port = serial.Serial(address.device, address.baud, timeout=0, write_timeout=0)
+            self.port = serial.Serial(address.device, address.baud, timeout=0, write_timeout=0.05)
         except (serial.SerialException, OSError) as exc:
             raise InputError(f"--link: cannot open {address.device}: {exc}") from None
         self.address = address
@@ -148,11 +154,19 @@ class SerialLink:
         return self.port.fileno()
 
     def send(self, data: bytes) -> bool:
+        """Write a whole frame, or nothing: a frame is dropped (False) while more than two frames
+        still wait in the output buffer, so that a line too slow for the rate loses frames, never
+        halves of them."""
         try:
-            self.port.write(data)
-            return True
-        except Exception:            # a full output buffer (write timeout 0): the packet is lost
+            if self.port.out_waiting > 2 * len(data):
+                return False
+            return self.port.write(data) == len(data)
+        except Exception:            # the write timed out: what went out is resynchronised by the framer
             return False
+
+    def frames_per_second(self, frame_bytes: int) -> float:
+        """How many frames of ``frame_bytes`` the line carries a second (8N1: 10 bits a byte)."""
+        return self.address.baud / (10.0 * frame_bytes)
 
     def receive(self) -> list[tuple[bytes, str]]:
         waiting = self.port.in_waiting

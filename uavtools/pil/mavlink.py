@@ -94,7 +94,7 @@ class MavlinkController:
                                  f"{config.aircraft}; its inputs: {', '.join(config.input_names)}")
         self.index = {n: i for i, n in enumerate(config.sensor_names)}
         self.latest = {name: 0.0 for name, _ in self.channels.values()}
-        self.fresh_t, self.state, self.frame, self.last_heartbeat = None, "ok", 0, -math.inf
+        self.last_command_t, self.state, self.frame, self.last_heartbeat = None, "ok", 0, -math.inf
         self.misses, self.wall_start = 0, None
         self.safe = {name: 0.0 for name, _ in self.channels.values()}
         if "throttle" in self.safe:
@@ -155,6 +155,7 @@ class MavlinkController:
             self._send(self.mav.heartbeat_encode(d.MAV_TYPE_GENERIC, d.MAV_AUTOPILOT_INVALID, 0, 0,
                                                  d.MAV_STATE_ACTIVE))
             self.last_heartbeat = t
+        late = self._drain(None)          # what arrived since the last frame answers an earlier one
         h = s["h"]
         self._send(self.mav.hil_sensor_encode(
             usec, s["ax"], s["ay"], s["az"], s["p"], s["q"], s["r"], s["hx"] * _GAUSS_PER_NT,
@@ -182,25 +183,27 @@ class MavlinkController:
         while not fresh and time.perf_counter() < deadline:
             time.sleep(0.0001)
             fresh = self._drain(sent)
-        if fresh:
-            self.fresh_t, self.misses, state = t, 0, "ok"
-        elif self.fresh_t is None and self.misses < self.hold_frames:
-            self.misses += 1
-            state = self.state
-        elif self.fresh_t is None or t - self.fresh_t < self.failsafe_after_s - 1e-9:
+        new_command = fresh or late
+        if self.last_command_t is None:
+            self.last_command_t = t                  # the failsafe timer starts with the run
+        if new_command:
+            self.last_command_t, self.misses, state = t, 0, "ok"
+        elif t - self.last_command_t < self.failsafe_after_s - 1e-9:
             self.misses += 1
             state = "hold" if self.misses >= self.hold_frames else self.state
         else:
             state = "failsafe"
         if state != self.state:
             self.stats.events.append((t, {"ok": "actuator controls received again",
-                                          "hold": "no fresh actuator controls: holding the last ones",
+                                          "hold": "no new actuator controls: holding the last ones",
                                           "failsafe": "failsafe: surfaces to trim, throttle to its safe value"}[state]))
             self.state = state
         self.states.append(0 if fresh else LINK_STATES["failsafe" if state == "failsafe" else "hold"])
         return dict(self.safe if state == "failsafe" else self.latest)
 
-    def _drain(self, sent: float) -> bool:
+    def _drain(self, sent: Optional[float]) -> bool:
+        """Apply the controls that have arrived (``sent`` None: before this frame's sensors went
+        out, so late); True if any did."""
         fresh = False
         for msg, sender in self._receive():
             if msg.get_type() == "HIL_ACTUATOR_CONTROLS":
@@ -208,7 +211,10 @@ class MavlinkController:
                 if inputs:
                     self.latest, fresh = inputs, True
                     self.stats.answered += 1
-                    self.stats.latencies.append(time.perf_counter() - sent)
+                    if sent is None:
+                        self.stats.late += 1
+                    else:
+                        self.stats.latencies.append(time.perf_counter() - sent)
                 else:
                     self.stats.rejected["values"] = self.stats.rejected.get("values", 0) + 1
             elif msg.get_type() == "HEARTBEAT" and not self.link.stream:

@@ -206,6 +206,9 @@ class StreamFramer:
             if len(buf) < HEADER_BYTES:
                 return out
             kind, count = buf[3], struct.unpack_from("<H", buf, 20)[0]
+            if buf[2] != VERSION:
+                self._reject("version", buf)
+                continue
             if kind not in _TYPES or count > (MAX_CONFIG_BYTES if kind == CONFIG else MAX_VALUES):
                 self._reject("type" if kind not in _TYPES else "count", buf)
                 continue

@@ -14,7 +14,11 @@ from ..simulation.controller import DEFAULT_SENSOR_DELAY_FRAMES
 from ..simulation.runner import DEFAULT_JSBSIM_RATE_HZ
 from ..trimming import TrimResult, trim
 from ..trimming.solver import plant_for
+from . import packets as pk
 from .bridge import LinkController
+
+#: bytes of a sensor packet (19 sensors and 12 references)
+SENSOR_PACKET_BYTES = pk.HEADER_BYTES + 8 * 31 + 2
 from .links import LinkAddress, open_link, parse_link
 
 __all__ = ["run_pil", "PilResult", "pil_jsbsim_rate"]
@@ -103,6 +107,12 @@ def run_pil(aircraft="UltraStick25e", link="udp:127.0.0.1:5600", *, wire: str = 
         jsbsim_rate = pil_jsbsim_rate(frame_rate)
     plant = plant_for(aircraft, root)
     result = trim(plant, dict(target or {}))
+    if address.kind == "serial" and paced:
+        carried = address.baud / (10.0 * SENSOR_PACKET_BYTES)
+        if carried < frame_rate:
+            raise InputError(f"--link: a serial line at {address.baud} baud carries {carried:.0f} sensor "
+                             f"packets ({SENSOR_PACKET_BYTES} bytes) a second, fewer than the {frame_rate:g} Hz "
+                             "frame rate; raise the baud rate or lower --frame-rate")
     channel = open_link(address, serve=True)
     try:
         if wire == "umn":
@@ -115,12 +125,14 @@ def run_pil(aircraft="UltraStick25e", link="udp:127.0.0.1:5600", *, wire: str = 
                                            failsafe_throttle=failsafe_throttle,
                                            connect_timeout_s=connect_timeout_s, channels=mavlink_channels,
                                            answer_wait_s=answer_wait_s)
-        log = simulate(trim=result, plant=plant, env=env, duration=duration, seed=seed,
-                       frame_rate=frame_rate, controller=controller,
-                       references=umn_phi_steps() if references is None else references,
-                       sensor_delay_frames=sensor_delay_frames, pace=1.0 if paced else None,
-                       jsbsim_rate=jsbsim_rate)
-        controller.close()
+        try:
+            log = simulate(trim=result, plant=plant, env=env, duration=duration, seed=seed,
+                           frame_rate=frame_rate, controller=controller,
+                           references=umn_phi_steps() if references is None else references,
+                           sensor_delay_frames=sensor_delay_frames, pace=1.0 if paced else None,
+                           jsbsim_rate=jsbsim_rate)
+        finally:
+            controller.close()              # bye, also when the run fails or is interrupted
     finally:
         channel.close()
     states = np.array(controller.states[:len(log)], dtype=float)

@@ -8,10 +8,12 @@
  * sensor, reference and command names, the trim values, the input ranges, the sample time), creates
  * the controller linked into it (the ABI of uavtools_controller.h) with the gains in
  * PARAMETERS_FILE (lines "name value"), and answers every sensor packet with a command packet.
- * A bye packet or 10 s without a packet ends it. Build: `uavtools flightcode --build-board DIR`.
+ * A bye packet or 10 s without a packet ends it; after 1 s without one it says hello again. Build: `uavtools flightcode --build-board DIR`.
  * The packet is little-endian; so must the host be (checked at start).
  */
+#ifndef _DEFAULT_SOURCE
 #define _DEFAULT_SOURCE
+#endif
 #include <arpa/inet.h>
 #include <errno.h>
 #include <math.h>
@@ -176,7 +178,8 @@ int main(int argc, char **argv)
     int s = socket(AF_INET, SOCK_DGRAM, 0);
     struct sockaddr_in local = {0};
     local.sin_family = AF_INET;
-    local.sin_addr = sim.sin_addr;
+    /* on the loopback when the simulation is there, else on every interface */
+    local.sin_addr.s_addr = (ntohl(sim.sin_addr.s_addr) >> 24) == 127 ? sim.sin_addr.s_addr : htonl(INADDR_ANY);
     if (s < 0 || bind(s, (struct sockaddr *)&local, sizeof local) < 0) { perror("uavtools_board: socket"); return 1; }
     static uint8_t in[65536], out[HEADER + 8 * MAX_VALUES + 2];
     static char json[65536], error[256];
@@ -194,6 +197,10 @@ int main(int argc, char **argv)
         struct pollfd pfd = {s, POLLIN, 0};
         if (poll(&pfd, 1, 50) <= 0) {
             if (now_s() - last_packet > 10.0) break;
+            if (controller && now_s() - last_packet > 1.0) {   /* quiet: say hello to the next run */
+                uavtools_controller_destroy(controller);
+                controller = NULL;
+            }
             continue;
         }
         ssize_t len = recv(s, in, sizeof in, 0);
