@@ -208,35 +208,50 @@ def test_killing_the_flight_code_process_fails_safe(tmp_path):
     assert np.allclose(pil.log["cmd_throttle"][k_f + 1:], 0.3, atol=1e-12)
 
 
-def test_a_flight_code_that_is_always_a_frame_late_never_trips_the_failsafe():
-    port = _free_port()
-    stop = threading.Event()
-
-    def late_board():
+def _fake_flight_code(port: int, stop: threading.Event, on_sensors=None) -> threading.Thread:
+    """A flight code in a thread speaking the packet by hand: hello until configured, the config
+    acknowledged, then every sensor packet handed to ``on_sensors(send, packet)`` (None: it never
+    answers), until ``stop``."""
+    def serve():
         s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         s.bind(("127.0.0.1", 0))
         s.settimeout(0.05)
-        pending, seq = None, 0
+
+        def send(data: bytes) -> None:
+            s.sendto(data, ("127.0.0.1", port))
+        configured = False
         while not stop.is_set():
-            if seq == 0:
-                s.sendto(pk.encode(pk.HELLO, 0), ("127.0.0.1", port))
+            if not configured:
+                send(pk.encode(pk.HELLO, 0))
             try:
                 data, _ = s.recvfrom(65536)
             except socket.timeout:
                 continue
             p = pk.decode(data)
             if p.kind == pk.CONFIG:
-                s.sendto(pk.encode(pk.HELLO, 0, ack=p.sequence), ("127.0.0.1", port))
-                seq = 1
-            elif p.kind == pk.SENSORS:
-                if pending is not None:        # answer the previous packet only now: a frame late
-                    seq += 1
-                    s.sendto(pk.encode(pk.COMMANDS, seq, pending.time_s, [0.0, 0.01, 0, 0, 0, 0, 0],
-                                       ack=pending.sequence), ("127.0.0.1", port))
-                pending = p
+                send(pk.encode(pk.HELLO, 0, ack=p.sequence))
+                configured = True
+            elif p.kind == pk.SENSORS and on_sensors is not None:
+                on_sensors(send, p)
         s.close()
-    thread = threading.Thread(target=late_board, daemon=True)
+    thread = threading.Thread(target=serve, daemon=True)
     thread.start()
+    return thread
+
+
+def test_a_flight_code_that_is_always_a_frame_late_never_trips_the_failsafe():
+    port = _free_port()
+    stop = threading.Event()
+    late = {"pending": None, "seq": 1}
+
+    def answer_the_previous(send, p):
+        pending = late["pending"]
+        if pending is not None:        # answer the previous packet only now: a frame late
+            late["seq"] += 1
+            send(pk.encode(pk.COMMANDS, late["seq"], pending.time_s, [0.0, 0.01, 0, 0, 0, 0, 0],
+                           ack=pending.sequence))
+        late["pending"] = p
+    _fake_flight_code(port, stop, answer_the_previous)
     try:
         pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=3.0, paced=True, answer_wait_s=0.002)
     finally:
@@ -249,26 +264,7 @@ def test_a_flight_code_that_is_always_a_frame_late_never_trips_the_failsafe():
 def test_a_flight_code_that_never_answers_fails_safe_after_the_timeout_from_the_start():
     port = _free_port()
     stop = threading.Event()
-
-    def mute():
-        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        s.bind(("127.0.0.1", 0))
-        s.settimeout(0.05)
-        configured = False
-        while not stop.is_set():
-            if not configured:
-                s.sendto(pk.encode(pk.HELLO, 0), ("127.0.0.1", port))
-            try:
-                data, _ = s.recvfrom(65536)
-            except socket.timeout:
-                continue
-            p = pk.decode(data)
-            if p.kind == pk.CONFIG:
-                s.sendto(pk.encode(pk.HELLO, 0, ack=p.sequence), ("127.0.0.1", port))
-                configured = True
-        s.close()
-    thread = threading.Thread(target=mute, daemon=True)
-    thread.start()
+    _fake_flight_code(port, stop)
     try:
         pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=1.5, paced=True,
                       failsafe_after_s=0.5, failsafe_throttle=0.0)
@@ -283,40 +279,22 @@ def test_a_flight_code_that_never_answers_fails_safe_after_the_timeout_from_the_
 def test_corrupt_packets_never_move_a_surface():
     port = _free_port()
     stop = threading.Event()
+    rng = random.Random(1)
 
-    def hostile():
-        """Says hello, takes the configuration, then answers with corrupt packets only."""
-        rng = random.Random(1)
-        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        s.bind(("127.0.0.1", 0))
-        s.settimeout(0.05)
-        configured = False
-        while not stop.is_set():
-            if not configured:
-                s.sendto(pk.encode(pk.HELLO, 0), ("127.0.0.1", port))
-            try:
-                data, _ = s.recvfrom(65536)
-            except socket.timeout:
-                continue
-            p = pk.decode(data)
-            if p.kind == pk.CONFIG:
-                s.sendto(pk.encode(pk.HELLO, 0, ack=p.sequence), ("127.0.0.1", port))
-                configured = True
-            elif p.kind == pk.SENSORS:
-                good = bytearray(pk.encode(pk.COMMANDS, p.sequence, p.time_s, [0.5] * 7, ack=p.sequence))
-                choice = rng.randrange(4)
-                if choice == 0:
-                    good[rng.randrange(len(good))] ^= 0xFF           # corrupt: bad CRC (or header)
-                elif choice == 1:
-                    good = good[:rng.randrange(len(good))]           # truncated
-                elif choice == 2:
-                    good[2] = 7                                      # wrong version
-                else:
-                    good = bytearray(rng.randrange(256) for _ in range(rng.randrange(1, 120)))
-                s.sendto(bytes(good), ("127.0.0.1", port))
-        s.close()
-    thread = threading.Thread(target=hostile, daemon=True)
-    thread.start()
+    def corrupt(send, p):
+        """Answers with corrupt packets only."""
+        good = bytearray(pk.encode(pk.COMMANDS, p.sequence, p.time_s, [0.5] * 7, ack=p.sequence))
+        choice = rng.randrange(4)
+        if choice == 0:
+            good[rng.randrange(len(good))] ^= 0xFF           # corrupt: bad CRC (or header)
+        elif choice == 1:
+            good = good[:rng.randrange(len(good))]           # truncated
+        elif choice == 2:
+            good[2] = 7                                      # wrong version
+        else:
+            good = bytearray(rng.randrange(256) for _ in range(rng.randrange(1, 120)))
+        send(bytes(good))
+    _fake_flight_code(port, stop, corrupt)
     try:
         pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=2.0, paced=True, failsafe_after_s=100.0)
     finally:

@@ -10,6 +10,7 @@ is a bug and shows its traceback.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import sys
@@ -220,6 +221,17 @@ def _trim_for(args, plant, json_best: bool = False):
         raise _NoTrim from None
 
 
+@contextlib.contextmanager
+def _trim_error_exits():
+    """Around a run that trims first: a TrimError prints its reason and exits 3 (_NoTrim)."""
+    from .trimming import TrimError
+    try:
+        yield
+    except TrimError as exc:
+        print(f"uavtools: error: {exc}", file=sys.stderr)
+        raise _NoTrim from None
+
+
 def _cmd_trim(args) -> int:
     result = _trim_for(args, _plant_for(args), json_best=args.json)
     if args.mat:
@@ -393,19 +405,13 @@ def _cmd_pil(args) -> int:
     if not args.json:
         print(f"waiting for the flight software on {args.link} (e.g. 'uavtools flightcode --link "
               f"{args.link}')", file=sys.stderr)
-    try:
+    with _trim_error_exits():
         result = run_pil(plant, args.link, wire=args.wire, target=_target_from(args, plant),
                          references=references, duration=args.time, env=_environment(args), seed=args.seed,
                          frame_rate=args.frame_rate, paced=not args.lockstep,
                          sensor_delay_frames=args.sensor_delay, failsafe_after_s=args.failsafe_after,
                          failsafe_throttle=args.failsafe_throttle, connect_timeout_s=args.connect_timeout,
                          mavlink_channels=_mavlink_channels(args.mavlink_channels))
-    except UavtoolsError as exc:
-        from .trimming import TrimError
-        if isinstance(exc, TrimError):
-            print(f"uavtools: error: {exc}", file=sys.stderr)
-            raise _NoTrim from None
-        raise
     if args.csv:
         result.log.save_csv(args.csv)
     if args.json:
@@ -577,16 +583,10 @@ def _cmd_sil(args) -> int:
     from .control.sil import run_sil
     plant = _plant_for(args)
     references = combine(parse_reference(text) for text in args.reference) if args.reference else None
-    try:
+    with _trim_error_exits():
         result = run_sil(plant, args.controller, target=_target_from(args, plant), references=references,
                          duration=args.time, env=_environment(args), seed=args.seed,
                          controller_rate=args.controller_rate, sensor_delay_frames=args.sensor_delay)
-    except UavtoolsError as exc:
-        from .trimming import TrimError
-        if isinstance(exc, TrimError):
-            print(f"uavtools: error: {exc}", file=sys.stderr)
-            raise _NoTrim from None
-        raise
     log = result.log
     if args.csv:
         log.save_csv(args.csv)

@@ -15,7 +15,6 @@ A case with airframe dispersions flies an aircraft generated from the dispersed 
 from __future__ import annotations
 
 import dataclasses
-import math
 import os
 import shutil
 import tempfile
@@ -411,9 +410,3 @@ def run_chunk(spec: CampaignSpec, cases: Sequence[Case], folder: Optional[str] =
         plants.close()
     return records
 
-
-def finite_or_none(value):
-    """``value`` as a float, None where it is not a finite number (for the results table)."""
-    if isinstance(value, (int, float)) and not isinstance(value, bool):
-        return float(value) if math.isfinite(value) else None
-    return value

@@ -31,7 +31,8 @@ HEADER = SOURCES_DIR / "uavtools_controller.h"
 LAWS_C = {"baseline": ("baseline.c", "uavtools_attitude.c", "uavtools_blocks.c"),
           "heading": ("heading.c", "uavtools_attitude.c", "uavtools_blocks.c"),
           "lqr": ("lqr.c", "uavtools_attitude.c", "uavtools_blocks.c")}
-_FLAGS = ("-std=c99", "-D_DEFAULT_SOURCE", "-O2", "-ffp-contract=off", "-fPIC", "-shared")
+_C_FLAGS = ("-std=c99", "-D_DEFAULT_SOURCE", "-O2", "-ffp-contract=off")
+_FLAGS = _C_FLAGS + ("-fPIC", "-shared")
 
 
 class FlightCodeBuildError(UavtoolsError):
@@ -88,18 +89,25 @@ def flightcode_library(law: str) -> Path:
     if library.is_file():
         return library
     folder.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory(dir=folder) as tmp:
-        built = Path(tmp) / library.name
-        command = [compiler, *_FLAGS, f"-I{SOURCES_DIR}", "-o", str(built), *map(str, sources), "-lm"]
+    _compile(compiler, _FLAGS, sources, library, f"the C {law} law")
+    return library
+
+
+def _compile(compiler: str, flags, sources, target: Path, what: str) -> None:
+    """Compile ``sources`` into ``target`` in a temporary folder beside it, then rename it into
+    place (two processes building at once both succeed); FlightCodeBuildError quoting the
+    compiler's first line on failure."""
+    with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
+        built = Path(tmp) / target.name
+        command = [compiler, *flags, f"-I{SOURCES_DIR}", "-o", str(built), *map(str, sources), "-lm"]
         try:
             run = subprocess.run(command, capture_output=True, text=True, timeout=120)
         except (OSError, subprocess.TimeoutExpired) as exc:
             raise FlightCodeBuildError(f"flight code: {compiler} could not run: {exc}") from None
         if run.returncode != 0:
             first = (run.stderr.strip().splitlines() or ["no message"])[0]
-            raise FlightCodeBuildError(f"flight code: building the C {law} law failed: {first}")
-        os.replace(built, library)
-    return library
+            raise FlightCodeBuildError(f"flight code: building {what} failed: {first}")
+        os.replace(built, target)
 
 
 def board_program(law: str, out_dir, aircraft: str = "UltraStick25e") -> tuple[Path, Path]:
@@ -126,8 +134,7 @@ def board_program(law: str, out_dir, aircraft: str = "UltraStick25e") -> tuple[P
         Without a C compiler, or if it fails.
     """
     from ..files import write_text_atomic
-    from .clib import flatten_gains
-    from .gains import gains_for
+    from .clib import default_gains, flatten_gains
     if law not in LAWS_C:
         raise FlightCodeBuildError(f"flight code: no C law {law!r}; C laws: {', '.join(LAWS_C)}")
     compiler = find_compiler()
@@ -138,21 +145,8 @@ def board_program(law: str, out_dir, aircraft: str = "UltraStick25e") -> tuple[P
     out.mkdir(parents=True, exist_ok=True)
     program = out / f"uavtools_board_{law}"
     sources = [SOURCES_DIR / "pil_board.c"] + [SOURCES_DIR / name for name in LAWS_C[law]]
-    with tempfile.TemporaryDirectory(dir=out) as tmp:
-        built = Path(tmp) / program.name
-        command = [compiler, "-std=c99", "-D_DEFAULT_SOURCE", "-O2", "-ffp-contract=off", f"-I{SOURCES_DIR}",
-                   "-o", str(built), *map(str, sources), "-lm"]
-        try:
-            run = subprocess.run(command, capture_output=True, text=True, timeout=120)
-        except (OSError, subprocess.TimeoutExpired) as exc:
-            raise FlightCodeBuildError(f"flight code: {compiler} could not run: {exc}") from None
-        if run.returncode != 0:
-            first = (run.stderr.strip().splitlines() or ["no message"])[0]
-            raise FlightCodeBuildError(f"flight code: building the board program failed: {first}")
-        os.replace(built, program)
-    gains = gains_for(law, aircraft)
-    if law == "heading":
-        gains = {**gains_for("baseline", aircraft), **gains}
+    _compile(compiler, _C_FLAGS, sources, program, "the board program")
+    gains = default_gains(law, aircraft)
     parameters = out / f"{aircraft}_{law}.parameters"
     write_text_atomic(parameters, "".join(f"{name} {value!r}\n" for name, value in flatten_gains(gains).items()))
     return program, parameters

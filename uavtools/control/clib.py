@@ -47,6 +47,15 @@ def _doubles(values) -> ctypes.Array:
     return (ctypes.c_double * len(values))(*[float(v) for v in values])
 
 
+def default_gains(law: str, aircraft: str) -> dict:
+    """The gains a C law gets by default: its own for ``aircraft``; the heading law's on top of
+    the baseline's, whose inner loops it uses."""
+    gains = gains_for(law, aircraft)
+    if law == "heading":
+        gains = {**gains_for("baseline", aircraft), **gains}
+    return gains
+
+
 def flatten_gains(gains: Mapping[str, object]) -> dict[str, float]:
     """Gains as the C ABI's parameters: a vector ``K`` becomes ``K[0]``, ``K[1]``, ..."""
     out = {}
@@ -114,10 +123,8 @@ class FlightCode:
         self.close()
         if self._lib is None:
             self._lib = self._load()
-        gains = self.gains if self.gains is not None else (gains_for(self.law, config.aircraft)
+        gains = self.gains if self.gains is not None else (default_gains(self.law, config.aircraft)
                                                            if self.law else {})
-        if self.law == "heading" and self.gains is None:
-            gains = {**gains_for("baseline", config.aircraft), **gains}
         parameters = flatten_gains(gains)
         self.sensor_names = tuple(config.sensor_names)
         self.reference_names = tuple(config.reference_names)

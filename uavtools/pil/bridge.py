@@ -31,7 +31,7 @@ from ..sensors import SIL_SENSORS
 from ..simulation.controller import SIL_REFERENCES, ControllerConfig
 from . import packets as pk
 
-__all__ = ["LinkController", "LinkStatistics", "config_to_json", "config_from_json", "receive_packets",
+__all__ = ["LinkController", "LinkStatistics", "LinkWatch", "failsafe_throttle_offset", "config_to_json", "config_from_json", "receive_packets",
            "LINK_STATES"]
 
 #: link states, as logged in ``link_state``
@@ -103,6 +103,78 @@ class LinkStatistics:
                 "events": [{"t": t, "event": e} for t, e in self.events]}
 
 
+def failsafe_throttle_offset(config: ControllerConfig, failsafe_throttle: Optional[float]) -> float:
+    """The failsafe's throttle as a perturbation of the trim (``failsafe_throttle`` absolute, None:
+    the trim value).
+
+    Raises
+    ------
+    InputError
+        If it is outside the throttle's range.
+    """
+    trim = config.trim_inputs.get("throttle", 0.0)
+    safe = trim if failsafe_throttle is None else failsafe_throttle
+    low, high = config.input_ranges.get("throttle", (-np.inf, np.inf))
+    if not low <= safe <= high:
+        raise InputError(f"--failsafe-throttle: {safe} is outside the throttle's range [{low:g}, {high:g}]")
+    return safe - trim
+
+
+class LinkWatch:
+    """The link's state frame by frame, the same on both wires: the frame lateness, the hold and the
+    failsafe timer (see the module notes), the events, and ``states`` (per frame: 0 its own answer
+    in time, 1 a command held, 2 the failsafe).
+
+    Parameters
+    ----------
+    stats : LinkStatistics
+        Where the lateness and the events go.
+    failsafe_after_s : float
+    hold_frames : int
+    messages : mapping
+        The event text of each state (``ok hold failsafe``).
+    """
+
+    def __init__(self, stats: LinkStatistics, failsafe_after_s: float, hold_frames: int, messages):
+        self.stats, self.failsafe_after_s, self.hold_frames = stats, failsafe_after_s, hold_frames
+        self.messages = dict(messages)
+        self.states: list[int] = []
+        self.reset()
+
+    def reset(self) -> None:
+        self.state, self.misses, self.last_command_t, self.wall_start = "ok", 0, None, None
+
+    def frame_started(self, t: float) -> None:
+        """Record how late the frame of simulated time ``t`` started on the wall clock."""
+        now = time.perf_counter()
+        if self.wall_start is None:
+            self.wall_start = now - t
+        self.stats.lateness.append(max(0.0, now - self.wall_start - t))
+
+    def advance(self, t: float, fresh: bool, new_command: bool) -> str:
+        """The state after the frame at ``t``. Any new command (in time or late) restarts the
+        failsafe timer, which starts with the run; only a frame with no new command counts as
+        missed."""
+        if self.last_command_t is None:
+            self.last_command_t = t                  # the timer starts at the first frame
+        if new_command:
+            self.last_command_t, self.misses = t, 0
+            self._set("ok", t)
+        elif t - self.last_command_t < self.failsafe_after_s - 1e-9:
+            self.misses += 1
+            if self.misses >= self.hold_frames:
+                self._set("hold", t)
+        else:
+            self._set("failsafe", t)
+        self.states.append(0 if fresh else LINK_STATES["failsafe" if self.state == "failsafe" else "hold"])
+        return self.state
+
+    def _set(self, state: str, t: float) -> None:
+        if state != self.state:
+            self.stats.events.append((t, self.messages[state]))
+            self.state = state
+
+
 class LinkController:
     """A controller whose commands come from flight software over ``link`` (see the module notes).
 
@@ -133,13 +205,20 @@ class LinkController:
                  answer_timeout_s: float = 2.0, connect_timeout_s: float = 30.0,
                  failsafe_after_s: float = 0.5, failsafe_throttle: Optional[float] = None,
                  hold_frames: int = 3):
-        self.link, self.paced, self.hold_frames = link, paced, hold_frames
+        self.link, self.paced = link, paced
         self.answer_wait_s, self.answer_timeout_s = answer_wait_s, answer_timeout_s
-        self.connect_timeout_s, self.failsafe_after_s = connect_timeout_s, failsafe_after_s
-        self.failsafe_throttle = failsafe_throttle
+        self.connect_timeout_s, self.failsafe_throttle = connect_timeout_s, failsafe_throttle
         self.framer = pk.StreamFramer() if link.stream else None
         self.stats = LinkStatistics()
-        self.states: list[int] = []
+        self.watch = LinkWatch(self.stats, failsafe_after_s, hold_frames, {
+            "ok": "commands received again", "hold": "no new command: holding the last one",
+            "failsafe": f"no new command for {failsafe_after_s:g} s: failsafe (surfaces to trim, "
+                        "throttle to its safe value)"})
+
+    @property
+    def states(self) -> list[int]:
+        """The link state of every frame (:class:`LinkWatch`)."""
+        return self.watch.states
 
     # --- set-up ---------------------------------------------------------------------------------------
     def reset(self, config: ControllerConfig) -> None:
@@ -150,18 +229,12 @@ class LinkController:
         self.config_sequence = 0
         self.sequence, self.sent_at = 0, {}
         self.latest = [0.0] * self.n_commands
-        self.latest_ack, self.last_command_t, self.new_command = 0, None, False
-        self.state, self.misses = "ok", 0
+        self.latest_ack, self.new_command = 0, False
+        self.watch.reset()
         self.failsafe = [0.0] * self.n_commands
         if "throttle" in self.commands_order:
-            trim = config.trim_inputs.get("throttle", 0.0)
-            safe = trim if self.failsafe_throttle is None else self.failsafe_throttle
-            low, high = config.input_ranges.get("throttle", (-np.inf, np.inf))
-            if not low <= safe <= high:
-                raise InputError(f"--failsafe-throttle: {safe} is outside the throttle's range "
-                                 f"[{low:g}, {high:g}]")
-            self.failsafe[self.commands_order.index("throttle")] = safe - trim
-        self.wall_start = None
+            self.failsafe[self.commands_order.index("throttle")] = failsafe_throttle_offset(
+                config, self.failsafe_throttle)
         deadline = time.perf_counter() + self.connect_timeout_s
         configured = False
         while time.perf_counter() < deadline and not configured:
@@ -188,10 +261,7 @@ class LinkController:
 
     # --- one sample -----------------------------------------------------------------------------------
     def step_vector(self, t: float, sensors, references):
-        now = time.perf_counter()
-        if self.wall_start is None:
-            self.wall_start = now - t
-        self.stats.lateness.append(max(0.0, now - self.wall_start - t))
+        self.watch.frame_started(t)
         self.sequence += 1
         seq = self.sequence
         values = [sensors[i] for i in self._sensor_columns] + list(references)
@@ -207,25 +277,8 @@ class LinkController:
             fresh = self._drain(seq, t)
         for old in [k for k in self.sent_at if k < seq - 1000]:
             del self.sent_at[old]
-        self._advance(t, fresh, self.new_command)
-        return self.failsafe if self.state == "failsafe" else self.latest
-
-    def _advance(self, t: float, fresh: bool, new_command: bool) -> None:
-        """The link state after this frame. Any new command (in time or late) restarts the failsafe
-        timer, which starts with the run; only a frame with no new command counts as missed."""
-        if self.last_command_t is None:
-            self.last_command_t = t                  # the timer starts at the first frame
-        if new_command:
-            self.last_command_t, self.misses = t, 0
-            self._set_state("ok", t)
-        elif t - self.last_command_t < self.failsafe_after_s - 1e-9:
-            self.misses += 1
-            if self.misses >= self.hold_frames:
-                self._set_state("hold", t)
-        else:
-            self._set_state("failsafe", t)
-        # the frame's own state: its own answer in time, a command held (or late), the failsafe
-        self.states.append(0 if fresh else LINK_STATES["failsafe" if self.state == "failsafe" else "hold"])
+        state = self.watch.advance(t, fresh, self.new_command)
+        return self.failsafe if state == "failsafe" else self.latest
 
     def _drain(self, seq: int, t: float) -> bool:
         """Apply what has arrived; True when the answer to sensor packet ``seq`` is among it."""
@@ -260,15 +313,6 @@ class LinkController:
             else:
                 self.stats.late += 1
         return fresh
-
-    def _set_state(self, state: str, t: float) -> None:
-        if state == self.state:
-            return
-        what = {"ok": "commands received again", "hold": "no new command: holding the last one",
-                "failsafe": f"no new command for {self.failsafe_after_s:g} s: failsafe (surfaces to trim, "
-                            "throttle to its safe value)"}[state]
-        self.stats.events.append((t, what))
-        self.state = state
 
     def step(self, t, sensors, references):
         vector = self.step_vector(t, [sensors[n] for n in self.config.sensor_names],

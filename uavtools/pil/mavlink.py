@@ -20,7 +20,7 @@ from typing import Mapping, Optional
 
 from ..errors import InputError
 from ..simulation.controller import ControllerConfig
-from .bridge import LINK_STATES, LinkStatistics
+from .bridge import LinkStatistics, LinkWatch, failsafe_throttle_offset
 
 __all__ = ["MavlinkController", "DEFAULT_CHANNELS", "euler_to_quaternion", "new_mavlink"]
 
@@ -78,13 +78,20 @@ class MavlinkController:
                  connect_timeout_s: float = 30.0, channels: Optional[Mapping[int, tuple]] = None,
                  answer_wait_s: float = 0.005, hold_frames: int = 3):
         self.link = link
-        self.answer_wait_s, self.hold_frames = answer_wait_s, hold_frames
-        self.failsafe_after_s, self.failsafe_throttle = failsafe_after_s, failsafe_throttle
+        self.answer_wait_s, self.failsafe_throttle = answer_wait_s, failsafe_throttle
         self.connect_timeout_s = connect_timeout_s
         self.channels = dict(DEFAULT_CHANNELS if channels is None else channels)
         self.mav, self.dialect = new_mavlink()
         self.stats = LinkStatistics()
-        self.states: list[int] = []
+        self.watch = LinkWatch(self.stats, failsafe_after_s, hold_frames, {
+            "ok": "actuator controls received again",
+            "hold": "no new actuator controls: holding the last ones",
+            "failsafe": "failsafe: surfaces to trim, throttle to its safe value"})
+
+    @property
+    def states(self) -> list[int]:
+        """The link state of every frame (:class:`~uavtools.pil.bridge.LinkWatch`)."""
+        return self.watch.states
 
     def reset(self, config: ControllerConfig) -> None:
         self.config = config
@@ -94,12 +101,11 @@ class MavlinkController:
                                  f"{config.aircraft}; its inputs: {', '.join(config.input_names)}")
         self.index = {n: i for i, n in enumerate(config.sensor_names)}
         self.latest = {name: 0.0 for name, _ in self.channels.values()}
-        self.last_command_t, self.state, self.frame, self.last_heartbeat = None, "ok", 0, -math.inf
-        self.misses, self.wall_start = 0, None
+        self.frame, self.last_heartbeat = 0, -math.inf
+        self.watch.reset()
         self.safe = {name: 0.0 for name, _ in self.channels.values()}
         if "throttle" in self.safe:
-            trim = config.trim_inputs.get("throttle", 0.0)
-            self.safe["throttle"] = (trim if self.failsafe_throttle is None else self.failsafe_throttle) - trim
+            self.safe["throttle"] = failsafe_throttle_offset(config, self.failsafe_throttle)
         deadline = time.perf_counter() + self.connect_timeout_s
         while time.perf_counter() < deadline:
             for msg, sender in self._receive():
@@ -144,10 +150,7 @@ class MavlinkController:
         return out
 
     def step(self, t: float, sensors, references):
-        now = time.perf_counter()
-        if self.wall_start is None:
-            self.wall_start = now - t
-        self.stats.lateness.append(max(0.0, now - self.wall_start - t))
+        self.watch.frame_started(t)
         d = self.dialect
         usec = int(round(t * 1e6))
         s = sensors
@@ -183,22 +186,7 @@ class MavlinkController:
         while not fresh and time.perf_counter() < deadline:
             time.sleep(0.0001)
             fresh = self._drain(sent)
-        new_command = fresh or late
-        if self.last_command_t is None:
-            self.last_command_t = t                  # the failsafe timer starts with the run
-        if new_command:
-            self.last_command_t, self.misses, state = t, 0, "ok"
-        elif t - self.last_command_t < self.failsafe_after_s - 1e-9:
-            self.misses += 1
-            state = "hold" if self.misses >= self.hold_frames else self.state
-        else:
-            state = "failsafe"
-        if state != self.state:
-            self.stats.events.append((t, {"ok": "actuator controls received again",
-                                          "hold": "no new actuator controls: holding the last ones",
-                                          "failsafe": "failsafe: surfaces to trim, throttle to its safe value"}[state]))
-            self.state = state
-        self.states.append(0 if fresh else LINK_STATES["failsafe" if state == "failsafe" else "hold"])
+        state = self.watch.advance(t, fresh, fresh or late)
         return dict(self.safe if state == "failsafe" else self.latest)
 
     def _drain(self, sent: Optional[float]) -> bool:
