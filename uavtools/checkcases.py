@@ -36,6 +36,8 @@ TOLERANCES = {"trim": (1e-8, 1e-7), "modes": (1e-7, 1e-6), "doublet": (1e-6, 1e-
 _DOUBLET_OUTPUTS = ("V_s", "alpha", "q", "theta", "h")
 _SIL_OUTPUTS = ("phi", "theta", "p", "cmd_l_aileron", "cmd_elevator")
 _SAMPLE_S = 0.5
+#: modes slower than this (the heading's, the height's zero eigenvalue) are checked by wn only
+ZERO_MODE_RAD_S = 1e-6
 
 
 def compute_cases(aircraft: str, root=None) -> dict:
@@ -55,7 +57,8 @@ def compute_cases(aircraft: str, root=None) -> dict:
     for m in models.modes():
         if m.model in ("longitudinal", "lateral", "symmetric", "asymmetric"):
             modes[f"{m.model}.{m.name}.wn"] = m.wn
-            modes[f"{m.model}.{m.name}.zeta"] = m.zeta
+            if m.wn > ZERO_MODE_RAD_S:    # a zero mode's damping is the sign of its roundoff
+                modes[f"{m.model}.{m.name}.zeta"] = m.zeta
     cases["modes"] = modes
     pitch = next(s.name for s in plant.registry if s.role == "pitch")
     log = simulate(trim=result, plant=plant, inputs=Doublet(pitch, 1.0, 1.0, math.radians(2.0)),

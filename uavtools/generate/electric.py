@@ -23,7 +23,7 @@ from lxml import etree
 from ..describe.controls import InputSpec
 from ..describe.model import AircraftDescription, Curve, Polynomial, Table1D
 from ..fdm import properties as P
-from ..fdm.units import JSBSIM_W_PER_HP, KGM2_PER_SLUGFT2, W_PER_HP
+from ..fdm.units import JSBSIM_W_PER_HP, KGM2_PER_SLUGFT2, M_PER_FT, W_PER_HP
 from .functions import expression_element, number_text, polynomial_expr
 from .xmltree import comment, location, sub
 
@@ -101,8 +101,9 @@ def propeller_file(d: AircraftDescription) -> etree._Element:
     root = etree.Element("propeller", name=p.name, version="1.1")
     comment(root, f"Ixx = {number_text(p.inertia.value)} kg m^2: {p.inertia.source}")
     sub(root, "ixx", p.inertia.value / KGM2_PER_SLUGFT2, unit="SLUG*FT2")
-    comment(root, f"diameter = 2 R: {p.radius.source}")
-    sub(root, "diameter", p.diameter_m, unit="M")
+    comment(root, f"diameter = 2 R = {number_text(p.diameter_m)} m: {p.radius.source}; in ft, converted "
+                  "exactly (JSBSim's own m->ft factor has 9 digits)")
+    sub(root, "diameter", p.diameter_m / M_PER_FT, unit="FT")
     sub(root, "numblades", 2)
     sub(root, "gearratio", 1)
     j_min, j_max = p.advance_ratio_range

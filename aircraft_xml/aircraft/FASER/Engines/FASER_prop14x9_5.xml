@@ -2,8 +2,8 @@
 <propeller name="FASER_prop14x9_5" version="1.1">
   <!-- Ixx = 0.00041935 kg m^2: r765 AC.Prop.Jmp, motor + propeller ('estimated, AMM 9/12/11') -->
   <ixx unit="SLUG*FT2">0.00030929668303528293</ixx>
-  <!-- diameter = 2 R: r765 AC.Prop.Radius ('14x9.5 prop on FASER') -->
-  <diameter unit="M">0.3556</diameter>
+  <!-- diameter = 2 R = 0.3556 m: r765 AC.Prop.Radius ('14x9.5 prop on FASER'); in ft, converted exactly (JSBSim's own m->ft factor has 9 digits) -->
+  <diameter unit="FT">1.1666666666666667</diameter>
   <numblades>2</numblades>
   <gearratio>1</gearratio>
   <table name="C_THRUST" type="internal">

@@ -2,8 +2,8 @@
 <propeller name="APC12x6E" version="1.1">
   <!-- Ixx = 0.00012991 kg m^2: r765 AC.Prop.Jmp, motor + propeller ('from experimental measurement') -->
   <ixx unit="SLUG*FT2">9.58166974916266e-05</ixx>
-  <!-- diameter = 2 R: r765 AC.Prop.Radius (12 in propeller) -->
-  <diameter unit="M">0.3048</diameter>
+  <!-- diameter = 2 R = 0.3048 m: r765 AC.Prop.Radius (12 in propeller); in ft, converted exactly (JSBSim's own m->ft factor has 9 digits) -->
+  <diameter unit="FT">1</diameter>
   <numblades>2</numblades>
   <gearratio>1</gearratio>
   <table name="C_THRUST" type="internal">

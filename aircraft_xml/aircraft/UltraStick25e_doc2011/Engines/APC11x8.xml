@@ -2,8 +2,8 @@
 <propeller name="APC11x8" version="1.1">
   <!-- Ixx = 0.00012991 kg m^2: r765 AC.Prop.Jmp, motor + propeller ('from experimental measurement') -->
   <ixx unit="SLUG*FT2">9.58166974916266e-05</ixx>
-  <!-- diameter = 2 R: doc2011 Prop.Radius -->
-  <diameter unit="M">0.3556</diameter>
+  <!-- diameter = 2 R = 0.3556 m: doc2011 Prop.Radius; in ft, converted exactly (JSBSim's own m->ft factor has 9 digits) -->
+  <diameter unit="FT">1.1666666666666667</diameter>
   <numblades>2</numblades>
   <gearratio>1</gearratio>
   <table name="C_THRUST" type="internal">
