@@ -1,7 +1,8 @@
 """Trim benchmark: uavtools' trim against JSBSim's own trim on the same XML, over a grid.
 
 Grid: V_s 12..30 m/s step 2 (FASER, ``--aircraft FASER``: 14..32 m/s; the Beaver, ``--aircraft
-Beaver``: 35..55 m/s with psidot 0/3/6/9 deg/s), gamma -6..+6 deg step 3, psidot 0/10/20/30 deg/s
+Beaver``: 35..55 m/s with psidot 0/3/6/9 deg/s; the Aerosonde, ``--aircraft Aerosonde``: 18..30 m/s
+with psidot 0/5/10/15 deg/s, at its load-time 2 kg of fuel), gamma -6..+6 deg step 3, psidot 0/10/20/30 deg/s
 (200 points), plus beta 5 and 10 deg at level flight for every V_s (20
 points). A failed point counts
 as *infeasible* only with a certificate (``TrimError.limits``): a converged trim with the throttle at
@@ -18,7 +19,7 @@ the plant), measured on its own with the propeller already at the speed asked fo
 placed afresh, times the evaluations a median trim makes of each kind; the median trim over that
 floor is the solver's own overhead (its algebra and bookkeeping in Python).
 
-Run:  python benchmarks/trim_benchmark.py [--aircraft UltraStick25e|FASER|Beaver] [--json] [--quick]
+Run:  python benchmarks/trim_benchmark.py [--aircraft UltraStick25e|FASER|Beaver|Aerosonde] [--json] [--quick]
 """
 
 from __future__ import annotations
@@ -41,9 +42,10 @@ from uavtools.trimming import TrimError, trim
 DEG = math.pi / 180.0
 
 
-SPEEDS = {"UltraStick25e": (12, 30), "FASER": (14, 32), "Beaver": (35, 55)}
+SPEEDS = {"UltraStick25e": (12, 30), "FASER": (14, 32), "Beaver": (35, 55), "Aerosonde": (18, 30)}
 #: turn rates of the grid, deg/s (the Beaver turns slower: 9 deg/s at 45 m/s is a 35 deg bank)
-TURN_RATES = {"UltraStick25e": (0, 10, 20, 30), "FASER": (0, 10, 20, 30), "Beaver": (0, 3, 6, 9)}
+TURN_RATES = {"UltraStick25e": (0, 10, 20, 30), "FASER": (0, 10, 20, 30), "Beaver": (0, 3, 6, 9),
+              "Aerosonde": (0, 5, 10, 15)}
 
 
 def grid(quick: bool = False, aircraft: str = "UltraStick25e"):

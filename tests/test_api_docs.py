@@ -51,6 +51,11 @@ from uavtools.pil.bridge import LinkController
 from uavtools.pil.flightcode import serve_flightcode
 from uavtools.pil.mavlink import MavlinkController
 from uavtools.pil.packets import decode, encode
+from uavtools.describe.datcom import parse_datcom, read_datcom
+from uavtools.describe.derivatives import parse_derivative_table, read_derivative_table
+from uavtools.describe.importer import (datcom_description, derivatives_description, import_datcom,
+                                        import_derivatives, write_description)
+from uavtools.describe.model import MassProperties, Table2D, TableEngine
 
 PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.straight_and_level,
           trim_api.climb, trim_api.level_turn, trim_api.climbing_turn, trim_api.sideslip,
@@ -70,7 +75,11 @@ PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.
           controller_from, run_sil, run_checkcases, derivatives, campaign, load_spec, case_environment,
           check_case, dispersed_description, run_case, run_chunk, spec_from_dict, open_folder,
           read_records, write_table, summarize, write_campaign_plots, parse_link, run_pil, LinkController,
-          serve_flightcode, MavlinkController, decode, encode]
+          serve_flightcode, MavlinkController, decode, encode, parse_datcom, read_datcom,
+          parse_derivative_table, read_derivative_table, datcom_description, derivatives_description,
+          import_datcom, import_derivatives, write_description, MassProperties.with_fuel,
+          Table2D.__call__, TableEngine.shaft_power_W, TableEngine.fuel_flow_kg_s,
+          Plant.set_fuel_mass_kg]
 
 
 @pytest.mark.parametrize("function", PUBLIC, ids=lambda f: f.__qualname__)

@@ -90,7 +90,7 @@ def test_a_bad_flightgear_address_is_refused(capsys):
 from conftest import ROOT  # noqa: E402
 from uavtools.xmlio import parse_xml  # noqa: E402
 
-AIRCRAFT = ("UltraStick25e", "FASER", "Beaver")
+AIRCRAFT = ("UltraStick25e", "FASER", "Beaver", "Aerosonde")
 
 
 @pytest.mark.parametrize("aircraft", AIRCRAFT)
@@ -98,8 +98,8 @@ def test_the_aircraft_folder_is_a_flightgear_package(aircraft):
     folder = ROOT / "aircraft" / aircraft
     sim = parse_xml(folder / f"{aircraft}-set.xml").getroot().find("sim")
     # FlightGear 2020.3 flies the propeller aircraft (inertia below its 1e-3 slug ft^2 floor) from
-    # the compensated variant; the Beaver has no propeller model
-    aero = aircraft if aircraft == "Beaver" else f"{aircraft}-jsb2020"
+    # the compensated variant; the Beaver has no propeller model, the Aerosonde's is above the floor
+    aero = aircraft if aircraft in ("Beaver", "Aerosonde") else f"{aircraft}-jsb2020"
     assert sim.findtext("flight-model") == "jsb" and sim.findtext("aero") == aero
     assert (folder / f"{aero}.xml").is_file()
     assert sim.findtext("description") and sim.findtext("status") and sim.find("authors") is not None

@@ -17,7 +17,7 @@ from conftest import PROJECT, ROOT
 
 KG_PER_SLUG = 32.174049 * 0.45359237  # JSBSim: 1 slug = 32.174049 lbm
 SLUGFT2_TO_KGM2 = KG_PER_SLUG * 0.3048 ** 2
-AIRCRAFT = ("Beaver", "FASER", "UltraStick25e", "UltraStick25e_doc2011")
+AIRCRAFT = ("Aerosonde", "Beaver", "FASER", "UltraStick25e", "UltraStick25e_doc2011")
 
 
 def test_mass_cg_and_inertia_tensor_equal_r765(ultrastick):
@@ -114,7 +114,7 @@ def test_warning_detector_sees_jsbsim_warnings(tmp_path):
     assert any("ignored" in p.lower() for p in session.log.problems())
 
 
-@pytest.mark.parametrize("script", ["UltraStick25e_motor_start", "FASER_motor_start"])
+@pytest.mark.parametrize("script", ["UltraStick25e_motor_start", "FASER_motor_start", "Aerosonde_engine_start"])
 def test_jsbsim_command_line_runs_the_script_cleanly(script):
     jsbsim_cli = Path(sys.executable).with_name("jsbsim")
     result = subprocess.run([str(jsbsim_cli), "--root", str(ROOT), "--script",

@@ -79,6 +79,43 @@ def _cmd_build(args) -> int:
     return 0
 
 
+def _cmd_import(args) -> int:
+    from .describe import importer
+    if args.source == "derivatives":
+        description, derivatives = importer.import_derivatives(args.file, args.base, args.output, args.name)
+        read = {n: d.value for n, d in derivatives.items()}
+        extra = {}
+    else:
+        description, case = importer.import_datcom(args.file, args.base, args.output, args.name,
+                                                   args.mach, args.derivatives)
+        read = {}
+        extra = {"mach": case.mach, "alpha_rad": [math.radians(a) for a in case.alpha_deg],
+                 "control": dict(case.control), "filled": list(case.filled)}
+    built = None
+    if args.build is not None:
+        from .generate import build
+        built = build(args.build, [description]).root
+    if args.json:
+        _print_json({"aircraft": description.name, "description": str(args.output),
+                     "base": args.base, "derivatives_per_rad": read, **extra,
+                     "built": str(built) if built else None})
+    else:
+        print(f"aircraft {description.name}: {args.output} written (base {args.base})")
+        from .describe.derivatives import DERIVATIVES
+        for name, value in read.items():
+            print(f"  {name:<12} {value:>12.6g}{' per rad' if DERIVATIVES[name].per_angle else ''}")
+        if extra:
+            print(f"  DATCOM Mach {extra['mach']:g}, {len(extra['alpha_rad'])} angles of attack")
+            for item in extra["filled"]:
+                print(f"  blank in DATCOM, nearest alpha used: {item}")
+        if built:
+            print(f"JSBSim files in {built}: uavtools trim {description.name} --root {built}")
+        else:
+            print(f"next: uavtools build --description {args.output} --out ROOT; "
+                  f"uavtools trim {description.name} --root ROOT")
+    return 0
+
+
 def _cmd_check(args) -> int:
     from .check import check_aircraft
     results = check_aircraft(args.aircraft or None, root=args.root, schema_dir=args.schema_dir,
@@ -100,6 +137,14 @@ def _cmd_check(args) -> int:
             for problem in r.problems:
                 print(f"  problem: {problem}")
     return 0 if ok else 1
+
+
+#: the state sets of ``linearize`` and ``xdot`` (:mod:`uavtools.state_sets`)
+STATE_SET_CHOICES = ("umn", "fdc", "aerosim")
+STATE_SET_HELP = ("umn: phi theta psi p q r u v w Xe Ye Ze (+ engine_speed); fdc: V alpha beta p q r psi "
+                  "theta phi xe ye H; aerosim: the umn states with h = -Ze and Omega (the AeroSim "
+                  "models: longitudinal u w q theta h Omega, lateral v p r phi psi); default: the "
+                  "aircraft's")
 
 
 def _quantity_type(field: str, unit: str, allow_free: bool = True, low: float = -math.inf,
@@ -175,6 +220,9 @@ def _add_target_options(p: argparse.ArgumentParser, input_names: Sequence[str]) 
     p.add_argument("--aero-parameter", action="append", default=[], metavar="NAME=VALUE",
                    help="set a runtime parameter of the aerodynamic model first (repeatable; "
                         "FASER: AsymmetryOn, J_input, J_from_propeller)")
+    p.add_argument("--fuel", type=_quantity_type("--fuel", "kg", False, 0.0), default=None,
+                   metavar="MASS", help="fuel on board, kg or with a unit (e.g. 2kg, 1500g); the "
+                                        "mass, CG and inertia follow it (aircraft with fuel: Aerosonde)")
 
 
 def _plant_for(args):
@@ -182,6 +230,8 @@ def _plant_for(args):
     from .errors import InputError
     from .fdm import open_plant
     plant = open_plant(args.aircraft, args.root, args.planet)
+    if getattr(args, "fuel", None) is not None:
+        plant.set_fuel_mass_kg(args.fuel)
     for item in getattr(args, "aero_parameter", []):
         name, sep, text = item.partition("=")
         if not sep:
@@ -248,7 +298,7 @@ def _cmd_trim(args) -> int:
 def _cmd_linearize(args) -> int:
     from .linearization import linearize
     result = _trim_for(args, _plant_for(args))
-    models = linearize(result, relative_step=args.step)
+    models = linearize(result, relative_step=args.step, state_set=args.state_set)
     if args.mat:
         models.save_mat(args.mat)
     if args.plot:
@@ -659,9 +709,9 @@ def _cmd_xdot(args) -> int:
     from .state_derivatives import derivatives
     from .fdm import open_plant
     from .state import UNITS
-    from .state_sets import FDC_UNITS
+    from .state_sets import AEROSIM_UNITS, FDC_UNITS
     plant = open_plant(args.aircraft, args.root, args.planet)
-    state = _name_values(args.state, "--state", {**UNITS, **FDC_UNITS})
+    state = _name_values(args.state, "--state", {**UNITS, **FDC_UNITS, **AEROSIM_UNITS})
     inputs = _name_values(args.inputs, "--inputs", {n: c.unit for n, c in plant.inputs.items()})
     result = derivatives(plant, state, inputs, state_set=args.state_set)
     if args.json:
@@ -683,9 +733,13 @@ def _cmd_script(args) -> int:
         else:
             print("written: " + ", ".join(p.name for p in paths))
         return 0
+    from .errors import InputError
     if args.output is None:
-        from .errors import InputError
         raise InputError("-o: give the script file to write (NAME.xml), or --catalog")
+    if getattr(args, "fuel", None) is not None:
+        raise InputError("--fuel: a JSBSim script starts with the aircraft's load-time fuel (its "
+                         "description's mass_properties.fuel.initial); build a description with "
+                         "another initial fuel for another")
     from .fdm import open_plant
     plant = open_plant(args.aircraft, args.root, "wgs84")
     units = {n: c.unit for n, c in plant.inputs.items()}
@@ -754,8 +808,11 @@ def format_trim(result) -> str:
     lines = [f"trim of {result.aircraft} ({result.planet} Earth): "
              f"{'converged' if result.converged else 'NOT converged'} in {result.iterations} "
              f"iterations, {result.evaluations} JSBSim evaluations, {result.wall_time_s * 1e3:.1f} ms",
-             "target: " + ", ".join(f"{k} = {v:.6g}" for k, v in result.target.items()),
-             "", "state:"]
+             "target: " + ", ".join(f"{k} = {v:.6g}" for k, v in result.target.items())]
+    fuel = result.to_dict().get("fuel_kg")
+    if fuel is not None:
+        lines.append(f"fuel on board: {fuel:.6g} kg")
+    lines += ["", "state:"]
     for k, v in result.state.items():
         extra = f"   ({math.degrees(v):.4f} deg)" if units.get(k) == "rad" and k not in (
             "latitude", "longitude") else ""
@@ -830,6 +887,31 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_build)
 
+    p = commands.add_parser("import", help="a new aircraft from a derivative table or a DATCOM output",
+                            description="Write a new aircraft description: the base aircraft's mass, "
+                                        "geometry and propulsion with imported aerodynamics. Exit 2 "
+                                        "for a bad table or file (the message names the line).")
+    sources = p.add_subparsers(dest="source", required=True, metavar="SOURCE", parser_class=_Parser)
+    for source, help_text in (("derivatives", "a table of stability and control derivatives (CSV or "
+                                              "TOML: name, value, unit per-rad/per-deg[, source])"),
+                              ("datcom", "a Digital DATCOM output file (for006.dat)")):
+        q = sources.add_parser(source, help=help_text)
+        q.add_argument("file", type=Path, help="the table" if source == "derivatives" else "for006.dat")
+        q.add_argument("--base", required=True,
+                       help="the aircraft whose mass, geometry and propulsion are kept: a built-in "
+                            "name (Aerosonde, UltraStick25e, ...) or a description file")
+        q.add_argument("-o", "--output", type=Path, required=True, help="the description to write (.toml)")
+        q.add_argument("--name", default=None, help="the new aircraft's name (default: the file stem)")
+        q.add_argument("--build", type=Path, default=None, metavar="ROOT",
+                       help="also generate its JSBSim files into this root")
+        if source == "datcom":
+            q.add_argument("--mach", type=_quantity_type("--mach", "1", False, 0.0), default=None,
+                           help="the flight condition (default: the first)")
+            q.add_argument("--derivatives", type=Path, default=None, metavar="TABLE",
+                           help="a derivative table for what DATCOM does not give (aileron, rudder)")
+        q.add_argument("--json", action="store_true", help="print one JSON object")
+        q.set_defaults(run=_cmd_import)
+
     p = commands.add_parser("check", help="load aircraft in JSBSim: warnings, mass properties, schema")
     p.add_argument("aircraft", nargs="*", help="aircraft names (default: every built-in aircraft)")
     p.add_argument("--root", default=None, help="JSBSim root (default: aircraft_xml/; 'jsbsim' = wheel data)")
@@ -877,6 +959,7 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("--step", type=_quantity_type("--step", "1", False, 0.0, 0.1, True), default=1e-5,
                    help="finite-difference step relative to each variable's scale, in (0, 0.1) "
                         "(default 1e-5)")
+    p.add_argument("--state-set", choices=STATE_SET_CHOICES, default=None, help=STATE_SET_HELP)
     p.add_argument("--mat", type=Path, help="also write linmodel, longmod, spmod, latmod to this .mat")
     p.add_argument("--plot", type=Path, metavar="DIR", help="write a pole map and Bode plots (PNG) here")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -989,9 +1072,8 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
                    help="a state value, SI or with a unit (every state of the set, repeatable)")
     p.add_argument("--inputs", action="append", default=[], metavar="NAME=VALUE",
                    help="an input value in its unit (repeatable; omitted ones take their trim default)")
-    p.add_argument("--state-set", choices=("fdc", "umn"), default=None,
-                   help="fdc: V alpha beta p q r psi theta phi xe ye H; umn: phi theta psi p q r u v w "
-                        "Xe Ye Ze (default: the aircraft's)")
+    p.add_argument("--state-set", choices=STATE_SET_CHOICES, default=None,
+                   help=STATE_SET_HELP)
     p.add_argument("--root", default=None, help="JSBSim root (default: aircraft_xml/)")
     p.add_argument("--planet", choices=_PLANETS, default="flat")
     p.add_argument("--json", action="store_true", help="print one JSON object")

@@ -23,6 +23,7 @@ UNITS_BY_SI = {
     "rad": {"rad": 1.0, "deg": math.pi / 180.0},
     "rad/s": {"rad/s": 1.0, "deg/s": math.pi / 180.0, "rpm": math.pi / 30.0},
     "s": {"s": 1.0, "ms": 1e-3, "min": 60.0},
+    "kg": {"kg": 1.0, "g": 1e-3, "lb": 0.45359237},
     "1": {},
 }
 #: words that free a defaulted trim field

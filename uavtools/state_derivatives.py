@@ -13,7 +13,8 @@ from __future__ import annotations
 from typing import Mapping, Optional
 
 from .errors import InputError
-from .state_sets import FDC_STATES, STATE_SETS, fdc_derivatives, state_names, umn_from_fdc
+from .state_sets import (FDC_STATES, STATE_SETS, aerosim_from_umn, fdc_derivatives, state_names,
+                         umn_from_aerosim, umn_from_fdc)
 from .validate import real_number
 
 __all__ = ["derivatives"]
@@ -71,6 +72,8 @@ def derivatives(aircraft, state: Mapping[str, float], inputs: Optional[Mapping[s
             raise InputError(f"state V: the airspeed must be > 0 m/s, not {x_given['V']:g}")
         x_umn = umn_from_fdc(x_given)
         x_umn.update({n: x_given[n] for n in names if n in plant.state_names and n not in x_umn})
+    elif state_set == "aerosim":
+        x_umn = umn_from_aerosim(x_given)
     else:
         x_umn = dict(x_given)
     inputs = dict(inputs or {})
@@ -96,6 +99,8 @@ def derivatives(aircraft, state: Mapping[str, float], inputs: Optional[Mapping[s
     if state_set == "fdc":
         result = fdc_derivatives(x_umn, xdot_umn)
         result.update({f"{n}dot": xdot_umn[f"{n}dot"] for n in names if n not in FDC_STATES})
+    elif state_set == "aerosim":
+        result = aerosim_from_umn(xdot_umn)
     else:
         result = xdot_umn
     return {"aircraft": plant.aircraft, "state_set": state_set, "state": x_given, "inputs": u,

@@ -4,7 +4,10 @@
   propeller state), the order of the UMN ``UAV_NL`` model and of :class:`uavtools.fdm.plant.Plant`;
 * ``fdc``: ``V alpha beta p q r psi theta phi xe ye H``, the state of Delft's FDC toolbox (Rauw):
   airspeed, angle of attack and sideslip instead of the body velocity, the Euler angles in the order
-  psi theta phi, the position north and east and the altitude ``H = -Ze``.
+  psi theta phi, the position north and east and the altitude ``H = -Ze``;
+* ``aerosim``: the UMN states with the height ``h = -Ze`` and the engine speed named ``Omega``, the
+  states AeroSim's trim and linearization script prints (longitudinal ``u w q theta h Omega``,
+  lateral ``v p r phi psi``).
 
 In still air u v w are the air-relative velocity, so ``u = V cos(alpha) cos(beta)``, ``v = V
 sin(beta)``, ``w = V sin(alpha) cos(beta)``. The derivatives follow by the chain rule, and a linear
@@ -24,9 +27,13 @@ from .errors import InputError
 from .state import STATE_NAMES
 
 __all__ = ["STATE_SETS", "FDC_STATES", "FDC_DERIVATIVES", "UMN_DERIVATIVES", "fdc_from_umn",
-           "umn_from_fdc", "fdc_derivatives", "fdc_jacobian", "state_names"]
+           "umn_from_fdc", "fdc_derivatives", "fdc_jacobian", "state_names", "AEROSIM_RENAME",
+           "AEROSIM_UNITS", "aerosim_jacobian", "aerosim_from_umn", "umn_from_aerosim"]
 
-STATE_SETS = ("umn", "fdc")
+STATE_SETS = ("umn", "fdc", "aerosim")
+#: aerosim state set: UMN state -> (its name, factor)
+AEROSIM_RENAME = {"Ze": ("h", -1.0), "engine_speed": ("Omega", 1.0)}
+AEROSIM_UNITS = {"h": "m", "Omega": "rad/s"}
 FDC_STATES = ("V", "alpha", "beta", "p", "q", "r", "psi", "theta", "phi", "xe", "ye", "H")
 FDC_DERIVATIVES = tuple(f"{n}dot" for n in FDC_STATES)
 UMN_DERIVATIVES = tuple(f"{n}dot" for n in STATE_NAMES)
@@ -40,6 +47,8 @@ def state_names(state_set: str, umn_names: Sequence[str] = STATE_NAMES) -> tuple
         return tuple(umn_names)
     if state_set == "fdc":
         return FDC_STATES + tuple(n for n in umn_names if n not in STATE_NAMES[:12])
+    if state_set == "aerosim":
+        return tuple(AEROSIM_RENAME.get(n, (n, 1.0))[0] for n in umn_names)
     raise InputError(f"state_set: must be one of {', '.join(STATE_SETS)}, not {state_set!r}")
 
 
@@ -99,3 +108,24 @@ def fdc_jacobian(x: Mapping[str, float], umn_names: Sequence[str] = STATE_NAMES)
         for state, value in partials.get(name, {name: 1.0}).items():
             G[i, column[state]] = value
     return G
+
+
+def aerosim_jacobian(umn_names: Sequence[str] = STATE_NAMES) -> np.ndarray:
+    """``G = d x_aerosim / d x_umn``: diagonal, -1 for the height."""
+    return np.diag([AEROSIM_RENAME.get(n, (n, 1.0))[1] for n in umn_names])
+
+
+def aerosim_from_umn(x: Mapping[str, float]) -> dict[str, float]:
+    """The aerosim-set values of UMN states (or of their derivatives, keyed ``<state>dot``)."""
+    out = {}
+    for name, value in x.items():
+        stem, dot = (name[:-3], "dot") if name.endswith("dot") and name[:-3] in AEROSIM_RENAME else (name, "")
+        new, factor = AEROSIM_RENAME.get(stem, (stem, 1.0))
+        out[new + dot] = factor * value
+    return out
+
+
+def umn_from_aerosim(x: Mapping[str, float]) -> dict[str, float]:
+    """The UMN states of aerosim-set values."""
+    back = {new: (old, factor) for old, (new, factor) in AEROSIM_RENAME.items()}
+    return {back.get(n, (n, 1.0))[0]: back.get(n, (n, 1.0))[1] * v for n, v in x.items()}

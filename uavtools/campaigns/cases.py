@@ -96,6 +96,19 @@ def dispersed_description(description, values: Mapping[str, float]):
             dataclasses.replace(t, value=t.value * factor,
                                 source=f"{t.source}; x {factor:.12g} (campaign dispersion)")
             if not regressor or t.regressor_text == regressor else t for t in terms)
+    if mp.fuel is not None and (any(shift) or any(k in changes for k in ("Ixx", "Iyy", "Izz", "Ixz"))):
+        # the full aircraft moves and scales with the empty one (the fuel itself is not dispersed)
+        fuel_changes: dict[str, Any] = {}
+        if any(shift):
+            fuel_changes["cg_full"] = dataclasses.replace(
+                mp.fuel.cg_full, body_m=tuple(c + d for c, d in zip(mp.fuel.cg_full.body_m, shift)),
+                source=f"{mp.fuel.cg_full.source}; shifted {shift} m in body axes (campaign dispersion)")
+        for element in ("Ixx", "Iyy", "Izz", "Ixz"):
+            if element in changes:
+                factor = values.get("inertia_scale", 1.0) * values.get(f"inertia_scale.{element}", 1.0)
+                fuel_changes[f"{element}_full"] = _scaled(getattr(mp.fuel, f"{element}_full"), factor,
+                                                          "inertia_scale")
+        changes["fuel"] = dataclasses.replace(mp.fuel, **fuel_changes)
     return dataclasses.replace(description, mass_properties=dataclasses.replace(mp, **changes),
                                aerodynamics=dataclasses.replace(aero, coefficients=coefficients))
 

@@ -43,6 +43,8 @@ class AircraftInterface:
         The state set of its linear models and derivatives (``umn`` or ``fdc``).
     trim_defaults : mapping of str to float or None
         Its own defaults of trim flight fields (None: free), over the UMN ones.
+    fuel_capacity_kg : float
+        Fuel it can carry, kg (0: none).
     """
 
     name: str
@@ -56,8 +58,10 @@ class AircraftInterface:
     extra: Mapping[str, object] = field(default_factory=dict)
     state_set: str = "umn"
     trim_defaults: Mapping[str, Optional[float]] = field(default_factory=dict)
+    fuel_capacity_kg: float = 0.0
 
     def to_dict(self) -> dict:
+        fuel = {"fuel_capacity_kg": self.fuel_capacity_kg} if self.fuel_capacity_kg else {}
         return {
             "name": self.name, "title": self.title, "inputs": self.inputs.to_dict(),
             "actuators": {name: {"bandwidth_hz": _finite_or_none(a.bandwidth_hz),
@@ -78,6 +82,7 @@ class AircraftInterface:
             "origin_latitude_rad": self.origin_latitude_rad,
             "state_set": self.state_set,
             "trim_defaults": dict(self.trim_defaults),
+            **fuel,
         }
 
     @classmethod
@@ -98,7 +103,8 @@ class AircraftInterface:
                    actuators, throttle, sensors, d["propulsion_kind"],
                    float(d.get("origin_latitude_rad", 0.0)), state_set=d.get("state_set", "umn"),
                    trim_defaults={k: (None if v is None else float(v))
-                                  for k, v in d.get("trim_defaults", {}).items()})
+                                  for k, v in d.get("trim_defaults", {}).items()},
+                   fuel_capacity_kg=float(d.get("fuel_capacity_kg", 0.0)))
 
 
 def _finite_or_none(value: float):

@@ -25,19 +25,21 @@ from ..state_sets import STATE_SETS
 from .controls import ROLES, ControlRegistry, InputSpec
 from .expressions import Binary, ExpressionError, Number, lookups_in, names_in, parse_expression, substitute
 from .model import (Actuator, AeroTable, AeroTerm, AircraftDescription, Analysis,
-                    CoefficientTermsPropulsion, ElectricPropulsion, Geometry, GroundContact,
+                    CoefficientTermsPropulsion, ElectricPropulsion, Fuel, Geometry, GroundContact,
                     InitialCondition, Location, MassProperties, Motor, NoPropulsion, Parameter,
                     Polynomial, Propeller, PropulsionInput, PropulsionQuantity, Scalar, Sensor, Sensors,
-                    Table1D, TableAxis, TermsAerodynamics, ThrottleLimits)
+                    Table1D, Table2D, TableAxis, TableEngine, TableEnginePropulsion, TermsAerodynamics,
+                    ThrottleLimits, propeller_of)
 
 __all__ = ["DescriptionError", "load_description", "builtin_names", "load_builtin",
            "builtin_descriptions", "AERO_VARIABLES", "PROPULSION_KINDS", "MAX_DESCRIPTION_BYTES",
            "MAX_TABLE_DATA_BYTES", "PLAUSIBLE"]
 
-#: Flight variables a regressor may use (angles rad, rates non-dimensional, airspeed m/s,
+#: Flight variables a regressor may use (angles rad, rates non-dimensional: phat = p b/(2V),
+#: qhat = q c/(2V), rhat = r b/(2V), alphadot_hat = alphadot c/(2V); airspeed m/s,
 #: advance_ratio = the propeller's J as JSBSim computes it); the aircraft's surfaces (their
 #: positions, rad) come on top.
-AERO_VARIABLES = ("alpha", "beta", "phat", "qhat", "rhat", "airspeed", "advance_ratio")
+AERO_VARIABLES = ("alpha", "beta", "phat", "qhat", "rhat", "alphadot_hat", "airspeed", "advance_ratio")
 #: name of the saturation-only actuator that feeds the propulsion
 THROTTLE = "throttle"
 #: Constants every regressor may use: b, c, S (SI), AR = b^2/S, pi.
@@ -252,26 +254,57 @@ def _mass_properties(s: _Section, geometry: Geometry) -> MassProperties:
         Iyy=s.quantity("Iyy", "kg*m^2", positive=True),
         Izz=s.quantity("Izz", "kg*m^2", positive=True),
         Ixz=s.quantity("Ixz", "kg*m^2"),
+        fuel=_fuel(s.section("fuel")) if s.has("fuel") else None,
     )
     s.finish()
     _within(s, "mass", m.mass.value, *PLAUSIBLE["mass"], "kg", "aircraft mass")
-    ixx, iyy, izz = m.Ixx.value, m.Iyy.value, m.Izz.value
+    if m.fuel is not None:
+        full = m.mass.value + m.fuel.capacity.value
+        _within(s, "fuel.capacity", full, *PLAUSIBLE["mass"], "kg", "mass with full fuel")
+        if m.fuel.cg_full.body_m[1] != m.cg.body_m[1]:
+            s.fail("fuel.cg_full", "the fuel may move the CG in the plane of symmetry only: its y must "
+                                   f"equal cg's ({m.cg.body_m[1]:g} m)")
+        _check_inertia(s, "fuel", full, m.fuel.Ixx_full.value, m.fuel.Iyy_full.value,
+                       m.fuel.Izz_full.value, m.fuel.Ixz_full.value, geometry, "_full")
+    _check_inertia(s, "", m.mass.value, m.Ixx.value, m.Iyy.value, m.Izz.value, m.Ixz.value, geometry)
+    return m
+
+
+def _fuel(s: _Section) -> Fuel:
+    """``[mass_properties.fuel]``: capacity, load-time fuel, the full aircraft's CG and inertia."""
+    fuel = Fuel(capacity=s.quantity("capacity", "kg", positive=True),
+                initial=s.quantity("initial", "kg", minimum=0.0),
+                cg_full=s.vector3("cg_full", "m"),
+                Ixx_full=s.quantity("Ixx_full", "kg*m^2", positive=True),
+                Iyy_full=s.quantity("Iyy_full", "kg*m^2", positive=True),
+                Izz_full=s.quantity("Izz_full", "kg*m^2", positive=True),
+                Ixz_full=s.quantity("Ixz_full", "kg*m^2"))
+    s.finish()
+    if fuel.initial.value > fuel.capacity.value:
+        s.fail("initial", f"{fuel.initial.value:g} kg exceeds the capacity ({fuel.capacity.value:g} kg)")
+    return fuel
+
+
+def _check_inertia(s: _Section, prefix: str, mass: float, ixx: float, iyy: float, izz: float,
+                   ixz: float, geometry: Geometry, suffix: str = "") -> None:
+    """A physical, plausible inertia tensor for ``mass`` (fields named ``prefix.Ixx<suffix>``)."""
+    def key(name):
+        return f"{prefix}.{name}{suffix}" if prefix else name
     if not (ixx + iyy >= izz and iyy + izz >= ixx and izz + ixx >= iyy):
-        s.fail("Izz", "the principal moments violate the triangle inequality "
-                      "(Ixx + Iyy >= Izz etc.): no physical body has them")
-    if ixx * izz <= m.Ixz.value ** 2:
-        s.fail("Ixz", f"|Ixz| must be below sqrt(Ixx*Izz) = {math.sqrt(ixx * izz):.6g} "
-                      "for a positive-definite inertia tensor")
+        s.fail(key("Izz"), "the principal moments violate the triangle inequality "
+                           "(Ixx + Iyy >= Izz etc.): no physical body has them")
+    if ixx * izz <= ixz ** 2:
+        s.fail(key("Ixz"), f"|Ixz| must be below sqrt(Ixx*Izz) = {math.sqrt(ixx * izz):.6g} "
+                           "for a positive-definite inertia tensor")
     span = geometry.span.value
     low, high = PLAUSIBLE["radius_of_gyration"]
-    for key, inertia in (("Ixx", ixx), ("Iyy", iyy), ("Izz", izz)):
-        radius = math.sqrt(inertia / m.mass.value)
+    for name, inertia in (("Ixx", ixx), ("Iyy", iyy), ("Izz", izz)):
+        radius = math.sqrt(inertia / mass)
         if not low * span <= radius <= high * span:
-            s.fail(key, f"{inertia:g} kg*m^2 gives a radius of gyration sqrt({key}/mass) = {radius:.4g} m, "
-                        f"not plausible for a span of {span:g} m (allowed {low:g}..{high:g} spans: "
-                        f"{key} within {m.mass.value * (low * span) ** 2:.4g}.."
-                        f"{m.mass.value * (high * span) ** 2:.4g} kg*m^2)")
-    return m
+            s.fail(key(name), f"{inertia:g} kg*m^2 gives a radius of gyration sqrt({name}/mass) = "
+                              f"{radius:.4g} m, not plausible for a span of {span:g} m (allowed "
+                              f"{low:g}..{high:g} spans: {name} within {mass * (low * span) ** 2:.4g}.."
+                              f"{mass * (high * span) ** 2:.4g} kg*m^2)")
 
 
 def _geometry(s: _Section) -> Geometry:
@@ -540,14 +573,20 @@ def _electric_propeller(s: _Section) -> ElectricPropulsion:
         m.fail("power_max", f"must exceed power_min ({motor.power_min.value} W)")
     if motor.omega_max.value <= motor.omega_min.value:
         m.fail("omega_max", f"must exceed omega_min ({motor.omega_min.value} rad/s)")
-    p = s.section("propeller")
+    propeller = _propeller(s.section("propeller"))
+    s.finish()
+    return ElectricPropulsion(motor, propeller, note)
+
+
+def _propeller(p: _Section) -> Propeller:
+    """``[propulsion.propeller]``: a fixed-pitch propeller with CT(J), CP(J)."""
     j_range = p.section("advance_ratio_range")
     j_values = j_range.numbers("value")
     j_range.expect_unit("1")
     j_range.source()
     j_range.finish()
-    if len(j_values) != 2 or not 0.0 <= j_values[0] < j_values[1]:
-        j_range.fail("value", f"must be [J_min, J_max] with 0 <= J_min < J_max, got {j_values}")
+    if len(j_values) != 2 or not j_values[0] < j_values[1]:
+        j_range.fail("value", f"must be [J_min, J_max] with J_min < J_max, got {j_values}")
     sign_section = p.section("reaction_torque_sign")
     sign = sign_section.number("value")
     sign_section.expect_unit("1")
@@ -566,9 +605,98 @@ def _electric_propeller(s: _Section) -> ElectricPropulsion:
         reaction_torque_sign=int(sign),
     )
     p.finish()
-    s.finish()
     _within(p, "radius", propeller.radius.value, *PLAUSIBLE["propeller_radius"], "m", "propeller radius")
-    return ElectricPropulsion(motor, propeller, note)
+    for key, curve in (("thrust_coefficient", propeller.thrust_coefficient),
+                       ("power_coefficient", propeller.power_coefficient)):
+        if isinstance(curve, Table1D) and not (curve.breakpoints[0] <= j_values[0]
+                                               and j_values[1] <= curve.breakpoints[-1]):
+            p.fail("advance_ratio_range", f"[{j_values[0]:g}, {j_values[1]:g}] reaches beyond the "
+                   f"{key} table ({curve.breakpoints[0]:g}..{curve.breakpoints[-1]:g})")
+    return propeller
+
+
+def _table2d(s: _Section, key: str, unit: str, rows: tuple, columns: tuple) -> Table2D:
+    """``{value = [[...], ...], unit, source}``: one row per speed, one column per manifold
+    pressure."""
+    q = s.section(key)
+    raw = q.get("value")
+    if not isinstance(raw, list) or len(raw) != len(rows):
+        q.fail("value", f"must be a list of {len(rows)} rows (one per speed_rpm breakpoint), got "
+                        f"{len(raw) if isinstance(raw, list) else _kind(raw)}")
+    values = []
+    for i, row in enumerate(raw):
+        if not isinstance(row, list) or len(row) != len(columns):
+            q.fail(f"value[{i}]", f"must be a row of {len(columns)} numbers (one per "
+                                  "manifold_pressure_kPa breakpoint)")
+        values.append(tuple(_number(v, q, f"value[{i}][{j}]", minimum=0.0) for j, v in enumerate(row)))
+    q.expect_unit(unit)
+    source = q.source()
+    q.finish()
+    return Table2D("speed", "rpm", rows, "manifold_pressure", "kPa", columns, tuple(values), unit, source)
+
+
+def _axis(s: _Section, key: str) -> tuple:
+    values = s.numbers(key)
+    if len(values) < 2 or any(not b > a for a, b in zip(values, values[1:])):
+        s.fail(key, f"must be at least 2 strictly increasing breakpoints, got {values}")
+    if values[0] < 0.0:
+        s.fail(key, f"must be >= 0, got {values[0]}")
+    return tuple(values)
+
+
+def _engine_expression(s: _Section, key: str, unit: str, known: set) -> PropulsionQuantity:
+    q = s.section(key)
+    text = q.string("expression")
+    try:
+        expr = parse_expression(text)
+    except ExpressionError as exc:
+        q.fail("expression", str(exc))
+    unknown = sorted(names_in(expr) - known)
+    if unknown:
+        q.fail("expression", f"unknown name {unknown[0]!r}; allowed: {', '.join(sorted(known))}")
+    if lookups_in(expr):
+        q.fail("expression", "table look-ups are not available here")
+    q.expect_unit(unit)
+    quantity = PropulsionQuantity(key, text, expr, unit, q.source())
+    q.finish()
+    return quantity
+
+
+def _table_engine_propeller(s: _Section) -> TableEnginePropulsion:
+    """``kind = "table_engine_propeller"``: AeroSim's piston engine (power and fuel-flow tables of
+    speed and manifold pressure) and a fixed-pitch propeller."""
+    note = s.string("note", "")
+    e = s.section("engine")
+    name = _identifier(e, "name")
+    rows = _axis(e, "speed_rpm")
+    columns = _axis(e, "manifold_pressure_kPa")
+    parameters = {}
+    p_section = e.section("parameters", {})
+    for key in list(p_section.raw):
+        if key in ("throttle", "p", "T", "pi"):
+            p_section.fail(key, "this name is the throttle, the static pressure, the temperature or "
+                                "pi of the engine's expressions; a parameter needs another")
+        p = p_section.section(key)
+        parameters[_name(p_section, key)] = Parameter(p.number("value"), p.string("unit"), p.source())
+        p.finish()
+    p_section.finish()
+    constants = {"pi"}
+    manifold = _engine_expression(e, "manifold_pressure", "kPa",
+                                  {"throttle", "p", "T"} | set(parameters) | constants)
+    correction = _engine_expression(e, "correction", "1", {"p", "T"} | set(parameters) | constants)
+    engine = TableEngine(name=name,
+                         power=_table2d(e, "power", "W", rows, columns),
+                         fuel_flow=_table2d(e, "fuel_flow", "g/h", rows, columns),
+                         manifold_pressure=manifold, correction=correction, parameters=parameters,
+                         inertia=e.quantity("inertia", "kg*m^2", minimum=0.0))
+    e.finish()
+    _within(e, "power", engine.power.maximum, 0.0, PLAUSIBLE["power"], "W", "engine power")
+    if not engine.power.maximum > 0.0:
+        e.fail("power", "the table holds no power (all entries 0)")
+    _within(e, "speed_rpm", rows[-1] * math.pi / 30.0, 0.0, PLAUSIBLE["omega"], "rad/s", "engine speed")
+    propeller = _propeller(s.section("propeller"))
+    s.finish()
+    return TableEnginePropulsion(engine, propeller, note)
 
 
 def _coefficient_terms(s: _Section) -> CoefficientTermsPropulsion:
@@ -628,9 +756,10 @@ def _coefficient_terms(s: _Section) -> CoefficientTermsPropulsion:
 
 #: propulsion kind -> loader of its section (each kind is its own dataclass in ``model``)
 PROPULSION_KINDS = {"electric_propeller": _electric_propeller, "none": _no_propulsion,
-                    "coefficient_terms": _coefficient_terms}
+                    "coefficient_terms": _coefficient_terms,
+                    "table_engine_propeller": _table_engine_propeller}
 #: the propulsion kinds that are commanded through a throttle actuator (``actuators.throttle``)
-THROTTLE_KINDS = ("electric_propeller",)
+THROTTLE_KINDS = ("electric_propeller", "table_engine_propeller")
 
 
 def _analysis(s: _Section) -> Analysis:
@@ -938,9 +1067,9 @@ def _check_layout(top: _Section, geometry: Geometry, mass: MassProperties, aero,
     span, cg = geometry.span.value, np.array(mass.cg.body_m)
     limit = PLAUSIBLE["offset_from_cg"] * span
     points = [("aerodynamics.reference_point", aero.reference_point.body_m)]
-    if isinstance(propulsion, ElectricPropulsion):
-        points.append(("propulsion.propeller.location", propulsion.propeller.location.body_m))
-        prop = propulsion.propeller
+    prop = propeller_of(propulsion)
+    if prop is not None:
+        points.append(("propulsion.propeller.location", prop.location.body_m))
         if prop.inertia.value > mass.mass.value * prop.radius.value ** 2:
             top.fail("propulsion.propeller.inertia", f"{prop.inertia.value:g} kg*m^2 exceeds the whole "
                      f"aircraft mass at the propeller tip (m R^2 = "

@@ -22,6 +22,7 @@ from .expressions import Expr
 __all__ = [
     "Scalar", "Location", "Polynomial", "Table1D", "Curve", "MassProperties", "Geometry", "AeroTerm",
     "Parameter", "TableAxis", "AeroTable", "TermsAerodynamics", "Motor", "Propeller", "ElectricPropulsion",
+    "Table2D", "TableEngine", "TableEnginePropulsion", "Fuel", "propeller_of", "shaft_inertia_kgm2",
     "NoPropulsion", "PropulsionInput", "PropulsionQuantity", "CoefficientTermsPropulsion", "Propulsion",
     "Analysis", "Actuator", "ThrottleLimits", "Sensor", "Sensors", "GroundContact",
     "InitialCondition", "AircraftDescription",
@@ -82,10 +83,39 @@ class Table1D:
 Curve = Union[Polynomial, Table1D]
 
 
+def _tensor(Ixx: float, Iyy: float, Izz: float, Ixz: float) -> np.ndarray:
+    return np.array([[Ixx, 0.0, -Ixz], [0.0, Iyy, 0.0], [-Ixz, 0.0, Izz]])
+
+
+@dataclass(frozen=True)
+class Fuel:
+    """Fuel carried on board: a mass from 0 to ``capacity`` that the engine burns.
+
+    As AeroSim does, the mass, CG and inertia (about the CG) of the aircraft are interpolated
+    linearly in the fuel mass between the empty aircraft (the description's ``mass_properties``) and
+    the full one (``cg_full``, ``Ixx_full`` ... at empty mass + capacity). ``initial`` is the fuel on
+    board when the aircraft is loaded.
+    """
+
+    capacity: Scalar
+    initial: Scalar
+    cg_full: Location
+    Ixx_full: Scalar
+    Iyy_full: Scalar
+    Izz_full: Scalar
+    Ixz_full: Scalar
+
+    def inertia_full_kgm2(self) -> np.ndarray:
+        """Body-axis inertia tensor of the full aircraft about its CG, kg m^2."""
+        return _tensor(self.Ixx_full.value, self.Iyy_full.value, self.Izz_full.value,
+                       self.Ixz_full.value)
+
+
 @dataclass(frozen=True)
 class MassProperties:
     """Rigid-body mass properties. ``Ixz`` is the product of inertia ∫xz dm in body axes, so the
-    inertia tensor is [[Ixx, 0, -Ixz], [0, Iyy, 0], [-Ixz, 0, Izz]] (Stevens & Lewis convention)."""
+    inertia tensor is [[Ixx, 0, -Ixz], [0, Iyy, 0], [-Ixz, 0, Izz]] (Stevens & Lewis convention).
+    With ``fuel``, these are the empty aircraft's."""
 
     mass: Scalar
     cg: Location
@@ -93,12 +123,35 @@ class MassProperties:
     Iyy: Scalar
     Izz: Scalar
     Ixz: Scalar
+    fuel: Optional[Fuel] = None
 
     def inertia_tensor_kgm2(self) -> np.ndarray:
-        """Body-axis inertia tensor about the CG, kg m^2."""
-        return np.array([[self.Ixx.value, 0.0, -self.Ixz.value],
-                         [0.0, self.Iyy.value, 0.0],
-                         [-self.Ixz.value, 0.0, self.Izz.value]])
+        """Body-axis inertia tensor about the CG, kg m^2 (the empty aircraft's, with fuel)."""
+        return _tensor(self.Ixx.value, self.Iyy.value, self.Izz.value, self.Ixz.value)
+
+    def with_fuel(self, fuel_kg: float) -> tuple[float, np.ndarray, np.ndarray]:
+        """Mass, CG and inertia with fuel on board: linear between empty and full (:class:`Fuel`).
+
+        Parameters
+        ----------
+        fuel_kg : float
+            Fuel on board, kg (held within 0..capacity; ignored without fuel).
+
+        Returns
+        -------
+        mass_kg : float
+        cg_m : numpy.ndarray
+            Body axes, from the reference origin.
+        inertia_kgm2 : numpy.ndarray
+            The tensor about the CG.
+        """
+        cg, inertia = np.array(self.cg.body_m), self.inertia_tensor_kgm2()
+        if self.fuel is None:
+            return self.mass.value, cg, inertia
+        share = min(max(float(fuel_kg), 0.0), self.fuel.capacity.value) / self.fuel.capacity.value
+        return (self.mass.value + share * self.fuel.capacity.value,
+                cg + share * (np.array(self.fuel.cg_full.body_m) - cg),
+                inertia + share * (self.fuel.inertia_full_kgm2() - inertia))
 
 
 @dataclass(frozen=True)
@@ -293,6 +346,145 @@ class ElectricPropulsion:
 
 
 @dataclass(frozen=True)
+class Table2D:
+    """Bilinear table ``values[i][j]`` at ``rows[i]`` (``row_name``) and ``columns[j]``
+    (``column_name``), each axis in its unit; held at the end values beyond the breakpoints."""
+
+    row_name: str
+    row_unit: str
+    rows: tuple[float, ...]
+    column_name: str
+    column_unit: str
+    columns: tuple[float, ...]
+    values: tuple[tuple[float, ...], ...]
+    unit: str
+    source: str
+
+    def __call__(self, row: float, column: float) -> float:
+        """The table, interpolated bilinearly (ends held).
+
+        Parameters
+        ----------
+        row : float
+            The row variable (speed, rpm).
+        column : float
+            The column variable (manifold pressure, kPa).
+
+        Returns
+        -------
+        float
+        """
+        def weights(breakpoints, x):
+            bp = np.asarray(breakpoints)
+            x = min(max(float(x), bp[0]), bp[-1])
+            i = int(np.clip(np.searchsorted(bp, x, side="right") - 1, 0, len(bp) - 2))
+            t = (x - bp[i]) / (bp[i + 1] - bp[i])
+            return i, t
+        i, s = weights(self.rows, row)
+        j, t = weights(self.columns, column)
+        v = self.values
+        return float((1 - s) * ((1 - t) * v[i][j] + t * v[i][j + 1])
+                     + s * ((1 - t) * v[i + 1][j] + t * v[i + 1][j + 1]))
+
+    @property
+    def maximum(self) -> float:
+        return max(max(row) for row in self.values)
+
+
+@dataclass(frozen=True)
+class TableEngine:
+    """An engine (AeroSim's piston engine) whose shaft power and fuel flow are tables of the shaft
+    speed (rpm) and the manifold pressure (kPa).
+
+    ``manifold_pressure`` (kPa) is an expression of the throttle (0..1), the static pressure ``p``
+    (Pa) and temperature ``T`` (K) and the ``parameters``; ``correction`` (1) is an expression of
+    ``p``, ``T`` and the parameters that scales the power and the fuel flow (the density
+    correction). Below the tables' lowest speed the engine gives the torque, and burns the fuel per
+    revolution, it has there (power and flow fall with the speed), so that it starts from rest
+    without JSBSim's P/omega blowing up.
+    """
+
+    name: str
+    power: Table2D
+    fuel_flow: Table2D
+    manifold_pressure: "PropulsionQuantity"
+    correction: "PropulsionQuantity"
+    parameters: Mapping[str, Parameter]
+    inertia: Scalar
+
+    def _names(self, throttle: float, p_Pa: float, T_K: float) -> dict:
+        names = {k: v.value for k, v in self.parameters.items()}
+        names.update(throttle=min(max(float(throttle), 0.0), 1.0), p=float(p_Pa), T=float(T_K))
+        return names
+
+    def manifold_pressure_kPa(self, throttle: float, p_Pa: float, T_K: float) -> float:
+        """Manifold pressure at a throttle setting and ambient air, kPa."""
+        from .expressions import evaluate
+        return float(evaluate(self.manifold_pressure.expr, self._names(throttle, p_Pa, T_K)))
+
+    def correction_factor(self, p_Pa: float, T_K: float) -> float:
+        """The density correction of power and fuel flow."""
+        from .expressions import evaluate
+        return float(evaluate(self.correction.expr, self._names(0.0, p_Pa, T_K)))
+
+    def shaft_power_W(self, speed_rpm: float, throttle: float, p_Pa: float, T_K: float) -> float:
+        """Shaft power, W (the table above its lowest speed, constant torque below).
+
+        Parameters
+        ----------
+        speed_rpm : float
+            Shaft speed.
+        throttle : float
+            0..1 (held there).
+        p_Pa, T_K : float
+            Static pressure and temperature of the air.
+
+        Returns
+        -------
+        float
+        """
+        lowest = self.power.rows[0]
+        table_rpm = max(float(speed_rpm), lowest)
+        power = (self.power(table_rpm, self.manifold_pressure_kPa(throttle, p_Pa, T_K))
+                 * self.correction_factor(p_Pa, T_K))
+        return power * min(max(float(speed_rpm), 0.0) / lowest, 1.0)
+
+    def fuel_flow_kg_s(self, speed_rpm: float, throttle: float, p_Pa: float, T_K: float) -> float:
+        """Fuel flow, kg/s (the table is in g/h; below its lowest speed, the fuel per revolution
+        there).
+
+        Parameters
+        ----------
+        speed_rpm : float
+            Shaft speed.
+        throttle : float
+            0..1 (held there).
+        p_Pa, T_K : float
+            Static pressure and temperature of the air.
+
+        Returns
+        -------
+        float
+        """
+        lowest = self.fuel_flow.rows[0]
+        flow = (self.fuel_flow(max(float(speed_rpm), lowest), self.manifold_pressure_kPa(throttle, p_Pa, T_K))
+                * self.correction_factor(p_Pa, T_K) / 3.6e6)
+        return flow * min(max(float(speed_rpm), 0.0) / lowest, 1.0)
+
+
+@dataclass(frozen=True)
+class TableEnginePropulsion:
+    """``kind = "table_engine_propeller"``: a :class:`TableEngine` driving a fixed-pitch propeller
+    (on the same shaft: ``engine.inertia`` adds to the propeller's); the throttle actuator commands
+    the manifold pressure, and the fuel flow burns the aircraft's fuel (``mass_properties.fuel``)."""
+
+    engine: TableEngine
+    propeller: "Propeller"
+    note: str = ""
+    kind = "table_engine_propeller"
+
+
+@dataclass(frozen=True)
 class NoPropulsion:
     """``kind = "none"``: no engine (a glider)."""
 
@@ -339,7 +531,22 @@ class CoefficientTermsPropulsion:
 
 
 #: the propulsion kinds of the description format (a tagged union on ``kind``)
-Propulsion = Union[ElectricPropulsion, NoPropulsion, CoefficientTermsPropulsion]
+Propulsion = Union[ElectricPropulsion, TableEnginePropulsion, NoPropulsion, CoefficientTermsPropulsion]
+
+
+def propeller_of(propulsion) -> Optional[Propeller]:
+    """The propeller of a propulsion kind that has one (None otherwise)."""
+    return getattr(propulsion, "propeller", None)
+
+
+def shaft_inertia_kgm2(propulsion) -> float:
+    """Polar inertia of what turns with the propeller (the propeller, and a table engine's shaft),
+    kg m^2 (0 without a propeller)."""
+    propeller = propeller_of(propulsion)
+    if propeller is None:
+        return 0.0
+    engine = getattr(propulsion, "engine", None)
+    return propeller.inertia.value + (engine.inertia.value if engine is not None else 0.0)
 
 
 @dataclass(frozen=True)
@@ -452,4 +659,6 @@ class AircraftDescription:
                                  self.throttle, self.sensors, self.propulsion.kind,
                                  latitude.value if latitude is not None else 0.0,
                                  state_set=self.analysis.state_set,
-                                 trim_defaults=dict(self.analysis.trim_defaults))
+                                 trim_defaults=dict(self.analysis.trim_defaults),
+                                 fuel_capacity_kg=(self.mass_properties.fuel.capacity.value
+                                                   if self.mass_properties.fuel else 0.0))

@@ -50,6 +50,8 @@ class PlantSpec:
         Runtime parameters of the aerodynamic model set after opening.
     dt_s : float
         JSBSim step.
+    fuel_kg : float, optional
+        Fuel on board (aircraft with fuel; None: the load-time fuel).
     """
 
     aircraft: str
@@ -57,16 +59,18 @@ class PlantSpec:
     planet: str = "flat"
     aero_parameters: tuple = ()
     dt_s: float = DEFAULT_DT_S
+    fuel_kg: Optional[float] = None
 
     def open(self) -> "Plant":
         """Open a new plant."""
         return open_plant(self.aircraft, self.root, self.planet, dt_s=self.dt_s,
-                          aero_parameters=dict(self.aero_parameters))
+                          aero_parameters=dict(self.aero_parameters), fuel_kg=self.fuel_kg)
 
 
 def open_plant(aircraft: str, root: Union[str, Path, None] = None, planet: str = "flat", *,
                dt_s: float = DEFAULT_DT_S,
-               aero_parameters: Optional[Mapping[str, float]] = None) -> "Plant":
+               aero_parameters: Optional[Mapping[str, float]] = None,
+               fuel_kg: Optional[float] = None) -> "Plant":
     """Load an aircraft into JSBSim and wrap it as a :class:`Plant`.
 
     Parameters
@@ -81,6 +85,8 @@ def open_plant(aircraft: str, root: Union[str, Path, None] = None, planet: str =
         JSBSim step, s.
     aero_parameters : mapping, optional
         Runtime parameters of the aerodynamic model to set (see :meth:`Plant.set_aero_parameter`).
+    fuel_kg : float, optional
+        Fuel on board (see :meth:`Plant.set_fuel_mass_kg`); default the aircraft's load-time fuel.
 
     Returns
     -------
@@ -90,6 +96,8 @@ def open_plant(aircraft: str, root: Union[str, Path, None] = None, planet: str =
     plant = Plant(open_fdm(aircraft, root=root, planet=planet, dt_s=dt_s))
     for name, value in (aero_parameters or {}).items():
         plant.set_aero_parameter(name, value)
+    if fuel_kg is not None:
+        plant.set_fuel_mass_kg(fuel_kg)
     return plant
 
 
@@ -138,6 +146,7 @@ class Plant:
         self.evaluations = 0
         self._run_ic_time = None
         self._bind_nodes()
+        self._bind_evaluation_switches()
         self.engine = engine_model(self)
         self.state_names = STATE_NAMES if self.engine.has_speed_state else STATE_NAMES[:-1]
 
@@ -164,7 +173,8 @@ class Plant:
     def spec(self) -> PlantSpec:
         """The recipe to open this plant again (with its current runtime aero parameters)."""
         return PlantSpec(self.aircraft, str(self.session.root), self.planet,
-                         tuple(self.aero_parameters().items()), self.fdm.get_delta_t())
+                         tuple(self.aero_parameters().items()), self.fdm.get_delta_t(),
+                         self.fuel_mass_kg if self.has_fuel else None)
 
     @property
     def mass_kg(self) -> float:
@@ -282,8 +292,117 @@ class Plant:
         self._write_airframe(x)
         self.write_inputs(u)
         self.engine.impose(x, u)
-        self.run_ic()
+        if self._set_alphadot is None:
+            self.run_ic()
+        else:
+            self._solve_alphadot()
         return self._derivatives(), self._outputs()
+
+    def _solve_alphadot(self) -> None:
+        """run_ic with the alphadot the state derivatives give: the root of
+        ``g(a) = alphadot(xdot(a)) - a`` (the alphadot terms make the equations implicit), by
+        secant steps from a = 0, so that the result does not depend on what ran before.
+
+        ``alphadot(xdot) = (u_a wdot - w_a udot) / (u_a^2 + w_a^2)`` with the air-relative body
+        velocities and the body accelerations: JSBSim's own definition of aero/alphadot-rad_sec.
+        """
+        set_alphadot, (u_air, w_air), (udot, wdot) = (self._set_alphadot, self._aero_uw,
+                                                      self._accel_uw)
+
+        def alphadot_from_run(a: float) -> float:
+            set_alphadot(a)
+            self.run_ic()
+            ua, wa = u_air(), w_air()
+            uw2 = ua * ua + wa * wa
+            # no air velocity in the plane of symmetry: alpha and its rate are undefined; JSBSim's
+            # own alphadot is 0 there, and so is this one
+            return (ua * wdot() - wa * udot()) / uw2 if uw2 > _ALPHADOT_MIN_UW2_FPS2 else 0.0
+
+        a0, g0 = 0.0, alphadot_from_run(0.0)
+        if g0 == 0.0:
+            return
+        a1 = g0
+        g1 = alphadot_from_run(a1) - a1
+        for _ in range(_ALPHADOT_STEPS):
+            if abs(g1) <= _ALPHADOT_TOLERANCE * max(1.0, abs(a1)):
+                return
+            if g1 == g0:                  # no change left: a root to rounding, or none at all
+                if abs(g1) <= _ALPHADOT_ROUNDING * max(1.0, abs(a1)):
+                    return
+                break
+            a0, a1, g0 = a1, a1 - g1 * (a1 - a0) / (g1 - g0), g1
+            g1 = alphadot_from_run(a1) - a1
+        raise PlantError(f"alphadot: no solution of the implicit alphadot equation (residual {g1!r} rad/s)")
+
+    # --- aircraft configuration: fuel, alphadot ----------------------------------------------------
+    def _bind_evaluation_switches(self) -> None:
+        """An aircraft with fuel holds it (no burn while evaluating), one with alphadot terms has
+        them take the evaluation's alphadot: both switched to free flight by :meth:`free_flight`."""
+        pm = self.fdm.get_property_manager()
+        self.has_fuel = pm.hasNode(P.FUEL_HOLD)
+        self._set_alphadot = None
+        if self.has_fuel:
+            self.fdm[P.FUEL_HOLD] = 1.0
+        if pm.hasNode(P.ALPHADOT_EXTERNAL):
+            self.fdm[P.ALPHADOT_EXTERNAL] = 1.0
+            self._set_alphadot = pm.get_node(P.ALPHADOT_SET_RAD_S, True).set_double_value
+            self._aero_uw = tuple(pm.get_node(P.AERO_VELOCITY_FPS[i], True).get_double_value
+                                  for i in (0, 2))
+            self._accel_uw = tuple(pm.get_node(P.BODY_ACCEL_FPS2[i], True).get_double_value
+                                   for i in (0, 2))
+
+    @property
+    def fuel_mass_kg(self) -> float:
+        """Fuel on board, kg (0 for an aircraft without fuel)."""
+        return self.fdm[P.FUEL_MASS_KG] if self.has_fuel else 0.0
+
+    @property
+    def fuel_capacity_kg(self) -> float:
+        """Fuel capacity, kg (0 for an aircraft without fuel)."""
+        interface = self.interface
+        return float(getattr(interface, "fuel_capacity_kg", 0.0) or 0.0) if interface else 0.0
+
+    def set_fuel_mass_kg(self, fuel_kg: float) -> None:
+        """Set the fuel on board: the mass, CG and inertia follow it (the description's
+        interpolation between empty and full), and it stays there for every evaluation.
+
+        Parameters
+        ----------
+        fuel_kg : float
+            0 .. the aircraft's fuel capacity.
+
+        Raises
+        ------
+        InputError
+            For an aircraft without fuel, or a value outside 0..capacity.
+        """
+        if not self.has_fuel:
+            raise InputError(f"fuel: {self.aircraft} carries no fuel (no mass_properties.fuel in "
+                             "its description)")
+        capacity = self.fuel_capacity_kg
+        if (isinstance(fuel_kg, bool) or not isinstance(fuel_kg, (int, float))
+                or not math.isfinite(fuel_kg) or not 0.0 <= fuel_kg <= capacity):
+            raise InputError(f"fuel: must be a mass in 0..{capacity:g} kg (the capacity of "
+                             f"{self.aircraft}), got {fuel_kg!r}")
+        self.fdm[P.FUEL_INITIAL_KG] = float(fuel_kg)
+        self.run_ic()
+
+    @contextlib.contextmanager
+    def free_flight(self):
+        """While JSBSim flies freely (a simulation): the fuel burns and the alphadot terms use
+        JSBSim's own alphadot. Restored to the evaluation's hold at the end."""
+        f = self.fdm
+        try:
+            if self.has_fuel:
+                f[P.FUEL_HOLD] = 0.0
+            if self._set_alphadot is not None:
+                f[P.ALPHADOT_EXTERNAL] = 0.0
+            yield self
+        finally:
+            if self.has_fuel:
+                f[P.FUEL_HOLD] = 1.0
+            if self._set_alphadot is not None:
+                f[P.ALPHADOT_EXTERNAL] = 1.0
 
     def apply(self, x: Sequence[float], u: Sequence[float]) -> None:
         """Leave the FDM at a state with its inputs (also in ``ic/*``), ready to run from.
@@ -467,6 +586,11 @@ class Plant:
                 fx * scale, fy * scale, fz * scale]
 
 
+#: the implicit alphadot equation: secant steps and relative tolerance (a few units in the last place)
+_ALPHADOT_STEPS = 8
+_ALPHADOT_TOLERANCE = 1e-15
+_ALPHADOT_ROUNDING = 1e-12
+_ALPHADOT_MIN_UW2_FPS2 = 1e-6            # (ft/s)^2: below, alpha is undefined
 #: the initial-condition properties an evaluation writes, in :meth:`Plant._write_airframe` order
 _IC_AIRFRAME_KEYS = ("latitude_rad", "longitude_rad", "height_agl_ft", "phi_rad", "theta_rad", "psi_rad",
                      "u_fps", "v_fps", "w_fps", "p_rad_s", "q_rad_s", "r_rad_s")

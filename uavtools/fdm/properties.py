@@ -196,3 +196,41 @@ INTEGRATORS = ("simulation/integrator/rate/rotational", "simulation/integrator/r
                "simulation/integrator/position/translational")
 #: writing a mode number runs JSBSim's own trim (FGTrim)
 DO_SIMPLE_TRIM = "simulation/do_simple_trim"
+
+# table engine (propulsion kind table_engine_propeller: Systems/engine.xml)
+ENGINE_THROTTLE = "fcs/engine-throttle-norm"               # throttle after its saturation
+ENGINE_PRESSURE_PA = "propulsion/engine/ambient-pressure-pa"
+ENGINE_TEMPERATURE_K = "propulsion/engine/ambient-temperature-k"
+ENGINE_MANIFOLD_KPA = "propulsion/engine/manifold-pressure-kpa"
+ENGINE_CORRECTION = "propulsion/engine/density-correction"
+ENGINE_TABLE_RPM = "propulsion/engine/table-speed-rpm"     # speed, held at the tables' lowest
+ENGINE_SHAFT_POWER_W = "propulsion/engine/shaft-power-watts"
+ENGINE_TORQUE_NM = "propulsion/engine/torque-nm"
+ENGINE_FUEL_FLOW_GPH = "propulsion/engine/fuel-flow-g_hr"
+STATIC_TEMPERATURE_R = "atmosphere/T-R"
+
+# fuel (mass_properties.fuel: Systems/fuel.xml)
+FUEL_INITIAL_KG = "propulsion/fuel/initial-kg"             # fuel on board at the start
+FUEL_HOLD = "propulsion/fuel/hold"                         # 1: the fuel mass stays at initial-kg
+FUEL_FLOW_KG_S = "propulsion/fuel/flow-kg_sec"
+FUEL_BURNED_KG = "propulsion/fuel/burned-kg"
+FUEL_MASS_KG = "propulsion/fuel/mass-kg"
+SIMULATION_DT_S = "simulation/dt"
+
+# alphadot terms (regressor alphadot_hat)
+ALPHADOT_RAD_S = "aero/alphadot-rad_sec"                   # JSBSim's own (one step behind)
+ALPHADOT_EXTERNAL = "aero/alphadot-external"               # 1: the terms use alphadot-set-rad_sec
+ALPHADOT_SET_RAD_S = "aero/alphadot-set-rad_sec"           # written by the plant's evaluation
+ALPHADOT_USED_RAD_S = "aero/alphadot-used-rad_sec"
+ALPHADOT_HAT = "aero/alphadot-hat"
+AERO_VELOCITY_FPS = ("velocities/u-aero-fps", "velocities/v-aero-fps", "velocities/w-aero-fps")
+
+
+def pointmass_weight(index: int) -> str:
+    """JSBSim's weight of point mass ``index``, lbs."""
+    return f"inertia/pointmass-weight-lbs[{index}]"
+
+
+def pointmass_location(index: int, axis: str) -> str:
+    """JSBSim's structural location of point mass ``index`` along ``axis`` (X, Y, Z), inches."""
+    return f"inertia/pointmass-location-{axis}-inches[{index}]"

@@ -19,6 +19,7 @@ from ..describe.model import AircraftDescription
 from ..fdm import properties as P
 from ..fdm.units import M_PER_FT
 from .coefficient_terms import quantity_functions
+from .flight_controls import uses_alphadot
 from .functions import expression_element, number_text
 from .tables import TableLookups
 from .xmltree import comment, sub
@@ -40,11 +41,34 @@ def _names(d: AircraftDescription):
     variables = {"alpha": P.ALPHA_RAD, "beta": P.BETA_RAD, "airspeed": P.AIRSPEED_MPS,
                  "advance_ratio": P.ADVANCE_RATIO}
     variables.update(P.RATE_HAT)
+    variables["alphadot_hat"] = P.ALPHADOT_HAT
     variables.update({s: P.surface_position_rad(s) for s in d.actuators})
     variables.update({k: P.parameter(k) for k, v in aero.parameters.items() if v.runtime})
     variables.update({a: P.auxiliary(a) for a in aero.auxiliary})
     variables.update({c: P.coefficient(c) for c in aero.coefficients})
     return constants, variables
+
+
+def _alphadot_functions(el: etree._Element) -> None:
+    """``alphadot_hat = alphadot c/(2V)``: JSBSim's own alphadot in flight, the plant's when set."""
+    f = sub(el, "function", name=P.ALPHADOT_USED_RAD_S)
+    sub(f, "description", "alphadot of the alphadot terms: JSBSim's aero/alphadot-rad_sec (from the "
+                          "body accelerations of the step before), or alphadot-set-rad_sec where "
+                          "alphadot-external = 1 (uavtools' plant, which solves the implicit equation)")
+    total = sub(f, "sum")
+    product = sub(total, "product")
+    sub(product, "property", P.ALPHADOT_EXTERNAL)
+    sub(product, "property", P.ALPHADOT_SET_RAD_S)
+    product = sub(total, "product")
+    difference = sub(product, "difference")
+    sub(difference, "value", 1)
+    sub(difference, "property", P.ALPHADOT_EXTERNAL)
+    sub(product, "property", P.ALPHADOT_RAD_S)
+    f = sub(el, "function", name=P.ALPHADOT_HAT)
+    sub(f, "description", "alphadot_hat = alphadot * c/(2V)")
+    product = sub(f, "product")
+    sub(product, "property", P.ALPHADOT_USED_RAD_S)
+    sub(product, "property", P.C_OVER_2V)
 
 
 def aerodynamics_element(d: AircraftDescription) -> etree._Element:
@@ -65,6 +89,8 @@ def aerodynamics_element(d: AircraftDescription) -> etree._Element:
         s = sub(product, "sum")
         sub(s, "property", aero_rate)
         sub(s, "property", P.TURBULENCE_RATE_RAD_S[rate])
+    if uses_alphadot(d):
+        _alphadot_functions(el)
     all_terms = [t for group in (aero.auxiliary, aero.coefficients) for terms in group.values()
                  for t in terms]
     quantities = (d.propulsion.quantities.values() if d.propulsion.kind == "coefficient_terms" else ())

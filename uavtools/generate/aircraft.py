@@ -21,6 +21,7 @@ from ..fdm.units import KG_PER_LBM, KGM2_PER_SLUGFT2, M_PER_FT
 from ..layout import INTERFACE_FILE, SCRIPT_START_IC
 from .aerodynamics import aerodynamics_element
 from .flight_controls import external_inputs, flight_controls
+from .fuel import fuel_layout, fuel_system, pointmass_elements
 from .functions import number_text
 from .initial_condition import initial_condition_xml
 from .flightgear import flightgear_files
@@ -50,6 +51,8 @@ def aircraft_files(d: AircraftDescription) -> dict[str, bytes]:
     files[f"{base}/Systems/flight-controls.xml"] = serialize(flight_controls(d))
     files.update({f"{base}/{rel}": serialize(el) for rel, el in part.files(d).items()
                   if not rel.startswith("Engines/")})
+    if d.mass_properties.fuel is not None:
+        files[f"{base}/Systems/fuel.xml"] = serialize(fuel_system(d))
     files[f"{base}/{SCRIPT_START_IC}.xml"] = _initial_condition(d)
     files.update({f"{base}/{rel}": content for rel, content in flightgear_files(d).items()})
     files[f"{base}/{INTERFACE_FILE}"] = interface_json(d, [rel[len(base) + 1:] for rel in files])
@@ -88,18 +91,26 @@ def _aircraft(d: AircraftDescription) -> etree._Element:
     comment(mass, "negated_crossproduct_inertia='true': <ixz> is the tensor element J13 = -int(xz dm)")
     comment(mass, "written in slug ft^2 and lbm, converted exactly (JSBSim's own KG*M2 factor is "
                   "off by 9e-5)")
-    for key in ("Ixx", "Iyy", "Izz"):
+    layout = fuel_layout(m) if m.fuel is not None else None
+    if layout is not None:
+        comment(mass, "the empty aircraft's inertia less the inertia pairs' at no fuel, and its weight "
+                      "less the pairs' (point masses 1..10, uavtools.generate.fuel)")
+    inertia = layout.base_inertia_kgm2 if layout is not None else m.inertia_tensor_kgm2()
+    for i, key in enumerate(("Ixx", "Iyy", "Izz")):
         q = getattr(m, key)
         comment(mass, f"{key} = {number_text(q.value)} kg m^2: {q.source}")
-        sub(mass, key.lower(), q.value / KGM2_PER_SLUGFT2, unit="SLUG*FT2")
+        sub(mass, key.lower(), inertia[i, i] / KGM2_PER_SLUGFT2, unit="SLUG*FT2")
     sub(mass, "ixy", 0.0, unit="SLUG*FT2")
     comment(mass, f"ixz = -Ixz = {number_text(-m.Ixz.value)} kg m^2: {m.Ixz.source}")
-    sub(mass, "ixz", -m.Ixz.value / KGM2_PER_SLUGFT2 + 0.0, unit="SLUG*FT2")
+    sub(mass, "ixz", inertia[0, 2] / KGM2_PER_SLUGFT2 + 0.0, unit="SLUG*FT2")
     sub(mass, "iyz", 0.0, unit="SLUG*FT2")
     comment(mass, f"mass = {number_text(m.mass.value)} kg: {m.mass.source}")
-    sub(mass, "emptywt", m.mass.value / KG_PER_LBM, unit="LBS")
+    empty_kg = layout.empty_weight_kg if layout is not None else m.mass.value
+    sub(mass, "emptywt", empty_kg / KG_PER_LBM, unit="LBS")
     comment(mass, f"CG: {m.cg.source} (body {list(m.cg.body_m)} m)")
     location(mass, m.cg.structural_m(), name="CG")
+    if layout is not None:
+        pointmass_elements(mass, d)
 
     ground = sub(root, "ground_reactions")
     if d.ground_contacts_note:
@@ -119,7 +130,8 @@ def _aircraft(d: AircraftDescription) -> etree._Element:
 
     part = propulsion_part(d)
     root.append(part.element(d))
-    for system in BASE_SYSTEMS + tuple(part.systems(d)):
+    fuel = ("fuel",) if m.fuel is not None else ()
+    for system in BASE_SYSTEMS + tuple(part.systems(d)) + fuel:
         sub(root, "system", file=system)
     root.append(aerodynamics_element(d))
     return root

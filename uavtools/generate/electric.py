@@ -21,13 +21,14 @@ import numpy as np
 from lxml import etree
 
 from ..describe.controls import InputSpec
-from ..describe.model import AircraftDescription, Curve, Polynomial, Table1D
+from ..describe.model import AircraftDescription, Curve, Polynomial, Propeller, Scalar, Table1D
 from ..fdm import properties as P
 from ..fdm.units import JSBSIM_W_PER_HP, KGM2_PER_SLUGFT2, M_PER_FT, W_PER_HP
 from .functions import expression_element, number_text, polynomial_expr
 from .xmltree import comment, location, sub
 
-__all__ = ["ElectricPart", "PROPELLER_TABLE_STEP", "JSBSIM_PROP_OMEGA_FLOOR_RAD_S"]
+__all__ = ["ElectricPart", "PROPELLER_TABLE_STEP", "JSBSIM_PROP_OMEGA_FLOOR_RAD_S", "thruster_element",
+           "propeller_file"]
 
 #: Advance-ratio spacing of the CT/CP tables sampled from polynomials. Linear interpolation of a
 #: quartic then differs from it by at most step^2/8 * max|CT''| (about 6e-8 for the APC 12x6E).
@@ -43,20 +44,8 @@ class ElectricPart:
 
     def element(self, d: AircraftDescription) -> etree._Element:
         """The ``<propulsion>`` element of the aircraft file."""
-        prop = d.propulsion
         propulsion = etree.Element("propulsion")
-        engine = sub(propulsion, "engine", file=prop.motor.name)
-        thruster = sub(engine, "thruster", file=prop.propeller.name)
-        comment(thruster, f"hub: {prop.propeller.location.source} (body "
-                          f"{list(prop.propeller.location.body_m)} m)")
-        location(thruster, prop.propeller.location.structural_m())
-        orient = sub(thruster, "orient", unit="DEG")
-        for axis in ("roll", "pitch", "yaw"):
-            sub(orient, axis, 0.0)
-        comment(thruster, "sense -1 with propeller version 1.1: reaction torque +P/omega about +x and "
-                          "gyroscopic H = +Ixx*omega along +x (UMN Propulsion_Lib)")
-        sub(thruster, "sense", -prop.propeller.reaction_torque_sign)
-        sub(thruster, "p_factor", 0.0)
+        thruster_element(propulsion, d.propulsion.motor.name, d.propulsion.propeller)
         return propulsion
 
     def files(self, d: AircraftDescription) -> dict[str, etree._Element]:
@@ -78,6 +67,22 @@ class ElectricPart:
         return P.MOTOR_THROTTLE
 
 
+def thruster_element(propulsion: etree._Element, engine_name: str, propeller: Propeller) -> None:
+    """Append the ``<engine>`` with its propeller ``<thruster>`` (placed, unrotated, the sense of
+    its reaction torque) to ``propulsion``."""
+    engine = sub(propulsion, "engine", file=engine_name)
+    thruster = sub(engine, "thruster", file=propeller.name)
+    comment(thruster, f"hub: {propeller.location.source} (body {list(propeller.location.body_m)} m)")
+    location(thruster, propeller.location.structural_m())
+    orient = sub(thruster, "orient", unit="DEG")
+    for axis in ("roll", "pitch", "yaw"):
+        sub(orient, axis, 0.0)
+    comment(thruster, "sense -1 with propeller version 1.1: reaction torque +P/omega about +x and "
+                      "gyroscopic H = +Ixx*omega along +x (UMN Propulsion_Lib)")
+    sub(thruster, "sense", -propeller.reaction_torque_sign)
+    sub(thruster, "p_factor", 0.0)
+
+
 def engine_file(d: AircraftDescription) -> etree._Element:
     motor = d.propulsion.motor
     root = etree.Element("electric_engine", name=motor.name)
@@ -96,11 +101,16 @@ def _sample(curve: Curve, j_min: float, j_max: float) -> tuple[np.ndarray, np.nd
     return j, np.polyval(curve.coefficients, j)
 
 
-def propeller_file(d: AircraftDescription) -> etree._Element:
+def propeller_file(d: AircraftDescription, shaft: Optional[Scalar] = None) -> etree._Element:
+    """The propeller file; ``shaft``: the inertia of what turns with it (an engine's), added."""
     p = d.propulsion.propeller
     root = etree.Element("propeller", name=p.name, version="1.1")
     comment(root, f"Ixx = {number_text(p.inertia.value)} kg m^2: {p.inertia.source}")
-    sub(root, "ixx", p.inertia.value / KGM2_PER_SLUGFT2, unit="SLUG*FT2")
+    inertia = p.inertia.value
+    if shaft is not None:
+        comment(root, f"+ {number_text(shaft.value)} kg m^2 turning with it: {shaft.source}")
+        inertia += shaft.value
+    sub(root, "ixx", inertia / KGM2_PER_SLUGFT2, unit="SLUG*FT2")
     comment(root, f"diameter = 2 R = {number_text(p.diameter_m)} m: {p.radius.source}; in ft, converted "
                   "exactly (JSBSim's own m->ft factor has 9 digits)")
     sub(root, "diameter", p.diameter_m / M_PER_FT, unit="FT")

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 from lxml import etree
 
-from ..describe.model import AircraftDescription, ElectricPropulsion
+from ..describe.model import AircraftDescription, propeller_of
 from .xmltree import comment, serialize, sub
 
 __all__ = ["flightgear_files", "VISUAL_PROPORTIONS", "visual_parts", "SURFACE_PROPERTIES"]
@@ -122,7 +122,7 @@ def visual_parts(d: AircraftDescription) -> list[Part]:
     if "rudder" in surfaces:
         parts.append(Part("rudder", (tail_x + vfixed + cc * vc / 2, 0.0, top + vh / 2), (cc * vc / 2, t * 0.5, vh / 2), 2,
                           (tail_x + vfixed, 0.0, top), (0.0, 0.0, 1.0), -surface_limit("rudder")))
-    if isinstance(d.propulsion, ElectricPropulsion):
+    if propeller_of(d.propulsion) is not None:
         hub = _model_xyz(d, d.propulsion.propeller.location.body_m)
         R = d.propulsion.propeller.radius.value
         parts.append(Part("propeller", tuple(hub), (k["propeller_disc_thickness_m"], R, R), 3, tuple(hub), (1.0, 0.0, 0.0)))

@@ -28,7 +28,7 @@ import math
 
 from lxml import etree
 
-from ..describe.model import AircraftDescription, ElectricPropulsion
+from ..describe.model import AircraftDescription, propeller_of, shaft_inertia_kgm2
 from ..fdm.units import KGM2_PER_SLUGFT2
 from .xmltree import comment, sub
 
@@ -45,8 +45,8 @@ _DELTA_H = "fcs/jsbsim2020/gyro-dH-slugft2_sec"
 
 def needs_variant(d: AircraftDescription) -> bool:
     """An aircraft whose propeller JSBSim 2020.3 would make heavier."""
-    return (isinstance(d.propulsion, ElectricPropulsion)
-            and d.propulsion.propeller.inertia.value / KGM2_PER_SLUGFT2 < JSBSIM_2020_PROPELLER_IXX_FLOOR)
+    return (propeller_of(d.propulsion) is not None
+            and shaft_inertia_kgm2(d.propulsion) / KGM2_PER_SLUGFT2 < JSBSIM_2020_PROPELLER_IXX_FLOOR)
 
 
 def variant_name(d: AircraftDescription) -> str:
@@ -56,7 +56,7 @@ def variant_name(d: AircraftDescription) -> str:
 def variant_system(d: AircraftDescription) -> etree._Element:
     """``Systems/jsbsim2020-propeller.xml``: the version flag and dH."""
     prop = d.propulsion.propeller
-    ixx = prop.inertia.value / KGM2_PER_SLUGFT2
+    ixx = shaft_inertia_kgm2(d.propulsion) / KGM2_PER_SLUGFT2
     sense = -prop.reaction_torque_sign                       # the thruster's <sense>
     multiplier = -1.0                                        # JSBSim's for propeller version 1.1
     factor = sense * multiplier * (JSBSIM_2020_PROPELLER_IXX_FLOOR - ixx) * math.pi / 30.0

@@ -12,6 +12,7 @@ from ..describe.controls import InputSpec
 from ..describe.model import AircraftDescription
 from .coefficient_terms import CoefficientTermsPart
 from .electric import ElectricPart
+from .table_engine import TableEnginePart
 from .xmltree import comment
 
 __all__ = ["PARTS", "propulsion_part", "NoPropulsionPart"]
@@ -43,7 +44,7 @@ class NoPropulsionPart:
 
 #: propulsion kind -> its generator part
 PARTS = {"electric_propeller": ElectricPart(), "none": NoPropulsionPart(),
-         "coefficient_terms": CoefficientTermsPart()}
+         "coefficient_terms": CoefficientTermsPart(), "table_engine_propeller": TableEnginePart()}
 
 
 def propulsion_part(d: AircraftDescription):

@@ -8,7 +8,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from ..errors import InputError
-from ..state_sets import fdc_jacobian, state_names
+from ..state_sets import aerosim_jacobian, fdc_jacobian, state_names
 from ..fdm.plant import Plant
 from ..trimming.result import TrimResult
 from .jacobian import DEFAULT_RELATIVE_STEP, jacobians
@@ -36,9 +36,9 @@ def linearize(trim: TrimResult, *, relative_step: float = DEFAULT_RELATIVE_STEP,
         Inputs of the full model, in order; default the aircraft's inputs with ``linear_model``
         set in its registry (UMN: ``throttle elevator rudder l_aileron r_aileron l_flap r_flap
         aileron``).
-    state_set : {"umn", "fdc"}, optional
+    state_set : {"umn", "fdc", "aerosim"}, optional
         The states of the models (:mod:`uavtools.state_sets`); default the aircraft's (the
-        Beaver's: ``fdc``).
+        Beaver's: ``fdc``; the Aerosonde's: ``aerosim``).
 
     Returns
     -------
@@ -46,7 +46,8 @@ def linearize(trim: TrimResult, *, relative_step: float = DEFAULT_RELATIVE_STEP,
         ``full`` (UMN: states ``phi theta psi p q r u v w Xe Ye Ze engine_speed``; FDC: ``V alpha
         beta p q r psi theta phi xe ye H``; outputs ``V_s beta alpha h phi theta psi p q r gamma ax
         ay az``) and the truncated models (UMN: ``longitudinal``, ``short_period``, ``lateral``;
-        FDC: ``symmetric``, ``asymmetric``), with transfer functions and mode tables.
+        FDC: ``symmetric``, ``asymmetric``; aerosim: ``longitudinal`` ``u w q theta h Omega``
+        and ``lateral`` ``v p r phi psi``), with transfer functions and mode tables.
     """
     if not isinstance(trim, TrimResult):
         raise InputError(f"trim: must be a TrimResult (from uavtools.trim), not {type(trim).__name__}")
@@ -67,8 +68,9 @@ def linearize(trim: TrimResult, *, relative_step: float = DEFAULT_RELATIVE_STEP,
     names = state_names(state_set, plant.state_names)       # checks the name
     started = time.perf_counter()
     A, B, C, D = jacobians(plant, trim.x, trim.u, relative_step, input_names=chosen)
-    if state_set == "fdc":
-        G = fdc_jacobian(dict(zip(plant.state_names, trim.x)), plant.state_names)
+    if state_set in ("fdc", "aerosim"):
+        G = (fdc_jacobian(dict(zip(plant.state_names, trim.x)), plant.state_names)
+             if state_set == "fdc" else aerosim_jacobian(plant.state_names))
         G_inv = np.linalg.inv(G)
         A, B, C = G @ A @ G_inv, G @ B, C @ G_inv
     elapsed = time.perf_counter() - started

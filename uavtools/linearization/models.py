@@ -13,6 +13,14 @@ model              states                              inputs (roles)      outpu
 ``lateral``        v p r phi psi                       roll yaw            beta p r phi psi
 =================  ==================================  ==================  ==========================
 
+AeroSim state set (the models AeroSim's trim and linearization script prints; ``h = -Ze``,
+``Omega`` the engine speed):
+
+=================  ==================================  ==================  ==========================
+``longitudinal``   u w q theta h Omega                 pitch thrust        V_s alpha q theta h ax az
+``lateral``        v p r phi psi                       roll yaw            beta p r phi psi
+=================  ==================================  ==================  ==========================
+
 FDC state set (the FDC toolbox's sub-models of its ``LINMOD`` result):
 
 =================  ==================================  ==================  ==========================
@@ -39,7 +47,7 @@ import numpy as np
 from .. import strict_json
 from ..files import write_atomic, write_text_atomic
 from ..state import UNITS
-from ..state_sets import FDC_UNITS
+from ..state_sets import AEROSIM_UNITS, FDC_UNITS
 from .modes import Mode, format_modes, identify_modes
 
 __all__ = ["LinearModels", "REDUCED_MODELS", "TRANSFER_FUNCTIONS", "MAT_NAMES"]
@@ -50,6 +58,11 @@ MODEL_SETS = {
         "longitudinal": (("u", "w", "q", "theta", "Ze", "engine_speed"), ("pitch", "thrust"),
                          ("V_s", "alpha", "q", "theta", "h", "ax", "az")),
         "short_period": (("q", "w"), ("pitch",), ("alpha", "q", "az")),
+        "lateral": (("v", "p", "r", "phi", "psi"), ("roll", "yaw"), ("beta", "p", "r", "phi", "psi")),
+    },
+    "aerosim": {
+        "longitudinal": (("u", "w", "q", "theta", "h", "Omega"), ("pitch", "thrust"),
+                         ("V_s", "alpha", "q", "theta", "h", "ax", "az")),
         "lateral": (("v", "p", "r", "phi", "psi"), ("roll", "yaw"), ("beta", "p", "r", "phi", "psi")),
     },
     "fdc": {
@@ -140,7 +153,8 @@ class LinearModels:
             model = _truncate(full, name, states, chosen, outputs) if present else None
             if model is not None:
                 by_name[name] = model
-        units = {n: UNITS.get(n, FDC_UNITS.get(n, "")) for n in list(state_names) + list(output_names)}
+        units = {n: UNITS.get(n, FDC_UNITS.get(n, AEROSIM_UNITS.get(n, "")))
+                 for n in list(state_names) + list(output_names)}
         units.update({n: (input_units or {}).get(n, UNITS.get(n, "")) for n in input_names})
         return cls(trim, by_name, units, relative_step, wall_time_s, roles, state_set)
 

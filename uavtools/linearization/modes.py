@@ -139,8 +139,9 @@ def _participation(vectors: np.ndarray) -> np.ndarray:
     return share / np.maximum(share.sum(axis=1, keepdims=True), 1e-300)
 
 
-#: FDC state names -> the UMN states they stand in for when a mode is named
-_SYNONYMS = {"V": "u", "alpha": "w", "beta": "v", "H": "Ze", "xe": "Xe", "ye": "Ye"}
+#: FDC and AeroSim state names -> the UMN states they stand in for when a mode is named
+_SYNONYMS = {"V": "u", "alpha": "w", "beta": "v", "H": "Ze", "xe": "Xe", "ye": "Ye", "h": "Ze",
+             "Omega": "engine_speed"}
 
 
 def _name(share: dict, taken: set) -> str:

@@ -191,7 +191,7 @@ def _extra_columns(plant) -> tuple:
 
 #: the committed scripts: file stem -> (aircraft, keyword arguments of make_script)
 PROJECT_SCRIPTS = {}
-for _aircraft, _speed in (("UltraStick25e", 17.0), ("FASER", 23.0)):
+for _aircraft, _speed in (("UltraStick25e", 17.0), ("FASER", 23.0), ("Aerosonde", 20.0)):
     _level = {"V_s": _speed}
     PROJECT_SCRIPTS.update({
         f"{_aircraft}_cruise": (_aircraft, dict(target=_level, description=f"{_aircraft}: trimmed cruise, hands off")),

@@ -22,6 +22,8 @@ doublet, stable for the fastest mode, roll subsidence at |lambda| dt = 0.16).
 
 from __future__ import annotations
 
+import contextlib
+
 import math
 import os
 import time
@@ -358,6 +360,7 @@ class _Run:
                     f"references {name}", value)
         self.field_ned = tuple(env.magnetic_field.ned_nT)
         self.air_writer = AirWriter(plant)
+        self._free_flight = contextlib.ExitStack()
 
     def fly(self) -> SimulationLog:
         plant = self.plant
@@ -366,6 +369,7 @@ class _Run:
             return self._fly()
         finally:
             self.air_writer.still_air()
+            self._free_flight.close()
 
     # --- set-up --------------------------------------------------------------------------------------
     def _start(self) -> None:
@@ -380,6 +384,8 @@ class _Run:
         plant.apply(x0, trim.u)
         plant.apply(x0, trim.u)
         plant.set_integration(1.0 / (self.frame_rate * self.steps))
+        # from here JSBSim flies: the fuel burns, the alphadot terms take JSBSim's own alphadot
+        self._free_flight.enter_context(plant.free_flight())
 
     def _fly(self) -> SimulationLog:
         plant = self.plant

@@ -146,12 +146,19 @@ class TrimResult:
                 "derivatives": dict(self.derivatives), "residuals": dict(self.residuals),
                 "converged": self.converged, "iterations": self.iterations,
                 "evaluations": self.evaluations, "wall_time_s": self.wall_time_s,
-                "units": self.units()}
+                **self._configuration(), "units": self.units()}
+
+    def _configuration(self) -> dict:
+        """The plant's configuration the trim holds: the fuel on board (an aircraft with fuel)."""
+        fuel = getattr(self.plant_spec, "fuel_kg", None)
+        return {"fuel_kg": fuel} if fuel is not None else {}
 
     def units(self) -> dict:
         """Unit of every state and input field."""
         units = {k: UNITS[k] for k in self.state if k in UNITS}
         units.update(latitude="rad", longitude="rad")
+        if self._configuration():
+            units["fuel_kg"] = "kg"
         units.update({k: self.input_units.get(k, UNITS.get(k, "")) for k in self.inputs})
         return units
 
