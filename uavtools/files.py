@@ -24,7 +24,7 @@ from typing import Union
 from .errors import UavtoolsError
 
 __all__ = ["write_atomic", "write_text_atomic", "temporary_name", "remove_stale_temporaries",
-           "OutputFileError", "TEMPORARY_SUFFIX"]
+           "OutputFileError", "TEMPORARY_SUFFIX", "read_capped_text"]
 
 _NEW_FILE_MODE = 0o644
 #: every temporary file uavtools creates ends so
@@ -166,3 +166,46 @@ def write_text_atomic(path: Union[str, Path], text: str) -> None:
         Its content.
     """
     write_atomic(path, text.encode("utf-8"))
+
+
+def read_capped_text(path: Union[str, Path], cap: int, what: str, fail, encoding: str = "utf-8") -> str:
+    """The text of the regular file ``path`` of at most ``cap`` bytes; ``fail(problem)`` otherwise
+    (a FIFO, a device or a folder is refused before it is opened, so a read cannot hang).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file.
+    cap : int
+        Largest size read, bytes.
+    what : str
+        What the file is, for the messages (``"description file"``).
+    fail : callable
+        ``fail(problem)`` raises the caller's error with the one-line problem.
+    encoding : str
+        ``utf-8`` (default), ``utf-8-sig`` (a byte-order mark is dropped) or ``ascii``.
+
+    Returns
+    -------
+    str
+    """
+    try:
+        st = os.stat(path)
+        if not stat.S_ISREG(st.st_mode):
+            fail(f"{path}: the {what} is not a regular file (a folder, device or FIFO)")
+        if st.st_size > cap:
+            fail(f"{path}: the {what} has {st.st_size} bytes; at most {cap} are read")
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        with os.fdopen(fd, "rb") as f:
+            if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
+                fail(f"{path}: the {what} is not a regular file")
+            content = f.read(cap + 1)
+    except OSError as exc:
+        fail(f"cannot read the {what} {path}: {exc.strerror or exc}")
+    if len(content) > cap:
+        fail(f"{path}: the {what} has more than {cap} bytes")
+    try:
+        return content.decode(encoding)
+    except UnicodeDecodeError as exc:
+        fail(f"{path}: the {what} is not {encoding.removesuffix('-sig').upper()} text "
+             f"({exc.reason} at byte {exc.start})")

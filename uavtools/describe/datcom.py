@@ -30,9 +30,10 @@ from pathlib import Path
 from typing import Optional
 
 from ..errors import InputError
+from ..files import read_capped_text
 
 __all__ = ["DatcomCase", "DatcomError", "parse_datcom", "read_datcom", "STATIC_COLUMNS",
-           "DYNAMIC_COLUMNS"]
+           "DYNAMIC_COLUMNS", "MAX_DATCOM_BYTES"]
 
 STATIC_COLUMNS = ("ALPHA", "CD", "CL", "CM", "CN", "CA", "XCP", "CLA", "CMA", "CYB", "CNB", "CLB")
 DYNAMIC_COLUMNS = ("ALPHA", "CLQ", "CMQ", "CLAD", "CMAD", "CLP", "CYP", "CNP", "CNR", "CLR")
@@ -41,6 +42,8 @@ _STATIC_DERIVATIVES = ("CLA", "CMA", "CYB", "CNB", "CLB")
 _NUMBER = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
 _MISSING = {"NDM", "NA", "N/A", "***"}
 _DEG_PER_RAD = 180.0 / math.pi
+#: largest DATCOM output read (bytes)
+MAX_DATCOM_BYTES = 2 ** 24
 
 
 class DatcomError(InputError):
@@ -216,9 +219,16 @@ def _columns(rows: list[dict], names: tuple, factor: dict, file: str, line: int,
     return out
 
 
-def _check_alpha(alpha: list, file: str, line: int) -> None:
+def _alpha_table(lines: list[str], k: int, header, file: str, columns: tuple, derivatives: tuple,
+                 filled: list) -> tuple[list, dict, int]:
+    """The table under the header on line ``k``: its alphas (increasing), its columns (the
+    ``derivatives`` per rad, from the page's unit line), and the line after it."""
+    factor = _unit_factor(lines, k, file)
+    rows, end = _table(lines, k + 1, header, file)
+    alpha = [r["ALPHA"] for r in rows]
     if any(not b > a for a, b in zip(alpha, alpha[1:])):
-        raise DatcomError(f"{file}:{line}: the angles of attack must increase down the table, got {alpha}")
+        raise DatcomError(f"{file}:{k + 2}: the angles of attack must increase down the table, got {alpha}")
+    return alpha, _columns(rows, columns, {n: factor for n in derivatives}, file, k + 1, filled), end
 
 
 def parse_datcom(text: str, file: str = "for006.dat") -> list[DatcomCase]:
@@ -268,13 +278,8 @@ def parse_datcom(text: str, file: str = "for006.dat") -> list[DatcomCase]:
         control = None if static or dynamic else _header(line, ("DELTA", "D(CL)", "D(CM)"))
         if static:
             case, _ = case_for(k, "static")
-            factor = _unit_factor(lines, k, file)
-            rows, end = _table(lines, k + 1, static, file)
-            alpha = [r["ALPHA"] for r in rows]
-            _check_alpha(alpha, file, k + 2)
-            case.alpha_deg = alpha
-            case.static = _columns(rows, STATIC_COLUMNS[1:], {n: factor for n in _STATIC_DERIVATIVES},
-                                   file, k + 1, case.filled)
+            case.alpha_deg, case.static, end = _alpha_table(lines, k, static, file, STATIC_COLUMNS[1:],
+                                                            _STATIC_DERIVATIVES, case.filled)
             for required in ("CL", "CD", "CM"):
                 if required not in case.static:
                     raise DatcomError(f"{file}:{k + 1}: the static table has no {required} values")
@@ -282,14 +287,8 @@ def parse_datcom(text: str, file: str = "for006.dat") -> list[DatcomCase]:
             continue
         if dynamic:
             case, _ = case_for(k, "dynamic")
-            factor = _unit_factor(lines, k, file)
-            rows, end = _table(lines, k + 1, dynamic, file)
-            alpha = [r["ALPHA"] for r in rows]
-            _check_alpha(alpha, file, k + 2)
-            case.dynamic_alpha_deg = alpha
-            case.dynamic = _columns(rows, DYNAMIC_COLUMNS[1:], {n: factor for n in DYNAMIC_COLUMNS[1:]},
-                                    file, k + 1, case.filled)
-            k = end
+            case.dynamic_alpha_deg, case.dynamic, k = _alpha_table(
+                lines, k, dynamic, file, DYNAMIC_COLUMNS[1:], DYNAMIC_COLUMNS[1:], case.filled)
             continue
         if control:
             case, title = case_for(k, "deflection")
@@ -332,15 +331,7 @@ def read_datcom(path: Path) -> list[DatcomCase]:
     -------
     list of DatcomCase
     """
-    path = Path(path)
-    try:
-        data = path.read_bytes()[:2 ** 24 + 1]
-    except OSError as exc:
-        raise DatcomError(f"{path}: cannot read: {exc.strerror}") from None
-    if len(data) > 2 ** 24:
-        raise DatcomError(f"{path}: larger than 16 MiB; not a DATCOM output")
-    try:
-        text = data.decode("ascii")
-    except UnicodeDecodeError as exc:
-        raise DatcomError(f"{path}: byte {exc.start} is not ASCII: not a DATCOM output") from None
+    def fail(problem):
+        raise DatcomError(problem)
+    text = read_capped_text(path, MAX_DATCOM_BYTES, "DATCOM output", fail, encoding="ascii")
     return parse_datcom(text, str(path))

@@ -28,12 +28,15 @@ from pathlib import Path
 from typing import Mapping, Optional
 
 from ..errors import InputError
+from ..files import read_capped_text
 
 __all__ = ["DerivativeSpec", "Derivative", "DERIVATIVES", "REQUIRED", "ALIASES", "canonical_name",
            "read_derivative_table", "parse_derivative_table", "DerivativeTableError", "per_rad",
            "missing_required"]
 
 _DEG_PER_RAD = 180.0 / math.pi
+#: largest derivative table read (bytes)
+MAX_TABLE_BYTES = 2 ** 20
 
 
 class DerivativeTableError(InputError):
@@ -351,17 +354,9 @@ def read_derivative_table(path: Path, default_source: Optional[str] = None) -> d
     dict
         Canonical name -> :class:`Derivative` (per rad).
     """
-    path = Path(path)
-    try:
-        data = path.read_bytes()[:2 ** 20 + 1]
-    except OSError as exc:
-        raise DerivativeTableError(f"{path}: cannot read: {exc.strerror}") from None
-    if len(data) > 2 ** 20:
-        raise DerivativeTableError(f"{path}: larger than 1 MiB; not a derivative table")
-    try:
-        text = data.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise DerivativeTableError(f"{path}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+    def fail(problem):
+        raise DerivativeTableError(problem)
+    text = read_capped_text(path, MAX_TABLE_BYTES, "derivative table", fail, encoding="utf-8-sig")
     return parse_derivative_table(text, str(path), default_source=default_source)
 
 

@@ -10,8 +10,6 @@ from __future__ import annotations
 import copy
 import json
 import math
-import os
-import stat
 import tomllib
 from importlib import resources
 from pathlib import Path
@@ -20,6 +18,7 @@ from typing import Any, Iterable, Optional, Union
 import numpy as np
 
 from ..errors import InputError
+from ..files import read_capped_text
 from ..state import TRIM_FLIGHT_FIELDS
 from ..state_sets import STATE_SETS
 from .controls import ROLES, ControlRegistry, InputSpec
@@ -471,7 +470,7 @@ def _tables(s: _Section, base_dir: Optional[Path]) -> dict[str, AeroTable]:
             d.finish()
             path = _table_data_path(d, base_dir or Path.cwd(), file_name)
             if path not in files:
-                text = _read_capped(path, MAX_TABLE_DATA_BYTES, "table data file",
+                text = read_capped_text(path, MAX_TABLE_DATA_BYTES, "table data file",
                                     lambda problem: d.fail("file", problem))
                 try:
                     files[path] = json.loads(text)
@@ -513,30 +512,6 @@ def _table_data_path(d: _Section, base_dir: Path, file_name: str) -> Path:
         d.fail("file", f"{file_name!r}: leads out of the description's folder {folder} (a link?); "
                        "table data must be inside it")
     return path
-
-
-def _read_capped(path: Path, cap: int, what: str, fail) -> str:
-    """The UTF-8 text of the regular file ``path`` of at most ``cap`` bytes; ``fail(problem)``
-    otherwise (a FIFO, a device or a folder is refused before it is opened)."""
-    try:
-        st = os.stat(path)
-        if not stat.S_ISREG(st.st_mode):
-            fail(f"{path}: the {what} is not a regular file (a folder, device or FIFO)")
-        if st.st_size > cap:
-            fail(f"{path}: the {what} has {st.st_size} bytes; at most {cap} are read")
-        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
-        with os.fdopen(fd, "rb") as f:
-            if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
-                fail(f"{path}: the {what} is not a regular file")
-            content = f.read(cap + 1)
-    except OSError as exc:
-        fail(f"cannot read the {what} {path}: {exc.strerror or exc}")
-    if len(content) > cap:
-        fail(f"{path}: the {what} has more than {cap} bytes")
-    try:
-        return content.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        fail(f"{path}: the {what} is not UTF-8 text ({exc.reason} at byte {exc.start})")
 
 
 def _propulsion(s: _Section):
@@ -644,8 +619,11 @@ def _axis(s: _Section, key: str) -> tuple:
     return tuple(values)
 
 
-def _engine_expression(s: _Section, key: str, unit: str, known: set) -> PropulsionQuantity:
-    q = s.section(key)
+def _quantity(q: _Section, name: str, known: set, allowed: str, where: str,
+              unit: Optional[str] = None) -> PropulsionQuantity:
+    """A propulsion quantity ``{expression, unit, source}``: the expression parsed, every name in it
+    one of ``known`` (``allowed`` says which they may be), no table look-ups (not available
+    ``where``), and the unit ``unit`` (any, where None)."""
     text = q.string("expression")
     try:
         expr = parse_expression(text)
@@ -653,13 +631,30 @@ def _engine_expression(s: _Section, key: str, unit: str, known: set) -> Propulsi
         q.fail("expression", str(exc))
     unknown = sorted(names_in(expr) - known)
     if unknown:
-        q.fail("expression", f"unknown name {unknown[0]!r}; allowed: {', '.join(sorted(known))}")
+        q.fail("expression", f"unknown name {unknown[0]!r}; allowed: {allowed}")
     if lookups_in(expr):
-        q.fail("expression", "table look-ups are not available here")
-    q.expect_unit(unit)
-    quantity = PropulsionQuantity(key, text, expr, unit, q.source())
+        q.fail("expression", f"table look-ups are not available {where}")
+    if unit is None:
+        unit = q.string("unit")
+    else:
+        q.expect_unit(unit)
+    quantity = PropulsionQuantity(name, text, expr, unit, q.source())
     q.finish()
     return quantity
+
+
+def _named_parameters(p_section: _Section, reserved: Iterable[str] = (), why: str = "") -> dict:
+    """``{NAME = {value, unit, source}}``: named constants of a propulsion model (none of the
+    ``reserved`` names, for the reason ``why``)."""
+    parameters = {}
+    for name in list(p_section.raw):
+        if name in reserved:
+            p_section.fail(name, why)
+        p = p_section.section(name)
+        parameters[_name(p_section, name)] = Parameter(p.number("value"), p.string("unit"), p.source())
+        p.finish()
+    p_section.finish()
+    return parameters
 
 
 def _table_engine_propeller(s: _Section) -> TableEnginePropulsion:
@@ -670,20 +665,16 @@ def _table_engine_propeller(s: _Section) -> TableEnginePropulsion:
     name = _identifier(e, "name")
     rows = _axis(e, "speed_rpm")
     columns = _axis(e, "manifold_pressure_kPa")
-    parameters = {}
-    p_section = e.section("parameters", {})
-    for key in list(p_section.raw):
-        if key in ("throttle", "p", "T", "pi"):
-            p_section.fail(key, "this name is the throttle, the static pressure, the temperature or "
-                                "pi of the engine's expressions; a parameter needs another")
-        p = p_section.section(key)
-        parameters[_name(p_section, key)] = Parameter(p.number("value"), p.string("unit"), p.source())
-        p.finish()
-    p_section.finish()
-    constants = {"pi"}
-    manifold = _engine_expression(e, "manifold_pressure", "kPa",
-                                  {"throttle", "p", "T"} | set(parameters) | constants)
-    correction = _engine_expression(e, "correction", "1", {"p", "T"} | set(parameters) | constants)
+    parameters = _named_parameters(
+        e.section("parameters", {}), ("throttle", "p", "T", "pi"),
+        "this name is the throttle, the static pressure, the temperature or pi of the engine's "
+        "expressions; a parameter needs another")
+
+    def expression(key: str, unit: str, names: set):
+        known = names | set(parameters) | {"pi"}
+        return _quantity(e.section(key), key, known, ", ".join(sorted(known)), "here", unit)
+    manifold = expression("manifold_pressure", "kPa", {"throttle", "p", "T"})
+    correction = expression("correction", "1", {"p", "T"})
     engine = TableEngine(name=name,
                          power=_table2d(e, "power", "W", rows, columns),
                          fuel_flow=_table2d(e, "fuel_flow", "g/h", rows, columns),
@@ -716,13 +707,7 @@ def _coefficient_terms(s: _Section) -> CoefficientTermsPropulsion:
     i_section.finish()
     if not inputs:
         s.fail("inputs", "needs at least one propulsion command, e.g. n = { unit = \"rpm\", ... }")
-    parameters = {}
-    p_section = s.section("parameters", {})
-    for name in list(p_section.raw):
-        p = p_section.section(name)
-        parameters[_name(p_section, name)] = Parameter(p.number("value"), p.string("unit"), p.source())
-        p.finish()
-    p_section.finish()
+    parameters = _named_parameters(s.section("parameters", {}))
     known = set(AERO_VARIABLES) | set(GEOMETRY_CONSTANTS) | {"rho"} | set(inputs) | set(parameters)
     quantities = {}
     q_section = s.section("quantities")
@@ -730,22 +715,11 @@ def _coefficient_terms(s: _Section) -> CoefficientTermsPropulsion:
         if name in known:
             q_section.fail(name, "a propulsion quantity needs a name that is not a flight variable, "
                                  "constant, propulsion command or parameter")
-        q = q_section.section(_name(q_section, name))
-        text = q.string("expression")
-        try:
-            expr = parse_expression(text)
-        except ExpressionError as exc:
-            q.fail("expression", str(exc))
-        unknown = sorted(names_in(expr) - known)
-        if unknown:
-            q.fail("expression", f"unknown name {unknown[0]!r}; allowed: flight variables "
-                                 f"{', '.join(AERO_VARIABLES)}, rho (air density, kg/m^3), constants "
-                                 f"{', '.join(GEOMETRY_CONSTANTS)}, the propulsion commands "
-                                 f"{', '.join(inputs)}, the parameters and the quantities before this one")
-        if lookups_in(expr):
-            q.fail("expression", "table look-ups are not available in propulsion quantities")
-        quantities[name] = PropulsionQuantity(name, text, expr, q.string("unit"), q.source())
-        q.finish()
+        quantities[name] = _quantity(
+            q_section.section(_name(q_section, name)), name, known,
+            f"flight variables {', '.join(AERO_VARIABLES)}, rho (air density, kg/m^3), constants "
+            f"{', '.join(GEOMETRY_CONSTANTS)}, the propulsion commands {', '.join(inputs)}, the "
+            "parameters and the quantities before this one", "in propulsion quantities")
         known.add(name)
     q_section.finish()
     if not quantities:
@@ -1121,7 +1095,7 @@ def load_description(path: Union[str, Path], variant: Optional[str] = None) -> A
 
     def fail(problem):
         raise DescriptionError(str(path), "(file)", problem)
-    text = _read_capped(path, MAX_DESCRIPTION_BYTES, "description file", fail)
+    text = read_capped_text(path, MAX_DESCRIPTION_BYTES, "description file", fail)
     return loads_description(text, file=str(path), variant=variant, source_file=path)
 
 

@@ -288,6 +288,12 @@ class TermsAerodynamics:
     auxiliary: Mapping[str, tuple[AeroTerm, ...]] = field(default_factory=dict)
     tables: Mapping[str, AeroTable] = field(default_factory=dict)
 
+    def uses(self, name: str) -> bool:
+        """Whether a term of the auxiliary quantities or the coefficients uses ``name``."""
+        from .expressions import names_in
+        return any(name in names_in(t.regressor) for group in (self.auxiliary, self.coefficients)
+                   for terms in group.values() for t in terms)
+
 
 @dataclass(frozen=True)
 class Motor:
@@ -443,11 +449,7 @@ class TableEngine:
         -------
         float
         """
-        lowest = self.power.rows[0]
-        table_rpm = max(float(speed_rpm), lowest)
-        power = (self.power(table_rpm, self.manifold_pressure_kPa(throttle, p_Pa, T_K))
-                 * self.correction_factor(p_Pa, T_K))
-        return power * min(max(float(speed_rpm), 0.0) / lowest, 1.0)
+        return self._per_revolution_below(self.power, speed_rpm, throttle, p_Pa, T_K)
 
     def fuel_flow_kg_s(self, speed_rpm: float, throttle: float, p_Pa: float, T_K: float) -> float:
         """Fuel flow, kg/s (the table is in g/h; below its lowest speed, the fuel per revolution
@@ -466,10 +468,16 @@ class TableEngine:
         -------
         float
         """
-        lowest = self.fuel_flow.rows[0]
-        flow = (self.fuel_flow(max(float(speed_rpm), lowest), self.manifold_pressure_kPa(throttle, p_Pa, T_K))
-                * self.correction_factor(p_Pa, T_K) / 3.6e6)
-        return flow * min(max(float(speed_rpm), 0.0) / lowest, 1.0)
+        return self._per_revolution_below(self.fuel_flow, speed_rpm, throttle, p_Pa, T_K) / 3.6e6
+
+    def _per_revolution_below(self, table: "Table2D", speed_rpm: float, throttle: float, p_Pa: float,
+                              T_K: float) -> float:
+        """``table`` (power or fuel flow) at the speed and the throttle's manifold pressure, times
+        the correction; below the table's lowest speed its value there per revolution (x rpm/lowest)."""
+        lowest = table.rows[0]
+        value = (table(max(float(speed_rpm), lowest), self.manifold_pressure_kPa(throttle, p_Pa, T_K))
+                 * self.correction_factor(p_Pa, T_K))
+        return value * min(max(float(speed_rpm), 0.0) / lowest, 1.0)
 
 
 @dataclass(frozen=True)

@@ -19,7 +19,6 @@ from ..describe.model import AircraftDescription
 from ..fdm import properties as P
 from ..fdm.units import M_PER_FT
 from .coefficient_terms import quantity_functions
-from .flight_controls import uses_alphadot
 from .functions import expression_element, number_text
 from .tables import TableLookups
 from .xmltree import comment, sub
@@ -89,13 +88,10 @@ def aerodynamics_element(d: AircraftDescription) -> etree._Element:
         s = sub(product, "sum")
         sub(s, "property", aero_rate)
         sub(s, "property", P.TURBULENCE_RATE_RAD_S[rate])
-    if uses_alphadot(d):
+    if aero.uses("alphadot_hat"):
         _alphadot_functions(el)
-    all_terms = [t for group in (aero.auxiliary, aero.coefficients) for terms in group.values()
-                 for t in terms]
     quantities = (d.propulsion.quantities.values() if d.propulsion.kind == "coefficient_terms" else ())
-    if any("airspeed" in names_in(t.regressor) for t in all_terms) or any(
-            "airspeed" in names_in(q.expr) for q in quantities):
+    if aero.uses("airspeed") or any("airspeed" in names_in(q.expr) for q in quantities):
         f = sub(el, "function", name=P.AIRSPEED_MPS)
         product = sub(f, "product")
         sub(product, "property", P.AIRSPEED_FPS)

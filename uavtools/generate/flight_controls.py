@@ -51,20 +51,12 @@ def external_inputs(d: AircraftDescription) -> etree._Element:
         sub(root, "property", P.parameter(name), value=number_text(parameter.value))
     for spec in _surface_inputs(d):
         sub(root, "property", P.direct_input_rad(spec.name), value="0")
-    if uses_alphadot(d):
+    if d.aerodynamics.uses("alphadot_hat"):
         comment(root, "alphadot of the alphadot terms: JSBSim's own aero/alphadot-rad_sec (0), or "
                       "alphadot-set-rad_sec (1: the plant's evaluation, which solves for alphadot)")
         sub(root, "property", P.ALPHADOT_EXTERNAL, value="0")
         sub(root, "property", P.ALPHADOT_SET_RAD_S, value="0")
     return root
-
-
-def uses_alphadot(d: AircraftDescription) -> bool:
-    """Whether a term of the aerodynamics uses ``alphadot_hat``."""
-    from ..describe.expressions import names_in
-    aero = d.aerodynamics
-    return any("alphadot_hat" in names_in(t.regressor) for group in (aero.auxiliary, aero.coefficients)
-               for terms in group.values() for t in terms)
 
 
 def flight_controls(d: AircraftDescription) -> etree._Element:

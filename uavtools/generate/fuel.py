@@ -52,6 +52,10 @@ _DIRECTIONS = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0),
                "xzm": (1 / math.sqrt(2), 0.0, -1 / math.sqrt(2))}
 
 
+#: (JSBSim structural axis, body index, sign): structural x aft, y right, z up
+_STRUCTURAL_AXES = (("X", 0, -1.0), ("Y", 1, 1.0), ("Z", 2, -1.0))
+
+
 def _pa(v: np.ndarray) -> np.ndarray:
     return float(v @ v) * np.eye(3) - np.outer(v, v)
 
@@ -197,14 +201,15 @@ def fuel_system(d: AircraftDescription) -> etree._Element:
     sub(clip, "min", 0.0)
     sub(clip, "max", fuel.capacity.value)
 
-    def linear_inches(name, index, axis, sign, offset_m, slope_m):
-        """Structural coordinate (inches) = sign * (offset + slope f) / 0.0254."""
-        f = sub(channel, "fcs_function", name=f"propulsion/fuel/{name}-{axis.lower()}-inches")
+    def coordinate(fcs_name, index, axis, frame, offset_m, variable, slope_m):
+        """Point mass ``index``'s structural coordinate along ``axis``, inches: ``frame * (offset +
+        slope * variable) / 0.0254`` (``frame`` -1 where the structural axis is the body's reversed)."""
+        f = sub(channel, "fcs_function", name=fcs_name)
         s = sub(sub(f, "function"), "sum")
-        sub(s, "value", sign * offset_m / M_PER_IN)
+        sub(s, "value", frame * offset_m / M_PER_IN)
         p = sub(s, "product")
-        sub(p, "property", P.FUEL_MASS_KG)
-        sub(p, "value", sign * slope_m / M_PER_IN)
+        sub(p, "property", variable)
+        sub(p, "value", frame * slope_m / M_PER_IN)
         sub(f, "output", P.pointmass_location(index, axis))
 
     f = sub(channel, "fcs_function", name="propulsion/fuel/fuel-weight-lbs")
@@ -213,9 +218,10 @@ def fuel_system(d: AircraftDescription) -> etree._Element:
     sub(product, "value", 1.0 / KG_PER_LBM)
     sub(f, "output", P.pointmass_weight(0))
     r0, r1 = layout.fuel_location_m
-    for axis, k, sign in (("X", 0, -1.0), ("Y", 1, 1.0), ("Z", 2, -1.0)):
+    for axis, k, frame in _STRUCTURAL_AXES:
         if r1[k] != 0.0:
-            linear_inches("fuel", 0, axis, sign, r0[k], r1[k])
+            coordinate(f"propulsion/fuel/fuel-{axis.lower()}-inches", 0, axis, frame, r0[k],
+                       P.FUEL_MASS_KG, r1[k])
     index = 1
     for name, (direction, (c0, c1, c2)) in layout.pairs.items():
         prop = f"propulsion/fuel/inertia-{name}-distance-m"
@@ -235,16 +241,9 @@ def fuel_system(d: AircraftDescription) -> etree._Element:
         sub(p, "value", c2 / (2 * layout.pair_weight_kg))
         sub(top, "value", 0.0)
         for sign in (1.0, -1.0):
-            for axis, k, frame in (("X", 0, -1.0), ("Y", 1, 1.0), ("Z", 2, -1.0)):
-                if direction[k] == 0.0:
-                    continue
-                g = sub(channel, "fcs_function",
-                        name=f"propulsion/fuel/pointmass-{index}-{axis.lower()}-inches")
-                s = sub(sub(g, "function"), "sum")
-                sub(s, "value", frame * layout.cg_empty_m[k] / M_PER_IN)
-                p = sub(s, "product")
-                sub(p, "property", prop)
-                sub(p, "value", frame * sign * direction[k] / M_PER_IN)
-                sub(g, "output", P.pointmass_location(index, axis))
+            for axis, k, frame in _STRUCTURAL_AXES:
+                if direction[k] != 0.0:
+                    coordinate(f"propulsion/fuel/pointmass-{index}-{axis.lower()}-inches", index, axis,
+                               frame, layout.cg_empty_m[k], prop, sign * direction[k])
             index += 1
     return root
