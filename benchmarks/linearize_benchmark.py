@@ -21,8 +21,8 @@ import time
 import numpy as np
 
 import uavtools as ut
-from uavtools.linearization import linearize
 from uavtools.fdm import open_plant
+from uavtools.linearization import linearize
 
 
 def chain(plant, target):

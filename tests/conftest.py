@@ -13,12 +13,40 @@ PROJECT = Path(__file__).resolve().parents[1]
 ROOT = PROJECT / "aircraft_xml"
 
 
+#: files JSBSim publishes (not carried by this repository): the XSDs of its configuration files
+SCHEMA_FILES = ("JSBSim.xsd", "JSBSimCommon.xsd", "JSBSimSystem.xsd", "JSBSimScript.xsd")
+SCHEMA_REASON = ("JSBSim's XML schemas (JSBSim.xsd, JSBSimSystem.xsd, JSBSimScript.xsd: the schema/ folder of "
+                 "the JSBSim source repository, github.com/JSBSim-Team/jsbsim) are not here; set "
+                 "JSBSIM_SCHEMA_DIR to a folder holding them to run the schema checks")
+REFERENCE_REASON = ("the published-parameter dumps (faser.json etc., each number with its public source) "
+                    "are not here; set UAVTOOLS_REFERENCE_DIR to the folder holding them to compare the "
+                    "descriptions' data with them")
+
+
+def _outside_folder(variable: str, files, reason: str) -> Path:
+    """A folder of outside data named by an environment variable; the test skips (with ``reason``)
+    where the variable is unset or the folder lacks the files. .ci/run sets every such variable and
+    fails if the files are missing, so CI never skips these tests."""
+    value = os.environ.get(variable)
+    if not value:
+        pytest.skip(f"{reason} ({variable} is unset)")
+    path = Path(value)
+    missing = [f for f in files if not (path / f).is_file()]
+    if missing:
+        pytest.skip(f"{reason} ({variable}={path} lacks {', '.join(missing)})")
+    return path
+
+
 @pytest.fixture(scope="session")
 def schema_dir() -> Path:
-    path = Path(os.environ.get("JSBSIM_SCHEMA_DIR", PROJECT.parent / "shared" / "jsbsim-schema"))
-    if not (path / "JSBSim.xsd").is_file():
-        pytest.fail(f"JSBSim schemas not found in {path}; set JSBSIM_SCHEMA_DIR")
-    return path
+    """The JSBSim XSDs (``$JSBSIM_SCHEMA_DIR``)."""
+    return _outside_folder("JSBSIM_SCHEMA_DIR", SCHEMA_FILES, SCHEMA_REASON)
+
+
+@pytest.fixture(scope="session")
+def reference_dir() -> Path:
+    """The published-parameter dumps (``$UAVTOOLS_REFERENCE_DIR``)."""
+    return _outside_folder("UAVTOOLS_REFERENCE_DIR", ("faser.json",), REFERENCE_REASON)
 
 
 @pytest.fixture

@@ -16,19 +16,35 @@ import numpy as np
 import pytest
 from scipy.interpolate import RegularGridInterpolator
 
-from conftest import ROOT
 from uavtools.describe.datcom import DatcomError, parse_datcom
-from uavtools.describe.derivatives import (DERIVATIVES, DerivativeTableError, parse_derivative_table,
-                                           read_derivative_table)
+from uavtools.describe.derivatives import (
+    DERIVATIVES,
+    DerivativeTableError,
+    parse_derivative_table,
+    read_derivative_table,
+)
 from uavtools.describe.importer import DescriptionImportError, import_datcom, import_derivatives
-from uavtools.errors import InputError
 from uavtools.describe.loader import DescriptionError, load_builtin, loads_description
+from uavtools.errors import InputError
 from uavtools.fdm import open_plant
 from uavtools.fdm import properties as P
-from uavtools.fdm.units import KG_PER_SLUG, KGM2_PER_SLUGFT2, M_PER_FT, M_PER_IN, N_PER_LBF, NM_PER_LBFFT, PA_PER_PSF, W_PER_HP
+from uavtools.fdm.units import (
+    KG_PER_SLUG,
+    KGM2_PER_SLUGFT2,
+    M_PER_FT,
+    M_PER_IN,
+    N_PER_LBF,
+    NM_PER_LBFFT,
+    PA_PER_PSF,
+    W_PER_HP,
+)
 from uavtools.generate import build
 from uavtools.linearization import linearize
 from uavtools.trimming import trim
+
+from conftest import PROJECT, ROOT
+
+EXAMPLES = PROJECT / "examples"
 
 # --- AeroSim aerosondecfg.m (Revision 1.0, 05/13/2002) -------------------------------------------------
 S, B, C = 0.55, 2.8956, 0.189941
@@ -525,10 +541,9 @@ def test_a_datcom_for006_file_parses_to_the_right_numbers():
 
 
 def test_a_datcom_import_builds_trims_and_uses_its_alpha_tables(tmp_path):
-    (tmp_path / "for006.dat").write_text(datcom_text())
-    (tmp_path / "lateral.csv").write_text("Clda,-0.1695,per-rad\nCndr,-0.0693,per-rad\nCYdr,0.1914,per-rad\n")
-    description, case = import_datcom(tmp_path / "for006.dat", "Aerosonde", tmp_path / "D.toml",
-                                      derivatives=tmp_path / "lateral.csv")
+    """From the committed examples (examples/for006.dat is datcom_text(): tests/test_examples.py)."""
+    description, case = import_datcom(EXAMPLES / "for006.dat", "Aerosonde", tmp_path / "D.toml",
+                                      derivatives=EXAMPLES / "lateral.csv")
     table = description.aerodynamics.tables["datcom_static"]
     assert table("CL", math.radians(6.0)) == pytest.approx(0.5 * (0.624 + 1.006), rel=1e-12)
     build(tmp_path / "root", [description])
@@ -641,3 +656,13 @@ def test_datcom_flight_conditions_are_told_apart_by_altitude_and_pages_replace_i
     assert cases[0].moment_reference == (0.157, 0.083)
     rebuilt = parse_datcom(text + text, "for006.dat")       # a build-up prints pages again
     assert len(rebuilt) == 1 and any("replaces" in n for n in rebuilt[0].notes)
+
+
+@pytest.mark.parametrize("surface", ["elevator", "aileron", "rudder"])
+def test_a_doublet_on_the_aerosonde_compares_with_its_decoupled_models(surface):
+    """The aerosim state set has the UMN decoupled models (it used to stop with a KeyError)."""
+    from uavtools.simulation.workflows import doublet_response
+    response = doublet_response("Aerosonde", {"V_s": 20.0}, surface=surface, amplitude=math.radians(1.0))
+    decoupled = "longitudinal" if surface == "elevator" else "lateral"
+    assert set(response.errors) == {"full", decoupled}
+    assert 0.0 < max(response.errors[decoupled].values()) < 0.1       # within 10 % of each peak

@@ -6,56 +6,59 @@ import re
 import pytest
 
 import uavtools.trimming as trim_api
-from uavtools.fdm.plant import Plant
-from uavtools.fdm.session import open_fdm
-from uavtools.fdm.jsbsim_trim import jsbsim_trim
-from uavtools.trimming.result import TrimResult
-from uavtools.linearization import LinearModels, identify_modes, jacobians, linearize, step_sizes
-from uavtools.linearization.plots import write_plots
 from uavtools.actuators import ServoBank
-from uavtools.describe import load_description
-from uavtools.describe.expressions import evaluate, parse_expression
-from uavtools.describe.model import AeroTable, TableAxis
-from uavtools.generate.tables import TableLookups
-from uavtools.environment import DrydenTurbulence, Environment
-from uavtools.sensors import SensorSuite
-from uavtools.simulation import SimulationLog, simulate
-from uavtools.simulation.icd import write_icd
-from uavtools.simulation.workflows import (DoubletResponse, SweepResult, airspeed_sweep,
-                                           doublet_response)
-from uavtools.simulation.icd import icd_rows
-from uavtools.simulation.runner import signal_catalog
-from uavtools.fdm import open_plant
-from uavtools.fdm.frame import InputWriter, AirWriter, FrameReader
-from uavtools.describe.controls import ControlRegistry
-from uavtools.earth import flat_planet, normal_gravity
-from uavtools.generate.initial_condition import initial_condition_xml
-from uavtools.quantities import parse_quantity
-from uavtools.files import remove_stale_temporaries, write_atomic, write_text_atomic
-from uavtools.validate import real_number, whole_number
+from uavtools.campaigns import campaign, load_spec
+from uavtools.campaigns.cases import case_environment, check_case, dispersed_description, run_case, run_chunk
+from uavtools.campaigns.report import summarize
+from uavtools.campaigns.report import write_plots as write_campaign_plots
+from uavtools.campaigns.spec import spec_from_dict
+from uavtools.campaigns.store import open_folder, read_records, write_table
+from uavtools.checkcases import run_checkcases
 from uavtools.control import Baseline, FlightCode, Heading, Lqr, gains_for
 from uavtools.control.blocks import LowPass, PILoop, Washout
 from uavtools.control.cbuild import flightcode_library
 from uavtools.control.metrics import step_metrics, tracking_metrics
 from uavtools.control.references import parse_reference
 from uavtools.control.sil import controller_from, run_sil
-from uavtools.checkcases import run_checkcases
-from uavtools.state_derivatives import derivatives
-from uavtools.campaigns import campaign, load_spec
-from uavtools.campaigns.cases import case_environment, check_case, dispersed_description, run_case, run_chunk
-from uavtools.campaigns.spec import spec_from_dict
-from uavtools.campaigns.store import open_folder, read_records, write_table
-from uavtools.campaigns.report import summarize, write_plots as write_campaign_plots
+from uavtools.describe import load_description
+from uavtools.describe.controls import ControlRegistry
+from uavtools.describe.datcom import parse_datcom, read_datcom
+from uavtools.describe.derivatives import parse_derivative_table, read_derivative_table
+from uavtools.describe.expressions import evaluate, parse_expression
+from uavtools.describe.importer import (
+    datcom_description,
+    derivatives_description,
+    import_datcom,
+    import_derivatives,
+    write_description,
+)
+from uavtools.describe.model import AeroTable, MassProperties, Table2D, TableAxis, TableEngine
+from uavtools.earth import flat_planet, normal_gravity
+from uavtools.environment import DrydenTurbulence, Environment
+from uavtools.fdm import open_plant
+from uavtools.fdm.frame import AirWriter, FrameReader, InputWriter
+from uavtools.fdm.jsbsim_trim import jsbsim_trim
+from uavtools.fdm.plant import Plant
+from uavtools.fdm.session import open_fdm
+from uavtools.files import remove_stale_temporaries, write_atomic, write_text_atomic
+from uavtools.generate.initial_condition import initial_condition_xml
+from uavtools.generate.tables import TableLookups
+from uavtools.linearization import LinearModels, identify_modes, jacobians, linearize, step_sizes
+from uavtools.linearization.plots import write_plots
 from uavtools.pil import parse_link, run_pil
 from uavtools.pil.bridge import LinkController
 from uavtools.pil.flightcode import serve_flightcode
 from uavtools.pil.mavlink import MavlinkController
 from uavtools.pil.packets import decode, encode
-from uavtools.describe.datcom import parse_datcom, read_datcom
-from uavtools.describe.derivatives import parse_derivative_table, read_derivative_table
-from uavtools.describe.importer import (datcom_description, derivatives_description, import_datcom,
-                                        import_derivatives, write_description)
-from uavtools.describe.model import MassProperties, Table2D, TableEngine
+from uavtools.quantities import parse_quantity
+from uavtools.sensors import SensorSuite
+from uavtools.simulation import SimulationLog, simulate
+from uavtools.simulation.icd import icd_rows, write_icd
+from uavtools.simulation.runner import signal_catalog
+from uavtools.simulation.workflows import DoubletResponse, SweepResult, airspeed_sweep, doublet_response
+from uavtools.state_derivatives import derivatives
+from uavtools.trimming.result import TrimResult
+from uavtools.validate import real_number, whole_number
 
 PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.straight_and_level,
           trim_api.climb, trim_api.level_turn, trim_api.climbing_turn, trim_api.sideslip,

@@ -25,7 +25,7 @@ def uavtools(*args, check=True):
     return run
 
 
-def test_trim_table_mat_and_ic(tmp_path, schema_dir):
+def test_trim_table_mat_and_ic(tmp_path):
     run = uavtools("trim", "UltraStick25e", "--V_s", "17", "--mat", str(tmp_path / "t.mat"),
                    "--ic", str(tmp_path / "t_ic.xml"))
     text = run.stdout
@@ -34,9 +34,13 @@ def test_trim_table_mat_and_ic(tmp_path, schema_dir):
         assert line in text, line
     tc = loadmat(tmp_path / "t.mat", squeeze_me=True, struct_as_record=False)["TrimCondition"]
     assert tc.WindAxesIni[0] == pytest.approx(17.0, abs=1e-9)
+    assert "ubody" in (tmp_path / "t_ic.xml").read_text()
+
+
+def test_the_trim_s_initial_condition_file_is_schema_valid(tmp_path, schema_dir):
+    uavtools("trim", "UltraStick25e", "--V_s", "17", "--ic", str(tmp_path / "t_ic.xml"))
     from uavtools.xmlio import SchemaSet
     assert SchemaSet(schema_dir).errors(tmp_path / "t_ic.xml") == []
-    assert "ubody" in (tmp_path / "t_ic.xml").read_text()
 
 
 def test_units_on_options_are_checked_against_the_field(tmp_path):
@@ -90,17 +94,22 @@ def test_doublet_refuses_an_input_without_a_role():
     assert run.returncode == 2 and "with a role" in run.stderr
 
 
-def test_icd_inputs_check_and_build_tables(tmp_path, schema_dir):
+def test_icd_inputs_check_and_build_tables(tmp_path):
     text = uavtools("icd", "FASER", "--out", str(tmp_path)).stdout
     assert "cmd_throttle" in text and "sensor_hz" in text and (tmp_path / "icd.xlsx").is_file()
     text = uavtools("inputs", "UltraStick25e").stdout
     assert "aileron" in text and "drives l_aileron -1, r_aileron +1" in text and "role roll" in text
     data = json.loads(uavtools("inputs", "--json").stdout)
     assert [i["name"] for i in data["inputs"]][:3] == ["throttle", "elevator", "rudder"]
-    text = uavtools("check", "UltraStick25e", "--schema-dir", str(schema_dir)).stdout
-    assert text.startswith("UltraStick25e: ok") and "mass 1.9590 kg" in text and "files valid" in text
+    text = uavtools("check", "UltraStick25e").stdout
+    assert text.startswith("UltraStick25e: ok") and "mass 1.9590 kg" in text
     text = uavtools("build", "--out", str(tmp_path / "root")).stdout
     assert "written" in text and "aircraft/FASER/FASER.xml" in text
+
+
+def test_check_validates_against_the_schemas(schema_dir):
+    text = uavtools("check", "UltraStick25e", "--schema-dir", str(schema_dir)).stdout
+    assert text.startswith("UltraStick25e: ok") and "files valid" in text
 
 
 def test_build_leaves_unchanged_files_alone(tmp_path):
@@ -122,3 +131,10 @@ def test_cli_build_json_reports_what_changed(tmp_path):
     uavtools("build", "--out", str(tmp_path))
     report = json.loads(uavtools("build", "--out", str(tmp_path), "--json").stdout)
     assert report["changed"] == [] and len(report["files"]) >= 20
+
+
+def test_a_reader_that_goes_away_ends_the_command_quietly():
+    """uavtools ... | head: no traceback, no message, a non-zero exit."""
+    run = subprocess.run(f"{sys.executable} -m uavtools checkcases --json | head -c 10; exit ${{PIPESTATUS[0]}}",
+                         shell=True, executable="/bin/bash", capture_output=True, text=True, timeout=600)
+    assert run.stdout == '{"ok": tru' and run.stderr == "" and run.returncode == 1

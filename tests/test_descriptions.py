@@ -125,12 +125,20 @@ def test_cli_build_json_lists_the_files(tmp_path):
     assert (tmp_path / "aircraft/UltraStick25e/Engines/APC12x6E.xml").is_file()
 
 
-def test_cli_check_json(schema_dir):
-    result = subprocess.run([sys.executable, "-m", "uavtools", "check", "UltraStick25e", "--json",
-                             "--schema-dir", str(schema_dir)], capture_output=True, text=True)
+def test_cli_check_json():
+    result = subprocess.run([sys.executable, "-m", "uavtools", "check", "UltraStick25e", "--json"],
+                            capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     report = json.loads(result.stdout)
     assert report["ok"] and report["aircraft"][0]["mass_kg"] == pytest.approx(1.959, rel=1e-12)
+
+
+def test_cli_check_json_reports_the_schema_check(schema_dir):
+    result = subprocess.run([sys.executable, "-m", "uavtools", "check", "UltraStick25e", "--json",
+                             "--schema-dir", str(schema_dir)], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    schema = json.loads(result.stdout)["aircraft"][0]["schema"]
+    assert schema.endswith("files valid"), schema
 
 
 # --------------------------------------------------------------------------------------------------

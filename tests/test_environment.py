@@ -10,8 +10,7 @@ from scipy.optimize import curve_fit
 from scipy.signal import welch
 
 import uavtools as ut
-from uavtools.environment import (DiscreteGust, DrydenTurbulence, Environment, SteadyWind,
-                                  dryden_low_altitude)
+from uavtools.environment import DiscreteGust, DrydenTurbulence, Environment, SteadyWind, dryden_low_altitude
 from uavtools.simulation import simulate
 
 FT = 0.3048

@@ -19,7 +19,6 @@ from conftest import PROJECT, ROOT, SURFACE_INPUTS, write_flight_state
 
 FT = 0.3048
 DATA_FILE = PROJECT / "uavtools" / "describe" / "data" / "FASER_aero_tables.json"
-REFERENCE = PROJECT.parent / "shared" / "reference" / "faser.json"
 B, C = 1.917192, 0.433578
 CMQ = -7.854245005231916
 
@@ -125,10 +124,8 @@ def assert_coefficients_equal(got, expected, where):
         f"{where}: max error {err.max():.3e} in {COEFFICIENTS[int(err.argmax())]}"
 
 
-def test_project_table_data_is_the_published_dump(published):
-    if not REFERENCE.is_file():
-        pytest.skip("reference dump not beside the project")
-    reference = json.loads(REFERENCE.read_text())["aerodynamics"]["tables"]
+def test_project_table_data_is_the_published_dump(published, reference_dir):
+    reference = json.loads((reference_dir / "faser.json").read_text())["aerodynamics"]["tables"]
     for name, data in published.items():
         assert np.array_equal(data, np.array(reference[name]["data"], dtype=float)), name
         for axis, bp in zip(reference[name]["array_order"], BREAKPOINTS[name]):

@@ -87,8 +87,9 @@ def test_a_bad_flightgear_address_is_refused(capsys):
 
 # --- the FlightGear package ---------------------------------------------------------------------------
 
-from conftest import ROOT  # noqa: E402
 from uavtools.xmlio import parse_xml  # noqa: E402
+
+from conftest import ROOT  # noqa: E402
 
 AIRCRAFT = ("UltraStick25e", "FASER", "Beaver", "Aerosonde")
 
@@ -138,6 +139,7 @@ def test_the_elevator_animation_turns_the_trailing_edge_down_for_a_positive_posi
 def test_the_folder_loads_as_flightgear_loads_it(aircraft, tmp_path):
     """FlightGear hands JSBSim the aircraft folder alone: its Engines/ and Systems/ must do."""
     import shutil
+
     import jsbsim
     shutil.copytree(ROOT / "aircraft" / aircraft, tmp_path / "aircraft" / aircraft)
     fdm = jsbsim.FGFDMExec(str(tmp_path))
@@ -214,17 +216,26 @@ def _flightgear_here() -> bool:
 @pytest.mark.skipif(not _flightgear_here(), reason="FlightGear, Xvfb or dbus-run-session not installed "
                     "(apt-get install flightgear xvfb dbus-x11): the real-client check cannot run here")
 @pytest.mark.parametrize("aircraft", ["UltraStick25e", "FASER"])
-def test_flightgear_flies_the_package_hands_off_for_60_s(aircraft, tmp_path):
+def test_flightgear_flies_the_package_hands_off_as_the_wheel_predicts(aircraft, tmp_path):
+    """60 s of FlightGear's simulated time, hands off from FlightGear's own trimmed start, sampled by
+    JSBSim inside FlightGear; the wheel's JSBSim flies the same start (scripts/flightgear_check.py):
+    bank, pitch, airspeed and height agree within the bounds derived from JSBSim 2020.3 against the
+    wheel, the pilot inputs stay where FlightGear's trim put them, the air is the standard one."""
     import json
     import subprocess
     import sys
+
     from conftest import PROJECT
     run = subprocess.run([sys.executable, str(PROJECT / "scripts" / "flightgear_check.py"), aircraft,
                           "--seconds", "60", "--out", str(tmp_path), "--json"],
-                         capture_output=True, text=True, timeout=2400)
+                         capture_output=True, text=True, timeout=3000)
     report = json.loads(run.stdout)
     assert report["status"] == "flew", report["status"]
-    assert report["ok"], [(r["t_s"], r["airspeed_kt"], r["altitude_ft"], r["roll_deg"]) for r in report["samples"]]
+    assert report["flown_s"] >= 60.0 - 0.05 and report["pilot_inputs_moved"] == 0.0
+    assert max(report["air_vs_wheel"].values()) < 1e-3 and report["wind_max_mps"] < 0.01
+    assert report["ok"], (report["flightgear_vs_wheel"], report["bounds"])
+    assert all(report["flightgear_vs_wheel"][q] <= bound for q, bound in report["bounds"].items())
+    assert run.returncode == 0
 
 
 # --- FlightGear 2020.3's JSBSim: the NAME-jsb2020 variant -------------------------------------------------
@@ -307,6 +318,7 @@ def _flight_scripts(aircraft: str, root, release_s: float):
     and flies hands off for 60 s, for the
     aircraft and (a copy naming ``<aircraft>-jsb2020`` as the aircraft) for its variant."""
     from lxml import etree
+
     from uavtools.generate.script import ScriptSignal
     from uavtools.simulation.jsbsim_script import make_script
     (root / "aircraft" / f"{aircraft}-jsb2020").mkdir(parents=True)

@@ -295,13 +295,13 @@ def not_converged(plant):
 
 
 def _api_cases():
+    from uavtools.describe import DescriptionError
+    from uavtools.describe.loader import loads_description
     from uavtools.environment import DiscreteGust, Environment, SteadyWind, Turbulence
+    from uavtools.files import OutputFileError, write_atomic
     from uavtools.simulation import Doublet, SimulationError
     from uavtools.simulation.workflows import airspeed_sweep, doublet_response
     from uavtools.trimming import TrimTargetError
-    from uavtools.files import OutputFileError, write_atomic
-    from uavtools.describe import DescriptionError
-    from uavtools.describe.loader import loads_description
     return [
         ("target value a string", lambda p, t, b: ut.trim(p, {"V_s": "17"}), TrimTargetError, "V_s"),
         ("target value a bool", lambda p, t, b: ut.trim(p, {"V_s": True}), TrimTargetError, "V_s"),

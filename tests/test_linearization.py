@@ -21,7 +21,6 @@ import uavtools as ut
 from uavtools.describe import load_builtin
 from uavtools.linearization import REDUCED_MODELS, eigpara, linearize
 
-
 SLUG_FT3 = 515.3788183931961      # kg/m^3 per slug/ft^3
 INTEGRATORS = ("simulation/integrator/rate/rotational", "simulation/integrator/rate/translational",
                "simulation/integrator/position/rotational",

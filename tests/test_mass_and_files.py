@@ -159,6 +159,7 @@ def test_flat_planet_has_no_earth_rotation(planet, earth_rate):
 def test_atomic_write_syncs_before_the_rename_and_keeps_the_mode(tmp_path, monkeypatch):
     import os
     import stat
+
     from uavtools import files
     events = []
     real_fsync, real_replace = os.fsync, os.replace

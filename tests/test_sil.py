@@ -253,6 +253,7 @@ void uavtools_controller_destroy(void *self) { free(self); }
 @needs_cc
 def test_a_shared_library_implementing_the_abi_flies_and_its_error_stops_the_run(level, tmp_path):
     import subprocess
+
     from uavtools.control import HEADER
     (tmp_path / "constant.c").write_text(_CONSTANT_C)
     subprocess.run([find_compiler(), "-shared", "-fPIC", f"-I{HEADER.parent}", "-o",

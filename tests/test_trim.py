@@ -10,15 +10,25 @@ import sys
 
 import numpy as np
 import pytest
-
-import uavtools as ut
 from scipy.io import loadmat
 
-from uavtools.fdm.session import DEFAULT_DT_S, open_fdm
-from uavtools.trimming import (TrimError, TrimTargetError, climb, climbing_turn, level_turn, pull_up,
-                           sideslip, skidding_turn, steady_roll, straight_and_level, trim)
+import uavtools as ut
 from uavtools.fdm import open_plant
 from uavtools.fdm.jsbsim_trim import JSBSIM_TRIM_TOLERANCE, jsbsim_trim
+from uavtools.fdm.session import DEFAULT_DT_S, open_fdm
+from uavtools.trimming import (
+    TrimError,
+    TrimTargetError,
+    climb,
+    climbing_turn,
+    level_turn,
+    pull_up,
+    sideslip,
+    skidding_turn,
+    steady_roll,
+    straight_and_level,
+    trim,
+)
 from uavtools.trimming.solver import _System
 from uavtools.trimming.target import resolve_target
 
@@ -189,8 +199,7 @@ def test_jsbsim_trim_fails_on_the_ultrastick():
 
 # --- exports -----------------------------------------------------------------------------------------
 
-def test_json_mat_and_initial_condition(tmp_path, plant, schema_dir):
-    from uavtools.xmlio import SchemaSet
+def test_json_mat_and_initial_condition(tmp_path, plant):
     result = trim(plant, sideslip(17.0, 4 * DEG))
     data = json.loads(result.to_json())
     assert set(data["state"]) >= {"u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "alpha",
@@ -211,7 +220,6 @@ def test_json_mat_and_initial_condition(tmp_path, plant, schema_dir):
 
     path = tmp_path / "trim_ic.xml"
     result.write_initial_condition(path)
-    assert SchemaSet(schema_dir).errors(path) == []
     session = open_fdm("UltraStick25e", root=ROOT)
     fdm = session.fdm
     assert fdm.load_ic(str(path), False)
@@ -220,6 +228,13 @@ def test_json_mat_and_initial_condition(tmp_path, plant, schema_dir):
     assert fdm["velocities/v-fps"] * 0.3048 == pytest.approx(s["v"], abs=1e-9)
     assert fdm["attitude/phi-rad"] == pytest.approx(s["phi"], abs=1e-12)
     assert fdm["position/h-agl-ft"] * 0.3048 == pytest.approx(s["h"], abs=1e-6)
+
+
+def test_the_initial_condition_file_is_schema_valid(tmp_path, plant, schema_dir):
+    from uavtools.xmlio import SchemaSet
+    path = tmp_path / "trim_ic.xml"
+    trim(plant, sideslip(17.0, 4 * DEG)).write_initial_condition(path)
+    assert SchemaSet(schema_dir).errors(path) == []
 
 
 def test_cli_json_shape():

@@ -11,13 +11,24 @@ from __future__ import annotations
 
 import importlib
 
-from .describe import (AircraftDescription, DescriptionError, builtin_descriptions, load_builtin,
-                       load_description)
+from .describe import AircraftDescription, DescriptionError, builtin_descriptions, load_builtin, load_description
 from .errors import InputError, UavtoolsError
 from .fdm import Plant, PlantSpec, open_plant
 from .generate import build
-from .trimming import (TrimError, TrimResult, TrimTargetError, climb, climbing_turn, level_turn,
-                       pull_up, sideslip, skidding_turn, steady_roll, straight_and_level, trim)
+from .trimming import (
+    TrimError,
+    TrimResult,
+    TrimTargetError,
+    climb,
+    climbing_turn,
+    level_turn,
+    pull_up,
+    sideslip,
+    skidding_turn,
+    steady_roll,
+    straight_and_level,
+    trim,
+)
 
 __version__ = "0.1.0"
 _LAZY = {"linearize": "linearization", "LinearModels": "linearization", "simulate": "simulation",

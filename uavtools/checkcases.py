@@ -24,10 +24,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional, Sequence, Union
 
-
 from .errors import InputError
 from .files import write_text_atomic
-from .layout import default_checkcases
+from .layout import default_checkcases, source_tree
 
 __all__ = ["run_checkcases", "CheckcaseReport", "TOLERANCES", "compute_cases"]
 
@@ -131,6 +130,9 @@ def run_checkcases(aircraft: Optional[Sequence[str]] = None, root=None,
     -------
     CheckcaseReport
     """
+    if folder is None and update and source_tree() is None:
+        raise InputError("folder: an installed package's stored check cases are not rewritten; give the "
+                         "folder to store this run's cases in (--folder)")
     folder = Path(folder) if folder is not None else default_checkcases()
     names = list(aircraft or sorted(p.stem for p in folder.glob("*.json")))
     if not names:

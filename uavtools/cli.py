@@ -13,6 +13,7 @@ import argparse
 import contextlib
 import json
 import math
+import os
 import sys
 from pathlib import Path
 from typing import Optional, Sequence
@@ -706,9 +707,9 @@ def _name_values(items, field: str, units: dict) -> dict:
 
 
 def _cmd_xdot(args) -> int:
-    from .state_derivatives import derivatives
     from .fdm import open_plant
     from .state import UNITS
+    from .state_derivatives import derivatives
     from .state_sets import AEROSIM_UNITS, FDC_UNITS
     plant = open_plant(args.aircraft, args.root, args.planet)
     state = _name_values(args.state, "--state", {**UNITS, **FDC_UNITS, **AEROSIM_UNITS})
@@ -879,7 +880,8 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
 
     p = commands.add_parser("build", help="generate the JSBSim XML tree from the aircraft descriptions")
     p.add_argument("--out", type=Path, default=None,
-                   help="JSBSim root to write (default: the project's aircraft_xml/)")
+                   help="JSBSim root to write (default: the project's aircraft_xml/ in a source tree, "
+                        "./aircraft_xml for an installed package)")
     p.add_argument("--description", type=Path, action="append",
                    help="a description file to build instead of the built-in aircraft (repeatable)")
     p.add_argument("--variant", action="append",
@@ -1205,6 +1207,11 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         return args.run(args)
     except _NoTrim:
         return EXIT_NO_TRIM
+    except BrokenPipeError:
+        # the reader of the output went away (uavtools ... | head): no message, and none at exit
+        # when Python flushes stdout again
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_FAILURE
     except UavtoolsError as exc:
         print(f"uavtools: error: {_as_option(getattr(args, 'command', None), str(exc))}", file=sys.stderr)
         return exc.exit_code

@@ -18,8 +18,11 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import Optional
 
-__all__ = ["default_root", "default_checkcases", "aircraft_folder", "INTERFACE_FILE", "MAX_INTERFACE_BYTES", "SCRIPT_START_IC"]
+__all__ = ["default_root", "default_build_root", "default_checkcases", "project_scripts", "source_tree",
+           "aircraft_folder", "INTERFACE_FILE", "MAX_INTERFACE_BYTES", "SCRIPT_START_IC", "INSTALLED_ROOT",
+           "INSTALLED_CHECKCASES"]
 
 #: the Python-layer interface written beside each generated aircraft
 INTERFACE_FILE = "uavtools.json"
@@ -27,29 +30,67 @@ INTERFACE_FILE = "uavtools.json"
 MAX_INTERFACE_BYTES = 4 * 1024 * 1024
 #: the initial condition every generated aircraft carries (JSBSim ``load_ic`` name)
 SCRIPT_START_IC = "script_start"
+#: where a wheel carries the committed ``aircraft_xml/`` and ``checkcases/`` inside the package
+#: (``pyproject.toml`` maps the packages ``uavtools.aircraft_xml`` and ``uavtools.stored_checkcases``
+#: onto those folders)
+INSTALLED_ROOT = "aircraft_xml"
+INSTALLED_CHECKCASES = "stored_checkcases"
+
+
+def source_tree() -> Optional[Path]:
+    """The project folder when uavtools runs from its source tree (a checkout or an editable
+    install: ``pyproject.toml`` beside the package), else None (an installed wheel)."""
+    checkout = Path(__file__).resolve().parents[1]
+    return checkout if (checkout / "pyproject.toml").is_file() else None
+
+
+def _package_data(name: str) -> Path:
+    """A data folder that an installed wheel carries inside the package (``uavtools/<name>``)."""
+    return Path(__file__).resolve().parent / name
 
 
 def default_root() -> Path:
-    """The JSBSim root uavtools reads and writes by default.
+    """The JSBSim root uavtools reads by default.
 
     ``$UAVTOOLS_ROOT`` if set; otherwise the project's committed ``aircraft_xml/`` when uavtools runs
-    from its source tree (a checkout or an editable install); otherwise ``./aircraft_xml``.
+    from its source tree (a checkout or an editable install); otherwise the generated aircraft an
+    installed wheel carries as package data (``uavtools/aircraft_xml``, the same files byte for byte).
     """
     env = os.environ.get("UAVTOOLS_ROOT")
     if env:
         return Path(env)
-    checkout = Path(__file__).resolve().parents[1]
-    if (checkout / "pyproject.toml").is_file() and (checkout / "aircraft_xml").is_dir():
-        return checkout / "aircraft_xml"
+    tree = source_tree()
+    if tree is not None and (tree / "aircraft_xml").is_dir():
+        return tree / "aircraft_xml"
+    return _package_data(INSTALLED_ROOT)
+
+
+def default_build_root() -> Path:
+    """The JSBSim root ``uavtools build`` writes by default: ``$UAVTOOLS_ROOT``, else the project's
+    ``aircraft_xml/`` in a source tree, else ``./aircraft_xml`` (an installed package's own data is
+    never rewritten)."""
+    env = os.environ.get("UAVTOOLS_ROOT")
+    if env:
+        return Path(env)
+    tree = source_tree()
+    if tree is not None:
+        return tree / "aircraft_xml"
     return Path.cwd() / "aircraft_xml"
 
 
 def default_checkcases() -> Path:
-    """The stored check cases (``checkcases/`` of the project, as ``aircraft_xml/``)."""
-    checkout = Path(__file__).resolve().parents[1]
-    if (checkout / "pyproject.toml").is_file() and (checkout / "checkcases").is_dir():
-        return checkout / "checkcases"
-    return Path.cwd() / "checkcases"
+    """The stored check cases: the project's ``checkcases/`` in a source tree, else the copy an
+    installed wheel carries (``uavtools/stored_checkcases``)."""
+    tree = source_tree()
+    if tree is not None and (tree / "checkcases").is_dir():
+        return tree / "checkcases"
+    return _package_data(INSTALLED_CHECKCASES)
+
+
+def project_scripts() -> Optional[Path]:
+    """The project's committed JSBSim scripts (``scripts/``) in a source tree, else None."""
+    tree = source_tree()
+    return tree / "scripts" if tree is not None else None
 
 
 def aircraft_folder(root, aircraft: str) -> Path:

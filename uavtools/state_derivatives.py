@@ -13,8 +13,15 @@ from __future__ import annotations
 from typing import Mapping, Optional
 
 from .errors import InputError
-from .state_sets import (FDC_STATES, STATE_SETS, aerosim_from_umn, fdc_derivatives, state_names,
-                         umn_from_aerosim, umn_from_fdc)
+from .state_sets import (
+    FDC_STATES,
+    STATE_SETS,
+    aerosim_from_umn,
+    fdc_derivatives,
+    state_names,
+    umn_from_aerosim,
+    umn_from_fdc,
+)
 from .validate import real_number
 
 __all__ = ["derivatives"]

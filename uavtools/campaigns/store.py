@@ -24,8 +24,7 @@ from typing import Iterable, Mapping, Optional, Union
 
 from .. import strict_json
 from ..errors import InputError
-from ..files import (TEMPORARY_SUFFIX, remove_stale_temporaries, temporary_name, write_atomic,
-                     write_text_atomic)
+from ..files import TEMPORARY_SUFFIX, remove_stale_temporaries, temporary_name, write_atomic, write_text_atomic
 from .spec import CampaignSpec
 
 __all__ = ["open_folder", "read_records", "write_record", "write_table", "flat_row", "MANIFEST"]

@@ -10,9 +10,9 @@ import math
 from dataclasses import dataclass, field
 from typing import Optional
 
+from ..validate import real_number
 from .dryden import DrydenTurbulence, dryden_low_altitude
 from .winds import DiscreteGust, MagneticField, SteadyWind, dipole_field_ned
-from ..validate import real_number
 
 #: strongest turbulence accepted: wind speed at 20 ft, m/s (twice MIL-F-8785C "severe", 45 kt)
 MAX_TURBULENCE_WIND20_MPS = 46.3

@@ -31,6 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import expm
+
 from ..errors import InputError
 
 __all__ = ["DrydenTurbulence", "dryden_low_altitude", "FT", "LOW_ALTITUDE_LIMIT_M"]

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from typing import Sequence
 
 import numpy as np
+
 from ..errors import InputError
 from ..validate import real_number
 

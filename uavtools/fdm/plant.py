@@ -16,7 +16,6 @@ picklable recipe to open the same plant in another process.
 from __future__ import annotations
 
 import contextlib
-
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -444,7 +443,9 @@ class Plant:
         """
         import os
         import tempfile
+
         from lxml import etree
+
         from ..files import temporary_name
         root = etree.Element("output", name=host, type="FLIGHTGEAR", protocol="UDP", port=str(int(port)),
                              rate=repr(float(rate_hz)))

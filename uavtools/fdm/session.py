@@ -46,7 +46,9 @@ class PlantError(UavtoolsError, RuntimeError):
 
 
 def resolve_root(root: Union[str, Path, None]) -> Path:
-    """``None`` -> the project's ``aircraft_xml/``; ``"jsbsim"`` -> the data inside the jsbsim wheel."""
+    """``None`` -> the built-in aircraft (:func:`uavtools.layout.default_root`: the project's
+    ``aircraft_xml/``, or the copy an installed wheel carries); ``"jsbsim"`` -> the data inside the
+    jsbsim wheel."""
     if root is None:
         return default_root()
     if str(root) == "jsbsim":
@@ -136,8 +138,12 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
     folder = aircraft_folder(root_path, aircraft)
     if not (folder / f"{aircraft}.xml").is_file():
         known = sorted(p.name for p in (root_path / "aircraft").glob("*") if p.is_dir())
+        hint = ""
+        built = Path.cwd() / "aircraft_xml"
+        if root is None and built != root_path and (aircraft_folder(built, aircraft) / f"{aircraft}.xml").is_file():
+            hint = " (./aircraft_xml has it: give that root, --root aircraft_xml)"
         raise LoadError(f"aircraft: {aircraft!r} is not in {root_path / 'aircraft'}; "
-                        f"available: {', '.join(known) or '(none)'}")
+                        f"available: {', '.join(known) or '(none)'}{hint}")
     # before the model: JSBSim discretises its FCS filters (the actuators' lags) with the step at
     # load time, so a step set afterwards would make them run at the wrong speed
     fdm.set_dt(dt_s)

@@ -21,10 +21,10 @@ from ..fdm.units import KG_PER_LBM, KGM2_PER_SLUGFT2, M_PER_FT
 from ..layout import INTERFACE_FILE, SCRIPT_START_IC
 from .aerodynamics import aerodynamics_element
 from .flight_controls import external_inputs, flight_controls
+from .flightgear import flightgear_files
 from .fuel import fuel_layout, fuel_system, pointmass_elements
 from .functions import number_text
 from .initial_condition import initial_condition_xml
-from .flightgear import flightgear_files
 from .interface import interface_json
 from .jsbsim2020 import SYSTEM_NAME, needs_variant, variant_aircraft, variant_name, variant_system
 from .propulsion import propulsion_part

@@ -17,7 +17,7 @@ from typing import Iterable, Iterator, Optional, Union
 
 from ..describe import AircraftDescription, builtin_descriptions
 from ..files import remove_stale_temporaries, write_atomic
-from ..layout import INTERFACE_FILE, default_root
+from ..layout import INTERFACE_FILE, default_build_root
 from .aircraft import aircraft_files
 
 try:
@@ -84,7 +84,8 @@ def build(out: Union[str, Path, None] = None,
     ----------
     out : str or pathlib.Path, optional
         The JSBSim root to write (``aircraft/<name>/...``). Default: the project's
-        ``aircraft_xml/``.
+        ``aircraft_xml/`` in a source tree, ``./aircraft_xml`` for an installed package
+        (:func:`uavtools.layout.default_build_root`).
     descriptions : iterable of AircraftDescription, optional
         Default: every built-in aircraft and variant.
 
@@ -94,7 +95,7 @@ def build(out: Union[str, Path, None] = None,
         The files written (unchanged files are not rewritten) and the files of earlier builds of
         these aircraft that this build no longer writes (removed).
     """
-    root = Path(out) if out is not None else default_root()
+    root = Path(out) if out is not None else default_build_root()
     descriptions = list(builtin_descriptions() if descriptions is None else descriptions)
     tree = generate_tree(descriptions)
     changed, removed = [], []

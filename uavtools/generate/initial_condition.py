@@ -11,10 +11,10 @@ from typing import Mapping, Optional, Sequence
 
 from lxml import etree
 
+from ..errors import InputError
 from ..fdm.units import M_PER_FT
 from .functions import number_text
 from .xmltree import comment, serialize, sub
-from ..errors import InputError
 
 __all__ = ["initial_condition_xml", "IC_FIELDS"]
 

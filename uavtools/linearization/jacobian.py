@@ -19,7 +19,6 @@ perturbation eps of a zero-eigenvalue cluster moves the slow modes coupled to it
 from __future__ import annotations
 
 import math
-
 from typing import Optional, Sequence
 
 import numpy as np

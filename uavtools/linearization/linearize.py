@@ -8,8 +8,8 @@ from typing import Optional, Sequence
 import numpy as np
 
 from ..errors import InputError
-from ..state_sets import aerosim_jacobian, fdc_jacobian, state_names
 from ..fdm.plant import Plant
+from ..state_sets import aerosim_jacobian, fdc_jacobian, state_names
 from ..trimming.result import TrimResult
 from .jacobian import DEFAULT_RELATIVE_STEP, jacobians
 from .models import LinearModels

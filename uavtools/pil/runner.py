@@ -16,10 +16,10 @@ from ..trimming import TrimResult, trim
 from ..trimming.solver import plant_for
 from . import packets as pk
 from .bridge import LinkController
+from .links import LinkAddress, open_link, parse_link
 
 #: bytes of a sensor packet (19 sensors and 12 references)
 SENSOR_PACKET_BYTES = pk.HEADER_BYTES + 8 * 31 + 2
-from .links import LinkAddress, open_link, parse_link
 
 __all__ = ["run_pil", "PilResult", "pil_jsbsim_rate"]
 

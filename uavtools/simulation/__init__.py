@@ -1,10 +1,9 @@
 """Nonlinear simulation: input signals, the per-frame runner with its stages, a controller in the loop,
 the log, the UMN example workflows."""
 
-from .controller import Controller, ControllerConfig, DEFAULT_SENSOR_DELAY_FRAMES
+from .controller import DEFAULT_SENSOR_DELAY_FRAMES, Controller, ControllerConfig
 from .log import SimulationLog
-from .runner import (DEFAULT_FRAME_RATE_HZ, DEFAULT_JSBSIM_RATE_HZ, SimulationError, signal_catalog,
-                     simulate)
+from .runner import DEFAULT_FRAME_RATE_HZ, DEFAULT_JSBSIM_RATE_HZ, SimulationError, signal_catalog, simulate
 from .signals import Doublet, Signal, Step, Sum, ThreeTwoOneOne
 
 __all__ = ["simulate", "SimulationLog", "SimulationError", "signal_catalog", "Signal", "Doublet",

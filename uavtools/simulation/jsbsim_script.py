@@ -28,7 +28,7 @@ import numpy as np
 from ..errors import InputError
 from ..files import write_atomic
 from ..generate.script import ScriptCase, ScriptSignal, script_xml
-from ..layout import default_root
+from ..layout import project_scripts as project_scripts_folder
 from ..sensors import ned_to_body
 from ..trimming import trim
 from ..trimming.solver import plant_for
@@ -130,8 +130,8 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
     -------
     ScriptFiles
     """
-    from ..validate import real_number
     from ..environment.winds import MAX_WIND_MPS, SteadyWind
+    from ..validate import real_number
     if not str(output).endswith(".xml"):
         raise InputError(f"-o: the script file must end in .xml, not {str(output)!r}")
     end_s = real_number("--end", end_s, low=0.0, low_open=True, high=86400.0, unit="s")
@@ -228,8 +228,12 @@ def write_project_scripts(folder: Union[str, Path, None] = None, root=None) -> l
     list of pathlib.Path
         The files written.
     """
-    project_scripts = default_root().parent / "scripts"
+    project_scripts = project_scripts_folder()
+    if folder is None and project_scripts is None:
+        raise InputError("folder: the project's scripts/ exists only in a source tree; give the folder "
+                         "to write the catalogue into (--out-folder)")
     folder = Path(folder) if folder is not None else project_scripts
+    project_scripts = project_scripts or folder
     plants = {}
     written = []
     for stem, (aircraft, kwargs) in PROJECT_SCRIPTS.items():

@@ -23,7 +23,6 @@ doublet, stable for the fastest mode, roll subsidence at |lambda| dt = 0.16).
 from __future__ import annotations
 
 import contextlib
-
 import math
 import os
 import time
@@ -42,8 +41,7 @@ from ..sensors import CHANNEL_UNITS, CHANNELS, SIL_SENSORS, SensorSuite, ned_to_
 from ..trimming.result import TrimResult
 from ..trimming.solver import plant_for, trim_plant
 from ..validate import real_number
-from .controller import (DEFAULT_SENSOR_DELAY_FRAMES, SIL_REFERENCES, ControllerConfig,
-                         ControllerError, command_names)
+from .controller import DEFAULT_SENSOR_DELAY_FRAMES, SIL_REFERENCES, ControllerConfig, ControllerError, command_names
 from .log import SimulationLog
 from .signals import Signal, sample
 from .stages import ActuatorStage, AirStage, CommandStage, SensorDelay

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
+
 from ..errors import InputError
 from ..validate import real_number
 

@@ -37,7 +37,8 @@ MAX_SWEEP_POINTS = 1000
 MAX_RUN_TIME_S = 86400.0
 #: the decoupled model of an input, by its role
 #: state set -> input role -> the decoupled model a doublet on it is compared with
-_DECOUPLED = {"umn": {"pitch": "longitudinal", "thrust": "longitudinal", "roll": "lateral", "yaw": "lateral"},
+_UMN_DECOUPLED = {"pitch": "longitudinal", "thrust": "longitudinal", "roll": "lateral", "yaw": "lateral"}
+_DECOUPLED = {"umn": _UMN_DECOUPLED, "aerosim": _UMN_DECOUPLED,
               "fdc": {"pitch": "symmetric", "thrust": "symmetric", "roll": "asymmetric", "yaw": "asymmetric"}}
 #: the decoupled models of the state sets (their modes are the sweep's)
 DECOUPLED_MODELS = ("longitudinal", "lateral", "symmetric", "asymmetric")

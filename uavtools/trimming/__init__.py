@@ -1,7 +1,15 @@
 """Trim to arbitrary targets (UMN ``trim_UAV`` fields and rules) on JSBSim's own derivatives."""
 
-from .manoeuvres import (climb, climbing_turn, level_turn, pull_up, sideslip, skidding_turn,
-                         steady_roll, straight_and_level)
+from .manoeuvres import (
+    climb,
+    climbing_turn,
+    level_turn,
+    pull_up,
+    sideslip,
+    skidding_turn,
+    steady_roll,
+    straight_and_level,
+)
 from .result import TrimError, TrimResult
 from .solver import DEFAULT_TOLERANCE, trim, trim_plant
 from .target import FLIGHT_FIELDS, TrimTargetError, resolve_target, target_fields

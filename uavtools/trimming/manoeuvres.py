@@ -7,6 +7,7 @@ helper takes ``**extra`` fields (``h``, ``psi``, held inputs, ...) that pass int
 from __future__ import annotations
 
 from typing import Optional
+
 from ..errors import InputError
 
 __all__ = ["straight_and_level", "climb", "level_turn", "climbing_turn", "sideslip", "pull_up",

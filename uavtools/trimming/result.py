@@ -9,9 +9,9 @@ from typing import Optional, Union
 
 import numpy as np
 
+from .. import strict_json
 from ..describe.controls import ControlRegistry
 from ..errors import EXIT_NO_TRIM, UavtoolsError
-from .. import strict_json
 from ..files import write_atomic, write_text_atomic
 from ..state import DERIVATIVE_NAMES, UNITS
 
