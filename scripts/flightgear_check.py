@@ -18,15 +18,20 @@ What is measured is the package, not the machine:
 * **In FlightGear's air.** FlightGear writes its own weather into its JSBSim every frame, whatever
   ``/environment/params/control-fdm-atmosphere`` says (its default: 20 C and a dew point, blended in
   over the first half minute). The log carries what JSBSim made of it (the temperature bias, the
-  sea-level pressure, the dew point) and the prediction replays it as ramps every AIR_STEP_S; the
-  check reports how far the predicted air (temperature, pressure, density) is from FlightGear's, and
+  sea-level pressure, the dew point) and the prediction replays each of its changes; the check
+  reports how far the predicted air (temperature, pressure, density) is from FlightGear's, and
   the largest wind (none is asked for).
 
 Bounds (:data:`BOUNDS`): FlightGear's bank, pitch, airspeed and height over the flight against the
-wheel's prediction. They are derived from the measured agreement of JSBSim 2020.3 and the wheel: this
-check's own 2020.3-against-1.3.3 differences over 60 s hands-off (2026-12-21, quiet machine: see the
-README, "FlightGear"), twice over, and never below the agreement of the bank after a 12 deg
-excitation that ``tests/test_flightgear.py`` measures (1.9 deg over 30 s).
+wheel's prediction, no further apart than JSBSim 2020.3's own program is from the wheel on the same
+script. Measured by this check (2026-12-21), largest |2020.3 - wheel| over 60 s for the Ultra Stick /
+FASER: bank 1.81 / 0.20 deg, pitch 0.34 / 0.31 deg, airspeed 0.059 / 0.074 m/s, height 3.96 / 4.76 m
+(the 1.9 deg of the bank after a 12 deg excitation that ``tests/test_flightgear.py`` measures is of
+the same size); the bounds are the larger of each pair, rounded up. FlightGear itself came within
+0.54 / 0.08 deg, 0.20 / 0.21 deg, 0.025 / 0.035 m/s and 0.32 / 0.13 m (its JSBSim runs on
+FlightGear's WGS84 ground, the standalone 2020.3 program on its own Earth model). The plain aircraft
+without the 2020.3 compensation departs by 195 deg in 30 s (the Ultra Stick): the bounds tell a
+package that flies from one that does not.
 
 Installs nothing itself. Needs ``fgfs`` (Debian 12: ``apt-get install flightgear``), ``Xvfb`` and
 ``dbus-run-session`` (``apt-get install xvfb dbus-x11``) and, for the screenshot, ImageMagick's
@@ -73,23 +78,21 @@ PILOT = ("fcs/throttle-cmd-norm", "fcs/elevator-cmd-norm", "fcs/aileron-cmd-norm
          "fcs/pitch-trim-cmd-norm", "fcs/roll-trim-cmd-norm", "fcs/yaw-trim-cmd-norm", "fcs/flap-cmd-norm")
 INTEGRATORS = ("simulation/integrator/rate/rotational", "simulation/integrator/rate/translational",
                "simulation/integrator/position/rotational", "simulation/integrator/position/translational")
-#: the air FlightGear gives its JSBSim every frame (its own weather: JSBSim's temperature bias, sea-level
-#: pressure and dew point), which the prediction replays (AIR_STEP_S)
+#: the air FlightGear gives its JSBSim (its own weather: JSBSim's temperature bias, sea-level pressure
+#: and dew point), which the prediction replays (:func:`air_changes`)
 AIR = ("atmosphere/delta-T", "atmosphere/P-sl-psf", "atmosphere/dew-point-R")
 LOGGED = STATE + PILOT + INTEGRATORS + AIR + (
     "velocities/vt-fps", "propulsion/engine/propeller-rpm", "simulation/dt", "atmosphere/T-R",
     "atmosphere/P-psf", "atmosphere/rho-slugs_ft3", "atmosphere/wind-north-fps", "atmosphere/wind-east-fps",
     "atmosphere/wind-down-fps")
-#: the prediction replays FlightGear's air as ramps between its values this far apart, simulated s
-AIR_STEP_S = 0.5
-def air_rows(flown: list[dict], t0: float, seconds: float) -> list[dict]:
-    """The rows of FlightGear's log AIR_STEP_S apart, after the start."""
-    rows, k = [], 1
-    for row in flown:
-        if row["Time"] - t0 >= k * AIR_STEP_S - 1e-9:
-            rows.append(row)
-            k += 1
-    return rows
+def air_changes(flown: list[dict], t0: float) -> list[tuple[float, dict]]:
+    """(time from the start, row) of every row of FlightGear's log whose air differs from the row
+    before: FlightGear changes its air in steps (about once a second while its weather settles)."""
+    changes = []
+    for before, row in zip(flown, flown[1:]):
+        if any(row[p] != before[p] for p in AIR):
+            changes.append((row["Time"] - t0, row))
+    return changes
 
 
 #: quantity compared -> (how it is computed from a log row, unit of the report)
@@ -98,7 +101,7 @@ COMPARED = {"bank_deg": (lambda r: math.degrees(r["attitude/phi-rad"]), "deg"),
             "airspeed_mps": (lambda r: r["velocities/vt-fps"] * FT, "m/s"),
             "height_m": (lambda r: r["position/h-sl-ft"] * FT, "m")}
 #: largest |FlightGear - wheel| allowed over the flight (see the module notes for where they come from)
-BOUNDS = {"bank_deg": 2.0, "pitch_deg": 1.0, "airspeed_mps": 0.5, "height_m": 3.0}
+BOUNDS = {"bank_deg": 2.0, "pitch_deg": 0.4, "airspeed_mps": 0.1, "height_m": 5.0}
 #: largest relative difference of the replayed air from FlightGear's (temperature, pressure, density)
 AIR_TOLERANCE = 1e-3
 RHO_SI = 515.378818                  # kg/m^3 per slug/ft^3
@@ -230,12 +233,11 @@ def start_row(rows: list[dict]) -> dict:
 
 
 def prediction_script(aircraft: str, aero: str, start: dict, seconds: float, root: Path,
-                      air_rows: list[dict]) -> Path:
+                      air_changes: list[tuple[float, dict]]) -> Path:
     """A JSBSim root holding the aero file as ``aircraft/<aero>/<aero>.xml`` (the package's files
     beside it), an initial condition of FlightGear's start, and a script that holds FlightGear's
     pilot inputs, freezes the airframe for SPIN_UP_S and flies ``seconds`` with FlightGear's
-    integrators in FlightGear's air (``air_rows``: its log rows AIR_STEP_S apart from the start, each
-    reached by a ramp from the one before); returns the script. The same script runs in the wheel's
+    integrators in FlightGear's air (``air_changes``: :func:`air_changes`); returns the script. The same script runs in the wheel's
     JSBSim and in 2020.3's."""
     from lxml import etree
     folder = root / "aircraft" / aero
@@ -272,11 +274,12 @@ def prediction_script(aircraft: str, aero: str, start: dict, seconds: float, roo
     for prop in INTEGRATORS:
         release.append(_element("set", name=prop, value=repr(int(start[prop]))))
     run.extend([hold, release])
-    for k, row in enumerate(air_rows):
-        air = _element("event", name=f"FlightGear's air at t + {(k + 1) * AIR_STEP_S:g} s")
-        air.append(_element("condition", f"simulation/sim-time-sec ge {SPIN_UP_S + k * AIR_STEP_S!r}"))
+    for k, (t, row) in enumerate(air_changes):
+        # at the log row that first shows the change (FlightGear made it within the row's interval)
+        air = _element("event", name=f"FlightGear's air, change {k + 1} (t = {t:.2f} s)")
+        air.append(_element("condition", f"simulation/sim-time-sec ge {SPIN_UP_S + t - 0.5 * start['simulation/dt']!r}"))
         for prop in AIR:
-            air.append(_element("set", name=prop, value=repr(row[prop]), action="FG_RAMP", tc=repr(AIR_STEP_S)))
+            air.append(_element("set", name=prop, value=repr(row[prop])))
         run.append(air)
     script.append(run)
     output = _element("output", name="prediction.csv", type="CSV", rate=str(LOG_RATE_HZ))
@@ -440,7 +443,7 @@ def main(argv=None) -> int:
         t0 = start["Time"]
         flown = [r for r in rows if t0 <= r["Time"] <= t0 + args.seconds + 1e-9]
         script = prediction_script(args.aircraft, aero, start, args.seconds, out / "predict",
-                                   air_rows(flown, t0, args.seconds))
+                                   air_changes(flown, t0))
         wheel = fly_prediction(_program("jsbsim"), script, out / "predict", out / "wheel", wheel=True)
         jsbsim_2020 = _program("JSBSim", "FlightGear 2020.3")
         older = fly_prediction(jsbsim_2020, script, out / "predict", out / "jsbsim2020", wheel=False) \

@@ -15,12 +15,14 @@ ROOT = PROJECT / "aircraft_xml"
 
 #: files JSBSim publishes (not carried by this repository): the XSDs of its configuration files
 SCHEMA_FILES = ("JSBSim.xsd", "JSBSimCommon.xsd", "JSBSimSystem.xsd", "JSBSimScript.xsd")
-SCHEMA_REASON = ("JSBSim's XML schemas (JSBSim.xsd, JSBSimSystem.xsd, JSBSimScript.xsd: the schema/ folder of "
-                 "the JSBSim source repository, github.com/JSBSim-Team/jsbsim) are not here; set "
-                 "JSBSIM_SCHEMA_DIR to a folder holding them to run the schema checks")
-REFERENCE_REASON = ("the published-parameter dumps (faser.json etc., each number with its public source) "
-                    "are not here; set UAVTOOLS_REFERENCE_DIR to the folder holding them to compare the "
-                    "descriptions' data with them")
+SCHEMA_REASON = ("JSBSim's XML schemas (JSBSim.xsd, JSBSimCommon.xsd, JSBSimSystem.xsd, JSBSimScript.xsd, at "
+                 "the root of the JSBSim source repository, github.com/JSBSim-Team/jsbsim; the jsbsim wheel "
+                 "does not ship them) are not here; set JSBSIM_SCHEMA_DIR to a folder holding them to run "
+                 "the schema checks")
+REFERENCE_REASON = ("the published-parameter dumps (faser.json etc., each number with its public source, kept "
+                    "outside this repository beside the project: ../shared/reference in CI, see its "
+                    "README.md) are not here; set UAVTOOLS_REFERENCE_DIR to the folder holding them to "
+                    "compare the descriptions' data with them")
 
 
 def _outside_folder(variable: str, files, reason: str) -> Path:

@@ -134,7 +134,23 @@ def test_cli_build_json_reports_what_changed(tmp_path):
 
 
 def test_a_reader_that_goes_away_ends_the_command_quietly():
-    """uavtools ... | head: no traceback, no message, a non-zero exit."""
-    run = subprocess.run(f"{sys.executable} -m uavtools checkcases --json | head -c 10; exit ${{PIPESTATUS[0]}}",
-                         shell=True, executable="/bin/bash", capture_output=True, text=True, timeout=600)
-    assert run.stdout == '{"ok": tru' and run.stderr == "" and run.returncode == 1
+    """uavtools ... | head: no traceback, no message, a non-zero exit (the pipe's reader is closed
+    before the command writes, so the write always fails)."""
+    read_end, write_end = os.pipe()
+    os.close(read_end)
+    try:
+        run = subprocess.run([sys.executable, "-m", "uavtools", "inputs", "--json"], stdout=write_end,
+                             stderr=subprocess.PIPE, text=True, timeout=600)
+    finally:
+        os.close(write_end)
+    assert run.stderr == "" and run.returncode == 1
+
+
+def test_a_broken_pipe_that_is_not_the_output_is_reported(monkeypatch, capsys):
+    from uavtools import cli
+
+    def broken(args):
+        raise BrokenPipeError(32, "Broken pipe")
+    monkeypatch.setattr(cli, "_cmd_inputs", broken)
+    assert cli.main(["inputs"]) == 1
+    assert capsys.readouterr().err.startswith("uavtools: error: [Errno 32] Broken pipe")

@@ -24,6 +24,9 @@ import uavtools as ut
 
 from conftest import PROJECT
 
+#: what pip says when it cannot reach a package index for the build requirements
+_NO_INDEX = ("No matching distribution found for setuptools", "Could not find a version that satisfies",
+             "NewConnectionError", "Temporary failure in name resolution")
 #: what a wheel is built from (the rest of the repository is not part of the package)
 WHEEL_SOURCES = ("pyproject.toml", "README.md", "uavtools", "aircraft_xml", "checkcases")
 
@@ -50,6 +53,9 @@ def installed(tmp_path_factory):
     wheels = base / "wheels"
     built = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--quiet", "-w", str(wheels),
                             str(source)], capture_output=True, text=True, timeout=600)
+    if built.returncode != 0 and any(s in built.stderr for s in _NO_INDEX):
+        pytest.skip("building a wheel needs setuptools>=77 from the package index, which cannot be "
+                    f"reached here: {built.stderr.strip().splitlines()[-1]}")
     assert built.returncode == 0, built.stdout[-3000:] + built.stderr[-3000:]
     (wheel,) = wheels.glob("uavtools-*.whl")
     venv = base / "venv"
@@ -120,6 +126,8 @@ def test_the_installed_faser_linearizes(installed):
 def test_the_installed_package_runs_sil_simulate_checkcases_and_a_campaign(installed, tmp_path):
     text = _run(installed, "sil", "UltraStick25e", "--time", "5")
     assert "tracking" in text or "rms" in text, text[:500]
+    run = json.loads(_run(installed, "simulate", "FASER", "--time", "2", "--json"))
+    assert run["status"] == "completed" and run["frames"] == 100
     doublet = json.loads(_run(installed, "doublet", "Aerosonde", "--json"))
     assert 0.0 < doublet["errors"]["longitudinal"]["theta"] < 0.1
     report = json.loads(_run(installed, "checkcases", "--json"))

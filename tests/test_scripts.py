@@ -3,6 +3,7 @@ and against the Python runner's response for the same case."""
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
@@ -117,3 +118,23 @@ def test_a_scripted_doublet_equals_the_python_runner(aircraft, surface, out, tmp
         python = log[signal_name][:n]
         response = python - python[0]
         assert np.max(np.abs(script - python)) <= 0.01 * np.max(np.abs(response)), (column, signal_name)
+
+
+def test_the_printed_run_command_runs_as_printed_from_another_folder(tmp_path):
+    """``uavtools script -o my.xml`` (a relative path) prints the command that runs it: absolute
+    root and script (JSBSim reads a relative --script from the root), from any folder."""
+    import json
+    here, elsewhere = tmp_path / "here", tmp_path / "elsewhere"
+    here.mkdir()
+    elsewhere.mkdir()
+    made = subprocess.run([sys.executable, "-m", "uavtools", "script", "UltraStick25e", "-o", "my.xml",
+                           "--end", "2", "--json"], cwd=here, capture_output=True, text=True, timeout=600)
+    assert made.returncode == 0, made.stderr
+    command = json.loads(made.stdout)["run_command"]
+    env = dict(os.environ, PATH=f"{Path(JSBSIM).parent}{os.pathsep}{os.environ['PATH']}")
+    run = subprocess.run(["bash", "-c", command], cwd=elsewhere, env=env, capture_output=True, text=True,
+                         timeout=300)
+    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
+    rows = np.genfromtxt(elsewhere / "out" / "my.csv", delimiter=",", names=True)
+    assert rows["Time"][-1] == pytest.approx(4.0 + 2.0, abs=0.03)        # spin-up, then 2 s
+    assert "Run it: mkdir -p out; jsbsim --root /" in (here / "my.xml").read_text()

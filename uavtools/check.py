@@ -110,7 +110,7 @@ def check_aircraft(names: Optional[Sequence[str]] = None, root: Union[str, Path,
     names : sequence of str, optional
         Aircraft to check; default every aircraft folder under ``root``.
     root : str or pathlib.Path, optional
-        JSBSim root (default the project's ``aircraft_xml/``).
+        JSBSim root (default: the built-in aircraft, :func:`uavtools.layout.default_root`).
     schema_dir : str or pathlib.Path, optional
         Folder of the JSBSim XSDs; default ``$JSBSIM_SCHEMA_DIR``; without one the schema check is
         skipped (and says so).

@@ -120,9 +120,10 @@ def run_checkcases(aircraft: Optional[Sequence[str]] = None, root=None,
     aircraft : sequence of str, optional
         Default: every aircraft with a stored file (with ``update``: that, or the names given).
     root : str or pathlib.Path, optional
-        JSBSim root of the aircraft (default the project's ``aircraft_xml/``).
+        JSBSim root of the aircraft (default: the built-in aircraft, :func:`uavtools.layout.default_root`).
     folder : str or pathlib.Path, optional
-        Where the stored cases are (default the project's ``checkcases/``).
+        Where the stored cases are (default :func:`uavtools.layout.default_checkcases`: the
+        project's ``checkcases/``, or the installed package's copy).
     update : bool
         Rewrite the stored files from this run.
 

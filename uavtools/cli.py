@@ -213,7 +213,7 @@ def _add_target_options(p: argparse.ArgumentParser, input_names: Sequence[str]) 
         group.add_argument(f"--{name}", dest=f"input:{name}", default=argparse.SUPPRESS, metavar="X",
                            help=f"input {name} (in its unit: rad for surfaces, 1 for a throttle)")
     p.add_argument("--root", default=None,
-                   help="JSBSim root (default: aircraft_xml/; 'jsbsim' = the data in the jsbsim wheel)")
+                   help="JSBSim root (default: the built-in aircraft; 'jsbsim' = the data in the jsbsim wheel)")
     p.add_argument("--planet", choices=_PLANETS, default="flat",
                    help="flat: non-rotating sphere, WGS84 normal gravity of the origin along the "
                         "vertical (UMN flat Earth, default); wgs84: rotating Earth; fdc: Delft FDC's "
@@ -753,14 +753,13 @@ def _cmd_script(args) -> int:
     if args.json:
         _print_json({"script": str(files.script), "initial_condition": str(files.initial_condition),
                      "trim": files.trim.to_dict(), "release_s": files.case.release_s,
-                     "end_s": files.case.end_s, "dt_s": files.case.dt_s})
+                     "end_s": files.case.end_s, "dt_s": files.case.dt_s, "run_command": files.run_command})
     else:
         print(f"written: {files.script} and {files.initial_condition}")
         print(f"trim of {files.trim.aircraft} on the rotating WGS84 Earth: V_s "
               f"{files.trim.state['V_s']:.6g} m/s, h {files.trim.state['h']:.6g} m; released at "
               f"t = {files.case.release_s:g} s")
-        print(f"run it: mkdir -p out; jsbsim --root {args.root or 'aircraft_xml'} --script "
-              f"{files.script} --outputpath \"$PWD/out\" --simulation-rate {args.rate:g} --nohighlight")
+        print(f"run it: {files.run_command}")
     return 0
 
 
@@ -916,7 +915,7 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
 
     p = commands.add_parser("check", help="load aircraft in JSBSim: warnings, mass properties, schema")
     p.add_argument("aircraft", nargs="*", help="aircraft names (default: every built-in aircraft)")
-    p.add_argument("--root", default=None, help="JSBSim root (default: aircraft_xml/; 'jsbsim' = wheel data)")
+    p.add_argument("--root", default=None, help="JSBSim root (default: the built-in aircraft; 'jsbsim' = wheel data)")
     p.add_argument("--schema-dir", type=Path, default=None,
                    help="folder with JSBSim.xsd etc. (default: $JSBSIM_SCHEMA_DIR; skipped if unset)")
     p.add_argument("--planet", choices=_PLANETS, default="flat",
@@ -929,7 +928,7 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
                             description="List an aircraft's inputs (its registry): unit, range, what "
                                         "each drives, its role and its trim default.")
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")
-    p.add_argument("--root", default=None, help="JSBSim root (default: aircraft_xml/; 'jsbsim' = wheel data)")
+    p.add_argument("--root", default=None, help="JSBSim root (default: the built-in aircraft; 'jsbsim' = wheel data)")
     p.add_argument("--planet", choices=_PLANETS, default="flat")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_inputs)
@@ -1060,8 +1059,8 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
                                         "with stored cases (checkcases/) and compare; exit 1 if a "
                                         "number is beyond its tolerance. --update stores this run.")
     p.add_argument("aircraft", nargs="*", help="aircraft (default: every one with stored cases)")
-    p.add_argument("--root", default=None, help="JSBSim root (default: aircraft_xml/)")
-    p.add_argument("--folder", type=Path, default=None, help="stored cases (default: checkcases/)")
+    p.add_argument("--root", default=None, help="JSBSim root (default: the built-in aircraft)")
+    p.add_argument("--folder", type=Path, default=None, help="stored cases (default: the project's checkcases/, or the installed package's copy)")
     p.add_argument("--update", action="store_true", help="rewrite the stored cases from this run")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_checkcases)
@@ -1076,7 +1075,7 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
                    help="an input value in its unit (repeatable; omitted ones take their trim default)")
     p.add_argument("--state-set", choices=STATE_SET_CHOICES, default=None,
                    help=STATE_SET_HELP)
-    p.add_argument("--root", default=None, help="JSBSim root (default: aircraft_xml/)")
+    p.add_argument("--root", default=None, help="JSBSim root (default: the built-in aircraft)")
     p.add_argument("--planet", choices=_PLANETS, default="flat")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_xdot)
@@ -1105,7 +1104,7 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
                    help="propeller spin-up with the airframe frozen before the release, s (default 4)")
     p.add_argument("--catalog", action="store_true",
                    help="write the project's committed scripts (scripts/) instead")
-    p.add_argument("--out-folder", type=Path, default=None, help="with --catalog: the folder (default scripts/)")
+    p.add_argument("--out-folder", type=Path, default=None, help="with --catalog: the folder (default: the project's scripts/)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_script)
 
@@ -1116,7 +1115,7 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
                                         "FDM socket on the loopback.")
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")
     p.add_argument("--port", type=_whole_type("--port", 1, 65535), default=5550)
-    p.add_argument("--root", default=None, help="JSBSim root (default: aircraft_xml/)")
+    p.add_argument("--root", default=None, help="JSBSim root (default: the built-in aircraft)")
     p.add_argument("--launch", action="store_true", help="run fgfs instead of printing the command")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_fgfs)
@@ -1188,11 +1187,22 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
 
     p = commands.add_parser("icd", help="the list of logged signals as CSV and .xlsx")
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")
-    p.add_argument("--root", default=None, help="JSBSim root (default: aircraft_xml/)")
+    p.add_argument("--root", default=None, help="JSBSim root (default: the built-in aircraft)")
     p.add_argument("--out", type=Path, default=Path("."), help="output folder (default: here)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_icd)
     return parser
+
+
+def _output_reader_gone() -> bool:
+    """Whether standard output is a pipe whose reader has closed it (poll reports an error there)."""
+    import select
+    try:
+        poller = select.poll()
+        poller.register(sys.stdout.fileno(), select.POLLOUT)
+        return any(events & (select.POLLERR | select.POLLHUP) for _, events in poller.poll(0))
+    except (AttributeError, OSError, ValueError):     # no fileno (captured), no poll (Windows)
+        return False
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
@@ -1207,10 +1217,13 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         return args.run(args)
     except _NoTrim:
         return EXIT_NO_TRIM
-    except BrokenPipeError:
-        # the reader of the output went away (uavtools ... | head): no message, and none at exit
-        # when Python flushes stdout again
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    except BrokenPipeError as exc:
+        if _output_reader_gone():
+            # the reader of the output went away (uavtools ... | head): no message, and none at
+            # exit when Python flushes stdout again
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+            return EXIT_FAILURE
+        print(f"uavtools: error: {exc}", file=sys.stderr)      # another pipe than the output
         return EXIT_FAILURE
     except UavtoolsError as exc:
         print(f"uavtools: error: {_as_option(getattr(args, 'command', None), str(exc))}", file=sys.stderr)

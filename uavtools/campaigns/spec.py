@@ -127,7 +127,7 @@ class CampaignSpec:
         actuators frame_rate_hz``.
     dispersions : tuple of Dispersion
     root : str or None
-        JSBSim root (default the project's ``aircraft_xml/``).
+        JSBSim root (default: the built-in aircraft, :func:`uavtools.layout.default_root`).
     planet : str
     text : str
         The specification as JSON (what the results folder keeps, and what ``--resume`` compares).

@@ -77,7 +77,7 @@ def open_plant(aircraft: str, root: Union[str, Path, None] = None, planet: str =
     aircraft : str
         Aircraft name in ``root``.
     root : str or pathlib.Path, optional
-        JSBSim root; default the project's ``aircraft_xml/``; ``"jsbsim"`` for the wheel's data.
+        JSBSim root; default the built-in aircraft (:func:`uavtools.layout.default_root`); ``"jsbsim"`` for the wheel's data.
     planet : {"flat", "wgs84", "fdc"}
         Non-rotating sphere standing in for the UMN flat Earth, or JSBSim's rotating Earth.
     dt_s : float

@@ -102,7 +102,7 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
     aircraft : str
         Aircraft name (``<root>/aircraft/<name>/<name>.xml``).
     root : str or pathlib.Path, optional
-        JSBSim root; default the project's ``aircraft_xml/``; ``"jsbsim"`` for the wheel's data.
+        JSBSim root; default the built-in aircraft (:func:`uavtools.layout.default_root`); ``"jsbsim"`` for the wheel's data.
     planet : {"flat", "wgs84", "fdc"}
         ``"flat"``: the non-rotating sphere standing in for the UMN flat Earth, with the WGS84 normal
         gravity of the aircraft's origin (:func:`uavtools.earth.flat_planet`); ``"wgs84"``: JSBSim's

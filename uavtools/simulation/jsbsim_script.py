@@ -34,7 +34,7 @@ from ..trimming import trim
 from ..trimming.solver import plant_for
 
 __all__ = ["make_script", "ScriptFiles", "PROJECT_SCRIPTS", "write_project_scripts", "parse_signal",
-           "SCRIPT_RATE_HZ"]
+           "run_command", "SCRIPT_RATE_HZ"]
 
 #: JSBSim steps per second of the scripts (the Python runner's default)
 SCRIPT_RATE_HZ = 100.0
@@ -49,6 +49,22 @@ class ScriptFiles:
     initial_condition: Path
     trim: object
     case: ScriptCase
+    #: the shell command that runs the script with the ``jsbsim`` program, from any folder
+    run_command: str = ""
+
+
+def run_command(root, script: Path, rate_hz: float) -> str:
+    """``jsbsim --root ROOT --script SCRIPT ...`` with absolute, shell-quoted paths (JSBSim reads a
+    relative ``--script`` from the root, not from the working folder)."""
+    import shlex
+    return (f"mkdir -p out; jsbsim --root {shlex.quote(str(Path(root).resolve()))} --script "
+            f"{shlex.quote(str(Path(script).resolve()))} --outputpath \"$PWD/out\" --simulation-rate "
+            f"{rate_hz:g} --nohighlight")
+
+
+#: how the committed catalogue's descriptions say to run a script (from the project folder)
+_PROJECT_RUN = ("Run from the project folder: mkdir -p out; jsbsim --root aircraft_xml --script ../scripts/{name} "
+                "--outputpath \"$PWD/out\" --simulation-rate {rate:g} --nohighlight")
 
 
 def parse_signal(kind: str, text: str, units: Mapping[str, str]) -> ScriptSignal:
@@ -93,7 +109,7 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
                 wind_from_rad: float = 0.0, turbulence_w20_mps: Optional[float] = None,
                 end_s: float = 60.0, rate_hz: float = SCRIPT_RATE_HZ, csv_rate_hz: float = 50.0,
                 release_s: float = 4.0, root=None, description: str = "",
-                ic_folder: Union[str, Path, None] = None) -> ScriptFiles:
+                ic_folder: Union[str, Path, None] = None, project_catalogue: bool = False) -> ScriptFiles:
     """Trim on the rotating WGS84 Earth and write a JSBSim script and its initial condition.
 
     Parameters
@@ -119,12 +135,15 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
     release_s : float
         Frozen-airframe propeller spin-up before the release, s.
     root : str or pathlib.Path, optional
-        JSBSim root of the aircraft (default ``aircraft_xml/``).
+        JSBSim root of the aircraft (default: the built-in aircraft, :func:`uavtools.layout.default_root`).
     description : str
         A line for the script's description.
     ic_folder : str or pathlib.Path, optional
         Where the script will find its initial condition when it runs (default: beside the script
         as written; :func:`write_project_scripts` names the project's ``scripts/``).
+    project_catalogue : bool
+        The description says to run the script from the project folder (the committed catalogue);
+        otherwise it holds :attr:`ScriptFiles.run_command`.
 
     Returns
     -------
@@ -166,22 +185,23 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
                 f"gamma {state['gamma']:.6g} rad, h {state['h']:.6g} m, max residual "
                 f"{result.max_residual:.1e}" + (f"; plus a steady wind of {wind_speed_mps:g} m/s" if wind_speed_mps else "")]
     aircraft_dir = Path(plant.session.root) / "aircraft" / plant.aircraft
+    command = run_command(plant.session.root, script, rate_hz)
     ic_final = (Path(ic_folder) if ic_folder is not None else ic_path.parent) / ic_path.stem
     initialize = os.path.relpath(ic_final.resolve(), aircraft_dir.resolve())
     link = plant.session.link
     case = ScriptCase(
         plant.aircraft, script.stem,
         (description or f"{plant.aircraft} from a trim") + f". Trim: V_s {state['V_s']:.6g} m/s, "
-        f"h {state['h']:.6g} m; released at t = {release_s:g} s after the propeller spin-up. Run from the "
-        f"project folder: mkdir -p out; jsbsim --root aircraft_xml --script ../scripts/{script.name} "
-        f"--outputpath \"$PWD/out\" --simulation-rate {rate_hz:g} --nohighlight",
+        f"h {state['h']:.6g} m; released at t = {release_s:g} s after the propeller spin-up. "
+        + (_PROJECT_RUN.format(name=script.name, rate=rate_hz) if project_catalogue
+           else f"Run it: {command}"),
         initialize, {k: float(v) for k, v in result.inputs.items()},
         {k: tuple(v) for k, v in link.input_properties.items()}, release_s + end_s, 1.0 / rate_hz,
         csv_rate_hz, release_s, tuple(signals), tuple(wind_ned) if wind_speed_mps else None,
         turbulence_w20_mps, logged_extra=_extra_columns(plant))
     write_atomic(ic_path, initial_condition_xml(script.stem + "_ic", values, comments))
     write_atomic(script, script_xml(case))
-    return ScriptFiles(script, ic_path, result, case)
+    return ScriptFiles(script, ic_path, result, case, command)
 
 
 def _extra_columns(plant) -> tuple:
@@ -221,7 +241,7 @@ def write_project_scripts(folder: Union[str, Path, None] = None, root=None) -> l
     ----------
     folder : str or pathlib.Path, optional
     root : str or pathlib.Path, optional
-        JSBSim root (default ``aircraft_xml/``).
+        JSBSim root (default the built-in aircraft, :func:`uavtools.layout.default_root`).
 
     Returns
     -------
@@ -240,6 +260,6 @@ def write_project_scripts(folder: Union[str, Path, None] = None, root=None) -> l
         if aircraft not in plants:
             plants[aircraft] = plant_for(aircraft, root, "wgs84")
         files = make_script(plants[aircraft], output=folder / f"{stem}.xml", root=root,
-                            ic_folder=project_scripts, **kwargs)
+                            ic_folder=project_scripts, project_catalogue=True, **kwargs)
         written += [files.script, files.initial_condition]
     return written
