@@ -33,6 +33,19 @@ def _flightcode(port: int, controller: str = "baseline") -> subprocess.Popen:
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
+def _wait_until_configured(fc: subprocess.Popen, timeout_s: float = 120.0) -> None:
+    """Until the flight code says the simulation configured it (its start takes seconds on a
+    loaded machine)."""
+    deadline = time.time() + timeout_s
+    while time.time() < deadline:
+        line = fc.stderr.readline()
+        if "configured by the simulation" in line:
+            return
+        if not line and fc.poll() is not None:
+            break
+    raise AssertionError("the flight code was not configured")
+
+
 # --- packets ------------------------------------------------------------------------------------------
 @pytest.mark.parametrize("kind, values, text", [
     (pk.SENSORS, tuple(np.linspace(-3, 3, 31)), ""), (pk.COMMANDS, (0.1, -0.2, 0.0, 1e-9, -1e3, 0.5, 2.0), ""),
@@ -157,7 +170,8 @@ def test_a_silent_flight_code_holds_then_fails_safe_and_a_restart_resumes():
 
     def run():
         result["pil"] = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=10.0, paced=True,
-                                failsafe_after_s=0.5, failsafe_throttle=0.3, answer_wait_s=0.01)
+                                failsafe_after_s=0.5, failsafe_throttle=0.3, answer_wait_s=0.01,
+                                allow_reconnect=True)
     runner = threading.Thread(target=run)
     runner.start()
     first.join(timeout=60)
@@ -182,7 +196,91 @@ def test_a_silent_flight_code_holds_then_fails_safe_and_a_restart_resumes():
     assert np.allclose(pil.log["cmd_elevator"][span], pil.trim.inputs["elevator"], atol=1e-12)
     assert np.allclose(pil.log["cmd_throttle"][span], 0.3, atol=1e-12)
     assert any("said hello" in e for _, e in events)
+    assert any("the session moves to it" in e for _, e in events)
     assert pil.log.status == "completed"
+
+
+def test_without_allow_reconnect_a_restarted_flight_code_is_refused():
+    """The session stays bound to its first peer: the new flight code (another port) is refused and
+    the run stays in the failsafe to its end."""
+    port = _free_port()
+    first = _serve_in_thread(port, max_packets=100)
+    result = {}
+
+    def run():
+        result["pil"] = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=6.0, paced=True,
+                                failsafe_after_s=0.5, failsafe_throttle=0.3, answer_wait_s=0.01)
+    runner = threading.Thread(target=run)
+    runner.start()
+    first.join(timeout=60)
+    time.sleep(1.0)
+    second = _serve_in_thread(port)
+    runner.join(timeout=60)
+    second.join(timeout=30)
+    pil = result["pil"]
+    states = pil.log["link_state"]
+    k_f = np.flatnonzero(states == 2)[0]
+    assert np.all(states[k_f:] == 2)
+    assert pil.link["packets_rejected"]["foreign"] >= 1
+    assert any(e["event"].startswith("refused packets from") for e in pil.link["events"])
+
+
+def _command_names():
+    from uavtools.fdm import open_plant
+    from uavtools.simulation.controller import command_names
+    return list(command_names(open_plant("UltraStick25e").registry))
+
+
+def _forger(port: int, stop: threading.Event, start: threading.Event, packets) -> threading.Thread:
+    """Another process's socket on the machine: from ``start`` until ``stop`` it sends
+    ``packets(k)`` to the simulation every millisecond."""
+    def forge():
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        s.bind(("127.0.0.1", 0))
+        start.wait(timeout=60)
+        k = 0
+        while not stop.is_set():
+            for data in packets(k):
+                s.sendto(data, ("127.0.0.1", port))
+            k += 1
+            time.sleep(0.001)
+        s.close()
+    thread = threading.Thread(target=forge, daemon=True)
+    thread.start()
+    return thread
+
+
+def test_a_forged_peer_on_the_umn_wire_never_commands_the_run():
+    """Lock-step: the flight code answers every sensor packet with elevator +0.01; a forger on
+    another port sends hellos and commands of +0.35 rad elevator (and 1e300) with every
+    acknowledgement a run of this length can have, for the whole run: none is applied, each is
+    counted, the refusal is an event."""
+    port = _free_port()
+    names = _command_names()
+    ours, forged = [0.0] * len(names), [0.0] * len(names)
+    ours[names.index("elevator")], forged[names.index("elevator")] = 0.01, 0.35
+    stop, first_sensors = threading.Event(), threading.Event()
+
+    def answer(send, p):
+        first_sensors.set()
+        send(pk.encode(pk.COMMANDS, p.sequence, p.time_s, ours, ack=p.sequence))
+
+    def forge(k):
+        ack = 1 + k % 400
+        return [pk.encode(pk.HELLO, 0), pk.encode(pk.COMMANDS, 10_000 + k, 0.0, forged, ack=ack),
+                pk.encode(pk.COMMANDS, 20_000 + k, 0.0, [1e300] * len(names), ack=ack)]
+    _fake_flight_code(port, stop, answer)
+    _forger(port, stop, first_sensors, forge)
+    try:
+        pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=3.0, paced=False)
+    finally:
+        stop.set()
+    trim = pil.trim.inputs["elevator"]
+    assert np.all(pil.log["cmd_elevator"] == trim + 0.01)                 # every frame: ours
+    assert np.all(pil.log["link_state"] == 0)
+    assert pil.link["packets_rejected"]["foreign"] >= 100
+    refused = [e["event"] for e in pil.link["events"] if e["event"].startswith("refused packets from")]
+    assert len(refused) == 1, pil.link["events"]                          # one event per sender
 
 
 def test_killing_the_flight_code_process_fails_safe(tmp_path):
@@ -195,7 +293,8 @@ def test_killing_the_flight_code_process_fails_safe(tmp_path):
                                 failsafe_after_s=0.5, failsafe_throttle=0.3)
     thread = threading.Thread(target=run)
     thread.start()
-    time.sleep(4.0)
+    _wait_until_configured(fc)
+    time.sleep(2.0)
     fc.kill()
     fc.wait()
     thread.join(timeout=60)
@@ -358,6 +457,85 @@ def test_mavlink_hil_sensor_at_the_frame_rate_and_actuator_controls_move_the_sur
     assert abs(log["elevator_pos"][-1] - deflection) < 0.02 * abs(deflection)   # the servo got there
 
 
+def _mavlink_peer(port: int, stop: threading.Event, started: threading.Event, elevator: float,
+                  junk: bool = False):
+    """A MAVLink flight stack: heartbeats, and HIL_ACTUATOR_CONTROLS answering every HIL_SENSOR
+    (elevator channel at ``elevator``, throttle 0.6), each after a junk datagram if ``junk``;
+    returns (thread, the controls it sent)."""
+    mavutil = pytest.importorskip("pymavlink.mavutil")
+    sent = []
+
+    def peer():
+        m = mavutil.mavlink_connection(f"udpout:127.0.0.1:{port}", source_system=2, dialect="common")
+        rng = random.Random(3)
+        last = 0.0
+        while True:
+            if time.time() - last > 0.2:
+                m.mav.heartbeat_send(1, 0, 0, 0, 4)
+                last = time.time()
+            msg = m.recv_match(blocking=True, timeout=0.05)
+            if msg is None and stop.is_set():
+                break
+            if msg is None or msg.get_type() != "HIL_SENSOR":
+                continue
+            started.set()
+            controls = [0.0] * 16
+            controls[1], controls[3] = elevator, 0.6
+            if junk:     # a partial frame: the MAVLink 2 magic, a length, then garbage
+                m.write(bytes([0xFD, 40]) + bytes(rng.randrange(256) for _ in range(rng.randrange(3, 30))))
+            m.mav.hil_actuator_controls_send(msg.time_usec, controls, 0, 0)
+            sent.append(msg.time_usec)
+        m.close()
+    thread = threading.Thread(target=peer, daemon=True)
+    thread.start()
+    return thread, sent
+
+
+def test_a_forged_peer_on_the_mavlink_wire_never_commands_the_run():
+    """A second socket sends heartbeats and full-down elevator controls for the whole run: the
+    session stays with its first peer, whose elevator 0.1 is the only one applied."""
+    from pymavlink.dialects.v20 import common
+    port = _free_port()
+    stop, started = threading.Event(), threading.Event()
+    thread, _ = _mavlink_peer(port, stop, started, elevator=0.1)
+    mav = common.MAVLink(None, srcSystem=9, srcComponent=1)
+    full_down = [0.0] * 16
+    full_down[1], full_down[3] = -1.0, 1.0
+
+    def forge(k):
+        return [mav.heartbeat_encode(1, 0, 0, 0, 4).pack(mav),
+                mav.hil_actuator_controls_encode(k, full_down, 0, 0).pack(mav)]
+    _forger(port, stop, started, forge)
+    try:
+        pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", wire="mavlink", duration=3.0, answer_wait_s=0.01)
+    finally:
+        stop.set()
+        thread.join(timeout=5)
+    from uavtools.fdm import open_plant
+    elevator = open_plant("UltraStick25e").inputs["elevator"]
+    ours = 0.1 * max(abs(elevator.minimum), abs(elevator.maximum))
+    commanded = pil.log["cmd_elevator"]
+    ours_applied = np.abs(commanded - ours) < 1e-8                        # MAVLink floats are float32
+    assert np.all((commanded == pil.trim.inputs["elevator"]) | ours_applied)
+    assert np.sum(ours_applied) > 0.9 * len(commanded)
+    assert pil.link["packets_rejected"]["foreign"] >= 100
+    assert any(e["event"].startswith("refused packets from") for e in pil.link["events"])
+
+
+def test_junk_datagrams_do_not_cost_the_valid_controls_after_them():
+    """Each datagram is parsed on its own: a partial frame in one does not swallow the next."""
+    port = _free_port()
+    stop, started = threading.Event(), threading.Event()
+    thread, sent = _mavlink_peer(port, stop, started, elevator=0.2, junk=True)
+    try:
+        pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", wire="mavlink", duration=3.0, answer_wait_s=0.01)
+    finally:
+        stop.set()
+        thread.join(timeout=5)
+    assert pil.link["commands_answered"] >= len(sent) - 2       # the last may come after the run
+    assert pil.link["packets_rejected"].get("mavlink", 0) >= 0.9 * len(sent)
+
+
 # --- serial ---------------------------------------------------------------------------------------------------
 def test_a_serial_link_on_a_pseudo_terminal_pair():
     pytest.importorskip("serial")
@@ -481,3 +659,48 @@ def test_the_board_program_drops_corrupt_packets(tmp_path):
         sim.close()
     assert board.returncode == 0 and '"answered": 0' in out
     assert int(out.split('"rejected": ')[1].split("}")[0]) >= 290
+
+
+def test_the_flight_code_refuses_other_senders_and_a_config_that_does_not_decode():
+    """The flight-software side listens to the simulation's address only; a CONFIG whose JSON does
+    not decode (valid CRC) is dropped and counted, never a traceback; a good one then configures."""
+    from uavtools.pil.bridge import config_to_json
+    from uavtools.pil.flightcode import serve_flightcode
+    from uavtools.sensors import SIL_SENSORS
+    from uavtools.simulation.controller import ControllerConfig
+
+    class Zero:
+        def reset(self, config):
+            self.n = len(config.command_names)
+
+        def step_vector(self, t, sensors, references):
+            return [0.0] * self.n
+    simulation = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    simulation.bind(("127.0.0.1", 0))
+    simulation.settimeout(5.0)
+    port = simulation.getsockname()[1]
+    report = {}
+    thread = threading.Thread(target=lambda: report.update(serve_flightcode(
+        parse_link(f"udp:127.0.0.1:{port}"), Zero(), idle_timeout_s=5.0)), daemon=True)
+    thread.start()
+    _, flight_code = simulation.recvfrom(65536)                  # its first hello
+    forger = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    forger.bind(("127.0.0.1", 0))
+    good = config_to_json(ControllerConfig("X", 0.02, ("elevator",), tuple(SIL_SENSORS),
+                                           command_names=("elevator",)))
+    forger.sendto(pk.encode(pk.CONFIG, 1, text=good), flight_code)
+    simulation.sendto(pk.encode(pk.CONFIG, 2, text="{not json"), flight_code)
+    simulation.sendto(pk.encode(pk.CONFIG, 3, text='{"aircraft": "X"}'), flight_code)
+    simulation.sendto(pk.encode(pk.CONFIG, 4, text=good), flight_code)
+    acks = set()
+    while 4 not in acks:
+        packet = pk.decode(simulation.recvfrom(65536)[0])
+        if packet.kind == pk.HELLO:
+            acks.add(packet.ack)
+    simulation.sendto(pk.encode(pk.BYE, 5), flight_code)
+    thread.join(timeout=10)
+    forger.close()
+    simulation.close()
+    assert acks - {0} == {4}                              # only the good config from the simulation
+    assert report["configs"] == 1 and report["reason"] == "the simulation said bye"
+    assert report["rejected"] == {"foreign": 1, "config": 2}

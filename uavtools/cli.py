@@ -462,7 +462,8 @@ def _cmd_pil(args) -> int:
                          frame_rate=args.frame_rate, paced=not args.lockstep,
                          sensor_delay_frames=args.sensor_delay, failsafe_after_s=args.failsafe_after,
                          failsafe_throttle=args.failsafe_throttle, connect_timeout_s=args.connect_timeout,
-                         mavlink_channels=_mavlink_channels(args.mavlink_channels))
+                         mavlink_channels=_mavlink_channels(args.mavlink_channels),
+                         allow_reconnect=args.allow_reconnect)
     if args.csv:
         result.log.save_csv(args.csv)
     if args.json:
@@ -529,7 +530,9 @@ def _cmd_flightcode(args) -> int:
     controller = controller_from(args.controller)
     if not args.json:
         print(f"flight code {args.controller} on {address}: waiting for the simulation", file=sys.stderr)
-    report = serve_flightcode(address, controller, idle_timeout_s=args.idle_timeout)
+    report = serve_flightcode(address, controller, idle_timeout_s=args.idle_timeout, on_configured=lambda c: print(
+        f"flight code {args.controller}: configured by the simulation ({c.aircraft}, {1.0 / c.frame_period_s:g} Hz)",
+        file=sys.stderr, flush=True))
     if args.json:
         _print_json(dict(report))
     else:
@@ -1163,6 +1166,10 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("--mavlink-channels", default=None, metavar="MAP",
                    help="MAVLink HIL_ACTUATOR_CONTROLS channel -> input: CHANNEL=INPUT[:SCALE],... "
                         "(default 0=aileron,1=elevator,2=rudder,3=throttle)")
+    p.add_argument("--allow-reconnect", action="store_true",
+                   help="pick up flight software that restarted (a hello from a new address) once the "
+                        "link is lost (failsafe); without it the run stays bound to its first peer and "
+                        "refuses every other sender")
     p.add_argument("--seed", type=_whole_type("--seed", 0, 2 ** 63 - 1), default=0,
                    help="seed of the run's random numbers")
     _add_environment_options(p)

@@ -13,8 +13,13 @@ Faults: with no new command the last one is held (reported after ``hold_frames``
 ``failsafe_after_s`` of simulated time without a new command (from the start of the run, or from
 the last command, in time or late) sets every command to its trim (perturbation 0) and the
 throttle to ``failsafe_throttle`` (absolute; default its trim value); a new command ends it. A packet that does not decode is
-dropped and counted by reason, never applied. A hello from a new address (the flight software
-restarted) gets the configuration again. Every change of state is an event of the report.
+dropped and counted by reason, never applied. Every change of state is an event of the report.
+
+The session is bound to its peer (:class:`PeerGuard`): the address of the first hello. Packets
+from any other address are dropped, counted (``packets_rejected["foreign"]``) and reported once per
+sender as an event, so another process on the machine cannot take the run over. A flight software
+that restarted (a new address) is picked up only with ``allow_reconnect``, and only once the link is
+lost (the failsafe): its hello then moves the session to it, with an event.
 """
 
 from __future__ import annotations
@@ -31,8 +36,8 @@ from ..sensors import SIL_SENSORS
 from ..simulation.controller import SIL_REFERENCES, ControllerConfig
 from . import packets as pk
 
-__all__ = ["LinkController", "LinkStatistics", "LinkWatch", "failsafe_throttle_offset", "config_to_json", "config_from_json", "receive_packets",
-           "LINK_STATES"]
+__all__ = ["LinkController", "LinkStatistics", "LinkWatch", "PeerGuard", "failsafe_throttle_offset", "config_to_json",
+           "config_from_json", "receive_packets", "LINK_STATES"]
 
 #: link states, as logged in ``link_state``
 LINK_STATES = {"ok": 0, "hold": 1, "failsafe": 2}
@@ -175,6 +180,52 @@ class LinkWatch:
             self.state = state
 
 
+class PeerGuard:
+    """The one peer a PIL session listens to (the same on both wires).
+
+    The first hello binds the session to its sender. Afterwards a packet from another sender is
+    admitted only if it is a hello, ``allow_reconnect`` is set and the link is lost (the failsafe),
+    which moves the session to the new sender; every other packet of another sender is refused:
+    counted as ``foreign`` and reported once per sender. A stream link (a serial line) has one peer.
+
+    Parameters
+    ----------
+    stats : LinkStatistics
+    allow_reconnect : bool
+    stream : bool
+        The link is a point-to-point stream (every packet is the peer's).
+    """
+
+    def __init__(self, stats: "LinkStatistics", allow_reconnect: bool = False, stream: bool = False):
+        self.stats, self.allow_reconnect, self.stream = stats, allow_reconnect, stream
+        self.reset()
+
+    def reset(self) -> None:
+        self.peer, self._reported = None, set()
+
+    def admit(self, sender, t: float, hello: bool, link_lost: bool) -> bool:
+        """Whether a packet of ``sender`` (a hello or not) at simulated time ``t`` may be used."""
+        if self.stream or sender == self.peer:
+            return True
+        if self.peer is None:
+            if hello:
+                self.peer = sender
+            return hello
+        if hello and self.allow_reconnect and link_lost:
+            self.stats.events.append((t, f"hello from {sender} after the link was lost: the session "
+                                         f"moves to it from {self.peer} (allow_reconnect)"))
+            self.peer = sender
+            return True
+        self.stats.rejected["foreign"] = self.stats.rejected.get("foreign", 0) + 1
+        if sender not in self._reported:
+            self._reported.add(sender)
+            self.stats.events.append((t, f"refused packets from {sender}: the session is bound to "
+                                         f"{self.peer}" + ("" if self.allow_reconnect else
+                                                           " (a restarted flight software is picked up "
+                                                           "after the failsafe with --allow-reconnect)")))
+        return False
+
+
 class LinkController:
     """A controller whose commands come from flight software over ``link`` (see the module notes).
 
@@ -197,6 +248,9 @@ class LinkController:
     hold_frames : int
         Frames without a fresh command before the hold is reported (the last command is held
         from the first).
+    allow_reconnect : bool
+        Pick up a flight software that says hello from a new address once the link is lost
+        (:class:`PeerGuard`); otherwise the session stays with its first peer.
     """
 
     name = "pil"
@@ -204,12 +258,13 @@ class LinkController:
     def __init__(self, link, paced: bool = False, answer_wait_s: float = 0.005,
                  answer_timeout_s: float = 2.0, connect_timeout_s: float = 30.0,
                  failsafe_after_s: float = 0.5, failsafe_throttle: Optional[float] = None,
-                 hold_frames: int = 3):
+                 hold_frames: int = 3, allow_reconnect: bool = False):
         self.link, self.paced = link, paced
         self.answer_wait_s, self.answer_timeout_s = answer_wait_s, answer_timeout_s
         self.connect_timeout_s, self.failsafe_throttle = connect_timeout_s, failsafe_throttle
         self.framer = pk.StreamFramer() if link.stream else None
         self.stats = LinkStatistics()
+        self.guard = PeerGuard(self.stats, allow_reconnect, link.stream)
         self.watch = LinkWatch(self.stats, failsafe_after_s, hold_frames, {
             "ok": "commands received again", "hold": "no new command: holding the last one",
             "failsafe": f"no new command for {failsafe_after_s:g} s: failsafe (surfaces to trim, "
@@ -231,6 +286,7 @@ class LinkController:
         self.latest = [0.0] * self.n_commands
         self.latest_ack, self.new_command = 0, False
         self.watch.reset()
+        self.guard.reset()
         self.failsafe = [0.0] * self.n_commands
         if "throttle" in self.commands_order:
             self.failsafe[self.commands_order.index("throttle")] = failsafe_throttle_offset(
@@ -240,6 +296,8 @@ class LinkController:
         while time.perf_counter() < deadline and not configured:
             hello = None
             for packet, sender, _ in receive_packets(self.link, self.framer, self.stats.rejected):
+                if not self.guard.admit(sender, 0.0, packet.kind == pk.HELLO and packet.ack == 0, False):
+                    continue
                 if packet.kind == pk.HELLO and packet.ack == 0:
                     hello = sender                 # several may wait: one configuration for them
                 elif packet.kind == pk.HELLO and packet.ack == self.config_sequence and self.config_sequence:
@@ -284,6 +342,9 @@ class LinkController:
         """Apply what has arrived; True when the answer to sensor packet ``seq`` is among it."""
         fresh = False
         for packet, sender, received in receive_packets(self.link, self.framer, self.stats.rejected):
+            if not self.guard.admit(sender, t, packet.kind == pk.HELLO and packet.ack == 0,
+                                    self.watch.state == "failsafe"):
+                continue
             if packet.kind == pk.HELLO:
                 if packet.ack == 0:               # flight software (re)started: configure it
                     self._configure(sender)

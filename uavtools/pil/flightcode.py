@@ -12,6 +12,7 @@ from __future__ import annotations
 import time
 from typing import Optional
 
+from ..errors import InputError
 from ..sensors import SIL_SENSORS
 from ..simulation.controller import SIL_REFERENCES
 from . import packets as pk
@@ -27,7 +28,7 @@ class FlightcodeReport(dict):
 
 def serve_flightcode(address: LinkAddress, controller, *, idle_timeout_s: float = 10.0,
                      hello_period_s: float = 0.1, max_packets: Optional[int] = None,
-                     reconnect_after_s: float = 1.0) -> FlightcodeReport:
+                     reconnect_after_s: float = 1.0, on_configured=None) -> FlightcodeReport:
     """Run ``controller`` as the flight software on the link at ``address``.
 
     Parameters
@@ -44,6 +45,12 @@ def serve_flightcode(address: LinkAddress, controller, *, idle_timeout_s: float 
         Stop after answering this many sensor packets.
     reconnect_after_s : float
         After this long without a packet, say hello again (a new simulation may start), s.
+    on_configured : callable, optional
+        Called with the configuration each time the simulation configures the controller.
+
+    Packets from any other sender than the simulation's address (UDP) are dropped and counted
+    (``rejected["foreign"]``); a configuration that does not decode is dropped and counted
+    (``rejected["config"]``), never applied.
 
     Returns
     -------
@@ -71,13 +78,23 @@ def serve_flightcode(address: LinkAddress, controller, *, idle_timeout_s: float 
                     config = None             # the simulation went quiet: say hello to the next one
                 time.sleep(0.00005)
                 continue
-            last_packet = now
-            for packet, _, _ in incoming:
+            for packet, sender, _ in incoming:
+                if not link.stream and sender != link.peer:
+                    report["rejected"]["foreign"] = report["rejected"].get("foreign", 0) + 1
+                    continue
+                last_packet = now
                 if packet.kind == pk.CONFIG:
-                    config = config_from_json(packet.text)
-                    controller.reset(config)
+                    try:
+                        new_config = config_from_json(packet.text)
+                        controller.reset(new_config)
+                    except (ValueError, KeyError, TypeError, InputError):
+                        report["rejected"]["config"] = report["rejected"].get("config", 0) + 1
+                        continue
+                    config = new_config
                     report["configs"] += 1
                     link.send(pk.encode(pk.HELLO, 0, ack=packet.sequence))
+                    if on_configured is not None:
+                        on_configured(config)
                 elif packet.kind == pk.BYE:
                     report["reason"] = "the simulation said bye"
                     return report

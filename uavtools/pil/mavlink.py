@@ -8,8 +8,11 @@ airspeeds cm/s, specific force mG); every fifth frame ``HIL_GPS`` (degE7, mm, cm
 throttle 0..1) are mapped to the aircraft's inputs by ``channels`` ``{channel: (input, scale)}``:
 a surface input gets ``scale * control * its largest deflection``, an input whose range starts at
 0 or above (the throttle) ``min + scale * control * (max - min)``; both clipped to the range. The
-simulation's peer is the address its first ``HEARTBEAT`` came from. Hold and failsafe as on the
-UMN wire (:mod:`uavtools.pil.bridge`).
+session is bound to the address its first ``HEARTBEAT`` came from; another sender's messages are
+refused, and a new peer's heartbeat is taken only with ``allow_reconnect`` once the link is lost
+(:class:`~uavtools.pil.bridge.PeerGuard`). Each UDP datagram is parsed on its own (junk in one
+cannot break the next); a serial line is one stream. Hold and failsafe as on the UMN wire
+(:mod:`uavtools.pil.bridge`).
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ from typing import Mapping, Optional
 
 from ..errors import InputError
 from ..simulation.controller import ControllerConfig
-from .bridge import LinkStatistics, LinkWatch, failsafe_throttle_offset
+from .bridge import LinkStatistics, LinkWatch, PeerGuard, failsafe_throttle_offset
 
 __all__ = ["MavlinkController", "DEFAULT_CHANNELS", "euler_to_quaternion", "new_mavlink"]
 
@@ -70,19 +73,22 @@ class MavlinkController:
         The longest wait for the actuator controls that answer this frame's HIL_SENSOR, s.
     hold_frames : int
         Frames without fresh controls before the hold is reported.
+    allow_reconnect : bool
+        Take a new peer's heartbeat once the link is lost (:class:`~uavtools.pil.bridge.PeerGuard`).
     """
 
     name = "mavlink"
 
     def __init__(self, link, failsafe_after_s: float = 0.5, failsafe_throttle: Optional[float] = None,
                  connect_timeout_s: float = 30.0, channels: Optional[Mapping[int, tuple]] = None,
-                 answer_wait_s: float = 0.005, hold_frames: int = 3):
+                 answer_wait_s: float = 0.005, hold_frames: int = 3, allow_reconnect: bool = False):
         self.link = link
         self.answer_wait_s, self.failsafe_throttle = answer_wait_s, failsafe_throttle
         self.connect_timeout_s = connect_timeout_s
         self.channels = dict(DEFAULT_CHANNELS if channels is None else channels)
         self.mav, self.dialect = new_mavlink()
         self.stats = LinkStatistics()
+        self.guard = PeerGuard(self.stats, allow_reconnect, link.stream)
         self.watch = LinkWatch(self.stats, failsafe_after_s, hold_frames, {
             "ok": "actuator controls received again",
             "hold": "no new actuator controls: holding the last ones",
@@ -103,13 +109,15 @@ class MavlinkController:
         self.latest = {name: 0.0 for name, _ in self.channels.values()}
         self.frame, self.last_heartbeat = 0, -math.inf
         self.watch.reset()
+        self.guard.reset()
         self.safe = {name: 0.0 for name, _ in self.channels.values()}
         if "throttle" in self.safe:
             self.safe["throttle"] = failsafe_throttle_offset(config, self.failsafe_throttle)
         deadline = time.perf_counter() + self.connect_timeout_s
         while time.perf_counter() < deadline:
             for msg, sender in self._receive():
-                if msg.get_type() == "HEARTBEAT":
+                if self.guard.admit(sender, 0.0, msg.get_type() == "HEARTBEAT", False) and \
+                        msg.get_type() == "HEARTBEAT":
                     if not self.link.stream:
                         self.link.peer = sender
                     return
@@ -120,8 +128,9 @@ class MavlinkController:
     def _receive(self):
         out = []
         for data, sender in self.link.receive():
+            parser = self.mav if self.link.stream else self._datagram_parser()
             try:
-                messages = self.mav.parse_buffer(data) or []
+                messages = parser.parse_buffer(data) or []
             except Exception:           # pymavlink raises on some malformed frames
                 self.stats.rejected["mavlink"] = self.stats.rejected.get("mavlink", 0) + 1
                 continue
@@ -130,7 +139,16 @@ class MavlinkController:
                     self.stats.rejected["mavlink"] = self.stats.rejected.get("mavlink", 0) + 1
                 else:
                     out.append((m, sender))
+            if parser is not self.mav and parser.buf_len() > 0:     # a datagram ending in a part frame
+                self.stats.rejected["mavlink"] = self.stats.rejected.get("mavlink", 0) + 1
         return out
+
+    def _datagram_parser(self):
+        """A fresh parser (about 9 us): a datagram is whole, so junk in one cannot desynchronise the
+        parsing of the next."""
+        parser = self.dialect.MAVLink(None)
+        parser.robust_parsing = True
+        return parser
 
     def _send(self, message) -> None:
         self.link.send(message.pack(self.mav))
@@ -158,7 +176,7 @@ class MavlinkController:
             self._send(self.mav.heartbeat_encode(d.MAV_TYPE_GENERIC, d.MAV_AUTOPILOT_INVALID, 0, 0,
                                                  d.MAV_STATE_ACTIVE))
             self.last_heartbeat = t
-        late = self._drain(None)          # what arrived since the last frame answers an earlier one
+        late = self._drain(None, t)       # what arrived since the last frame answers an earlier one
         h = s["h"]
         self._send(self.mav.hil_sensor_encode(
             usec, s["ax"], s["ay"], s["az"], s["p"], s["q"], s["r"], s["hx"] * _GAUSS_PER_NT,
@@ -182,18 +200,20 @@ class MavlinkController:
         self.stats.sent += 1
         sent = time.perf_counter()
         deadline = sent + self.answer_wait_s
-        fresh = self._drain(sent)
+        fresh = self._drain(sent, t)
         while not fresh and time.perf_counter() < deadline:
             time.sleep(0.0001)
-            fresh = self._drain(sent)
+            fresh = self._drain(sent, t)
         state = self.watch.advance(t, fresh, fresh or late)
         return dict(self.safe if state == "failsafe" else self.latest)
 
-    def _drain(self, sent: Optional[float]) -> bool:
+    def _drain(self, sent: Optional[float], t: float) -> bool:
         """Apply the controls that have arrived (``sent`` None: before this frame's sensors went
         out, so late); True if any did."""
         fresh = False
         for msg, sender in self._receive():
+            if not self.guard.admit(sender, t, msg.get_type() == "HEARTBEAT", self.watch.state == "failsafe"):
+                continue
             if msg.get_type() == "HIL_ACTUATOR_CONTROLS":
                 inputs = self._inputs(msg.controls)
                 if inputs:

@@ -52,7 +52,7 @@ def run_pil(aircraft="UltraStick25e", link="udp:127.0.0.1:5600", *, wire: str = 
             sensor_delay_frames: int = DEFAULT_SENSOR_DELAY_FRAMES, failsafe_after_s: float = 0.5,
             failsafe_throttle: Optional[float] = None, connect_timeout_s: float = 30.0,
             answer_wait_s: float = 0.005, mavlink_channels=None, root=None,
-            jsbsim_rate: Optional[float] = None) -> PilResult:
+            jsbsim_rate: Optional[float] = None, allow_reconnect: bool = False) -> PilResult:
     """Trim, then fly with the flight software on ``link`` closing the loop.
 
     Parameters
@@ -92,6 +92,10 @@ def run_pil(aircraft="UltraStick25e", link="udp:127.0.0.1:5600", *, wire: str = 
     jsbsim_rate : float, optional
         JSBSim steps per second (default the smallest whole multiple of ``frame_rate`` of at least
         100 Hz: 100 at 50 Hz frames, 200 at 200 Hz).
+    allow_reconnect : bool
+        Pick up flight software that restarted (a hello or heartbeat from a new address), once the
+        link is lost; without it the session stays bound to its first peer and every other
+        sender's packets are refused (:class:`~uavtools.pil.bridge.PeerGuard`).
 
     Returns
     -------
@@ -118,13 +122,14 @@ def run_pil(aircraft="UltraStick25e", link="udp:127.0.0.1:5600", *, wire: str = 
         if wire == "umn":
             controller = LinkController(channel, paced=paced, failsafe_after_s=failsafe_after_s,
                                         failsafe_throttle=failsafe_throttle,
-                                        connect_timeout_s=connect_timeout_s, answer_wait_s=answer_wait_s)
+                                        connect_timeout_s=connect_timeout_s, answer_wait_s=answer_wait_s,
+                                        allow_reconnect=allow_reconnect)
         else:
             from .mavlink import MavlinkController
             controller = MavlinkController(channel, failsafe_after_s=failsafe_after_s,
                                            failsafe_throttle=failsafe_throttle,
                                            connect_timeout_s=connect_timeout_s, channels=mavlink_channels,
-                                           answer_wait_s=answer_wait_s)
+                                           answer_wait_s=answer_wait_s, allow_reconnect=allow_reconnect)
         try:
             log = simulate(trim=result, plant=plant, env=env, duration=duration, seed=seed,
                            frame_rate=frame_rate, controller=controller,
