@@ -219,17 +219,17 @@ def test_a_killed_worker_loses_only_its_case_and_resume_reruns_it(tmp_path, monk
     monkeypatch.syspath_prepend(str(HERE))
     marker = tmp_path / "killed"
     spec = _sil_spec(samples=2, chunk_size=1, controller="campaign_controllers:KillOnce")
-    reference = campaign(spec, workers=1)             # no marker variable: it never kills
+    reference = campaign(spec, workers=1, allow_code=True)   # no marker variable: it never kills
     assert all(r["status"] == "ok" for r in reference.records)
     monkeypatch.setenv("UAVTOOLS_TEST_KILL_MARKER", str(marker))
     out = tmp_path / "out"
-    broken = campaign(spec, out, workers=2, plots=False)
+    broken = campaign(spec, out, workers=2, plots=False, allow_code=True)
     assert marker.exists() and broken.missing           # one worker died mid-case
     assert "a worker process died" in broken.reasons
     on_disk = sorted(p.name for p in (out / "cases").iterdir())
     assert all(n.endswith(".json") and not n.startswith(".") for n in on_disk)   # nothing half-written
     assert len(on_disk) == len(broken.records) < 4
-    resumed = campaign(spec, out, workers=2, resume=True, plots=False)    # the marker exists: no kill
+    resumed = campaign(spec, out, workers=2, resume=True, plots=False, allow_code=True)   # no kill now
     assert not resumed.missing
     assert _comparable(resumed.records) == _comparable(reference.records)
 
@@ -251,6 +251,29 @@ def test_ctrl_c_keeps_the_finished_cases(tmp_path):
     done = read_records(out)
     assert 2 <= len(done) < 300
     assert not [p for p in (out / "cases").iterdir() if not p.name.endswith(".json")]
+
+
+def test_workers_exit_when_the_campaign_process_is_killed(tmp_path):
+    """SIGKILL of the campaign's process (it cannot tell its workers): the workers notice their
+    parent is gone and exit within a second, instead of waiting for work for ever."""
+    psutil = pytest.importorskip("psutil")
+    spec = tmp_path / "long.toml"
+    spec.write_text('[campaign]\nsamples = 300\nchunk_size = 1\n[case]\nkind = "sil"\nduration_s = 10.0\n'
+                    '[dispersions]\nwind_speed_mps = { distribution = "uniform", low = 0.0, high = 3.0 }\n')
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "uavtools", "campaign", str(spec), "--out", str(out),
+                             "--workers", "2", "--no-plots"], stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and len(read_records(out) if (out / "cases").is_dir() else ()) < 1:
+        time.sleep(0.1)
+    workers = psutil.Process(proc.pid).children(recursive=True)
+    assert len(workers) >= 2
+    proc.kill()
+    proc.wait(timeout=30)
+    gone, alive = psutil.wait_procs(workers, timeout=10)
+    for p in alive:
+        p.kill()
+    assert alive == []
 
 
 # --- failures are recorded -----------------------------------------------------------------------------

@@ -295,7 +295,10 @@ def not_converged(plant):
 
 
 def _api_cases():
+    from uavtools.campaigns import campaign
+    from uavtools.control.sil import controller_from
     from uavtools.describe import DescriptionError
+    from uavtools.describe.importer import import_derivatives
     from uavtools.describe.loader import loads_description
     from uavtools.environment import DiscreteGust, Environment, SteadyWind, Turbulence
     from uavtools.files import OutputFileError, write_atomic
@@ -360,6 +363,29 @@ def _api_cases():
          "TOML text"),
         ("write over a device", lambda p, t, b: write_atomic("/dev/null", b"x"), OutputFileError,
          "regular file"),
+        # second round: wrong types give InputError naming the argument, never a raw TypeError
+        ("trim root a number", lambda p, t, b: ut.trim("UltraStick25e", root=123), InputError, "root"),
+        ("load_builtin None", lambda p, t, b: ut.load_builtin(None), InputError, "name"),
+        ("build descriptions a string", lambda p, t, b: ut.build("/nonexistent-uavtools", descriptions="UltraStick25e"),
+         InputError, "descriptions"),
+        ("environment wind a string", lambda p, t, b: Environment(wind="x"), InputError, "wind"),
+        ("save_mat None", lambda p, t, b: t.save_mat(None), InputError, "path"),
+        ("open_plant dt_s a string", lambda p, t, b: ut.open_plant("UltraStick25e", dt_s="0.01"), InputError, "dt_s"),
+        ("open_plant dt_s zero", lambda p, t, b: ut.open_plant("UltraStick25e", dt_s=0), InputError, "dt_s"),
+        ("open_plant dt_s NaN", lambda p, t, b: ut.open_plant("UltraStick25e", dt_s=math.nan), InputError, "dt_s"),
+        ("campaign out a number", lambda p, t, b: campaign({"case": {"kind": "trim"}}, out=123), InputError, "out"),
+        ("campaign allow_code a string", lambda p, t, b: campaign({"case": {"kind": "trim"}}, allow_code="yes"),
+         InputError, "allow_code"),
+        ("import table None", lambda p, t, b: import_derivatives(None, "Aerosonde", "/nonexistent-uavtools.toml"),
+         InputError, "table"),
+        ("simulate planet a number", lambda p, t, b: ut.simulate(trim=t, planet=3, **IN_RUN), InputError, "planet"),
+        ("simulate a flat trim on another planet", lambda p, t, b: ut.simulate(trim=t, planet="wgs84", **IN_RUN),
+         SimulationError, "planet"),
+        ("simulate at a pace that never returns", lambda p, t, b: ut.simulate(trim=t, pace=1e-9, **IN_RUN),
+         SimulationError, "pace"),
+        ("controller os:abort", lambda p, t, b: controller_from("os:abort"), InputError, "allow_code"),
+        ("controller sys:exit with consent", lambda p, t, b: controller_from("sys:exit", allow_code=True), InputError,
+         "not a controller class"),
     ]
 
 
@@ -598,3 +624,155 @@ def test_an_hour_in_turbulence_finishes_without_nan_and_holds_the_log_once():
     channels = len(log.signals) + 1
     assert held <= 1.25 * 8 * channels * len(log)
     assert log_memory_bytes(len(log), channels) < 0.5e9  # the estimate the memory check uses
+
+
+# ------------------------------------------------------------------------------------------------
+# 3. the second round: surfaces added since (campaign, sil, flightcode, simulate): each row writes
+# its files into a folder of its own, runs the command there and expects the exit status and one
+# line naming the field; the security rows also show that the named code never ran
+
+_RAUF = (ROOT.parent / "examples" / "rauf.csv").read_text()
+_SIL_SPEC = '[campaign]\nsamples = 1\n[case]\nkind = "sil"\nduration_s = 1.0\ncontroller = "{controller}"\n'
+
+SECOND_ROUND_CLI = [
+    # a specification is data: it names no code unless the command line consents
+    ("spec loading a library", {"s.toml": _SIL_SPEC.format(controller="{tmp}/evil.so")},
+     ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1"], 2, ("case.controller", "--allow-code")),
+    ("spec calling os:abort", {"s.toml": _SIL_SPEC.format(controller="os:abort")},
+     ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1"], 2, ("case.controller", "--allow-code")),
+    ("spec calling sys:exit", {"s.toml": _SIL_SPEC.format(controller="sys:exit")},
+     ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1"], 2, ("case.controller", "--allow-code")),
+    ("spec with os:abort even with consent", {"s.toml": _SIL_SPEC.format(controller="os:abort")},
+     ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1", "--allow-code"], 2,
+     ("os:abort", "not a controller class")),
+    ("spec with an unknown controller", {"s.toml": _SIL_SPEC.format(controller="baseline2")},
+     ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1"], 2, ("case.controller", "baseline2")),
+    ("sil with a module:callable, no consent", {}, ["sil", "--controller", "os:abort", "--time", "1"], 2,
+     ("controller", "--allow-code")),
+    ("sil with os:abort and consent", {}, ["sil", "--controller", "os:abort", "--time", "1", "--allow-code"], 2,
+     ("os:abort", "not a controller class")),
+    ("sil with sys:exit and consent", {}, ["sil", "--controller", "sys:exit", "--time", "1", "--allow-code"], 2,
+     ("sys:exit", "not a controller class")),
+    ("sil with a library, no consent", {"lib.so": "not a library"},
+     ["sil", "--controller", "{tmp}/lib.so", "--time", "1"], 2, ("controller", "--allow-code")),
+    ("flightcode with a module:callable, no consent", {}, ["flightcode", "--controller", "os:abort"], 2,
+     ("controller", "--allow-code")),
+    # a script's signals stay within each input's travel, as simulate's do
+    ("script doublet of 1e308", {}, ["script", "UltraStick25e", "-o", "{tmp}/s.xml", "--doublet", "elevator:1e308@5"],
+     2, ("--doublet", "elevator", "outside its range")),
+    ("script throttle step to 5.57", {}, ["script", "UltraStick25e", "-o", "{tmp}/s.xml", "--step", "throttle:5@5"],
+     2, ("--step", "throttle", "outside its range")),
+    # a campaign none of whose cases can work exits non-zero, naming the first failure
+    ("campaign whose every case fails", {"s.toml": '[campaign]\nseed = 1\n[case]\nkind = "trim"\n[dispersions]\n'
+                                                   'aircraft = { grid = ["Beaver"] }\n"target.V_s" = { grid = [300.0] }\n'},
+     ["campaign", "{tmp}/s.toml", "--out", "{tmp}/r", "--workers", "1", "--no-plots"], 1,
+     ("every case failed", "no trim of Beaver")),
+    # the importers' base description goes through the capped reader
+    ("import with a FIFO as the base", {"fifo.toml": None, "t.csv": _RAUF},
+     ["import", "derivatives", "{tmp}/t.csv", "--base", "{tmp}/fifo.toml", "-o", "{tmp}/n.toml"], 2,
+     ("--base", "not a regular file")),
+    ("import with a huge base", {"big.toml": "#" * (4 * 2 ** 20 + 1), "t.csv": _RAUF},
+     ["import", "derivatives", "{tmp}/t.csv", "--base", "{tmp}/big.toml", "-o", "{tmp}/n.toml"], 2,
+     ("--base", "at most")),
+    # nothing the command did not create is overwritten
+    ("campaign into a folder that is not a campaign's", {"r/summary.json": '{"mine": 1}',
+                                                          "s.toml": '[campaign]\n[case]\nkind = "trim"\n'},
+     ["campaign", "{tmp}/s.toml", "--out", "{tmp}/r", "--workers", "1"], 2, ("--out", "not a campaign's")),
+    ("import over an existing file", {"n.toml": "# mine\n", "t.csv": _RAUF},
+     ["import", "derivatives", "{tmp}/t.csv", "--base", "Aerosonde", "-o", "{tmp}/n.toml"], 2,
+     ("-o", "exists", "--force")),
+    ("import over its own base, even with --force", {"b.toml": (DATA / "Aerosonde.toml").read_text(), "t.csv": _RAUF},
+     ["import", "derivatives", "{tmp}/t.csv", "--base", "{tmp}/b.toml", "-o", "{tmp}/b.toml", "--force"], 2,
+     ("-o", "an input of the import")),
+    ("import over its table", {"t.csv": _RAUF},
+     ["import", "derivatives", "{tmp}/t.csv", "--base", "Aerosonde", "-o", "{tmp}/t.csv", "--force"], 2,
+     ("-o", "an input of the import")),
+    ("script over an initial condition it did not write", {"s_ic.xml": "<initialize name='mine'/>"},
+     ["script", "UltraStick25e", "-o", "{tmp}/s.xml"], 2, ("-o", "s_ic.xml", "--force")),
+    # a campaign specification that is a FIFO is refused, not waited on
+    ("spec that is a FIFO", {"fifo.toml": None}, ["campaign", "{tmp}/fifo.toml", "--out", "{tmp}/o"], 2,
+     ("fifo.toml", "not a regular file")),
+]
+
+
+@pytest.mark.parametrize("files, argv, status, words",
+                         [pytest.param(f, a, s, w, id=i) for i, f, a, s, w in SECOND_ROUND_CLI])
+def test_second_round_cli_refuses_with_one_line(files, argv, status, words, capsys, tmp_path):
+    before = {}
+    for name, content in files.items():
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        if content is None:
+            os.mkfifo(tmp_path / name)
+        else:
+            (tmp_path / name).write_text(content.replace("{tmp}", str(tmp_path)))
+            before[name] = (tmp_path / name).read_bytes()
+    argv = [a.replace("{tmp}", str(tmp_path)) for a in argv]
+    code, _, err = run_cli(argv, capsys)
+    assert_one_line(code, err, status, words)
+    assert not (tmp_path / "o" / "cases").exists() or not any((tmp_path / "o" / "cases").iterdir())
+    for name, content in before.items():                     # nothing the user had is changed
+        assert (tmp_path / name).read_bytes() == content, name
+
+
+def test_a_spec_never_loads_the_library_it_names(tmp_path, capsys):
+    """The library's constructor would write a marker: it never runs, with or without a compiler."""
+    from uavtools.control.cbuild import find_compiler
+    marker = tmp_path / "ran"
+    library = tmp_path / "evil.so"
+    if find_compiler():
+        (tmp_path / "evil.c").write_text('#include <stdio.h>\n__attribute__((constructor)) static void ran(void) '
+                                         f'{{ FILE *f = fopen("{marker}", "w"); if (f) fclose(f); }}\n')
+        subprocess.run([find_compiler(), "-shared", "-fPIC", "-o", str(library), str(tmp_path / "evil.c")],
+                       check=True)
+    else:
+        library.write_text("not a library")
+    (tmp_path / "s.toml").write_text(_SIL_SPEC.format(controller=library))
+    code, _, err = run_cli(["campaign", tmp_path / "s.toml", "--out", tmp_path / "o", "--workers", "1"], capsys)
+    assert_one_line(code, err, 2, ("case.controller", "--allow-code"))
+    assert not marker.exists()
+
+
+def test_a_library_that_crashes_in_its_step_is_one_line(tmp_path, capsys):
+    """SIGSEGV in the user library's step: the run is in a child process, the parent reports it."""
+    from uavtools.control.cbuild import HEADER, find_compiler
+    if not find_compiler():
+        pytest.skip("no C compiler (apt-get install gcc): the crashing library cannot be built")
+    source = tmp_path / "crash.c"
+    source.write_text('#include "uavtools_controller.h"\n#include <stddef.h>\n'
+                      'int uavtools_controller_abi(void) { return UAVTOOLS_CONTROLLER_ABI; }\n'
+                      'static int state;\n'
+                      'void *uavtools_controller_create(const uavtools_controller_config *c, char *e, int n) '
+                      '{ (void)c; (void)e; (void)n; return &state; }\n'
+                      'int uavtools_controller_step(void *s, double t, const double *in, const double *ref, '
+                      'double *out) { (void)s; (void)t; (void)in; (void)ref; '
+                      'out[0] = *(volatile double *)NULL; return 0; }\n'
+                      'const char *uavtools_controller_error(void *s) { (void)s; return ""; }\n'
+                      'void uavtools_controller_destroy(void *s) { (void)s; }\n')
+    library = tmp_path / "libcrash.so"
+    build = subprocess.run([find_compiler(), "-shared", "-fPIC", f"-I{HEADER.parent}", "-o", str(library),
+                            str(source)], capture_output=True, text=True)
+    if build.returncode != 0:
+        pytest.fail(f"the crashing library does not build against the ABI header: {build.stderr[:500]}")
+    code, out, err = run_cli(["sil", "--controller", library, "--time", "1", "--allow-code"], capsys)
+    assert_one_line(code, err, 2, ("libcrash.so", "crashed the run", "SIGSEGV"))
+
+
+def test_simulate_refuses_a_pace_that_would_never_return(plant_trim):
+    from uavtools.simulation import SimulationError, simulate
+    with pytest.raises(SimulationError, match="pace"):
+        simulate(trim=plant_trim, duration=2.0, pace=1e-9)
+
+
+@pytest.fixture(scope="module")
+def plant_trim():
+    return ut.trim("UltraStick25e")
+
+
+def test_file_names_from_user_text_stay_in_their_folder():
+    """A dispersion name holding '/' (or '..') names a plot file in the plots folder, never a
+    sub-folder or a file elsewhere."""
+    from uavtools.campaigns.report import safe_file_name
+    for name in ("aero_scale.Cl.p/2.png", "../../etc/passwd", "/abs/path.png", ".hidden", "a\x00b"):
+        safe = safe_file_name(name)
+        assert "/" not in safe and "\x00" not in safe and not safe.startswith(".") and safe
+    assert safe_file_name("metric_vs_aero_scale.Cl.p.png") == "metric_vs_aero_scale.Cl.p.png"

@@ -258,7 +258,7 @@ def test_a_shared_library_implementing_the_abi_flies_and_its_error_stops_the_run
     (tmp_path / "constant.c").write_text(_CONSTANT_C)
     subprocess.run([find_compiler(), "-shared", "-fPIC", f"-I{HEADER.parent}", "-o",
                     str(tmp_path / "libconstant.so"), str(tmp_path / "constant.c")], check=True)
-    law = controller_from(str(tmp_path / "libconstant.so"), gains={"value": 0.02})
+    law = controller_from(str(tmp_path / "libconstant.so"), gains={"value": 0.02}, allow_code=True)
     log = simulate(trim=level, controller=law, duration=2.0)
     assert log.status == "controller error" and "stops at 1 s" in log.message and "t = 1.020 s" in log.message
     assert np.all(log["cmd_elevator"][:51] == level.inputs["elevator"] + 0.02)
@@ -273,7 +273,7 @@ def test_a_python_class_by_module_path(level, tmp_path, monkeypatch):
                 return {"rudder": 0.001}
     """))
     monkeypatch.syspath_prepend(str(tmp_path))
-    result = run_sil(level.open_plant(), "my_autopilot:Hold", duration=1.0)
+    result = run_sil(level.open_plant(), "my_autopilot:Hold", duration=1.0, allow_code=True)
     assert np.all(result.log["cmd_rudder"] == pytest.approx(result.trim.inputs["rudder"] + 0.001))
 
 
@@ -323,3 +323,18 @@ def test_check_cases_fail_when_a_derivative_is_perturbed(tmp_path, capsys):
     out = capsys.readouterr().out
     assert code == 1 and "FAILED" in out
     assert "modes" in out and "longitudinal.short period" in out and "<- beyond" in out
+
+
+@needs_cc
+def test_a_truncated_library_in_the_build_cache_is_built_again(tmp_path, monkeypatch):
+    """The cache verifies each library against the SHA-256 stored at its build."""
+    from uavtools.control.cbuild import flightcode_library
+    monkeypatch.setenv("UAVTOOLS_CACHE", str(tmp_path))
+    library = flightcode_library("baseline")
+    whole = library.read_bytes()
+    library.write_bytes(whole[:1000])                       # a truncated file, e.g. a full disk
+    again = flightcode_library("baseline")
+    assert again == library and again.read_bytes() == whole
+    library.with_suffix(".sha256").unlink()                 # no stamp: not trusted either
+    library.write_bytes(b"\x7fELF junk")
+    assert flightcode_library("baseline").read_bytes() == whole

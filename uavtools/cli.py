@@ -83,12 +83,13 @@ def _cmd_build(args) -> int:
 def _cmd_import(args) -> int:
     from .describe import importer
     if args.source == "derivatives":
-        description, derivatives = importer.import_derivatives(args.file, args.base, args.output, args.name)
+        description, derivatives = importer.import_derivatives(args.file, args.base, args.output, args.name,
+                                                               force=args.force)
         read = {n: d.value for n, d in derivatives.items()}
         extra = {}
     else:
         description, case = importer.import_datcom(args.file, args.base, args.output, args.name,
-                                                   args.mach, args.derivatives)
+                                                   args.mach, args.derivatives, force=args.force)
         read = {}
         extra = {"mach": case.mach, "alpha_rad": [math.radians(a) for a in case.alpha_deg],
                  "control": dict(case.control), "filled": list(case.filled)}
@@ -423,6 +424,7 @@ def _cmd_campaign(args) -> int:
     out = args.out if args.out is not None else Path(f"{args.spec.stem}-results")
     try:
         result = campaign(args.spec, out, workers=args.workers, dask=args.dask, resume=args.resume,
+                          allow_code=args.allow_code,
                           progress=False if args.json else None, plots=not args.no_plots)
     except KeyboardInterrupt:
         print(f"uavtools: interrupted; the finished cases are recorded in {out}: finish with "
@@ -443,6 +445,13 @@ def _cmd_campaign(args) -> int:
     if result.missing:
         print(f"uavtools: error: {len(result.missing)} cases not run ({'; '.join(result.reasons) or 'interrupted'}); "
               f"run again with --resume", file=sys.stderr)
+        return EXIT_FAILURE
+    statuses = summary["status"]
+    if result.records and not statuses.get("ok"):
+        worst = max((k for k in statuses if k != "ok"), key=statuses.get)
+        reason = next((r.get("reason") for r in result.records if r.get("status") == worst and r.get("reason")), "")
+        print(f"uavtools: error: every case failed ({', '.join(f'{k} {v}' for k, v in sorted(statuses.items()))})"
+              + (f"; the first {worst}: {reason}" if reason else ""), file=sys.stderr)
         return EXIT_FAILURE
     return 0
 
@@ -527,7 +536,7 @@ def _cmd_flightcode(args) -> int:
         else:
             print(f"built {program} with the {args.aircraft} gains in {parameters}; run it:\n  {' '.join(run)}")
         return 0
-    controller = controller_from(args.controller)
+    controller = controller_from(args.controller, allow_code=args.allow_code)
     if not args.json:
         print(f"flight code {args.controller} on {address}: waiting for the simulation", file=sys.stderr)
     report = serve_flightcode(address, controller, idle_timeout_s=args.idle_timeout, on_configured=lambda c: print(
@@ -637,10 +646,16 @@ def _cmd_sil(args) -> int:
     from .control.sil import run_sil
     plant = _plant_for(args)
     references = combine(parse_reference(text) for text in args.reference) if args.reference else None
+    from .control.sil import loads_code
+    run = dict(target=_target_from(args, plant), references=references, duration=args.time,
+               env=_environment(args), seed=args.seed, controller_rate=args.controller_rate,
+               sensor_delay_frames=args.sensor_delay, allow_code=args.allow_code)
     with _trim_error_exits():
-        result = run_sil(plant, args.controller, target=_target_from(args, plant), references=references,
-                         duration=args.time, env=_environment(args), seed=args.seed,
-                         controller_rate=args.controller_rate, sensor_delay_frames=args.sensor_delay)
+        if args.allow_code and loads_code(args.controller):
+            # a user library or module: in a child process, so that a crash in it is one line here
+            result = _in_child(run_sil, (plant, args.controller), run, f"controller {args.controller!r}")
+        else:
+            result = run_sil(plant, args.controller, **run)
     log = result.log
     if args.csv:
         log.save_csv(args.csv)
@@ -668,6 +683,43 @@ def _cmd_sil(args) -> int:
         print(f"uavtools: error: {log.message}", file=sys.stderr)
         return EXIT_NO_TRIM
     return 0
+
+
+def _in_child(function, args, kwargs, what: str):
+    """``function(*args, **kwargs)`` in a forked child process; its result, its UavtoolsError as
+    this process's, or one InputError line if the child died (a signal from user code)."""
+    import multiprocessing
+    import signal as signals
+
+    from .errors import InputError
+    context = multiprocessing.get_context("fork")
+    receive, send = context.Pipe(duplex=False)
+
+    def child():
+        import faulthandler
+        faulthandler.disable()              # the parent's one line says it, not a stack dump
+        try:
+            send.send(("ok", function(*args, **kwargs)))
+        except UavtoolsError as exc:
+            send.send(("error", exc))
+        except BaseException as exc:        # user code's own exception: one line in the parent
+            send.send(("error", InputError(f"{what}: {type(exc).__name__}: {exc}")))
+    process = context.Process(target=child, daemon=True)
+    process.start()
+    send.close()
+    try:
+        outcome = receive.recv()
+    except EOFError:
+        outcome = None
+    process.join()
+    if outcome is None:
+        code = process.exitcode
+        how = (f"signal {signals.Signals(-code).name}" if code is not None and code < 0 else f"exit status {code}")
+        raise InputError(f"{what} crashed the run ({how}); nothing was written")
+    kind, value = outcome
+    if kind == "error":
+        raise value
+    return value
 
 
 def _cmd_checkcases(args) -> int:
@@ -752,7 +804,8 @@ def _cmd_script(args) -> int:
     files = make_script(plant, _target_from(args, plant), args.output, signals=signals,
                         wind_speed_mps=args.wind_speed, wind_from_rad=args.wind_from,
                         turbulence_w20_mps=args.turbulence or None, end_s=args.end, rate_hz=args.rate,
-                        csv_rate_hz=args.csv_rate, release_s=args.release, root=args.root)
+                        csv_rate_hz=args.csv_rate, release_s=args.release, root=args.root,
+                        force=args.force)
     if args.json:
         _print_json({"script": str(files.script), "initial_condition": str(files.initial_condition),
                      "trim": files.trim.to_dict(), "release_s": files.case.release_s,
@@ -905,6 +958,8 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
                        help="the aircraft whose mass, geometry and propulsion are kept: a built-in "
                             "name (Aerosonde, UltraStick25e, ...) or a description file")
         q.add_argument("-o", "--output", type=Path, required=True, help="the description to write (.toml)")
+        q.add_argument("--force", action="store_true",
+                       help="replace an existing output file (never one of the import's inputs)")
         q.add_argument("--name", default=None, help="the new aircraft's name (default: the file stem)")
         q.add_argument("--build", type=Path, default=None, metavar="ROOT",
                        help="also generate its JSBSim files into this root")
@@ -1035,8 +1090,11 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")
     _add_target_options(p, input_names)
     p.add_argument("--controller", default="baseline",
-                   help="baseline, heading, lqr (Python), baseline-c, heading-c, lqr-c (C), a .so "
-                        "path or package.module:Class (default baseline)")
+                   help="baseline, heading, lqr (Python), baseline-c, heading-c, lqr-c (C), a registered "
+                        "controller, or with --allow-code a .so path or package.module:Class (default baseline)")
+    p.add_argument("--allow-code", action="store_true",
+                   help="let --controller load a library or import a Python module (it runs in a child "
+                        "process: a crash in it is reported in one line)")
     p.add_argument("--reference", action="append", default=[], metavar="SPEC",
                    help="reference command (repeatable): NAME=step:AMPLITUDE@START, "
                         "NAME=doublet:AMPLITUDE@START:DURATION (NAME phi, theta, psi, h, ias, ...; "
@@ -1092,6 +1150,8 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("aircraft", nargs="?", default="UltraStick25e")
     _add_target_options(p, input_names)
     p.add_argument("-o", "--output", type=Path, default=None, help="the script file (NAME.xml)")
+    p.add_argument("--force", action="store_true",
+                   help="replace an existing NAME_ic.xml that uavtools did not write")
     p.add_argument("--doublet", action="append", default=[], metavar="INPUT:AMPLITUDE@START[:DURATION]",
                    help="a doublet after the release (repeatable), e.g. elevator:2deg@1:1")
     p.add_argument("--step", action="append", default=[], metavar="INPUT:AMPLITUDE@START",
@@ -1132,6 +1192,9 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("--resume", action="store_true", help="finish the campaign in --out: run the cases "
                    "with no record")
     p.add_argument("--no-plots", action="store_true", help="no PNG plots at the end")
+    p.add_argument("--allow-code", action="store_true",
+                   help="let the specification's controller load a library or import a Python module "
+                        "(a specification alone can name only built-in and registered controllers)")
     p.add_argument("--parameters", action="store_true", help="list the parameters a campaign can disperse")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_campaign)
@@ -1181,8 +1244,10 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
     p.add_argument("--link", default="udp:127.0.0.1:5600",
                    help="the simulation's link: udp:HOST:PORT or serial:DEVICE:BAUD (default udp:127.0.0.1:5600)")
     p.add_argument("--controller", default="baseline",
-                   help="baseline, heading, lqr (Python), baseline-c, heading-c, lqr-c (C), a .so path or "
-                        "package.module:Class (default baseline)")
+                   help="baseline, heading, lqr (Python), baseline-c, heading-c, lqr-c (C), a registered "
+                        "controller, or with --allow-code a .so path or package.module:Class (default baseline)")
+    p.add_argument("--allow-code", action="store_true",
+                   help="let --controller load a library or import a Python module")
     p.add_argument("--idle-timeout", type=_quantity_type("--idle-timeout", "s", False, 0.0, 1e6, True),
                    default=10.0, help="stop after this long without a packet, s (default 10)")
     p.add_argument("--build-board", type=Path, default=None, metavar="DIR",

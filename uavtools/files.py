@@ -118,7 +118,8 @@ def write_atomic(path: Union[str, Path], content: bytes) -> None:
     OutputFileError
         If ``path`` exists and is not a regular file (or a link to one).
     """
-    path = _writable_target(Path(path))
+    from .validate import file_path
+    path = _writable_target(file_path("path", path))
     path.parent.mkdir(parents=True, exist_ok=True)
     remove_stale_temporaries(path.parent)
     try:

@@ -1,17 +1,49 @@
-"""Checks of the numbers a user hands the API: one :class:`~uavtools.errors.InputError` that names the
-field and what is allowed, instead of a coercion (``"17"`` or ``True`` read as a number) or a result
-computed from a meaningless value.
+"""Checks of the numbers, paths and choices a user hands the API: one
+:class:`~uavtools.errors.InputError` that names the field and what is allowed, instead of a coercion
+(``"17"`` or ``True`` read as a number), a ``TypeError`` from deep inside, or a result computed from
+a meaningless value.
 """
 
 from __future__ import annotations
 
 import math
 import numbers
-from typing import Any
+import os
+from pathlib import Path
+from typing import Any, Optional, Sequence
 
 from .errors import InputError
 
-__all__ = ["real_number", "whole_number"]
+__all__ = ["real_number", "whole_number", "file_path", "choice"]
+
+
+def file_path(field: str, value: Any, *, optional: bool = False) -> Optional[Path]:
+    """``value`` as a :class:`pathlib.Path` if it is a non-empty ``str`` or path-like (``None``
+    too when ``optional``).
+
+    Raises
+    ------
+    InputError
+        Naming ``field`` and what it takes.
+    """
+    if value is None and optional:
+        return None
+    if isinstance(value, (str, os.PathLike)) and not isinstance(value, bytes) and str(value) != "":
+        return Path(value)
+    raise InputError(f"{field}: a file or folder path (str or pathlib.Path{', or None' if optional else ''}), "
+                     f"not {value!r}")
+
+
+def choice(field: str, value: Any, allowed: Sequence[str]) -> str:
+    """``value`` if it is one of the strings ``allowed``.
+
+    Raises
+    ------
+    InputError
+    """
+    if isinstance(value, str) and value in allowed:
+        return value
+    raise InputError(f"{field}: one of {', '.join(map(repr, allowed))}, not {value!r}")
 
 
 def _interval(low: float, high: float, low_open: bool, high_open: bool, unit: str) -> str:

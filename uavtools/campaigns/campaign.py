@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import sys
 import time
@@ -106,7 +107,7 @@ class _Progress:
 
 def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int] = None,
              dask=None, resume: bool = False, progress: Optional[bool] = None,
-             plots: bool = True) -> CampaignResult:
+             plots: bool = True, allow_code: bool = False) -> CampaignResult:
     """Run a campaign: every case of ``spec``, on local processes or a Dask cluster.
 
     Parameters
@@ -125,6 +126,9 @@ def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int]
         Progress bar on stderr (default: when stderr is a terminal).
     plots : bool
         Write ``plots/*.png`` into ``out`` at the end.
+    allow_code : bool
+        Let the specification's controller load a library or import a module (the caller's consent:
+        a specification is data and alone can name only built-in and registered controllers).
 
     Returns
     -------
@@ -139,6 +143,20 @@ def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int]
         After cancelling the cases not started: the finished ones are recorded, ``resume`` goes on.
     """
     spec = load_spec(spec)
+    from ..validate import file_path
+    out = file_path("out", out, optional=True)
+    if not isinstance(allow_code, bool):
+        raise InputError(f"allow_code: True or False, not {allow_code!r}")
+    if spec.kind == "sil":
+        from ..control.sil import controller_from, loads_code
+        controller = spec.case["controller"]
+        if loads_code(controller) and not allow_code:
+            raise InputError(f"case.controller: {controller!r} loads code; a campaign "
+                             "specification runs it only with --allow-code on the command line "
+                             "(allow_code=True)")
+        if loads_code(controller) and ":" in controller and "/" not in controller:
+            controller_from(controller, allow_code=True)      # a controller class, before any case
+    spec = dataclasses.replace(spec, allow_code=allow_code)
     if workers is None:
         workers = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
     workers = whole_number("workers", workers, low=1, high=4096)

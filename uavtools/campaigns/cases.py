@@ -301,7 +301,8 @@ def _fly(spec: CampaignSpec, case: Case, plant, result, folder: Optional[Path]) 
         from ..simulation.controller import SIL_REFERENCES
         from ..simulation.signals import sample
         references = umn_phi_steps()
-        log = simulate(**common, controller=controller_from(base["controller"]), references=references)
+        log = simulate(**common, controller=controller_from(base["controller"], allow_code=spec.allow_code),
+                       references=references)
         table = sample(references, log.time, SIL_REFERENCES)
         values = {n: table[:, i] for i, n in enumerate(SIL_REFERENCES)}
         for loop, m in tracking_metrics(log, values, result.state).items():

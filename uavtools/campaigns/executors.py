@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import contextlib
 import multiprocessing
+import os
 import signal
 import sys
 import threading
@@ -58,9 +59,31 @@ def _context():
     return multiprocessing.get_context("fork" if "fork" in methods and sys.platform == "linux" else "spawn")
 
 
-def _warm() -> None:
-    """Import what every case needs once in a new worker, before its first chunk. Ctrl-C is the
-    client's to handle: a worker finishes its chunk (the client cancels the others)."""
+#: how often a worker looks whether the process that started it is still there, s
+PARENT_POLL_S = 0.5
+
+
+def _exit_with_parent(parent_pid: int) -> None:
+    """A daemon thread that ends this worker when the campaign's process is gone (killed with
+    SIGKILL, it cannot tell its workers): they would otherwise wait for work for ever. What the
+    worker was flying is lost; ``--resume`` runs it again."""
+    import os
+    import time
+
+    def watch():
+        while True:
+            time.sleep(PARENT_POLL_S)
+            if os.getppid() != parent_pid:
+                os._exit(70)
+    threading.Thread(target=watch, name="uavtools-parent-watch", daemon=True).start()
+
+
+def _warm(parent_pid: Optional[int] = None) -> None:
+    """Import what every case needs once in a new worker, before its first chunk, and watch the
+    campaign's process (:func:`_exit_with_parent`). Ctrl-C is the client's to handle: a worker
+    finishes its chunk (the client cancels the others)."""
+    if parent_pid is not None:
+        _exit_with_parent(parent_pid)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     import importlib
     for module in ("linearization", "simulation", "control.sil"):
@@ -92,7 +115,8 @@ def run_processes(spec: CampaignSpec, chunks: Sequence[tuple], folder: Optional[
     report = ExecutorReport()
     pending = {}
     with _interrupt_flag() as interrupted, \
-            ProcessPoolExecutor(max_workers=workers, mp_context=_context(), initializer=_warm) as pool:
+            ProcessPoolExecutor(max_workers=workers, mp_context=_context(), initializer=_warm,
+                                initargs=(os.getpid(),)) as pool:
         for cases, recorded in chunks:
             pending[pool.submit(run_chunk, spec, cases, folder, recorded)] = cases
         while pending:

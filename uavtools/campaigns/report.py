@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 from typing import Mapping, Sequence, Union
 
@@ -51,6 +52,14 @@ def summarize(rows: Sequence[Mapping]) -> dict:
     return {"cases": len(rows), "status": statuses, "metrics": stats}
 
 
+def safe_file_name(name: str) -> str:
+    """``name`` as one file name: every character but letters, digits and ``. _ -`` becomes ``_``
+    (a dispersion named ``aero_scale.Cl/p`` must not write into a sub-folder ``Cl``), no leading
+    dot, at most 200 characters."""
+    stem = re.sub(r"[^A-Za-z0-9._-]", "_", name).lstrip(".") or "_"
+    return stem[:200]
+
+
 def write_plots(folder: Union[str, Path], rows: Sequence[Mapping], dispersed: Sequence[str],
                 grid: Sequence[str], title: str, max_metrics: int = 24) -> list[Path]:
     """PNG plots: a histogram of every metric, every metric against every dispersed parameter, and
@@ -87,7 +96,7 @@ def write_plots(folder: Union[str, Path], rows: Sequence[Mapping], dispersed: Se
         buffer = io.BytesIO()
         fig.savefig(buffer, format="png", dpi=90)
         plt.close(fig)
-        path = folder / name
+        path = folder / safe_file_name(name)
         write_atomic(path, buffer.getvalue())
         written.append(path)
 

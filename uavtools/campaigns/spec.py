@@ -45,6 +45,7 @@ from typing import Any, Mapping, Optional, Union
 import numpy as np
 
 from ..errors import InputError
+from ..files import read_capped_text
 from .parameters import parameter
 
 __all__ = ["CampaignSpec", "Case", "Dispersion", "load_spec", "spec_from_dict", "CASE_KINDS",
@@ -144,6 +145,10 @@ class CampaignSpec:
     root: Optional[str] = None
     planet: str = "flat"
     text: str = field(default="", compare=False)
+    #: whether the case's controller may load code (a library or a module): the consent of the
+    #: command line (``--allow-code``) or the API (``allow_code=True``), never of the file; not part
+    #: of the specification's text or digest
+    allow_code: bool = field(default=False, compare=False)
 
     @property
     def digest(self) -> str:
@@ -283,6 +288,12 @@ def _base_case(raw: Mapping, kind: str) -> dict:
         controller = raw.get("controller", "baseline")
         if not isinstance(controller, str) or not controller:
             raise InputError(f"case.controller: a controller name, not {controller!r}")
+        from ..control.sil import CONTROLLER_NAMES, loads_code, registered_controllers
+        if loads_code(controller) and ":" not in controller and not controller.endswith((".so", ".dylib", ".dll")) \
+                and "/" not in controller:
+            raise InputError(f"case.controller: {controller!r} is not a controller; give one of "
+                             f"{', '.join(CONTROLLER_NAMES + tuple(registered_controllers()))} (or, with "
+                             "--allow-code, a library path or package.module:Class)")
         case["controller"] = controller
     elif "controller" in raw:
         raise InputError("case.controller: only sil cases take a controller")
@@ -405,18 +416,17 @@ def load_spec(path_or_spec: Union[str, Path, Mapping, CampaignSpec]) -> Campaign
         return path_or_spec
     if isinstance(path_or_spec, Mapping):
         return spec_from_dict(path_or_spec)
+    if not isinstance(path_or_spec, (str, Path)):
+        raise InputError(f"spec: a TOML file, a mapping of its tables or a CampaignSpec, not "
+                         f"{type(path_or_spec).__name__}")
     path = Path(path_or_spec)
+
+    def fail(problem: str):
+        raise InputError(problem)
+    # the project's one capped reader: a FIFO or a device is refused before it is opened
+    text = read_capped_text(path, MAX_SPEC_BYTES, "campaign specification", fail)
     try:
-        with open(path, "rb") as f:
-            data = f.read(MAX_SPEC_BYTES + 1)
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read the campaign specification ({exc.strerror})") from None
-    if len(data) > MAX_SPEC_BYTES:
-        raise InputError(f"{path}: larger than {MAX_SPEC_BYTES} bytes; not a campaign specification")
-    try:
-        raw = tomllib.loads(data.decode("utf-8"))
-    except UnicodeDecodeError:
-        raise InputError(f"{path}: not UTF-8 text") from None
+        raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"{path}: not valid TOML: {exc}") from None
     return spec_from_dict(raw, str(path))

@@ -77,6 +77,13 @@ def open_folder(folder: Union[str, Path], spec: CampaignSpec, resume: bool) -> P
                              "the specification it was started with")
     elif resume and folder.exists() and any(folder.iterdir()):
         raise InputError(f"--resume: {folder} holds no campaign ({MANIFEST} is missing)")
+    elif folder.exists() and not folder.is_dir():
+        raise InputError(f"--out: {folder} is not a folder; choose a new folder for the results")
+    elif folder.exists() and any(folder.iterdir()):
+        # a folder that is not a campaign's: its summary.json, results.parquet or plots/ are the
+        # user's, and a campaign would replace them
+        raise InputError(f"--out: {folder} exists and holds files that are not a campaign's ({MANIFEST} is "
+                         "missing); choose a new or empty folder")
     (folder / "cases").mkdir(parents=True, exist_ok=True)
     remove_stale_temporaries(folder / "cases")
     if not manifest.exists():

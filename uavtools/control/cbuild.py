@@ -3,7 +3,8 @@
 The sources live in ``uavtools/control/flightcode/``. A library is built on first use into the user's
 cache (``$UAVTOOLS_CACHE``, else ``$XDG_CACHE_HOME/uavtools``, else ``~/.cache/uavtools``), in a
 folder named by a hash of the sources, the flags and the compiler, so an upgrade or another compiler
-rebuilds it and nothing stale is loaded. The build writes into a temporary folder and renames the
+rebuilds it and nothing stale is loaded; the SHA-256 of each library is stored beside it, and a
+cached file that does not match (truncated, replaced) is built again. The build writes into a temporary folder and renames the
 result into place (two processes building at once both succeed). Flags: C99, ``-O2``, and
 ``-ffp-contract=off`` so that no multiply-add is fused: the C laws then compute exactly what their
 Python twins compute.
@@ -21,6 +22,7 @@ from pathlib import Path
 from typing import Optional
 
 from ..errors import UavtoolsError
+from ..files import write_text_atomic
 
 __all__ = ["FlightCodeBuildError", "flightcode_library", "board_program", "find_compiler", "SOURCES_DIR", "HEADER", "LAWS_C"]
 
@@ -86,11 +88,22 @@ def flightcode_library(law: str) -> Path:
         digest.update(item if isinstance(item, bytes) else item.encode())
     folder = _cache_dir() / "flightcode" / digest.hexdigest()[:16]
     library = folder / f"libuavtools_{law}.so"
-    if library.is_file():
+    stamp = folder / f"libuavtools_{law}.sha256"
+    if library.is_file() and _intact(library, stamp):
         return library
     folder.mkdir(parents=True, exist_ok=True)
     _compile(compiler, _FLAGS, sources, library, f"the C {law} law")
+    write_text_atomic(stamp, hashlib.sha256(library.read_bytes()).hexdigest() + "\n")
     return library
+
+
+def _intact(library: Path, stamp: Path) -> bool:
+    """Whether the cached ``library`` is the one the build wrote: its SHA-256 is the stamp written
+    beside it (a truncated or replaced file, or one without a stamp, is built again)."""
+    try:
+        return stamp.read_text(encoding="ascii").strip() == hashlib.sha256(library.read_bytes()).hexdigest()
+    except (OSError, UnicodeDecodeError):
+        return False
 
 
 def _compile(compiler: str, flags, sources, target: Path, what: str) -> None:

@@ -3,9 +3,14 @@ references, environment, sensors and servos; the log, tracking metrics and plots
 ``SIL_Sim`` and its ``plot_and_save``).
 
 Controllers are named as on the command line: ``baseline``, ``heading``, ``lqr`` (Python),
-``baseline-c``, ``heading-c``, ``lqr-c`` (the C flight code, built on first use), a path to a shared
-library implementing the C ABI (``flightcode/uavtools_controller.h``), or ``package.module:Class``
-(a Python class with ``reset`` and ``step``, made without arguments).
+``baseline-c``, ``heading-c``, ``lqr-c`` (the C flight code, built on first use), the name of a
+controller a package registers under the entry-point group ``uavtools.controllers`` (a class with
+``reset`` and ``step``, made without arguments), and, only with ``allow_code`` (the command line's
+``--allow-code``), a path to a shared library implementing the C ABI
+(``flightcode/uavtools_controller.h``) or ``package.module:Class``. A name that loads code is data
+nobody should have to trust: a campaign specification or a default never runs one without that
+consent, and ``module:Class`` must name a controller class (checked before it is made), so that
+``os:abort`` or ``sys:exit`` is refused, never called.
 """
 
 from __future__ import annotations
@@ -31,23 +36,51 @@ from .laws import LAWS
 from .metrics import LOOPS, tracking_metrics
 from .references import umn_phi_steps
 
-__all__ = ["controller_from", "run_sil", "SilResult", "CONTROLLER_NAMES"]
+__all__ = ["controller_from", "run_sil", "SilResult", "CONTROLLER_NAMES", "CONTROLLER_ENTRY_POINTS",
+           "registered_controllers", "loads_code"]
 
 #: the controllers named on the command line
 CONTROLLER_NAMES = tuple(LAWS) + tuple(f"{law}-c" for law in LAWS_C)
+#: the entry-point group under which a package registers controllers: ``name = "pkg.module:Class"``
+CONTROLLER_ENTRY_POINTS = "uavtools.controllers"
 
 
-def controller_from(spec, gains: Optional[Mapping[str, object]] = None):
+def registered_controllers() -> dict:
+    """The controllers packages register (:data:`CONTROLLER_ENTRY_POINTS`): name -> entry point."""
+    from importlib.metadata import entry_points
+    return {ep.name: ep for ep in entry_points(group=CONTROLLER_ENTRY_POINTS)}
+
+
+def loads_code(spec) -> bool:
+    """Whether the controller name ``spec`` loads code of its own (a library path or
+    ``module:Class``) rather than naming a built-in or registered controller."""
+    if not isinstance(spec, str) or spec in LAWS or (spec.endswith("-c") and spec[:-2] in LAWS_C):
+        return False
+    return spec not in registered_controllers()
+
+
+def _controller_class(obj, spec: str):
+    """``obj`` made without arguments, once it is known to be a controller class."""
+    if not (isinstance(obj, type) and callable(getattr(obj, "reset", None))
+            and callable(getattr(obj, "step", None))):
+        raise InputError(f"controller: {spec!r} is not a controller class (a class with reset(config) and "
+                         f"step(t, sensors, references)); it is a {type(obj).__name__} and is not called")
+    return controller_from(obj())
+
+
+def controller_from(spec, gains: Optional[Mapping[str, object]] = None, *, allow_code: bool = False):
     """The controller named by ``spec`` (see the module notes); an object with ``reset`` and
     ``step`` is returned as it is.
 
     Parameters
     ----------
     spec : str or controller object
-        ``baseline``, ``heading``, ``lqr``, ``baseline-c``, ``heading-c``, ``lqr-c``, a library path
-        or ``package.module:Class``.
+        ``baseline``, ``heading``, ``lqr``, ``baseline-c``, ``heading-c``, ``lqr-c``, a registered
+        controller's name, and with ``allow_code`` a library path or ``package.module:Class``.
     gains : mapping, optional
         The gains of a uavtools law or the parameters of a library (default the aircraft's).
+    allow_code : bool
+        Load a library or import a module named by ``spec`` (the user's explicit consent).
 
     Returns
     -------
@@ -56,7 +89,8 @@ def controller_from(spec, gains: Optional[Mapping[str, object]] = None):
     Raises
     ------
     InputError
-        For a name that is none of the forms.
+        For a name that is none of the forms, code without ``allow_code``, or a ``module:Class``
+        that is not a controller class.
     """
     if not isinstance(spec, str):
         if callable(getattr(spec, "reset", None)) and callable(getattr(spec, "step", None)):
@@ -67,21 +101,34 @@ def controller_from(spec, gains: Optional[Mapping[str, object]] = None):
         return LAWS[spec](gains)
     if spec.endswith("-c") and spec[:-2] in LAWS_C:
         return FlightCode(spec[:-2], gains=gains)
-    if spec.endswith((".so", ".dylib", ".dll")) or "/" in spec:
+    registered = registered_controllers()
+    if spec in registered:
+        try:
+            obj = registered[spec].load()
+        except Exception as exc:       # the registering package's own import error
+            raise InputError(f"controller: the registered controller {spec!r} cannot be loaded: {exc}") from None
+        return _controller_class(obj, spec)
+    module, sep, attribute = spec.partition(":")
+    library = spec.endswith((".so", ".dylib", ".dll")) or "/" in spec
+    if not library and not (sep and module and attribute):
+        raise InputError(f"controller: {spec!r}: give one of {', '.join(CONTROLLER_NAMES + tuple(registered))}, "
+                         "a controller library (.so) or package.module:Class")
+    if not allow_code:
+        raise InputError(f"controller: {spec!r} loads code ({'a library' if library else 'a Python module'}); "
+                         "that needs --allow-code on the command line (allow_code=True); a campaign "
+                         f"specification can name only {', '.join(CONTROLLER_NAMES)} or a controller "
+                         f"registered under the entry points {CONTROLLER_ENTRY_POINTS!r}")
+    if library:
         path = Path(spec)
         if not path.is_file():
             raise InputError(f"--controller: {spec!r} is not a file (a controller library implementing "
                              "uavtools_controller.h)")
         return FlightCode(path=path.resolve(), gains=gains)
-    module, sep, attribute = spec.partition(":")
-    if sep and module and attribute:
-        try:
-            cls = getattr(importlib.import_module(module), attribute)
-        except (ImportError, AttributeError) as exc:
-            raise InputError(f"--controller: cannot import {spec!r}: {exc}") from None
-        return controller_from(cls())
-    raise InputError(f"--controller: {spec!r}: give one of {', '.join(CONTROLLER_NAMES)}, a controller "
-                     "library (.so) or package.module:Class")
+    try:
+        obj = getattr(importlib.import_module(module), attribute)
+    except (ImportError, AttributeError) as exc:
+        raise InputError(f"--controller: cannot import {spec!r}: {exc}") from None
+    return _controller_class(obj, spec)
 
 
 @dataclass
@@ -142,7 +189,7 @@ def run_sil(aircraft="UltraStick25e", controller="baseline", *, target: Optional
             references: Union[Signal, Mapping[str, float], None] = None, duration: float = 60.0,
             env=None, seed: int = 0, controller_rate: Optional[float] = None,
             sensor_delay_frames: int = DEFAULT_SENSOR_DELAY_FRAMES, gains=None, root=None,
-            planet: str = "flat") -> SilResult:
+            planet: str = "flat", allow_code: bool = False) -> SilResult:
     """Trim, then fly with a controller in the loop and measure its tracking.
 
     Parameters
@@ -169,12 +216,14 @@ def run_sil(aircraft="UltraStick25e", controller="baseline", *, target: Optional
         JSBSim root when ``aircraft`` is a name.
     planet : {"flat", "wgs84", "fdc"}
         The planet, when ``aircraft`` is a name.
+    allow_code : bool
+        Let ``controller`` name a library or a Python module (:func:`controller_from`).
 
     Returns
     -------
     SilResult
     """
-    law = controller_from(controller, gains)
+    law = controller_from(controller, gains, allow_code=allow_code)
     name = controller if isinstance(controller, str) else (getattr(law, "name", None) or type(law).__name__)
     plant = plant_for(aircraft, root, planet)
     result = trim(plant, dict(target or {}))

@@ -20,10 +20,10 @@ from pathlib import Path
 from typing import Mapping, Optional, Union
 
 from ..errors import InputError
-from ..files import write_text_atomic
+from ..files import read_capped_text, write_text_atomic
 from .datcom import DatcomCase, read_datcom
 from .derivatives import DERIVATIVES, Derivative, missing_required, read_derivative_table
-from .loader import _apply_variant, _builtin_path, builtin_names, loads_description
+from .loader import MAX_DESCRIPTION_BYTES, _apply_variant, _builtin_path, builtin_names, loads_description
 from .toml_writer import dumps
 
 __all__ = ["base_description_raw", "derivatives_description", "datcom_description",
@@ -42,12 +42,13 @@ def base_description_raw(base: str) -> tuple[dict, str]:
     description file, with its variant applied, and the label it goes by."""
     path = Path(base)
     if base.endswith(".toml") or path.is_file():
-        if not path.is_file():
+        if not path.exists():
             raise DescriptionImportError(f"--base: no description file {base}")
-        try:
-            text = path.read_text(encoding="utf-8")
-        except UnicodeDecodeError as exc:
-            raise DescriptionImportError(f"--base {base}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+
+        def fail(problem: str):
+            raise DescriptionImportError(f"--base: {problem}")
+        # the project's capped reader: a huge file, a FIFO or a device is refused unread
+        text = read_capped_text(path, MAX_DESCRIPTION_BYTES, "base description", fail)
         loads_description(text, str(path), source_file=path)     # a valid description, or its error
         raw = tomllib.loads(text)
         return {k: v for k, v in raw.items() if k != "variants"}, str(path)
@@ -394,8 +395,27 @@ def write_description(raw: dict, header: str, path: Union[str, Path]):
     return description
 
 
+def check_output(output: Union[str, Path], inputs, force: bool) -> None:
+    """The description file to write must not be one of the ``inputs`` (the base description, the
+    tables), whatever ``force`` says, nor an existing file unless ``force``.
+
+    Raises
+    ------
+    DescriptionImportError
+    """
+    from ..validate import file_path
+    path = file_path("output", output)
+    for given in inputs:
+        if given is not None and Path(given).exists() and path.exists() and path.resolve() == Path(given).resolve():
+            raise DescriptionImportError(f"-o: {output} is an input of the import ({given}); the import never "
+                                         "writes over its inputs: give another file")
+    if path.exists() and not force:
+        raise DescriptionImportError(f"-o: {output} exists; the import does not replace a file it did not "
+                                     "create: give another file, or --force to replace it")
+
+
 def import_derivatives(table: Union[str, Path], base: str, output: Union[str, Path],
-                       name: Optional[str] = None):
+                       name: Optional[str] = None, force: bool = False):
     """``uavtools import derivatives``: read the table, write the new description.
 
     Parameters
@@ -408,6 +428,8 @@ def import_derivatives(table: Union[str, Path], base: str, output: Union[str, Pa
         The description to write.
     name : str, optional
         The new aircraft's name (default: the output file's stem).
+    force : bool
+        Replace an existing ``output`` (never an input: :func:`check_output`).
 
     Returns
     -------
@@ -415,6 +437,9 @@ def import_derivatives(table: Union[str, Path], base: str, output: Union[str, Pa
     derivatives : dict of str to Derivative
         The table as read (per rad).
     """
+    from ..validate import file_path
+    file_path("table", table)
+    check_output(output, (table, base), force)
     derivatives = read_derivative_table(Path(table))
     name = name or Path(output).stem
     raw, header = derivatives_description(derivatives, base, name, Path(table).name)
@@ -423,7 +448,7 @@ def import_derivatives(table: Union[str, Path], base: str, output: Union[str, Pa
 
 def import_datcom(file: Union[str, Path], base: str, output: Union[str, Path],
                   name: Optional[str] = None, mach: Optional[float] = None,
-                  derivatives: Optional[Union[str, Path]] = None):
+                  derivatives: Optional[Union[str, Path]] = None, force: bool = False):
     """``uavtools import datcom``: read the DATCOM output (and a table for what it lacks), write
     the new description.
 
@@ -441,6 +466,8 @@ def import_datcom(file: Union[str, Path], base: str, output: Union[str, Path],
         The flight condition to use (default the first).
     derivatives : str or pathlib.Path, optional
         A derivative table for what DATCOM does not give.
+    force : bool
+        Replace an existing ``output`` (never an input: :func:`check_output`).
 
     Returns
     -------
@@ -448,6 +475,10 @@ def import_datcom(file: Union[str, Path], base: str, output: Union[str, Path],
     case : DatcomCase
         The flight condition used.
     """
+    from ..validate import file_path
+    file_path("file", file)
+    file_path("derivatives", derivatives, optional=True)
+    check_output(output, (file, base, derivatives), force)
     cases = read_datcom(Path(file))
     extra = read_derivative_table(Path(derivatives)) if derivatives else None
     name = name or Path(output).stem

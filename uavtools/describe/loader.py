@@ -1166,6 +1166,8 @@ def _builtin_path(name: str) -> Path:
 
 def load_builtin(name: str) -> AircraftDescription:
     """Load a built-in aircraft by name; ``"<base>_<variant>"`` selects a variant."""
+    if not isinstance(name, str):
+        raise InputError(f"name: a built-in aircraft's name (one of {', '.join(builtin_names())}), not {name!r}")
     if name in builtin_names():
         return load_description(_builtin_path(name))
     for base in builtin_names():

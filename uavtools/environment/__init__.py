@@ -57,6 +57,15 @@ class Environment:
     turbulence: Optional[Turbulence] = None
     magnetic_field: MagneticField = field(default_factory=MagneticField)
 
+    def __post_init__(self):
+        from ..errors import InputError
+        for name, kind in (("wind", SteadyWind), ("gust", DiscreteGust), ("turbulence", Turbulence)):
+            value = getattr(self, name)
+            if value is not None and not isinstance(value, kind):
+                raise InputError(f"{name}: a {kind.__name__} or None, not {value!r}")
+        if not isinstance(self.magnetic_field, MagneticField):
+            raise InputError(f"magnetic_field: a MagneticField, not {self.magnetic_field!r}")
+
     @classmethod
     def umn(cls, turbulence: bool = False, gust: bool = False, wind: bool = False) -> "Environment":
         """The UMN ``Env.Winds`` values (turbulence W20 2 m/s from 0 deg; gust at 0 s, 1 m, 1 m/s on

@@ -32,6 +32,9 @@ from .initial import initial_condition_of
 from .session import DEFAULT_DT_S, DEFAULT_INTEGRATORS, PlantError, Session, open_fdm
 from .units import KG_PER_SLUG, KGM2_PER_SLUGFT2, M_PER_FT
 
+#: the longest integration step a plant takes, s (the fastest modes of a small UAV need far less)
+MAX_DT_S = 0.1
+
 __all__ = ["Plant", "PlantError", "PlantSpec", "open_plant"]
 
 
@@ -92,6 +95,8 @@ def open_plant(aircraft: str, root: Union[str, Path, None] = None, planet: str =
     Plant
         With the flat-Earth origin at the aircraft's ``script_start`` initial condition.
     """
+    from ..validate import real_number
+    dt_s = real_number("dt_s", dt_s, low=0.0, low_open=True, high=MAX_DT_S, unit="s")
     plant = Plant(open_fdm(aircraft, root=root, planet=planet, dt_s=dt_s))
     for name, value in (aero_parameters or {}).items():
         plant.set_aero_parameter(name, value)

@@ -51,6 +51,8 @@ def resolve_root(root: Union[str, Path, None]) -> Path:
     jsbsim wheel."""
     if root is None:
         return default_root()
+    from ..validate import file_path
+    file_path("root", root)
     if str(root) == "jsbsim":
         return Path(jsbsim.get_default_root_dir())
     path = Path(root)

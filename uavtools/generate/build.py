@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Iterable, Iterator, Optional, Union
 
 from ..describe import AircraftDescription, builtin_descriptions
+from ..errors import InputError
 from ..files import remove_stale_temporaries, write_atomic
 from ..layout import INTERFACE_FILE, default_build_root
 from .aircraft import aircraft_files
@@ -95,8 +96,16 @@ def build(out: Union[str, Path, None] = None,
         The files written (unchanged files are not rewritten) and the files of earlier builds of
         these aircraft that this build no longer writes (removed).
     """
-    root = Path(out) if out is not None else default_build_root()
+    from ..validate import file_path
+    root = file_path("out", out) if out is not None else default_build_root()
+    if isinstance(descriptions, (str, bytes, AircraftDescription)) or (
+            descriptions is not None and not hasattr(descriptions, "__iter__")):
+        raise InputError(f"descriptions: an iterable of AircraftDescription (load_description(...), "
+                         f"load_builtin(...)), not {descriptions!r}")
     descriptions = list(builtin_descriptions() if descriptions is None else descriptions)
+    wrong = [d for d in descriptions if not isinstance(d, AircraftDescription)]
+    if wrong:
+        raise InputError(f"descriptions: every item must be an AircraftDescription, not {wrong[0]!r}")
     tree = generate_tree(descriptions)
     changed, removed = [], []
     with root_lock(root):

@@ -104,12 +104,22 @@ def parse_signal(kind: str, text: str, units: Mapping[str, str]) -> ScriptSignal
     return ScriptSignal("doublet", name, amplitude, start, duration)
 
 
+def _written_by_uavtools(path: Path) -> bool:
+    """Whether ``path`` is an initial condition a ``uavtools script`` run wrote (its comment)."""
+    try:
+        with open(path, "rb") as f:
+            return b"<!-- uavtools trim of " in f.read(4096)
+    except OSError:
+        return False
+
+
 def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, output: Union[str, Path] = "",
                 *, signals: Sequence[ScriptSignal] = (), wind_speed_mps: float = 0.0,
                 wind_from_rad: float = 0.0, turbulence_w20_mps: Optional[float] = None,
                 end_s: float = 60.0, rate_hz: float = SCRIPT_RATE_HZ, csv_rate_hz: float = 50.0,
                 release_s: float = 4.0, root=None, description: str = "",
-                ic_folder: Union[str, Path, None] = None, project_catalogue: bool = False) -> ScriptFiles:
+                ic_folder: Union[str, Path, None] = None, project_catalogue: bool = False,
+                force: bool = False) -> ScriptFiles:
     """Trim on the rotating WGS84 Earth and write a JSBSim script and its initial condition.
 
     Parameters
@@ -144,6 +154,8 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
     project_catalogue : bool
         The description says to run the script from the project folder (the committed catalogue);
         otherwise it holds :attr:`ScriptFiles.run_command`.
+    force : bool
+        Replace an existing ``NAME_ic.xml`` that uavtools did not write (otherwise refused).
 
     Returns
     -------
@@ -168,8 +180,20 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
             raise InputError(f"signal: the {s.kind} on {s.input} ends at {s.start_s + s.duration_s:g} s, "
                              f"after the flight (--end {end_s:g} s)")
     result = trim(plant, dict(target or {}))
+    for s in signals:           # what the script writes is trim + amplitude (and - for a doublet)
+        spec = plant.inputs[s.input].spec
+        trimmed = float(result.inputs[s.input])
+        values = (trimmed + s.amplitude,) + ((trimmed - s.amplitude,) if s.kind == "doublet" else ())
+        if not all(math.isfinite(v) and spec.minimum <= v <= spec.maximum for v in values):
+            unit = "" if spec.unit == "1" else f" {spec.unit}"
+            raise InputError(f"--{s.kind}: the {s.kind} on {s.input} would set it to "
+                             f"{', '.join(f'{v:g}' for v in values)}{unit} from its trim {trimmed:g}{unit}, "
+                             f"outside its range {spec.minimum:g}..{spec.maximum:g}{unit}")
     script = Path(output)
     ic_path = script.with_name(script.stem + "_ic.xml")
+    if ic_path.exists() and not force and not _written_by_uavtools(ic_path):
+        raise InputError(f"-o: {ic_path} exists and is not an initial condition uavtools wrote for a script; "
+                         "the script's initial condition would replace it: give another -o, or --force")
     state = dict(result.state)
     wind_ned = SteadyWind(wind_speed_mps, wind_from_rad).ned_mps() if wind_speed_mps else np.zeros(3)
     if wind_speed_mps:          # the ground velocity = the trimmed air velocity + the wind

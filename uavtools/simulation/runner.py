@@ -114,6 +114,11 @@ def signal_catalog(plant, sensors: bool = True) -> list[_Channel]:
     return out
 
 
+#: the slowest pace (simulated seconds per wall second) and the longest wall time of a paced run
+MIN_PACE = 1e-3
+MAX_PACED_WALL_S = 86400.0
+
+
 def _number(name, value, high, unit):
     try:
         return real_number(name, value, low=0.0, low_open=True, high=high, unit=unit)
@@ -250,6 +255,12 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
     if env.gust is not None and env.gust.start_time_s >= duration:
         raise SimulationError(f"env.gust: starts at {env.gust.start_time_s:g} s, after the run ends "
                               f"(duration {duration:g} s)")
+    from ..validate import choice
+    choice("planet", planet, ("flat", "wgs84", "fdc"))
+    if trim is not None and plant is None and isinstance(trim, TrimResult) and planet != "flat" \
+            and trim.plant_spec is not None and trim.plant_spec.planet != planet:
+        raise SimulationError(f"planet: the trim was made on the {trim.plant_spec.planet!r} planet; a run "
+                              f"from it flies there, not on {planet!r} (trim on that planet instead)")
     if trim is None:
         plant = plant or plant_for(aircraft or "UltraStick25e", root, planet)
         trim = trim_plant(plant, {})
@@ -304,6 +315,10 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
                                   f"they are {', '.join(SIL_REFERENCES)}")
     if pace is not None:
         pace = _number("pace", pace, 1e3, "")
+        if pace < MIN_PACE or duration / pace > MAX_PACED_WALL_S:
+            raise SimulationError(f"pace: {pace:g} simulated s per wall s would take {duration / pace:.3g} s "
+                                  f"of wall time for this {duration:g} s run; pace must be at least {MIN_PACE:g} "
+                                  f"and the paced run at most {MAX_PACED_WALL_S:g} s of wall time")
     run = _Run(plant, trim, inputs, env, sensors, actuators, duration, frame_rate, steps, int(seed),
                controller, int(sensor_delay_frames), references, every)
     run.pace = pace
