@@ -383,6 +383,9 @@ def _api_cases():
          SimulationError, "planet"),
         ("simulate at a pace that never returns", lambda p, t, b: ut.simulate(trim=t, pace=1e-9, **IN_RUN),
          SimulationError, "pace"),
+        ("linearize inputs a number", lambda p, t, b: ut.linearize(t, inputs=3), InputError, "inputs"),
+        ("linearize inputs one string", lambda p, t, b: ut.linearize(t, inputs="elevator"), InputError, "inputs"),
+        ("initial condition path None", lambda p, t, b: t.write_initial_condition(None), InputError, "path"),
         ("controller os:abort", lambda p, t, b: controller_from("os:abort"), InputError, "allow_code"),
         ("controller sys:exit with consent", lambda p, t, b: controller_from("sys:exit", allow_code=True), InputError,
          "not a controller class"),
@@ -632,6 +635,20 @@ def test_an_hour_in_turbulence_finishes_without_nan_and_holds_the_log_once():
 # line naming the field; the security rows also show that the named code never ran
 
 _RAUF = (ROOT.parent / "examples" / "rauf.csv").read_text()
+_LATERAL = (ROOT.parent / "examples" / "lateral.csv").read_text()
+_DATCOM_PER_RADIAN = (ROOT.parent / "examples" / "for006.dat").read_text().replace(
+    "DERIVATIVE (PER DEGREE)", "DERIVATIVE (PER RADIAN)")
+
+
+def _per_degree(name: str) -> str:
+    """Rauf et al.'s table with ``name`` given per degree but labelled per radian."""
+    lines = []
+    for line in _RAUF.splitlines():
+        fields = line.split(",")
+        if fields[0] == name:
+            fields[1] = repr(float(fields[1]) / (180.0 / math.pi))
+        lines.append(",".join(fields))
+    return "\n".join(lines) + "\n"
 _SIL_SPEC = '[campaign]\nsamples = 1\n[case]\nkind = "sil"\nduration_s = 1.0\ncontroller = "{controller}"\n'
 
 SECOND_ROUND_CLI = [
@@ -662,6 +679,36 @@ SECOND_ROUND_CLI = [
      2, ("--doublet", "elevator", "outside its range")),
     ("script throttle step to 5.57", {}, ["script", "UltraStick25e", "-o", "{tmp}/s.xml", "--step", "throttle:5@5"],
      2, ("--step", "throttle", "outside its range")),
+    # a per-degree value labelled per radian, inside its own range, is caught by what physics ties
+    # it to (the issue's six: each 57.3 times too small)
+    ("Cmq per degree labelled per radian", {"t.csv": _per_degree("Cmq")},
+     ["import", "derivatives", "{tmp}/t.csv", "--base", "Aerosonde", "-o", "{tmp}/n.toml"], 2,
+     ("t.csv", "do not fit together", "Cmq")),
+    ("Clp per degree labelled per radian", {"t.csv": _per_degree("Clp")},
+     ["import", "derivatives", "{tmp}/t.csv", "--base", "Aerosonde", "-o", "{tmp}/n.toml"], 2,
+     ("t.csv", "do not fit together", "Clp")),
+    ("Cnr per degree labelled per radian", {"t.csv": _per_degree("Cnr")},
+     ["import", "derivatives", "{tmp}/t.csv", "--base", "Aerosonde", "-o", "{tmp}/n.toml"], 2,
+     ("t.csv", "do not fit together", "Cnr")),
+    ("Cma per degree labelled per radian", {"t.csv": _per_degree("Cma")},
+     ["import", "derivatives", "{tmp}/t.csv", "--base", "Aerosonde", "-o", "{tmp}/n.toml"], 2,
+     ("t.csv", "do not fit together", "Cma")),
+    ("Cnbeta per degree labelled per radian", {"t.csv": _per_degree("Cnbeta")},
+     ["import", "derivatives", "{tmp}/t.csv", "--base", "Aerosonde", "-o", "{tmp}/n.toml"], 2,
+     ("t.csv", "do not fit together", "Cnbeta")),
+    ("Cmde per degree labelled per radian", {"t.csv": _per_degree("Cmde")},
+     ["import", "derivatives", "{tmp}/t.csv", "--base", "Aerosonde", "-o", "{tmp}/n.toml"], 2,
+     ("t.csv", "do not fit together", "Cmde")),
+    ("DATCOM unit line PER RADIAN over per-degree numbers", {"f.dat": _DATCOM_PER_RADIAN, "l.csv": _LATERAL},
+     ["import", "datcom", "{tmp}/f.dat", "--base", "Aerosonde", "--derivatives", "{tmp}/l.csv", "-o", "{tmp}/n.toml"],
+     2, ("f.dat", "CLA column", "PER RADIAN where they are per degree")),
+    # what can be checked before the first case is checked there
+    ("campaign at a frame rate JSBSim cannot step", {"s.toml": '[campaign]\n[case]\nkind = "simulate"\n'
+                                                               'frame_rate_hz = 30.0\n'},
+     ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1"], 2, ("case.frame_rate_hz", "whole")),
+    ("campaign of an airspeed of 1e9 m/s", {"s.toml": '[campaign]\n[case]\nkind = "trim"\n[dispersions]\n'
+                                                      '"target.V_s" = { grid = [17.0, 1e9] }\n'},
+     ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1"], 2, ("target.V_s", "at most")),
     # a campaign none of whose cases can work exits non-zero, naming the first failure
     ("campaign whose every case fails", {"s.toml": '[campaign]\nseed = 1\n[case]\nkind = "trim"\n[dispersions]\n'
                                                    'aircraft = { grid = ["Beaver"] }\n"target.V_s" = { grid = [300.0] }\n'},
@@ -776,3 +823,12 @@ def test_file_names_from_user_text_stay_in_their_folder():
         safe = safe_file_name(name)
         assert "/" not in safe and "\x00" not in safe and not safe.startswith(".") and safe
     assert safe_file_name("metric_vs_aero_scale.Cl.p.png") == "metric_vs_aero_scale.Cl.p.png"
+
+
+def test_a_campaign_of_the_c_law_without_a_compiler_fails_before_the_first_case(tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("PATH", str(tmp_path))           # no cc, gcc or clang
+    monkeypatch.delenv("CC", raising=False)
+    (tmp_path / "s.toml").write_text(_SIL_SPEC.format(controller="baseline-c"))
+    code, _, err = run_cli(["campaign", tmp_path / "s.toml", "--out", tmp_path / "o", "--workers", "1"], capsys)
+    assert_one_line(code, err, 2, ("case.controller", "no C compiler"))
+    assert not (tmp_path / "o").exists()

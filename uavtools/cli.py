@@ -84,7 +84,8 @@ def _cmd_import(args) -> int:
     from .describe import importer
     if args.source == "derivatives":
         description, derivatives = importer.import_derivatives(args.file, args.base, args.output, args.name,
-                                                               force=args.force)
+                                                               force=args.force,
+                                                               accept_inconsistent=args.accept_inconsistent)
         read = {n: d.value for n, d in derivatives.items()}
         extra = {}
     else:
@@ -960,6 +961,9 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
         q.add_argument("-o", "--output", type=Path, required=True, help="the description to write (.toml)")
         q.add_argument("--force", action="store_true",
                        help="replace an existing output file (never one of the import's inputs)")
+        q.add_argument("--accept-inconsistent", action="store_true",
+                       help="import derivatives that do not fit together (damping signs, Cmq/Cma, Clp/CLa, "
+                            "Cnr/Cnbeta, Cmde/Cma: the signature of a per-degree value labelled per radian)")
         q.add_argument("--name", default=None, help="the new aircraft's name (default: the file stem)")
         q.add_argument("--build", type=Path, default=None, metavar="ROOT",
                        help="also generate its JSBSim files into this root")

@@ -105,6 +105,26 @@ class _Progress:
             sys.stderr.write("\n")
 
 
+def _check_before_the_start(spec, cases) -> None:
+    """What can be checked before the first case, so that a campaign that can never work fails at
+    once: every case's trim target within its physical ranges, a C controller's compiler."""
+    from ..trimming.target import TrimTargetError, check_target_ranges
+    base = dict(spec.case.get("target", {}))
+    for case in cases:
+        target = dict(base)
+        target.update({k[len("target."):]: v for k, v in case.parameters.items() if k.startswith("target.")})
+        try:
+            check_target_ranges({k: v for k, v in target.items() if isinstance(v, (int, float))})
+        except TrimTargetError as exc:
+            raise InputError(f"target.{exc} (case {case.case_id})") from None
+    if spec.kind == "sil" and str(spec.case["controller"]).endswith("-c"):
+        from ..control.cbuild import find_compiler
+        if find_compiler() is None:
+            raise InputError(f"case.controller: {spec.case['controller']!r} is the C flight code and no C "
+                             "compiler was found ($CC, cc, gcc or clang): install one, or use the Python law "
+                             f"{spec.case['controller'][:-2]!r}")
+
+
 def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int] = None,
              dask=None, resume: bool = False, progress: Optional[bool] = None,
              plots: bool = True, allow_code: bool = False) -> CampaignResult:
@@ -163,6 +183,7 @@ def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int]
     if resume and out is None:
         raise InputError("resume: needs the results folder (out) of the campaign to resume")
     cases = spec.cases()
+    _check_before_the_start(spec, cases)
     checked = set()
     for case in cases:                   # one case of every aircraft: a misnamed term fails now
         aircraft = case.parameters.get("aircraft", spec.aircraft)

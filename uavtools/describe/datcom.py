@@ -231,6 +231,34 @@ def _alpha_table(lines: list[str], k: int, header, file: str, columns: tuple, de
     return alpha, _columns(rows, columns, {n: factor for n in derivatives}, file, k + 1, filled), end
 
 
+#: how far the CLA column may be from the CL table's own slope (ratio), before the unit line is doubted
+_SLOPE_AGREEMENT = 3.0
+
+
+def _check_unit_line(case: "DatcomCase", file: str, k: int) -> None:
+    """Cross-check the page's unit line with the file's own numbers: the CLA column (per rad, as
+    the line says) against the slope of the CL column over alpha. A CLA 57.3 times off says the
+    line does not fit the numbers (PER RADIAN printed over per-degree values, or the reverse)."""
+    alpha = [math.radians(a) for a in case.alpha_deg]
+    cl, cla = case.static.get("CL"), case.static.get("CLA")
+    if not cla or len(alpha) < 2:
+        return
+    slopes = [(b - a) / (y - x) for a, b, x, y in zip(cl, cl[1:], alpha, alpha[1:])]
+    slope = sorted(slopes)[len(slopes) // 2]                      # the median: robust to the stall
+    given = sorted(cla)[len(cla) // 2]
+    if slope <= 0.0 or given <= 0.0:
+        return
+    ratio = given / slope
+    if not 1.0 / _SLOPE_AGREEMENT <= ratio <= _SLOPE_AGREEMENT:
+        hint = ("the numbers look per degree: is the unit line PER RADIAN where they are per degree?"
+                if abs(math.log(ratio * 180.0 / math.pi)) < math.log(_SLOPE_AGREEMENT) else
+                "the numbers look per radian: is the unit line PER DEGREE where they are per radian?"
+                if abs(math.log(ratio / (180.0 / math.pi))) < math.log(_SLOPE_AGREEMENT) else
+                "check the unit line and the CLA column")
+        raise DatcomError(f"{file}:{k + 1}: the CLA column read with the page's unit line is {given:.4g} per rad, "
+                          f"but the CL column rises {slope:.4g} per rad over alpha ({ratio:.3g} times): {hint}")
+
+
 def parse_datcom(text: str, file: str = "for006.dat") -> list[DatcomCase]:
     """The flight conditions of a DATCOM output, in file order.
 
@@ -283,6 +311,7 @@ def parse_datcom(text: str, file: str = "for006.dat") -> list[DatcomCase]:
             for required in ("CL", "CD", "CM"):
                 if required not in case.static:
                     raise DatcomError(f"{file}:{k + 1}: the static table has no {required} values")
+            _check_unit_line(case, file, k)
             k = end
             continue
         if dynamic:

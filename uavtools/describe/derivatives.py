@@ -32,7 +32,7 @@ from ..files import read_capped_text
 
 __all__ = ["DerivativeSpec", "Derivative", "DERIVATIVES", "REQUIRED", "ALIASES", "canonical_name",
            "read_derivative_table", "parse_derivative_table", "DerivativeTableError", "per_rad",
-           "missing_required"]
+           "missing_required", "consistency_problems", "CONSISTENCY_RATIOS"]
 
 _DEG_PER_RAD = 180.0 / math.pi
 #: largest derivative table read (bytes)
@@ -363,3 +363,61 @@ def read_derivative_table(path: Path, default_source: Optional[str] = None) -> d
 def missing_required(found: Mapping[str, object]) -> list[str]:
     """The required derivatives (:data:`REQUIRED`) that ``found`` lacks, in that order."""
     return [n for n in REQUIRED if n not in found]
+
+
+#: ratios that physics ties together, with the band a conventional airframe falls in (generous: a
+#: per-degree value labelled per radian is 57.3 times off, far outside). Each: (name, numerator,
+#: denominator, low, high, what ties them). Measured on the built-in airframes and Rauf et al.'s
+#: Table I: Cmq/Cma 4.8..19, Clp/(CLa/12) 1.1..1.3, Cnr/Cnbeta -1.3..-2.5, Cmde/Cma 0.28..1.2.
+CONSISTENCY_RATIOS = (
+    ("Cmq/Cma", "Cmq", "Cma", 1.0, 100.0, "pitch damping against stiffness: about twice the tail arm in chords"),
+    ("Clp/(CLa/12)", "Clp", "CLa", -5.0, -0.2, "roll damping against the lift slope (strip theory: -CLa/12 for a "
+                                                "rectangular wing)"),
+    ("Cnr/Cnbeta", "Cnr", "Cnbeta", -15.0, -0.15, "yaw damping against weathercock stiffness: the fin's arm"),
+    ("Cmde/Cma", "Cmde", "Cma", 0.03, 10.0, "elevator power against stiffness: the tail volume"),
+)
+#: derivatives that damp a motion: negative on any airframe
+DAMPING = ("Cmq", "Clp", "Cnr")
+
+
+def consistency_problems(values: Mapping[str, float]) -> list[str]:
+    """What in a set of derivatives (per rad) does not fit together: a damping derivative of the
+    wrong sign, or a ratio of :data:`CONSISTENCY_RATIOS` outside its band, naming the entries and,
+    where a factor of 57.3 on one of them would bring the ratio into its band, that one.
+
+    Parameters
+    ----------
+    values : mapping
+        Derivative name -> value per rad (or 1).
+
+    Returns
+    -------
+    list of str
+        One line per problem (empty: consistent).
+    """
+    problems = [f"{n} = {values[n]:g} is a damping derivative and must be negative" for n in DAMPING
+                if n in values and values[n] >= 0.0]
+    deg = 180.0 / math.pi
+    failures = []
+    for label, top, bottom, low, high, why in CONSISTENCY_RATIOS:
+        if top not in values or bottom not in values or values[bottom] == 0.0:
+            continue
+        scale = 12.0 if bottom == "CLa" else 1.0
+        ratio = values[top] / (values[bottom] / scale)
+        if low <= ratio <= high:
+            continue
+        suspects = [name for name in (top, bottom)
+                    if any(low <= ratio * f <= high for f in ((deg, 1 / deg) if name == top else (1 / deg, deg)))]
+        failures.append((label, top, bottom, low, high, why, ratio, suspects))
+    # an entry in more than one failing ratio is the one to doubt
+    counts: dict = {}
+    for failure in failures:
+        for name in failure[7]:
+            counts[name] = counts.get(name, 0) + 1
+    for label, top, bottom, low, high, why, ratio, suspects in failures:
+        common = [n for n in suspects if counts[n] > 1]
+        named = common or suspects
+        hint = (f"; {' or '.join(named)} per degree labelled per radian (or the reverse)?" if named else "")
+        problems.append(f"{label} = {ratio:.3g}, outside {low:g}..{high:g} ({why}): {top} {values[top]:g}, "
+                        f"{bottom} {values[bottom]:g}{hint}")
+    return problems

@@ -22,7 +22,7 @@ from typing import Mapping, Optional, Union
 from ..errors import InputError
 from ..files import read_capped_text, write_text_atomic
 from .datcom import DatcomCase, read_datcom
-from .derivatives import DERIVATIVES, Derivative, missing_required, read_derivative_table
+from .derivatives import DERIVATIVES, Derivative, consistency_problems, missing_required, read_derivative_table
 from .loader import MAX_DESCRIPTION_BYTES, _apply_variant, _builtin_path, builtin_names, loads_description
 from .toml_writer import dumps
 
@@ -415,7 +415,7 @@ def check_output(output: Union[str, Path], inputs, force: bool) -> None:
 
 
 def import_derivatives(table: Union[str, Path], base: str, output: Union[str, Path],
-                       name: Optional[str] = None, force: bool = False):
+                       name: Optional[str] = None, force: bool = False, accept_inconsistent: bool = False):
     """``uavtools import derivatives``: read the table, write the new description.
 
     Parameters
@@ -430,6 +430,9 @@ def import_derivatives(table: Union[str, Path], base: str, output: Union[str, Pa
         The new aircraft's name (default: the output file's stem).
     force : bool
         Replace an existing ``output`` (never an input: :func:`check_output`).
+    accept_inconsistent : bool
+        Import a table whose derivatives do not fit together
+        (:func:`~uavtools.describe.derivatives.consistency_problems`); refused otherwise.
 
     Returns
     -------
@@ -441,6 +444,11 @@ def import_derivatives(table: Union[str, Path], base: str, output: Union[str, Pa
     file_path("table", table)
     check_output(output, (table, base), force)
     derivatives = read_derivative_table(Path(table))
+    problems = consistency_problems({n: d.value for n, d in derivatives.items()})
+    if problems and not accept_inconsistent:
+        raise DescriptionImportError(f"{Path(table).name}: the derivatives do not fit together: "
+                                     + "; ".join(problems) + " (check the units; --accept-inconsistent "
+                                     "imports it as it is)")
     name = name or Path(output).stem
     raw, header = derivatives_description(derivatives, base, name, Path(table).name)
     return write_description(raw, header, output), derivatives

@@ -58,6 +58,9 @@ def linearize(trim: TrimResult, *, relative_step: float = DEFAULT_RELATIVE_STEP,
     plant = plant or trim.open_plant()
     if tuple(plant.state_names) != tuple(trim.state_names):
         raise InputError("plant: its states differ from the trim's; use the plant the trim ran on")
+    if inputs is not None and (isinstance(inputs, str) or not hasattr(inputs, "__iter__")
+                               or not all(isinstance(n, str) for n in inputs)):
+        raise InputError(f"inputs: a sequence of input names, not {inputs!r}")
     chosen = list(inputs) if inputs is not None else list(plant.registry.linear_model_inputs())
     unknown = [n for n in chosen if n not in plant.input_names]
     if unknown:

@@ -251,7 +251,8 @@ class TrimResult:
         name : str, optional
             ``<initialize name>``; default the file stem.
         """
-        path = Path(path)
+        from ..validate import file_path
+        path = file_path("path", path)
         write_atomic(path, self.initial_condition_xml(name or path.stem))
 
 

@@ -241,6 +241,12 @@ def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegis
     return problem
 
 
+def check_target_ranges(explicit: Mapping[str, float]) -> None:
+    """The physical ranges of the target fields given (airspeed, height, rates, angles);
+    TrimTargetError naming the field outside its range."""
+    _check_ranges(explicit)
+
+
 def _check_ranges(explicit: Mapping[str, float]) -> None:
     if "V_s" in explicit and explicit["V_s"] <= 0.0:
         raise TrimTargetError(["V_s"], f"airspeed must be > 0 m/s, not {explicit['V_s']}")
