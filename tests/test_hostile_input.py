@@ -386,6 +386,10 @@ def _api_cases():
         ("linearize inputs a number", lambda p, t, b: ut.linearize(t, inputs=3), InputError, "inputs"),
         ("linearize inputs one string", lambda p, t, b: ut.linearize(t, inputs="elevator"), InputError, "inputs"),
         ("initial condition path None", lambda p, t, b: t.write_initial_condition(None), InputError, "path"),
+        ("controller allow_code a string", lambda p, t, b: controller_from("baseline", allow_code="no"),
+         InputError, "allow_code"),
+        ("import base None", lambda p, t, b: import_derivatives(str(ROOT.parent / "examples" / "rauf.csv"), None,
+                                                                "/nonexistent-uavtools.toml"), InputError, "base"),
         ("controller os:abort", lambda p, t, b: controller_from("os:abort"), InputError, "allow_code"),
         ("controller sys:exit with consent", lambda p, t, b: controller_from("sys:exit", allow_code=True), InputError,
          "not a controller class"),
@@ -706,6 +710,15 @@ SECOND_ROUND_CLI = [
     ("campaign at a frame rate JSBSim cannot step", {"s.toml": '[campaign]\n[case]\nkind = "simulate"\n'
                                                                'frame_rate_hz = 30.0\n'},
      ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1"], 2, ("case.frame_rate_hz", "whole")),
+    ("campaign at a frame rate of 5e-324 Hz", {"s.toml": '[campaign]\n[case]\nkind = "simulate"\n'
+                                                        'frame_rate_hz = 5e-324\n'},
+     ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1"], 2, ("case.frame_rate_hz",)),
+    ("campaign at a frame rate giving no frame", {"s.toml": '[campaign]\n[case]\nkind = "simulate"\n'
+                                                           'frame_rate_hz = 1e-3\n'},
+     ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1"], 2, ("case.frame_rate_hz", "no frame")),
+    ("spec with a missing library and consent", {"s.toml": _SIL_SPEC.format(controller="{tmp}/missing.so")},
+     ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1", "--allow-code"], 2,
+     ("case.controller", "not a file")),
     ("campaign of an airspeed of 1e9 m/s", {"s.toml": '[campaign]\n[case]\nkind = "trim"\n[dispersions]\n'
                                                       '"target.V_s" = { grid = [17.0, 1e9] }\n'},
      ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1"], 2, ("target.V_s", "at most")),

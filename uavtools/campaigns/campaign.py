@@ -176,6 +176,9 @@ def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int]
                              "(allow_code=True)")
         if loads_code(controller) and ":" in controller and "/" not in controller:
             controller_from(controller, allow_code=True)      # a controller class, before any case
+        elif loads_code(controller) and not Path(controller).is_file():
+            raise InputError(f"case.controller: {controller!r} is not a file (a controller library "
+                             "implementing uavtools_controller.h)")
     spec = dataclasses.replace(spec, allow_code=allow_code)
     if workers is None:
         workers = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)

@@ -271,8 +271,11 @@ def _base_case(raw: Mapping, kind: str) -> dict:
         case["duration_s"] = _positive(raw.get("duration_s", 20.0), "case.duration_s", 3600.0, "s")
         case["frame_rate_hz"] = _positive(raw.get("frame_rate_hz", 50.0), "case.frame_rate_hz", 1000.0, "Hz")
         from ..simulation.runner import DEFAULT_JSBSIM_RATE_HZ
+        if case["frame_rate_hz"] * case["duration_s"] < 1.0:
+            raise InputError(f"case.frame_rate_hz: {case['frame_rate_hz']:g} Hz gives no frame in the "
+                             f"{case['duration_s']:g} s of case.duration_s")
         steps = DEFAULT_JSBSIM_RATE_HZ / case["frame_rate_hz"]
-        if abs(steps - round(steps)) > 1e-9 * steps or round(steps) < 1:
+        if not math.isfinite(steps) or abs(steps - round(steps)) > 1e-9 * steps or round(steps) < 1:
             raise InputError(f"case.frame_rate_hz: JSBSim steps at {DEFAULT_JSBSIM_RATE_HZ:g} Hz, a whole "
                              f"number of steps a frame: give {DEFAULT_JSBSIM_RATE_HZ:g} Hz divided by a whole "
                              f"number (100, 50, 25, 20, 10, ...), not {case['frame_rate_hz']:g}")

@@ -61,10 +61,13 @@ def loads_code(spec) -> bool:
 
 def _controller_class(obj, spec: str):
     """``obj`` made without arguments, once it is known to be a controller class."""
-    if not (isinstance(obj, type) and callable(getattr(obj, "reset", None))
-            and callable(getattr(obj, "step", None))):
+    if not isinstance(obj, type):
         raise InputError(f"controller: {spec!r} is not a controller class (a class with reset(config) and "
                          f"step(t, sensors, references)); it is a {type(obj).__name__} and is not called")
+    missing = [m for m in ("reset", "step") if not callable(getattr(obj, m, None))]
+    if missing:
+        raise InputError(f"controller: {spec!r} is a class without {' and '.join(missing)}(): not a "
+                         "controller (reset(config), step(t, sensors, references)); it is not made")
     return controller_from(obj())
 
 
@@ -92,6 +95,8 @@ def controller_from(spec, gains: Optional[Mapping[str, object]] = None, *, allow
         For a name that is none of the forms, code without ``allow_code``, or a ``module:Class``
         that is not a controller class.
     """
+    if not isinstance(allow_code, bool):
+        raise InputError(f"allow_code: True or False, not {allow_code!r}")
     if not isinstance(spec, str):
         if callable(getattr(spec, "reset", None)) and callable(getattr(spec, "step", None)):
             return spec
@@ -121,13 +126,13 @@ def controller_from(spec, gains: Optional[Mapping[str, object]] = None, *, allow
     if library:
         path = Path(spec)
         if not path.is_file():
-            raise InputError(f"--controller: {spec!r} is not a file (a controller library implementing "
+            raise InputError(f"controller: {spec!r} is not a file (a controller library implementing "
                              "uavtools_controller.h)")
         return FlightCode(path=path.resolve(), gains=gains)
     try:
         obj = getattr(importlib.import_module(module), attribute)
     except (ImportError, AttributeError) as exc:
-        raise InputError(f"--controller: cannot import {spec!r}: {exc}") from None
+        raise InputError(f"controller: cannot import {spec!r}: {exc}") from None
     return _controller_class(obj, spec)
 
 

@@ -40,6 +40,9 @@ class DescriptionImportError(InputError):
 def base_description_raw(base: str) -> tuple[dict, str]:
     """The raw description (TOML data) of a built-in aircraft (``"<name>[_<variant>]"``) or of a
     description file, with its variant applied, and the label it goes by."""
+    if not isinstance(base, (str, Path)) or str(base) == "":
+        raise DescriptionImportError(f"base: a built-in aircraft's name or a description file, not {base!r}")
+    base = str(base)
     path = Path(base)
     if base.endswith(".toml") or path.is_file():
         if not path.exists():

@@ -180,6 +180,10 @@ class LinkWatch:
             self.state = state
 
 
+#: senders refused that are reported one by one (a flood from many ports is counted, not listed)
+MAX_REPORTED_SENDERS = 10
+
+
 class PeerGuard:
     """The one peer a PIL session listens to (the same on both wires).
 
@@ -210,6 +214,8 @@ class PeerGuard:
         if self.peer is None:
             if hello:
                 self.peer = sender
+            else:               # before any hello: nobody's session, dropped and counted
+                self.stats.rejected["foreign"] = self.stats.rejected.get("foreign", 0) + 1
             return hello
         if hello and self.allow_reconnect and link_lost:
             self.stats.events.append((t, f"hello from {sender} after the link was lost: the session "
@@ -217,7 +223,11 @@ class PeerGuard:
             self.peer = sender
             return True
         self.stats.rejected["foreign"] = self.stats.rejected.get("foreign", 0) + 1
-        if sender not in self._reported:
+        if sender not in self._reported and len(self._reported) == MAX_REPORTED_SENDERS:
+            self._reported.add(sender)
+            self.stats.events.append((t, f"refused packets from more senders than {MAX_REPORTED_SENDERS}: "
+                                         "the others are counted (foreign), not reported one by one"))
+        elif sender not in self._reported and len(self._reported) < MAX_REPORTED_SENDERS:
             self._reported.add(sender)
             self.stats.events.append((t, f"refused packets from {sender}: the session is bound to "
                                          f"{self.peer}" + ("" if self.allow_reconnect else

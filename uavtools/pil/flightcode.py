@@ -12,12 +12,11 @@ from __future__ import annotations
 import time
 from typing import Optional
 
-from ..errors import InputError
 from ..sensors import SIL_SENSORS
 from ..simulation.controller import SIL_REFERENCES
 from . import packets as pk
 from .bridge import config_from_json, receive_packets
-from .links import LinkAddress, open_link
+from .links import LinkAddress, open_link, same_address
 
 __all__ = ["serve_flightcode", "FlightcodeReport"]
 
@@ -79,7 +78,7 @@ def serve_flightcode(address: LinkAddress, controller, *, idle_timeout_s: float 
                 time.sleep(0.00005)
                 continue
             for packet, sender, _ in incoming:
-                if not link.stream and sender != link.peer:
+                if not link.stream and not same_address(sender, link.peer):
                     report["rejected"]["foreign"] = report["rejected"].get("foreign", 0) + 1
                     continue
                 last_packet = now
@@ -87,7 +86,7 @@ def serve_flightcode(address: LinkAddress, controller, *, idle_timeout_s: float 
                     try:
                         new_config = config_from_json(packet.text)
                         controller.reset(new_config)
-                    except (ValueError, KeyError, TypeError, InputError):
+                    except Exception:     # untrusted text: any failure to decode or apply it is a reject
                         report["rejected"]["config"] = report["rejected"].get("config", 0) + 1
                         continue
                     config = new_config

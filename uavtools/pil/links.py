@@ -18,7 +18,7 @@ from typing import Optional
 
 from ..errors import InputError
 
-__all__ = ["LinkAddress", "parse_link", "UdpLink", "SerialLink", "open_link"]
+__all__ = ["LinkAddress", "parse_link", "UdpLink", "SerialLink", "open_link", "same_address"]
 
 MAX_DATAGRAM = 65507
 
@@ -71,6 +71,22 @@ def parse_link(text: str, field: str = "--link") -> LinkAddress:
             raise InputError(f"{field}: serial:DEVICE:BAUD with a baud rate of 300..10000000, not {text!r}")
         return LinkAddress("serial", device=device, baud=int(baud))
     raise InputError(f"{field}: udp:HOST:PORT or serial:DEVICE:BAUD, not {text!r}")
+
+
+def same_address(sender, peer) -> bool:
+    """Whether a datagram from ``sender`` (as ``recvfrom`` gives it: an IPv6 sender has four
+    fields) comes from ``peer`` (host, port as configured): the same port and IP address, compared
+    as addresses (``::1`` and ``0:0::1`` alike); a peer configured as the unspecified address
+    (``0.0.0.0``, ``::``: the local host) answers from any local address."""
+    if not isinstance(sender, tuple) or not isinstance(peer, tuple) or len(sender) < 2 or len(peer) < 2:
+        return sender == peer
+    if sender[1] != peer[1]:
+        return False
+    try:
+        a, b = ipaddress.ip_address(sender[0]), ipaddress.ip_address(peer[0])
+    except ValueError:
+        return sender[0] == peer[0]
+    return a == b or (b.is_unspecified and (a.is_loopback or a.is_private or a.is_link_local))
 
 
 class UdpLink:
