@@ -685,24 +685,11 @@ SECOND_ROUND_CLI = [
      2, ("--step", "throttle", "outside its range")),
     # a per-degree value labelled per radian, inside its own range, is caught by what physics ties
     # it to (the six: each 57.3 times too small)
-    ("Cmq per degree labelled per radian", {"t.csv": _per_degree("Cmq")},
+] + [
+    (f"{name} per degree labelled per radian", {"t.csv": _per_degree(name)},
      ["import", "derivatives", "{tmp}/t.csv", "--base", "Aerosonde", "-o", "{tmp}/n.toml"], 2,
-     ("t.csv", "do not fit together", "Cmq")),
-    ("Clp per degree labelled per radian", {"t.csv": _per_degree("Clp")},
-     ["import", "derivatives", "{tmp}/t.csv", "--base", "Aerosonde", "-o", "{tmp}/n.toml"], 2,
-     ("t.csv", "do not fit together", "Clp")),
-    ("Cnr per degree labelled per radian", {"t.csv": _per_degree("Cnr")},
-     ["import", "derivatives", "{tmp}/t.csv", "--base", "Aerosonde", "-o", "{tmp}/n.toml"], 2,
-     ("t.csv", "do not fit together", "Cnr")),
-    ("Cma per degree labelled per radian", {"t.csv": _per_degree("Cma")},
-     ["import", "derivatives", "{tmp}/t.csv", "--base", "Aerosonde", "-o", "{tmp}/n.toml"], 2,
-     ("t.csv", "do not fit together", "Cma")),
-    ("Cnbeta per degree labelled per radian", {"t.csv": _per_degree("Cnbeta")},
-     ["import", "derivatives", "{tmp}/t.csv", "--base", "Aerosonde", "-o", "{tmp}/n.toml"], 2,
-     ("t.csv", "do not fit together", "Cnbeta")),
-    ("Cmde per degree labelled per radian", {"t.csv": _per_degree("Cmde")},
-     ["import", "derivatives", "{tmp}/t.csv", "--base", "Aerosonde", "-o", "{tmp}/n.toml"], 2,
-     ("t.csv", "do not fit together", "Cmde")),
+     ("t.csv", "do not fit together", name)) for name in ("Cmq", "Clp", "Cnr", "Cma", "Cnbeta", "Cmde")
+] + [
     ("DATCOM unit line PER RADIAN over per-degree numbers", {"f.dat": _DATCOM_PER_RADIAN, "l.csv": _LATERAL},
      ["import", "datcom", "{tmp}/f.dat", "--base", "Aerosonde", "--derivatives", "{tmp}/l.csv", "-o", "{tmp}/n.toml"],
      2, ("f.dat", "CLA column", "PER RADIAN where they are per degree")),

@@ -162,25 +162,32 @@ def _serve_in_thread(port: int, max_packets=None) -> threading.Thread:
     return thread
 
 
+def _restarted_flight_code(port: int, first: threading.Thread, duration: float, gap_s: float,
+                           allow_reconnect: bool):
+    """A paced run (failsafe after 0.5 s, throttle 0.3) whose flight code ``first`` stops; a new one
+    (another port) starts ``gap_s`` after it ended; the run's result."""
+    result = {}
+
+    def run():
+        result["pil"] = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=duration, paced=True,
+                                failsafe_after_s=0.5, failsafe_throttle=0.3, answer_wait_s=0.01,
+                                allow_reconnect=allow_reconnect)
+    runner = threading.Thread(target=run)
+    runner.start()
+    first.join(timeout=60)
+    time.sleep(gap_s)
+    second = _serve_in_thread(port)
+    runner.join(timeout=60)
+    second.join(timeout=30)
+    return result["pil"]
+
+
 def test_a_silent_flight_code_holds_then_fails_safe_and_a_restart_resumes():
     """The flight code stops answering after 150 sensor packets (its last command answers frame
     149) and a new one starts 2 s later: deterministic in simulated time."""
     port = _free_port()
     first = _serve_in_thread(port, max_packets=150)
-    result = {}
-
-    def run():
-        result["pil"] = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=10.0, paced=True,
-                                failsafe_after_s=0.5, failsafe_throttle=0.3, answer_wait_s=0.01,
-                                allow_reconnect=True)
-    runner = threading.Thread(target=run)
-    runner.start()
-    first.join(timeout=60)
-    time.sleep(2.0)
-    second = _serve_in_thread(port)
-    runner.join(timeout=60)
-    second.join(timeout=30)
-    pil = result["pil"]
+    pil = _restarted_flight_code(port, first, 10.0, 2.0, allow_reconnect=True)
     states, dt = pil.log["link_state"], 1.0 / 50.0
     k_last = 149                                             # the last frame with a new command
     assert states[k_last] == 0 or pil.link["commands_late"] > 0
@@ -206,19 +213,7 @@ def test_without_allow_reconnect_a_restarted_flight_code_is_refused():
     the run stays in the failsafe to its end."""
     port = _free_port()
     first = _serve_in_thread(port, max_packets=100)
-    result = {}
-
-    def run():
-        result["pil"] = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", duration=6.0, paced=True,
-                                failsafe_after_s=0.5, failsafe_throttle=0.3, answer_wait_s=0.01)
-    runner = threading.Thread(target=run)
-    runner.start()
-    first.join(timeout=60)
-    time.sleep(1.0)
-    second = _serve_in_thread(port)
-    runner.join(timeout=60)
-    second.join(timeout=30)
-    pil = result["pil"]
+    pil = _restarted_flight_code(port, first, 6.0, 1.0, allow_reconnect=False)
     states = pil.log["link_state"]
     k_f = np.flatnonzero(states == 2)[0]
     assert np.all(states[k_f:] == 2)
