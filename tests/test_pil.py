@@ -402,36 +402,16 @@ def test_corrupt_packets_never_move_a_surface():
 
 # --- MAVLink ------------------------------------------------------------------------------------------------
 def test_mavlink_hil_sensor_at_the_frame_rate_and_actuator_controls_move_the_surfaces():
-    mavutil = pytest.importorskip("pymavlink.mavutil")
     port = _free_port()
-    received = []
     stop = threading.Event()
-
-    def peer():
-        m = mavutil.mavlink_connection(f"udpout:127.0.0.1:{port}", source_system=2, dialect="common")
-        last = 0.0
-        while True:
-            if time.time() - last > 0.2:
-                m.mav.heartbeat_send(1, 0, 0, 0, 4)
-                last = time.time()
-            msg = m.recv_match(blocking=True, timeout=0.05)
-            if msg is None and stop.is_set():
-                break                               # the run is over and everything sent was read
-            if msg is None or msg.get_type() != "HIL_SENSOR":
-                continue
-            received.append((msg.time_usec, msg.xgyro, msg.abs_pressure, msg.diff_pressure, msg.zacc))
-            controls = [0.0] * 16
-            controls[1] = 0.5 if msg.time_usec >= 1_000_000 else 0.0       # elevator from 1 s
-            controls[3] = 0.6
-            m.mav.hil_actuator_controls_send(msg.time_usec, controls, 0, 0)
-        m.close()
-    thread = threading.Thread(target=peer, daemon=True)
-    thread.start()
+    thread, messages = _mavlink_peer(port, stop, threading.Event(),
+                                     elevator=lambda msg: 0.5 if msg.time_usec >= 1_000_000 else 0.0)  # from 1 s
     try:
         pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", wire="mavlink", duration=3.0, answer_wait_s=0.01)
     finally:
         stop.set()
         thread.join(timeout=5)
+    received = [(msg.time_usec, msg.xgyro, msg.abs_pressure, msg.diff_pressure, msg.zacc) for msg in messages]
     log = pil.log
     assert len(received) == len(log)                       # one HIL_SENSOR a frame
     times = np.array([r[0] for r in received]) * 1e-6
@@ -453,13 +433,14 @@ def test_mavlink_hil_sensor_at_the_frame_rate_and_actuator_controls_move_the_sur
     assert abs(log["elevator_pos"][-1] - deflection) < 0.02 * abs(deflection)   # the servo got there
 
 
-def _mavlink_peer(port: int, stop: threading.Event, started: threading.Event, elevator: float,
+def _mavlink_peer(port: int, stop: threading.Event, started: threading.Event, elevator,
                   junk: bool = False):
     """A MAVLink flight stack: heartbeats, and HIL_ACTUATOR_CONTROLS answering every HIL_SENSOR
-    (elevator channel at ``elevator``, throttle 0.6), each after a junk datagram if ``junk``;
-    returns (thread, the controls it sent)."""
+    (elevator channel at ``elevator``, a number or a function of the HIL_SENSOR message; throttle
+    0.6), each after a junk datagram if ``junk``; returns (thread, the HIL_SENSOR messages it
+    answered)."""
     mavutil = pytest.importorskip("pymavlink.mavutil")
-    sent = []
+    answered = []
 
     def peer():
         m = mavutil.mavlink_connection(f"udpout:127.0.0.1:{port}", source_system=2, dialect="common")
@@ -471,20 +452,21 @@ def _mavlink_peer(port: int, stop: threading.Event, started: threading.Event, el
                 last = time.time()
             msg = m.recv_match(blocking=True, timeout=0.05)
             if msg is None and stop.is_set():
-                break
+                break                               # the run is over and everything sent was read
             if msg is None or msg.get_type() != "HIL_SENSOR":
                 continue
             started.set()
             controls = [0.0] * 16
-            controls[1], controls[3] = elevator, 0.6
+            controls[1] = elevator(msg) if callable(elevator) else elevator
+            controls[3] = 0.6
             if junk:     # a partial frame: the MAVLink 2 magic, a length, then garbage
                 m.write(bytes([0xFD, 40]) + bytes(rng.randrange(256) for _ in range(rng.randrange(3, 30))))
             m.mav.hil_actuator_controls_send(msg.time_usec, controls, 0, 0)
-            sent.append(msg.time_usec)
+            answered.append(msg)
         m.close()
     thread = threading.Thread(target=peer, daemon=True)
     thread.start()
-    return thread, sent
+    return thread, answered
 
 
 def test_a_forged_peer_on_the_mavlink_wire_never_commands_the_run():
@@ -522,7 +504,7 @@ def test_junk_datagrams_do_not_cost_the_valid_controls_after_them():
     """Each datagram is parsed on its own: a partial frame in one does not swallow the next."""
     port = _free_port()
     stop, started = threading.Event(), threading.Event()
-    thread, sent = _mavlink_peer(port, stop, started, elevator=0.2, junk=True)
+    thread, sent = _mavlink_peer(port, stop, started, elevator=0.2, junk=True)     # sent: the answers
     try:
         pil = run_pil("UltraStick25e", f"udp:127.0.0.1:{port}", wire="mavlink", duration=3.0, answer_wait_s=0.01)
     finally:

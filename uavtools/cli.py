@@ -644,10 +644,9 @@ def _environment(args):
 
 def _cmd_sil(args) -> int:
     from .control.references import combine, parse_reference
-    from .control.sil import run_sil
+    from .control.sil import loads_code, run_sil
     plant = _plant_for(args)
     references = combine(parse_reference(text) for text in args.reference) if args.reference else None
-    from .control.sil import loads_code
     run = dict(target=_target_from(args, plant), references=references, duration=args.time,
                env=_environment(args), seed=args.seed, controller_rate=args.controller_rate,
                sensor_delay_frames=args.sensor_delay, allow_code=args.allow_code)
@@ -961,9 +960,10 @@ def _parser(input_names: Sequence[str] = _STANDARD_INPUTS) -> argparse.ArgumentP
         q.add_argument("-o", "--output", type=Path, required=True, help="the description to write (.toml)")
         q.add_argument("--force", action="store_true",
                        help="replace an existing output file (never one of the import's inputs)")
-        q.add_argument("--accept-inconsistent", action="store_true",
-                       help="import derivatives that do not fit together (damping signs, Cmq/Cma, Clp/CLa, "
-                            "Cnr/Cnbeta, Cmde/Cma: the signature of a per-degree value labelled per radian)")
+        if source == "derivatives":     # the DATCOM import cross-checks its own unit lines instead
+            q.add_argument("--accept-inconsistent", action="store_true",
+                           help="import derivatives that do not fit together (damping signs, Cmq/Cma, Clp/CLa, "
+                                "Cnr/Cnbeta, Cmde/Cma: the signature of a per-degree value labelled per radian)")
         q.add_argument("--name", default=None, help="the new aircraft's name (default: the file stem)")
         q.add_argument("--build", type=Path, default=None, metavar="ROOT",
                        help="also generate its JSBSim files into this root")

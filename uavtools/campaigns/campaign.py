@@ -107,7 +107,8 @@ class _Progress:
 
 def _check_before_the_start(spec, cases) -> None:
     """What can be checked before the first case, so that a campaign that can never work fails at
-    once: every case's trim target within its physical ranges, a C controller's compiler."""
+    once: every case's trim target within its physical ranges, the controller
+    (:func:`_check_controller`)."""
     from ..trimming.target import TrimTargetError, check_target_ranges
     base = dict(spec.case.get("target", {}))
     for case in cases:
@@ -117,12 +118,31 @@ def _check_before_the_start(spec, cases) -> None:
             check_target_ranges({k: v for k, v in target.items() if isinstance(v, (int, float))})
         except TrimTargetError as exc:
             raise InputError(f"target.{exc} (case {case.case_id})") from None
-    if spec.kind == "sil" and str(spec.case["controller"]).endswith("-c"):
+    if spec.kind == "sil":
+        _check_controller(spec.case["controller"], spec.allow_code)
+
+
+def _check_controller(controller: str, allow_code: bool) -> None:
+    """A sil campaign's controller, before any case: code only with the caller's consent, a module's
+    class made once (a controller class, or the one-line refusal), a library that exists, a
+    compiler for the C flight code."""
+    from ..control.sil import controller_form, controller_from
+    form = controller_form(controller)
+    if form in ("library", "module") and not allow_code:
+        raise InputError(f"case.controller: {controller!r} loads code; a campaign "
+                         "specification runs it only with --allow-code on the command line "
+                         "(allow_code=True)")
+    if form == "module":
+        controller_from(controller, allow_code=True)
+    elif form == "library" and not Path(controller).is_file():
+        raise InputError(f"case.controller: {controller!r} is not a file (a controller library "
+                         "implementing uavtools_controller.h)")
+    elif form == "c-law":
         from ..control.cbuild import find_compiler
         if find_compiler() is None:
-            raise InputError(f"case.controller: {spec.case['controller']!r} is the C flight code and no C "
+            raise InputError(f"case.controller: {controller!r} is the C flight code and no C "
                              "compiler was found ($CC, cc, gcc or clang): install one, or use the Python law "
-                             f"{spec.case['controller'][:-2]!r}")
+                             f"{controller[:-2]!r}")
 
 
 def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int] = None,
@@ -167,18 +187,6 @@ def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int]
     out = file_path("out", out, optional=True)
     if not isinstance(allow_code, bool):
         raise InputError(f"allow_code: True or False, not {allow_code!r}")
-    if spec.kind == "sil":
-        from ..control.sil import controller_from, loads_code
-        controller = spec.case["controller"]
-        if loads_code(controller) and not allow_code:
-            raise InputError(f"case.controller: {controller!r} loads code; a campaign "
-                             "specification runs it only with --allow-code on the command line "
-                             "(allow_code=True)")
-        if loads_code(controller) and ":" in controller and "/" not in controller:
-            controller_from(controller, allow_code=True)      # a controller class, before any case
-        elif loads_code(controller) and not Path(controller).is_file():
-            raise InputError(f"case.controller: {controller!r} is not a file (a controller library "
-                             "implementing uavtools_controller.h)")
     spec = dataclasses.replace(spec, allow_code=allow_code)
     if workers is None:
         workers = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)

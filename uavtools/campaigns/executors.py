@@ -67,7 +67,6 @@ def _exit_with_parent(parent_pid: int) -> None:
     """A daemon thread that ends this worker when the campaign's process is gone (killed with
     SIGKILL, it cannot tell its workers): they would otherwise wait for work for ever. What the
     worker was flying is lost; ``--resume`` runs it again."""
-    import os
     import time
 
     def watch():

@@ -297,9 +297,8 @@ def _base_case(raw: Mapping, kind: str) -> dict:
         controller = raw.get("controller", "baseline")
         if not isinstance(controller, str) or not controller:
             raise InputError(f"case.controller: a controller name, not {controller!r}")
-        from ..control.sil import CONTROLLER_NAMES, loads_code, registered_controllers
-        if loads_code(controller) and ":" not in controller and not controller.endswith((".so", ".dylib", ".dll")) \
-                and "/" not in controller:
+        from ..control.sil import CONTROLLER_NAMES, controller_form, registered_controllers
+        if controller_form(controller) == "unknown":
             raise InputError(f"case.controller: {controller!r} is not a controller; give one of "
                              f"{', '.join(CONTROLLER_NAMES + tuple(registered_controllers()))} (or, with "
                              "--allow-code, a library path or package.module:Class)")

@@ -37,7 +37,7 @@ from .metrics import LOOPS, tracking_metrics
 from .references import umn_phi_steps
 
 __all__ = ["controller_from", "run_sil", "SilResult", "CONTROLLER_NAMES", "CONTROLLER_ENTRY_POINTS",
-           "registered_controllers", "loads_code"]
+           "registered_controllers", "loads_code", "controller_form", "CONTROLLER_FORMS"]
 
 #: the controllers named on the command line
 CONTROLLER_NAMES = tuple(LAWS) + tuple(f"{law}-c" for law in LAWS_C)
@@ -51,12 +51,32 @@ def registered_controllers() -> dict:
     return {ep.name: ep for ep in entry_points(group=CONTROLLER_ENTRY_POINTS)}
 
 
+#: what a controller name can be (:func:`controller_form`)
+CONTROLLER_FORMS = ("law", "c-law", "registered", "library", "module", "unknown")
+
+
+def controller_form(spec) -> str:
+    """What the controller name ``spec`` names: a Python ``law``, a ``c-law`` (the C flight code), a
+    ``registered`` controller, a ``library`` path or a ``module`` (``package.module:Class``), both of
+    which load code of their own, or ``unknown``."""
+    if not isinstance(spec, str):
+        return "unknown"
+    if spec in LAWS:
+        return "law"
+    if spec.endswith("-c") and spec[:-2] in LAWS_C:
+        return "c-law"
+    if spec in registered_controllers():
+        return "registered"
+    if spec.endswith((".so", ".dylib", ".dll")) or "/" in spec:
+        return "library"
+    module, sep, attribute = spec.partition(":")
+    return "module" if sep and module and attribute else "unknown"
+
+
 def loads_code(spec) -> bool:
     """Whether the controller name ``spec`` loads code of its own (a library path or
     ``module:Class``) rather than naming a built-in or registered controller."""
-    if not isinstance(spec, str) or spec in LAWS or (spec.endswith("-c") and spec[:-2] in LAWS_C):
-        return False
-    return spec not in registered_controllers()
+    return controller_form(spec) in ("library", "module")
 
 
 def _controller_class(obj, spec: str):
@@ -102,22 +122,22 @@ def controller_from(spec, gains: Optional[Mapping[str, object]] = None, *, allow
             return spec
         raise InputError(f"controller: needs reset(config) and step(t, sensors, references), not "
                          f"{type(spec).__name__}")
-    if spec in LAWS:
+    form = controller_form(spec)
+    if form == "law":
         return LAWS[spec](gains)
-    if spec.endswith("-c") and spec[:-2] in LAWS_C:
+    if form == "c-law":
         return FlightCode(spec[:-2], gains=gains)
-    registered = registered_controllers()
-    if spec in registered:
+    if form == "registered":
         try:
-            obj = registered[spec].load()
+            obj = registered_controllers()[spec].load()
         except Exception as exc:       # the registering package's own import error
             raise InputError(f"controller: the registered controller {spec!r} cannot be loaded: {exc}") from None
         return _controller_class(obj, spec)
-    module, sep, attribute = spec.partition(":")
-    library = spec.endswith((".so", ".dylib", ".dll")) or "/" in spec
-    if not library and not (sep and module and attribute):
-        raise InputError(f"controller: {spec!r}: give one of {', '.join(CONTROLLER_NAMES + tuple(registered))}, "
+    if form == "unknown":
+        raise InputError(f"controller: {spec!r}: give one of "
+                         f"{', '.join(CONTROLLER_NAMES + tuple(registered_controllers()))}, "
                          "a controller library (.so) or package.module:Class")
+    library = form == "library"
     if not allow_code:
         raise InputError(f"controller: {spec!r} loads code ({'a library' if library else 'a Python module'}); "
                          "that needs --allow-code on the command line (allow_code=True); a campaign "
@@ -129,6 +149,7 @@ def controller_from(spec, gains: Optional[Mapping[str, object]] = None, *, allow
             raise InputError(f"controller: {spec!r} is not a file (a controller library implementing "
                              "uavtools_controller.h)")
         return FlightCode(path=path.resolve(), gains=gains)
+    module, _, attribute = spec.partition(":")
     try:
         obj = getattr(importlib.import_module(module), attribute)
     except (ImportError, AttributeError) as exc:

@@ -367,14 +367,16 @@ def missing_required(found: Mapping[str, object]) -> list[str]:
 
 #: ratios that physics ties together, with the band a conventional airframe falls in (generous: a
 #: per-degree value labelled per radian is 57.3 times off, far outside). Each: (name, numerator,
-#: denominator, low, high, what ties them). Measured on the built-in airframes and Rauf et al.'s
+#: denominator, the denominator's divisor, low, high, what ties them): the ratio is
+#: numerator / (denominator / divisor). Measured on the built-in airframes and Rauf et al.'s
 #: Table I: Cmq/Cma 4.8..19, Clp/(CLa/12) 1.1..1.3, Cnr/Cnbeta -1.3..-2.5, Cmde/Cma 0.28..1.2.
 CONSISTENCY_RATIOS = (
-    ("Cmq/Cma", "Cmq", "Cma", 1.0, 100.0, "pitch damping against stiffness: about twice the tail arm in chords"),
-    ("Clp/(CLa/12)", "Clp", "CLa", -5.0, -0.2, "roll damping against the lift slope (strip theory: -CLa/12 for a "
-                                                "rectangular wing)"),
-    ("Cnr/Cnbeta", "Cnr", "Cnbeta", -15.0, -0.15, "yaw damping against weathercock stiffness: the fin's arm"),
-    ("Cmde/Cma", "Cmde", "Cma", 0.03, 10.0, "elevator power against stiffness: the tail volume"),
+    ("Cmq/Cma", "Cmq", "Cma", 1.0, 1.0, 100.0, "pitch damping against stiffness: about twice the tail arm in "
+                                               "chords"),
+    ("Clp/(CLa/12)", "Clp", "CLa", 12.0, -5.0, -0.2, "roll damping against the lift slope (strip theory: "
+                                                     "-CLa/12 for a rectangular wing)"),
+    ("Cnr/Cnbeta", "Cnr", "Cnbeta", 1.0, -15.0, -0.15, "yaw damping against weathercock stiffness: the fin's arm"),
+    ("Cmde/Cma", "Cmde", "Cma", 1.0, 0.03, 10.0, "elevator power against stiffness: the tail volume"),
 )
 #: derivatives that damp a motion: negative on any airframe
 DAMPING = ("Cmq", "Clp", "Cnr")
@@ -399,11 +401,10 @@ def consistency_problems(values: Mapping[str, float]) -> list[str]:
                 if n in values and values[n] >= 0.0]
     deg = 180.0 / math.pi
     failures = []
-    for label, top, bottom, low, high, why in CONSISTENCY_RATIOS:
+    for label, top, bottom, divisor, low, high, why in CONSISTENCY_RATIOS:
         if top not in values or bottom not in values or values[bottom] == 0.0:
             continue
-        scale = 12.0 if bottom == "CLa" else 1.0
-        ratio = values[top] / (values[bottom] / scale)
+        ratio = values[top] / (values[bottom] / divisor)
         if low <= ratio <= high:
             continue
         suspects = [name for name in (top, bottom)

@@ -223,16 +223,16 @@ class PeerGuard:
             self.peer = sender
             return True
         self.stats.rejected["foreign"] = self.stats.rejected.get("foreign", 0) + 1
-        if sender not in self._reported and len(self._reported) == MAX_REPORTED_SENDERS:
+        if sender not in self._reported and len(self._reported) <= MAX_REPORTED_SENDERS:
             self._reported.add(sender)
-            self.stats.events.append((t, f"refused packets from more senders than {MAX_REPORTED_SENDERS}: "
-                                         "the others are counted (foreign), not reported one by one"))
-        elif sender not in self._reported and len(self._reported) < MAX_REPORTED_SENDERS:
-            self._reported.add(sender)
-            self.stats.events.append((t, f"refused packets from {sender}: the session is bound to "
-                                         f"{self.peer}" + ("" if self.allow_reconnect else
-                                                           " (a restarted flight software is picked up "
-                                                           "after the failsafe with --allow-reconnect)")))
+            if len(self._reported) > MAX_REPORTED_SENDERS:
+                text = (f"refused packets from more senders than {MAX_REPORTED_SENDERS}: the others are "
+                        "counted (foreign), not reported one by one")
+            else:
+                text = (f"refused packets from {sender}: the session is bound to {self.peer}"
+                        + ("" if self.allow_reconnect else " (a restarted flight software is picked up after "
+                           "the failsafe with --allow-reconnect)"))
+            self.stats.events.append((t, text))
         return False
 
 

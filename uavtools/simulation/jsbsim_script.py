@@ -104,11 +104,15 @@ def parse_signal(kind: str, text: str, units: Mapping[str, str]) -> ScriptSignal
     return ScriptSignal("doublet", name, amplitude, start, duration)
 
 
+#: how an initial condition written by :func:`make_script` begins its first comment
+_IC_MARK = "uavtools trim of "
+
+
 def _written_by_uavtools(path: Path) -> bool:
     """Whether ``path`` is an initial condition a ``uavtools script`` run wrote (its comment)."""
     try:
         with open(path, "rb") as f:
-            return b"<!-- uavtools trim of " in f.read(4096)
+            return f"<!-- {_IC_MARK}".encode() in f.read(4096)
     except OSError:
         return False
 
@@ -205,7 +209,7 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
     values = {k: float(state[k]) for k in ("u", "v", "w", "latitude", "longitude", "phi", "theta",
                                             "psi", "p", "q", "r")}
     values["altitude"] = float(state["h"])
-    comments = [f"uavtools trim of {result.aircraft} on the rotating WGS84 Earth: V_s {state['V_s']:.6g} m/s, "
+    comments = [f"{_IC_MARK}{result.aircraft} on the rotating WGS84 Earth: V_s {state['V_s']:.6g} m/s, "
                 f"gamma {state['gamma']:.6g} rad, h {state['h']:.6g} m, max residual "
                 f"{result.max_residual:.1e}" + (f"; plus a steady wind of {wind_speed_mps:g} m/s" if wind_speed_mps else "")]
     aircraft_dir = Path(plant.session.root) / "aircraft" / plant.aircraft

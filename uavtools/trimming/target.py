@@ -169,7 +169,7 @@ def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegis
         if not math.isfinite(number):
             raise TrimTargetError([name], f"must be a finite number, not {number}")
         explicit[name] = number
-    _check_ranges(explicit)
+    check_target_ranges(explicit)
     for name, number in explicit.items():
         if name in inputs:
             spec = registry[name]
@@ -244,10 +244,6 @@ def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegis
 def check_target_ranges(explicit: Mapping[str, float]) -> None:
     """The physical ranges of the target fields given (airspeed, height, rates, angles);
     TrimTargetError naming the field outside its range."""
-    _check_ranges(explicit)
-
-
-def _check_ranges(explicit: Mapping[str, float]) -> None:
     if "V_s" in explicit and explicit["V_s"] <= 0.0:
         raise TrimTargetError(["V_s"], f"airspeed must be > 0 m/s, not {explicit['V_s']}")
     if "V_s" in explicit and explicit["V_s"] > MAX_AIRSPEED_MPS:
