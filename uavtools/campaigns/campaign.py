@@ -12,7 +12,7 @@ from typing import Optional, Union
 
 from .. import strict_json
 from ..errors import InputError
-from ..files import write_text_atomic
+from ..files import remove_stale_temporaries, write_text_atomic
 from ..validate import whole_number
 from .cases import check_case
 from .executors import run_dask, run_processes, run_serial
@@ -237,6 +237,8 @@ def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int]
     wall = time.perf_counter() - started
     if folder is not None:        # records a worker wrote before its chunk was lost count too
         records.update(read_records(folder, (c.case_id for c in cases if c.case_id not in records)))
+        # a worker the broken pool terminated in the middle of a record's write left its temporary
+        remove_stale_temporaries(folder / "cases")
     ordered = [records[c.case_id] for c in cases if c.case_id in records]
     missing = [c.case_id for c in cases if c.case_id not in records]
     result = CampaignResult(spec, ordered, missing, folder, executor,
