@@ -23,11 +23,11 @@ import time
 import numpy as np
 
 from uavtools.control.sil import controller_from
+from uavtools.fdm.plant import plant_for
 from uavtools.pil import run_pil
-from uavtools.pil.runner import pil_jsbsim_rate
 from uavtools.simulation import simulate
+from uavtools.simulation.settings import default_jsbsim_rate
 from uavtools.trimming import trim
-from uavtools.trimming.solver import plant_for
 
 _PEER = r"""
 import sys, time
@@ -76,7 +76,7 @@ def _baseline(duration: float, rate: float) -> dict:
     plant = plant_for("UltraStick25e")
     law = _Lateness()
     simulate(trim=trim(plant, {}), plant=plant, duration=duration, frame_rate=rate, controller=law,
-             references=umn_phi_steps(), pace=1.0, jsbsim_rate=pil_jsbsim_rate(rate))
+             references=umn_phi_steps(), pace=1.0, jsbsim_rate=default_jsbsim_rate(rate))
     late = np.array(law.lateness)
     return {"frame_lateness_s": {"p99": float(np.percentile(late, 99)), "max": float(late.max())},
             "frames_late": int(np.sum(late > 1.0 / rate))}

@@ -21,9 +21,9 @@ import time
 import numpy as np
 
 import uavtools as ut
+from uavtools.fdm.plant import plant_for
 from uavtools.linearization import linearize
 from uavtools.simulation.workflows import airspeed_sweep
-from uavtools.trimming.solver import plant_for
 
 
 def main(argv=None) -> int:

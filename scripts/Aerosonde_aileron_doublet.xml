@@ -6,10 +6,10 @@
     <!-- t = 0: the trimmed inputs, the airframe frozen (integrators 0) while the propeller spins up; released at t = 4 s (Adams-Bashforth 2) -->
     <event name="trimmed inputs, airframe frozen">
       <condition>simulation/sim-time-sec ge 0</condition>
-      <set name="fcs/direct/elevator-rad" value="-0.24165390034891282"/>
-      <set name="fcs/direct/aileron-rad" value="0.008845763591850176"/>
-      <set name="fcs/direct/rudder-rad" value="0.001407427159669379"/>
-      <set name="fcs/throttle-cmd-norm" value="0.3571718481803262"/>
+      <set name="fcs/direct/elevator-rad" value="-0.24165390034885587"/>
+      <set name="fcs/direct/aileron-rad" value="0.008845763591849824"/>
+      <set name="fcs/direct/rudder-rad" value="0.0014074271596693207"/>
+      <set name="fcs/throttle-cmd-norm" value="0.3571718481803569"/>
       <set name="fcs/direct/flap-rad" value="0"/>
       <set name="simulation/integrator/rate/rotational" value="0"/>
       <set name="simulation/integrator/rate/translational" value="0"/>
@@ -25,15 +25,15 @@
     </event>
     <event name="doublet 1: aileron +0.03490658503988659">
       <condition>simulation/sim-time-sec ge 5</condition>
-      <set name="fcs/direct/aileron-rad" value="0.04375234863173677"/>
+      <set name="fcs/direct/aileron-rad" value="0.04375234863173642"/>
     </event>
     <event name="doublet 1: aileron -0.03490658503988659">
       <condition>simulation/sim-time-sec ge 5.5</condition>
-      <set name="fcs/direct/aileron-rad" value="-0.026060821448036415"/>
+      <set name="fcs/direct/aileron-rad" value="-0.026060821448036765"/>
     </event>
     <event name="doublet 1: aileron back to trim">
       <condition>simulation/sim-time-sec ge 6</condition>
-      <set name="fcs/direct/aileron-rad" value="0.008845763591850176"/>
+      <set name="fcs/direct/aileron-rad" value="0.008845763591849824"/>
     </event>
   </run>
   <output name="Aerosonde_aileron_doublet.csv" type="CSV" rate="50">

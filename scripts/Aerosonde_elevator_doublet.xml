@@ -6,10 +6,10 @@
     <!-- t = 0: the trimmed inputs, the airframe frozen (integrators 0) while the propeller spins up; released at t = 4 s (Adams-Bashforth 2) -->
     <event name="trimmed inputs, airframe frozen">
       <condition>simulation/sim-time-sec ge 0</condition>
-      <set name="fcs/direct/elevator-rad" value="-0.24165390034888498"/>
-      <set name="fcs/direct/aileron-rad" value="0.008845763591850016"/>
-      <set name="fcs/direct/rudder-rad" value="0.001407427159669353"/>
-      <set name="fcs/throttle-cmd-norm" value="0.35717184818034237"/>
+      <set name="fcs/direct/elevator-rad" value="-0.24165390034885587"/>
+      <set name="fcs/direct/aileron-rad" value="0.008845763591849824"/>
+      <set name="fcs/direct/rudder-rad" value="0.0014074271596693207"/>
+      <set name="fcs/throttle-cmd-norm" value="0.3571718481803569"/>
       <set name="fcs/direct/flap-rad" value="0"/>
       <set name="simulation/integrator/rate/rotational" value="0"/>
       <set name="simulation/integrator/rate/translational" value="0"/>
@@ -25,15 +25,15 @@
     </event>
     <event name="doublet 1: elevator +0.03490658503988659">
       <condition>simulation/sim-time-sec ge 5</condition>
-      <set name="fcs/direct/elevator-rad" value="-0.2067473153089984"/>
+      <set name="fcs/direct/elevator-rad" value="-0.20674731530896928"/>
     </event>
     <event name="doublet 1: elevator -0.03490658503988659">
       <condition>simulation/sim-time-sec ge 5.5</condition>
-      <set name="fcs/direct/elevator-rad" value="-0.2765604853887716"/>
+      <set name="fcs/direct/elevator-rad" value="-0.27656048538874245"/>
     </event>
     <event name="doublet 1: elevator back to trim">
       <condition>simulation/sim-time-sec ge 6</condition>
-      <set name="fcs/direct/elevator-rad" value="-0.24165390034888498"/>
+      <set name="fcs/direct/elevator-rad" value="-0.24165390034885587"/>
     </event>
   </run>
   <output name="Aerosonde_elevator_doublet.csv" type="CSV" rate="50">

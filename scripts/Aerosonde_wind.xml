@@ -6,10 +6,10 @@
     <!-- t = 0: the trimmed inputs, the airframe frozen (integrators 0) while the propeller spins up; released at t = 4 s (Adams-Bashforth 2) -->
     <event name="trimmed inputs, airframe frozen">
       <condition>simulation/sim-time-sec ge 0</condition>
-      <set name="fcs/direct/elevator-rad" value="-0.24165390034898424"/>
-      <set name="fcs/direct/aileron-rad" value="0.008845763591850526"/>
-      <set name="fcs/direct/rudder-rad" value="0.0014074271596694358"/>
-      <set name="fcs/throttle-cmd-norm" value="0.3571718481802756"/>
+      <set name="fcs/direct/elevator-rad" value="-0.24165390034885587"/>
+      <set name="fcs/direct/aileron-rad" value="0.008845763591849824"/>
+      <set name="fcs/direct/rudder-rad" value="0.0014074271596693207"/>
+      <set name="fcs/throttle-cmd-norm" value="0.3571718481803569"/>
       <set name="fcs/direct/flap-rad" value="0"/>
       <set name="atmosphere/wind-north-fps" value="-8.523872084492506"/>
       <set name="atmosphere/wind-east-fps" value="-4.921259842519684"/>

@@ -6,14 +6,14 @@
     <!-- t = 0: the trimmed inputs, the airframe frozen (integrators 0) while the propeller spins up; released at t = 4 s (Adams-Bashforth 2) -->
     <event name="trimmed inputs, airframe frozen">
       <condition>simulation/sim-time-sec ge 0</condition>
-      <set name="fcs/throttle-cmd-norm" value="0.5006932363947316"/>
-      <set name="fcs/direct/elevator-rad" value="-0.07349070662117065"/>
-      <set name="fcs/direct/rudder-rad" value="7.27779522359237e-07"/>
+      <set name="fcs/throttle-cmd-norm" value="0.5006932363947749"/>
+      <set name="fcs/direct/elevator-rad" value="-0.07349070662116218"/>
+      <set name="fcs/direct/rudder-rad" value="7.27779516862195e-07"/>
       <set name="fcs/direct/l-aileron-rad" value="0"/>
       <set name="fcs/direct/r-aileron-rad" value="0"/>
       <set name="fcs/direct/l-flap-rad" value="0"/>
       <set name="fcs/direct/r-flap-rad" value="0"/>
-      <set name="fcs/direct/aileron-rad" value="0.005172483160177657"/>
+      <set name="fcs/direct/aileron-rad" value="0.005172483160178776"/>
       <set name="fcs/direct/flap-rad" value="0"/>
       <set name="simulation/integrator/rate/rotational" value="0"/>
       <set name="simulation/integrator/rate/translational" value="0"/>
@@ -29,15 +29,15 @@
     </event>
     <event name="doublet 1: aileron +0.03490658503988659">
       <condition>simulation/sim-time-sec ge 5</condition>
-      <set name="fcs/direct/aileron-rad" value="0.040079068200064245"/>
+      <set name="fcs/direct/aileron-rad" value="0.04007906820006537"/>
     </event>
     <event name="doublet 1: aileron -0.03490658503988659">
       <condition>simulation/sim-time-sec ge 5.5</condition>
-      <set name="fcs/direct/aileron-rad" value="-0.029734101879708933"/>
+      <set name="fcs/direct/aileron-rad" value="-0.029734101879707816"/>
     </event>
     <event name="doublet 1: aileron back to trim">
       <condition>simulation/sim-time-sec ge 6</condition>
-      <set name="fcs/direct/aileron-rad" value="0.005172483160177657"/>
+      <set name="fcs/direct/aileron-rad" value="0.005172483160178776"/>
     </event>
   </run>
   <output name="FASER_aileron_doublet.csv" type="CSV" rate="50">

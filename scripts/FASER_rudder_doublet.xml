@@ -6,14 +6,14 @@
     <!-- t = 0: the trimmed inputs, the airframe frozen (integrators 0) while the propeller spins up; released at t = 4 s (Adams-Bashforth 2) -->
     <event name="trimmed inputs, airframe frozen">
       <condition>simulation/sim-time-sec ge 0</condition>
-      <set name="fcs/throttle-cmd-norm" value="0.5006932363947099"/>
-      <set name="fcs/direct/elevator-rad" value="-0.0734907066211698"/>
-      <set name="fcs/direct/rudder-rad" value="7.277795221961671e-07"/>
+      <set name="fcs/throttle-cmd-norm" value="0.5006932363947749"/>
+      <set name="fcs/direct/elevator-rad" value="-0.07349070662116218"/>
+      <set name="fcs/direct/rudder-rad" value="7.27779516862195e-07"/>
       <set name="fcs/direct/l-aileron-rad" value="0"/>
       <set name="fcs/direct/r-aileron-rad" value="0"/>
       <set name="fcs/direct/l-flap-rad" value="0"/>
       <set name="fcs/direct/r-flap-rad" value="0"/>
-      <set name="fcs/direct/aileron-rad" value="0.005172483160177723"/>
+      <set name="fcs/direct/aileron-rad" value="0.005172483160178776"/>
       <set name="fcs/direct/flap-rad" value="0"/>
       <set name="simulation/integrator/rate/rotational" value="0"/>
       <set name="simulation/integrator/rate/translational" value="0"/>
@@ -29,15 +29,15 @@
     </event>
     <event name="doublet 1: rudder +0.03490658503988659">
       <condition>simulation/sim-time-sec ge 5</condition>
-      <set name="fcs/direct/rudder-rad" value="0.03490731281940879"/>
+      <set name="fcs/direct/rudder-rad" value="0.03490731281940345"/>
     </event>
     <event name="doublet 1: rudder -0.03490658503988659">
       <condition>simulation/sim-time-sec ge 5.5</condition>
-      <set name="fcs/direct/rudder-rad" value="-0.034905857260364395"/>
+      <set name="fcs/direct/rudder-rad" value="-0.03490585726036973"/>
     </event>
     <event name="doublet 1: rudder back to trim">
       <condition>simulation/sim-time-sec ge 6</condition>
-      <set name="fcs/direct/rudder-rad" value="7.277795221961671e-07"/>
+      <set name="fcs/direct/rudder-rad" value="7.27779516862195e-07"/>
     </event>
   </run>
   <output name="FASER_rudder_doublet.csv" type="CSV" rate="50">

@@ -1,17 +1,17 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <initialize name="FASER_turbulence_ic">
-  <!-- uavtools trim of FASER on the rotating WGS84 Earth: V_s 23 m/s, gamma -2.94257e-16 rad, h 100 m, max residual 1.8e-12 -->
+  <!-- uavtools trim of FASER on the rotating WGS84 Earth: V_s 23 m/s, gamma -1.17703e-17 rad, h 100 m, max residual 5.9e-12 -->
   <!-- speeds and height in ft, converted exactly (JSBSim's own m->ft factor has 9 digits) -->
-  <ubody unit="FT/SEC">75.20771205024495</ubody>
+  <ubody unit="FT/SEC">75.20771205024505</ubody>
   <vbody unit="FT/SEC">0</vbody>
-  <wbody unit="FT/SEC">6.157000780159352</wbody>
+  <wbody unit="FT/SEC">6.157000780158134</wbody>
   <latitude unit="RAD" type="geodetic">0.7806130936710227</latitude>
   <longitude unit="RAD">-1.6244654309790518</longitude>
   <altitude unit="FT">328.08398949908826</altitude>
-  <phi unit="RAD">-0.00024216475600557442</phi>
-  <theta unit="RAD">0.0816844503103888</theta>
+  <phi unit="RAD">-0.0002421647560189925</phi>
+  <theta unit="RAD">0.08168445031037269</theta>
   <psi unit="RAD">2.705260340591211</psi>
-  <p unit="RAD/SEC">-2.122537959870977e-21</p>
-  <q unit="RAD/SEC">1.243176527578872e-22</q>
-  <r unit="RAD/SEC">1.591271903120939e-21</r>
+  <p unit="RAD/SEC">8.875442569394855e-22</p>
+  <q unit="RAD/SEC">1.1027002539616195e-21</q>
+  <r unit="RAD/SEC">1.1998461833308649e-21</r>
 </initialize>

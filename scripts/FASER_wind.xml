@@ -6,14 +6,14 @@
     <!-- t = 0: the trimmed inputs, the airframe frozen (integrators 0) while the propeller spins up; released at t = 4 s (Adams-Bashforth 2) -->
     <event name="trimmed inputs, airframe frozen">
       <condition>simulation/sim-time-sec ge 0</condition>
-      <set name="fcs/throttle-cmd-norm" value="0.5006932363946889"/>
-      <set name="fcs/direct/elevator-rad" value="-0.07349070662117302"/>
-      <set name="fcs/direct/rudder-rad" value="7.27779527067574e-07"/>
+      <set name="fcs/throttle-cmd-norm" value="0.5006932363947749"/>
+      <set name="fcs/direct/elevator-rad" value="-0.07349070662116218"/>
+      <set name="fcs/direct/rudder-rad" value="7.27779516862195e-07"/>
       <set name="fcs/direct/l-aileron-rad" value="0"/>
       <set name="fcs/direct/r-aileron-rad" value="0"/>
       <set name="fcs/direct/l-flap-rad" value="0"/>
       <set name="fcs/direct/r-flap-rad" value="0"/>
-      <set name="fcs/direct/aileron-rad" value="0.005172483160176711"/>
+      <set name="fcs/direct/aileron-rad" value="0.005172483160178776"/>
       <set name="fcs/direct/flap-rad" value="0"/>
       <set name="atmosphere/wind-north-fps" value="-8.523872084492506"/>
       <set name="atmosphere/wind-east-fps" value="-4.921259842519684"/>

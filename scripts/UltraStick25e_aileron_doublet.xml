@@ -6,14 +6,14 @@
     <!-- t = 0: the trimmed inputs, the airframe frozen (integrators 0) while the propeller spins up; released at t = 4 s (Adams-Bashforth 2) -->
     <event name="trimmed inputs, airframe frozen">
       <condition>simulation/sim-time-sec ge 0</condition>
-      <set name="fcs/throttle-cmd-norm" value="0.5686504673603108"/>
-      <set name="fcs/direct/elevator-rad" value="-0.09719335025195144"/>
-      <set name="fcs/direct/rudder-rad" value="0.003166534567097232"/>
+      <set name="fcs/throttle-cmd-norm" value="0.5686504673603555"/>
+      <set name="fcs/direct/elevator-rad" value="-0.0971933502519444"/>
+      <set name="fcs/direct/rudder-rad" value="0.0031665345670952466"/>
       <set name="fcs/direct/l-aileron-rad" value="0"/>
       <set name="fcs/direct/r-aileron-rad" value="0"/>
       <set name="fcs/direct/l-flap-rad" value="0"/>
       <set name="fcs/direct/r-flap-rad" value="0"/>
-      <set name="fcs/direct/aileron-rad" value="0.010027384930126521"/>
+      <set name="fcs/direct/aileron-rad" value="0.010027384930128377"/>
       <set name="fcs/direct/flap-rad" value="0"/>
       <set name="simulation/integrator/rate/rotational" value="0"/>
       <set name="simulation/integrator/rate/translational" value="0"/>
@@ -29,15 +29,15 @@
     </event>
     <event name="doublet 1: aileron +0.03490658503988659">
       <condition>simulation/sim-time-sec ge 5</condition>
-      <set name="fcs/direct/aileron-rad" value="0.044933969970013116"/>
+      <set name="fcs/direct/aileron-rad" value="0.04493396997001497"/>
     </event>
     <event name="doublet 1: aileron -0.03490658503988659">
       <condition>simulation/sim-time-sec ge 5.5</condition>
-      <set name="fcs/direct/aileron-rad" value="-0.02487920010976007"/>
+      <set name="fcs/direct/aileron-rad" value="-0.024879200109758214"/>
     </event>
     <event name="doublet 1: aileron back to trim">
       <condition>simulation/sim-time-sec ge 6</condition>
-      <set name="fcs/direct/aileron-rad" value="0.010027384930126521"/>
+      <set name="fcs/direct/aileron-rad" value="0.010027384930128377"/>
     </event>
   </run>
   <output name="UltraStick25e_aileron_doublet.csv" type="CSV" rate="50">

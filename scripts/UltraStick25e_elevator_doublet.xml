@@ -6,14 +6,14 @@
     <!-- t = 0: the trimmed inputs, the airframe frozen (integrators 0) while the propeller spins up; released at t = 4 s (Adams-Bashforth 2) -->
     <event name="trimmed inputs, airframe frozen">
       <condition>simulation/sim-time-sec ge 0</condition>
-      <set name="fcs/throttle-cmd-norm" value="0.5686504673603319"/>
-      <set name="fcs/direct/elevator-rad" value="-0.09719335025194759"/>
-      <set name="fcs/direct/rudder-rad" value="0.0031665345670960107"/>
+      <set name="fcs/throttle-cmd-norm" value="0.5686504673603555"/>
+      <set name="fcs/direct/elevator-rad" value="-0.0971933502519444"/>
+      <set name="fcs/direct/rudder-rad" value="0.0031665345670952466"/>
       <set name="fcs/direct/l-aileron-rad" value="0"/>
       <set name="fcs/direct/r-aileron-rad" value="0"/>
       <set name="fcs/direct/l-flap-rad" value="0"/>
       <set name="fcs/direct/r-flap-rad" value="0"/>
-      <set name="fcs/direct/aileron-rad" value="0.010027384930127661"/>
+      <set name="fcs/direct/aileron-rad" value="0.010027384930128377"/>
       <set name="fcs/direct/flap-rad" value="0"/>
       <set name="simulation/integrator/rate/rotational" value="0"/>
       <set name="simulation/integrator/rate/translational" value="0"/>
@@ -29,15 +29,15 @@
     </event>
     <event name="doublet 1: elevator +0.03490658503988659">
       <condition>simulation/sim-time-sec ge 5</condition>
-      <set name="fcs/direct/elevator-rad" value="-0.062286765212060995"/>
+      <set name="fcs/direct/elevator-rad" value="-0.0622867652120578"/>
     </event>
     <event name="doublet 1: elevator -0.03490658503988659">
       <condition>simulation/sim-time-sec ge 5.5</condition>
-      <set name="fcs/direct/elevator-rad" value="-0.13209993529183417"/>
+      <set name="fcs/direct/elevator-rad" value="-0.13209993529183098"/>
     </event>
     <event name="doublet 1: elevator back to trim">
       <condition>simulation/sim-time-sec ge 6</condition>
-      <set name="fcs/direct/elevator-rad" value="-0.09719335025194759"/>
+      <set name="fcs/direct/elevator-rad" value="-0.0971933502519444"/>
     </event>
   </run>
   <output name="UltraStick25e_elevator_doublet.csv" type="CSV" rate="50">

@@ -6,14 +6,14 @@
     <!-- t = 0: the trimmed inputs, the airframe frozen (integrators 0) while the propeller spins up; released at t = 4 s (Adams-Bashforth 2) -->
     <event name="trimmed inputs, airframe frozen">
       <condition>simulation/sim-time-sec ge 0</condition>
-      <set name="fcs/throttle-cmd-norm" value="0.5686504673602305"/>
-      <set name="fcs/direct/elevator-rad" value="-0.09719335025196388"/>
-      <set name="fcs/direct/rudder-rad" value="0.003166534567099278"/>
+      <set name="fcs/throttle-cmd-norm" value="0.5686504673603555"/>
+      <set name="fcs/direct/elevator-rad" value="-0.0971933502519444"/>
+      <set name="fcs/direct/rudder-rad" value="0.0031665345670952466"/>
       <set name="fcs/direct/l-aileron-rad" value="0"/>
       <set name="fcs/direct/r-aileron-rad" value="0"/>
       <set name="fcs/direct/l-flap-rad" value="0"/>
       <set name="fcs/direct/r-flap-rad" value="0"/>
-      <set name="fcs/direct/aileron-rad" value="0.01002738493012469"/>
+      <set name="fcs/direct/aileron-rad" value="0.010027384930128377"/>
       <set name="fcs/direct/flap-rad" value="0"/>
       <set name="simulation/integrator/rate/rotational" value="0"/>
       <set name="simulation/integrator/rate/translational" value="0"/>

@@ -21,7 +21,6 @@ from uavtools.control.metrics import step_metrics, tracking_metrics
 from uavtools.control.references import parse_reference
 from uavtools.control.sil import controller_from, run_sil
 from uavtools.describe import load_description
-from uavtools.describe.controls import ControlRegistry
 from uavtools.describe.datcom import parse_datcom, read_datcom
 from uavtools.describe.derivatives import parse_derivative_table, read_derivative_table
 from uavtools.describe.expressions import evaluate, parse_expression
@@ -32,9 +31,11 @@ from uavtools.describe.importer import (
     import_derivatives,
     write_description,
 )
+from uavtools.describe.input_registry import ControlRegistry
 from uavtools.describe.model import AeroTable, MassProperties, Table2D, TableAxis, TableEngine
 from uavtools.earth import flat_planet, normal_gravity
 from uavtools.environment import DrydenTurbulence, Environment
+from uavtools.equality import same_values
 from uavtools.fdm import open_plant
 from uavtools.fdm.frame import AirWriter, FrameReader, InputWriter
 from uavtools.fdm.jsbsim_trim import jsbsim_trim
@@ -52,9 +53,10 @@ from uavtools.pil.mavlink import MavlinkController
 from uavtools.pil.packets import decode, encode
 from uavtools.quantities import parse_quantity
 from uavtools.sensors import SensorSuite
-from uavtools.simulation import SimulationLog, simulate
+from uavtools.simulation import RunSettings, SimulationLog, simulate
 from uavtools.simulation.icd import icd_rows, write_icd
 from uavtools.simulation.runner import signal_catalog
+from uavtools.simulation.settings import merged_settings
 from uavtools.simulation.workflows import DoubletResponse, SweepResult, airspeed_sweep, doublet_response
 from uavtools.state_derivatives import derivatives
 from uavtools.trimming.result import TrimResult
@@ -82,7 +84,7 @@ PUBLIC = [trim_api.trim, trim_api.trim_plant, trim_api.resolve_target, trim_api.
           parse_derivative_table, read_derivative_table, datcom_description, derivatives_description,
           import_datcom, import_derivatives, write_description, MassProperties.with_fuel,
           Table2D.__call__, TableEngine.shaft_power_W, TableEngine.fuel_flow_kg_s,
-          Plant.set_fuel_mass_kg]
+          Plant.set_fuel_mass_kg, RunSettings, merged_settings, same_values]
 
 
 @pytest.mark.parametrize("function", PUBLIC, ids=lambda f: f.__qualname__)

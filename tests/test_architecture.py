@@ -239,10 +239,12 @@ def test_two_plants_in_one_process_keep_their_messages_apart():
 def test_every_error_uavtools_raises_on_purpose_has_the_root():
     from uavtools.describe import DescriptionError, ExpressionError
     from uavtools.fdm import LoadError, PlantError
+    from uavtools.pil.packets import PacketError
     from uavtools.simulation import SimulationError
     from uavtools.trimming import TrimError, TrimTargetError
     for cls, code in ((DescriptionError, 2), (ExpressionError, 2), (TrimTargetError, 2),
-                      (SimulationError, 2), (TrimError, 3), (PlantError, 1), (LoadError, 1)):
+                      (SimulationError, 2), (TrimError, 3), (PlantError, 1), (LoadError, 1),
+                      (PacketError, 1)):
         assert issubclass(cls, ut.UavtoolsError) and cls.exit_code == code, cls
 
 
@@ -259,20 +261,22 @@ def test_no_bare_value_or_runtime_error_is_raised():
 
 def test_the_cli_shows_a_bug_s_traceback_instead_of_hiding_it(monkeypatch):
     from uavtools import cli
+    from uavtools.cli import aircraft
 
     def broken(args):
         raise RuntimeError("a bug")
-    monkeypatch.setattr(cli, "_cmd_inputs", broken)
+    monkeypatch.setattr(aircraft, "_cmd_inputs", broken)
     with pytest.raises(RuntimeError, match="a bug"):
         cli.main(["inputs"])
 
 
 def test_an_interrupt_exits_130_with_one_line(monkeypatch, capsys):
     from uavtools import cli
+    from uavtools.cli import aircraft
 
     def interrupted(args):
         raise KeyboardInterrupt
-    monkeypatch.setattr(cli, "_cmd_inputs", interrupted)
+    monkeypatch.setattr(aircraft, "_cmd_inputs", interrupted)
     assert cli.main(["inputs"]) == 130
     assert capsys.readouterr().err.strip().splitlines() == ["uavtools: interrupted"]
 
@@ -341,3 +345,110 @@ def test_flat_planet_gravity_is_the_wgs84_normal_gravity_at_the_origin():
     # along the vertical: with theta = phi = 0 the weight has no body x or y component
     assert plant.fdm["forces/fbx-weight-lbs"] == pytest.approx(0.0, abs=1e-12)
     assert plant.fdm["forces/fby-weight-lbs"] == pytest.approx(0.0, abs=1e-12)
+
+
+# --- the import graph -------------------------------------------------------------------------------
+
+#: the largest module the house allows, lines
+MAX_MODULE_LINES = 700
+
+
+def _module_name(path) -> str:
+    parts = list(path.relative_to(PROJECT).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _runtime_imports(path, modules: set) -> set:
+    """The uavtools modules ``path`` imports when it runs (at the top or inside a function; not
+    under ``if TYPE_CHECKING:``), each ``from X import name`` resolved to the module ``X.name``
+    where that is a module, else to ``X``."""
+    tree = ast.parse(path.read_text())
+    name = _module_name(path)
+    package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+    typing_only = {id(sub) for node in ast.walk(tree) if isinstance(node, ast.If)
+                   and getattr(node.test, "id", getattr(node.test, "attr", "")) == "TYPE_CHECKING"
+                   for sub in ast.walk(node)}
+    found = set()
+    for node in ast.walk(tree):
+        if id(node) in typing_only:
+            continue
+        if isinstance(node, ast.Import):
+            found.update(a.name for a in node.names if a.name in modules)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")[:len(package.split(".")) - node.level + 1]
+                source = ".".join(base + ([node.module] if node.module else []))
+            else:
+                source = node.module or ""
+            for alias in node.names:
+                target = f"{source}.{alias.name}"
+                found.add(target if target in modules else source)
+    return {m for m in found if m in modules and m != name}
+
+
+def _import_graph() -> dict:
+    paths = {_module_name(p): p for p in PACKAGE.rglob("*.py")}
+    return {name: _runtime_imports(path, set(paths)) for name, path in paths.items()}
+
+
+def _cycles(graph: dict) -> list:
+    """The strongly connected components of more than one module (Tarjan), i.e. the cycles."""
+    index, low, stack, on_stack, found = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            component = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                component.append(w)
+                if w == v:
+                    break
+            if len(component) > 1:
+                found.append(sorted(component))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return found
+
+
+def test_the_cycle_finder_finds_a_cycle():
+    assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+    assert _cycles({"a": {"b"}, "b": set()}) == []
+
+
+def test_the_import_graph_sees_lazy_imports_and_resolves_modules():
+    graph = _import_graph()
+    assert "uavtools.fdm.errors" in graph["uavtools.fdm.session"]
+    assert "uavtools.fdm.plant" in graph["uavtools.trimming.solver"]
+    # an import inside a function counts (simulate's plant_for, for example)
+    assert any("uavtools.fdm.plant" in deps for name, deps in graph.items() if name.startswith("uavtools.control"))
+
+
+def test_no_import_cycle_in_the_package():
+    assert _cycles(_import_graph()) == []
+
+
+def test_no_module_is_over_700_lines():
+    long = {p.relative_to(PROJECT).as_posix(): n for p in PACKAGE.rglob("*.py")
+            if (n := len(p.read_text().splitlines())) > MAX_MODULE_LINES}
+    assert long == {}
+
+
+def test_describing_and_generating_do_not_load_jsbsim():
+    code = ("import sys, uavtools.generate, uavtools.describe, uavtools.fdm.units, uavtools.fdm.properties; "
+            "uavtools.generate.generate_tree([uavtools.describe.load_builtin('UltraStick25e')]); "
+            "print('jsbsim' in sys.modules)")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=PROJECT)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == "False"

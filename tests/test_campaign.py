@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from uavtools.campaigns import campaign, load_spec
-from uavtools.campaigns.cases import _Plants, _sensors, case_environment, dispersed_description
+from uavtools.campaigns.cases import _Plants, case_environment, dispersed_description
+from uavtools.campaigns.flight import case_sensors
 from uavtools.campaigns.store import read_records
 from uavtools.cli import main
 from uavtools.describe import load_builtin
@@ -142,7 +143,7 @@ def test_aero_scale_multiplies_one_term():
 def test_sensor_and_environment_dispersions():
     from uavtools import open_plant
     plant = open_plant("UltraStick25e")
-    suite = _sensors(plant, {"sensor_bias.p": 0.01, "sensor_scale.q": 1.05})
+    suite = case_sensors(plant, {"sensor_bias.p": 0.01, "sensor_scale.q": 1.05})
     from uavtools.sensors import SensorSuite
     plain = SensorSuite.from_description(plant.interface)
     assert suite.channels["p"].bias == plain.channels["p"].bias + 0.01
@@ -175,6 +176,17 @@ def test_dask_gives_the_serial_bits(serial_run):
 def test_every_case_differs_in_its_seed(serial_run):
     seeds = [r["parameters"]["seed"] for r in serial_run.records]
     assert len(set(seeds)) == len(seeds)
+
+
+def test_the_chunk_size_does_not_change_a_record(serial_run):
+    """A plant per case, or one plant for all six: a record does not depend on the cases flown
+    before it on the same plant (no re-fly of earlier cases is needed anywhere)."""
+    for chunk_size in (1, 6):
+        run = campaign(_sil_spec(chunk_size=chunk_size), workers=1)
+        assert [r["chunk"] for r in run.records] == [i // chunk_size for i in range(6)]
+        unchunked = [[{k: v for k, v in r.items() if k != "chunk"} for r in _comparable(records)]
+                     for records in (run.records, serial_run.records)]
+        assert unchunked[0] == unchunked[1], chunk_size
 
 
 # --- nothing lost -------------------------------------------------------------------------------------
@@ -286,7 +298,8 @@ def test_a_failing_case_is_recorded_and_the_others_complete(tmp_path, capsys):
     records = read_records(tmp_path / "out")
     assert records["c000000"]["status"] == "no_trim" and "no trim" in records["c000000"]["reason"].lower()
     assert records["c000001"]["modes"]["longitudinal.short period.wn"] > 0
-    assert (tmp_path / "out" / "plots" / "histograms.png").stat().st_size > 0
+    for group in ("trim", "modes"):      # one figure per group of results
+        assert (tmp_path / "out" / "plots" / f"histograms_{group}.png").stat().st_size > 0
 
 
 def test_the_example_specs_load():
@@ -302,3 +315,83 @@ def test_the_digest_follows_the_order_of_the_grids():
                                                              "target.V_s": {"grid": [15.0, 17.0]}}})
     assert a.cases()[1].parameters != b.cases()[1].parameters
     assert a.digest != b.digest
+
+
+# --- the plots: every metric, by group, with units; constants listed; one envelope panel per aircraft -----
+def _rows(n=6, extra_metrics=30):
+    rng = np.random.default_rng(5)
+    rows = []
+    for i in range(n):
+        row = {"case_id": f"c{i:06d}", "index": i, "chunk": 0, "status": "ok" if i else "no_trim",
+               "param.aircraft": ("UltraStick25e", "FASER")[i % 2], "param.target.V_s": 15.0 + i // 2,
+               "param.target.h": 100.0 * (1 + i % 3),
+               "trim.alpha": 0.05 + 0.01 * rng.random(), "trim.gamma": 1e-16 * rng.random(),
+               "trim.input.n": 2000.0 + rng.random(), "metric.frames": 500,
+               "mode.longitudinal.short period.wn": 10 + rng.random()}
+        row.update({f"metric.phi.m{k}_s": rng.random() for k in range(extra_metrics)})
+        rows.append(row)
+    return rows
+
+
+def test_the_plots_show_every_metric_by_group_with_units(tmp_path):
+    from uavtools.campaigns.report import metric_groups, summarize, write_plots
+    from uavtools.campaigns.units import column_unit
+    rows = _rows()
+    summary = summarize(rows)
+    # constant over the ok cases (the first is no_trim): listed, with their values
+    assert summary["constant"] == {"trim.gamma": pytest.approx(summary["metrics"]["trim.gamma"]["mean"]),
+                                   "metric.frames": 500.0}
+    groups = metric_groups([c for c in rows[0] if c.startswith(("trim.", "mode.", "metric."))], "sil")
+    assert {g: len(cols) for g, (_, cols) in groups.items()} == {"trim": 3, "modes": 1, "metrics": 31}
+    assert groups["metrics"][0] == "SIL metrics" and groups["modes"][0] == "linear modes"
+    written = {p.name for p in write_plots(tmp_path, rows, ["target.V_s"], [], "t", max_metrics=24,
+                                           units={"trim.input.n": "rpm"}, kind="sil")}
+    # 30 varying metrics at 24 a figure: two pages; no metric dropped
+    assert {"histograms_trim.png", "histograms_modes.png", "histograms_metrics.png",
+            "histograms_metrics_2.png", "against_target.V_s_metrics_2.png"} <= written
+    assert column_unit("trim.input.n", "sil", {"trim.input.n": "rpm"}) == "rpm"
+    assert [column_unit(f"metric.{m}", "sil") for m in ("phi.rise_time_s", "phi.rms_error", "h.max_error",
+                                                          "ias.step", "phi.overshoot_pct", "max_abs_p")] == \
+        ["s", "rad", "m", "m/s", "%", "rad/s"]
+    assert column_unit("mode.longitudinal.short period.wn", "linearize") == "rad/s"
+    assert column_unit("param.target.V_s") == "m/s"
+
+
+def test_the_envelope_map_has_one_panel_per_aircraft(tmp_path, monkeypatch):
+    from uavtools.campaigns.report import envelope_points, write_plots
+    rows = _rows()
+    points = envelope_points(rows, ["target.V_s", "target.h"])
+    assert set(points) == {"UltraStick25e", "FASER"}
+    # the same grid points, each aircraft's own status: nothing drawn over the other's
+    assert points["UltraStick25e"]["no_trim"] == [(15.0, 100.0)]
+    assert sorted(points["FASER"]["ok"]) == [(15.0, 200.0), (16.0, 100.0), (17.0, 300.0)]
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    seen = []
+    original = plt.Figure.savefig
+
+    def savefig(fig, *args, **kwargs):
+        seen.append([ax for ax in fig.axes if ax.get_title()])
+        return original(fig, *args, **kwargs)
+    monkeypatch.setattr(plt.Figure, "savefig", savefig)
+    written = write_plots(tmp_path, rows, ["aircraft", "target.V_s", "target.h"],
+                          ["aircraft", "target.V_s", "target.h"], "t")
+    assert written[-1].name == "envelope.png"
+    assert [ax.get_title() for ax in seen[-1]] == ["UltraStick25e", "FASER"]
+    assert [ax.get_xlabel() for ax in seen[-1]] == ["target.V_s [m/s]"] * 2
+
+
+def test_a_campaign_flies_the_frame_rates_simulate_flies():
+    """30 Hz frames (JSBSim at 120 Hz, the smallest whole multiple of at least 100 Hz), as
+    simulate(frame_rate=30) flies them: the same frames and the same largest pitch rate."""
+    import uavtools as ut
+    from uavtools.simulation import simulate
+    result = campaign({"case": {"kind": "simulate", "frame_rate_hz": 30.0, "duration_s": 1.0,
+                                "sensors": False, "actuators": False}}, workers=1)
+    (record,) = result.records
+    assert record["status"] == "ok", record["reason"]
+    log = simulate(trim=ut.trim("UltraStick25e", {}), frame_rate=30.0, duration=1.0, sensors=None,
+                   actuators=None)
+    assert len(log) == record["metrics"]["frames"] == 30 and log.metadata["jsbsim_rate_hz"] == 120.0
+    assert record["metrics"]["max_abs_q"] == float(np.max(np.abs(log["q"])))

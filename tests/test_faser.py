@@ -381,7 +381,7 @@ def test_linear_models_match_the_odd_part_of_the_nonlinear_doublet_response(surf
     from uavtools.simulation.workflows import doublet_response
     amplitude = math.radians(0.5)
     runs = [doublet_response("FASER", {"V_s": 23.0}, surface=surface, amplitude=sign * amplitude,
-                             start=0.5, duration=1.0, run_time=3.0) for sign in (1, -1)]
+                             start=0.5, doublet_duration=1.0, run_time=3.0) for sign in (1, -1)]
     plus, minus = runs
     for model in plus.responses:
         if model == "nonlinear":

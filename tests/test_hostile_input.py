@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -417,8 +418,35 @@ def test_an_unconverged_trim_flies_when_asked(not_converged):
     assert len(log) == 5
 
 
-def test_the_catalogue_covers_at_least_80_cases():
-    assert len(CLI_CASES) + len(DESCRIPTION_CASES) + len(_api_cases()) >= 80
+#: the commands that trim first, and so take the trim-target options
+TRIMMING_COMMANDS = ("trim", "linearize", "simulate", "doublet", "sweep")
+
+
+def _target_options(command: str, capsys) -> list[str]:
+    """The trim-target options (``[--NAME X]``) that ``uavtools COMMAND --help`` lists."""
+    code, out, _ = run_cli([command, "--help"], capsys)
+    assert code == 0
+    return re.findall(r"\[(--\w+) X\]", out.split("\n\n", 1)[0])
+
+
+def test_every_target_option_of_every_trimming_command_refuses_hostile_values(capsys):
+    """The catalogue samples the options; this walks one kind of them whole, as the command line
+    lists them: every trim-target option of every command that trims is there for every target
+    field of the API, and refuses a NaN, an infinity and a unit of another dimension with exit 2
+    and one line that names the option and says what it takes (a number, in which unit)."""
+    from uavtools.trimming.target import target_fields
+    fields = set(target_fields(ut.open_plant("UltraStick25e").registry))
+    for command in TRIMMING_COMMANDS:
+        options = _target_options(command, capsys)
+        offered = {option[2:] for option in options}
+        required = fields - {"V_s"} if command == "sweep" else fields      # sweep: --V_s is a range
+        assert required <= offered, (command, required - offered)
+        for option in options:
+            for value in ("nan", "inf", "1kg"):
+                code, out, err = run_cli([command, option, value], capsys)
+                assert_one_line(code, err, 2, "number")
+                assert re.search(rf"{re.escape(option)}(?!\w)", err[0]), (command, option, value, err[0])
+                assert out == "", (command, option, value)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -694,9 +722,9 @@ SECOND_ROUND_CLI = [
      ["import", "datcom", "{tmp}/f.dat", "--base", "Aerosonde", "--derivatives", "{tmp}/l.csv", "-o", "{tmp}/n.toml"],
      2, ("f.dat", "CLA column", "PER RADIAN where they are per degree")),
     # what can be checked before the first case is checked there
-    ("campaign at a frame rate JSBSim cannot step", {"s.toml": '[campaign]\n[case]\nkind = "simulate"\n'
-                                                               'frame_rate_hz = 30.0\n'},
-     ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1"], 2, ("case.frame_rate_hz", "whole")),
+    ("campaign at a frame rate over 1000 Hz", {"s.toml": '[campaign]\n[case]\nkind = "simulate"\n'
+                                                        'frame_rate_hz = 5000.0\n'},
+     ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1"], 2, ("case.frame_rate_hz", "1000")),
     ("campaign at a frame rate of 5e-324 Hz", {"s.toml": '[campaign]\n[case]\nkind = "simulate"\n'
                                                         'frame_rate_hz = 5e-324\n'},
      ["campaign", "{tmp}/s.toml", "--out", "{tmp}/o", "--workers", "1"], 2, ("case.frame_rate_hz",)),

@@ -338,3 +338,36 @@ def test_a_truncated_library_in_the_build_cache_is_built_again(tmp_path, monkeyp
     library.with_suffix(".sha256").unlink()                 # no stamp: not trusted either
     library.write_bytes(b"\x7fELF junk")
     assert flightcode_library("baseline").read_bytes() == whole
+
+
+# --- the surface plot ------------------------------------------------------------------------------------
+
+def test_the_surface_plot_draws_command_and_position_in_one_convention():
+    """Steady trimmed flight, no reference change: every surface's plotted command (its servo's
+    target, trim included) and its position agree to within what a first-order servo lags a
+    command moving by at most dc a frame (one frame's step plus the lag tau * rate). The trim's
+    aileron (0.01 rad, through the combined aileron input) is larger than that bound: the command
+    plotted without it (the l_aileron input alone) would fail."""
+    from uavtools.actuators import ServoBank
+    from uavtools.control.sil_plots import surface_series
+    result = run_sil("UltraStick25e", "baseline", references={}, duration=10.0)
+    assert result.log.status == "completed"
+    servos = ServoBank.from_description(load_builtin("UltraStick25e")).servos
+    frame_rate = result.log.metadata["frame_rate_hz"]
+    series = surface_series(result.log, result.trim.registry)
+    assert {"elevator", "rudder", "l_aileron", "r_aileron", "throttle"} <= set(series)
+    for name, s in series.items():
+        assert s.command is not None and s.command.shape == s.position.shape, name
+        if name not in servos:           # the throttle: no servo, the position is the command
+            np.testing.assert_allclose(s.position, s.command, rtol=0, atol=1e-12, err_msg=name)
+            continue
+        tau_s = 1.0 / (2 * math.pi * servos[name].bandwidth_hz)
+        step = float(np.max(np.abs(np.diff(s.command))))
+        bound = step * (1.0 + tau_s * frame_rate) + 1e-12
+        assert np.max(np.abs(s.command - s.position)) <= bound, name
+    # the l_aileron input alone (the old plot's "command") sits the trim's aileron away: outside
+    a = series["l_aileron"]
+    bound = float(np.max(np.abs(np.diff(a.command)))) * (
+        1.0 + frame_rate / (2 * math.pi * servos["l_aileron"].bandwidth_hz))
+    assert abs(result.trim.inputs["aileron"]) > bound
+    assert abs(np.mean(result.log["cmd_l_aileron"] - a.position)) > bound

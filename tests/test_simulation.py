@@ -88,10 +88,12 @@ def test_sensors_see_the_physical_truth(level):
     suite = SensorSuite.from_description(load_builtin("UltraStick25e"), noise_on=False)
     env = ut.Environment.umn(turbulence=True)
     log = simulate(trim=level, env=env, sensors=suite, duration=4.0, seed=21)
-    series = DrydenTurbulence(2.0, level.state["V_s"], level.state["h"], 1.27, 0.02).series(
+    # the span as the run takes it, from JSBSim's metrics (1.27 m through ft, an ulp off): the
+    # Dryden series moves by 1e-9 of its size for an ulp of the span (see the closing note)
+    assert plant.span_m == pytest.approx(1.27, rel=1e-15)
+    series = DrydenTurbulence(2.0, level.state["V_s"], level.state["h"], plant.span_m, 0.02).series(
         len(log), np.random.default_rng(21))
     for axis in "pqr":
-        # rtol: the run takes the span from JSBSim's metrics (1.27 m through ft, a few ulps off)
         delayed = np.concatenate([[0.0, 0.0], series[axis][:-2]])
         assert np.allclose(log[f"sensor_{axis}"] - log[axis], delayed, rtol=0,
                            atol=1e-9 * np.max(np.abs(delayed))), axis
@@ -247,13 +249,43 @@ def test_input_signals():
 
 def test_doublet_workflow_linear_matches_nonlinear():
     """Small doublet (0.5 deg) through the servos, 3 s: full and decoupled linear responses within
-    3 % of the nonlinear peak of every output."""
+    3 % of the nonlinear peak of every output.
+
+    The elevator doublet's nonlinear run is also checked against an expectation worked out here: the
+    aircraft holds its trim until the doublet starts; from then JSBSim's elevator follows the UMN
+    servo (a first-order lag at the description's bandwidth, below its rate limit at this amplitude:
+    A (1 - exp(-2 pi f t))), and for the first 0.2 s the pitch rate is the one python-control's
+    forced response of a linearization of our own trim gives to that deflection (measured: 1.5 %)."""
+    import control
+    amplitude, start = 0.5 * DEG, 0.5
     for surface in ("elevator", "aileron", "rudder"):
         response = doublet_response("UltraStick25e", {"V_s": 17.0}, surface=surface,
-                                    amplitude=0.5 * DEG, start=0.5, duration=1.0, run_time=3.0)
+                                    amplitude=amplitude, start=start, doublet_duration=1.0, run_time=3.0)
         for model, errors in response.errors.items():
             for output, error in errors.items():
                 assert error < 0.03, (surface, model, output, error)
+        if surface == "elevator":
+            log = response.log
+    trim = ut.trim("UltraStick25e", {"V_s": 17.0})
+    servo = load_builtin("UltraStick25e").actuators["elevator"]
+    omega = 2 * math.pi * servo.bandwidth_hz
+    assert amplitude * omega < servo.rate_limit_rad_s           # the lag alone, no rate limit
+    t = log.time
+    before, first = t < start, (t >= start) & (t <= start + 0.2 + 1e-9)
+    assert np.max(np.abs(log["q"][before] - trim.state["q"])) < 1e-5          # rad/s
+    assert np.max(np.abs(log["theta"][before] - trim.state["theta"])) < 1e-5  # rad
+    deflection = amplitude * (1 - np.exp(-omega * (t[first] - start)))
+    assert log["elevator_pos"][first] - trim.surfaces["elevator"] == pytest.approx(deflection, abs=1e-6)
+    model = ut.linearize(trim).models["full"]
+    fine = np.arange(0.0, 0.2 + 1e-9, 1e-4)
+    u = np.zeros((model.ninputs, len(fine)))
+    u[list(model.input_labels).index("elevator")] = amplitude * (1 - np.exp(-omega * fine))
+    predicted = np.asarray(control.forced_response(model, T=fine, U=u).outputs)[
+        list(model.output_labels).index("q")]
+    expected = np.interp(t[first] - start, fine, predicted)
+    peak = np.max(np.abs(expected))
+    assert 0.02 < peak < 0.2 and expected[-1] < 0                 # rad/s: a real, nose-down response
+    assert np.max(np.abs(log["q"][first] - trim.state["q"] - expected)) < 0.05 * peak
 
 
 def test_sweep_over_airspeed(tmp_path):
@@ -333,7 +365,7 @@ def test_doublet_in_a_turn_compares_with_the_trim_s_steady_motion():
     against that steady motion the full linear model follows the nonlinear doublet within 3 % on
     every output (the old reference, q = 0 and a fixed heading, reported 74 % on q)."""
     response = doublet_response("UltraStick25e", ut.level_turn(17.0, 20 * DEG), surface="elevator",
-                                amplitude=0.5 * DEG, start=0.5, duration=1.0, run_time=3.0)
+                                amplitude=0.5 * DEG, start=0.5, doublet_duration=1.0, run_time=3.0)
     for output, error in response.errors["full"].items():
         assert error < 0.03, (output, error)
     assert response.trim.state["q"] > 0.1

@@ -7,6 +7,7 @@ import json
 import math
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -145,20 +146,42 @@ def test_trimmed_point_is_an_equilibrium_in_free_flight():
 
 
 def test_trim_is_deterministic(plant):
-    """Same inputs, same numbers: two fresh plants agree bit for bit. A plant reused after other
-    trims starts its propeller elsewhere and lands within a few units in the last place of it."""
+    """Same inputs, same numbers: two fresh plants agree bit for bit, and so does a plant reused
+    after other trims (every trim starts from Plant.reset)."""
     target = level_turn(17.0, 15 * DEG)
     first = trim(open_plant("UltraStick25e", ROOT, "flat"), target)
     again = trim(open_plant("UltraStick25e", ROOT, "flat"), target)
     assert np.array_equal(first.x, again.x) and np.array_equal(first.u, again.u)
     reused = trim(plant, target)
-    assert np.allclose(reused.x, first.x, rtol=1e-10, atol=1e-12)
-    assert np.allclose(reused.u, first.u, rtol=1e-10, atol=1e-12)
+    assert np.array_equal(reused.x, first.x) and np.array_equal(reused.u, first.u)
+    assert reused == first
 
 
 def test_rotating_earth_trims():
+    """A trim on the rotating WGS84 Earth, checked in JSBSim rather than by the solver's residual:
+    with the trimmed state and inputs applied to a plant of its own, JSBSim's own body accelerations
+    vanish, its airspeed and flight-path angle are the target's, the airspeed and flight path worked
+    out by hand from the trimmed state are too, and 10 s of free flight hold the speed and the height."""
     result = trim("UltraStick25e", straight_and_level(17.0), root=ROOT, planet="wgs84")
     assert result.planet == "wgs84" and result.max_residual < RESIDUAL_LIMIT
+    plant = open_plant("UltraStick25e", ROOT, "wgs84")
+    plant.apply(result.x, result.u)
+    fdm = plant.fdm
+    linear = [fdm[f"accelerations/{axis}dot-ft_sec2"] * 0.3048 for axis in "uvw"]      # m/s^2
+    angular = [fdm[f"accelerations/{axis}dot-rad_sec2"] for axis in "pqr"]             # rad/s^2
+    assert max(abs(a) for a in linear + angular) < RESIDUAL_LIMIT, (linear, angular)
+    assert fdm["velocities/vt-fps"] * 0.3048 == pytest.approx(17.0, abs=KINEMATIC_LIMIT)
+    assert fdm["flight-path/gamma-rad"] == pytest.approx(0.0, abs=KINEMATIC_LIMIT)
+    s = result.state
+    assert math.sqrt(s["u"] ** 2 + s["v"] ** 2 + s["w"] ** 2) == pytest.approx(17.0, abs=KINEMATIC_LIMIT)
+    north, east, down = velocity_ned(s)
+    assert math.atan2(-down, math.hypot(north, east)) == pytest.approx(0.0, abs=KINEMATIC_LIMIT)
+    assert fdm["propulsion/engine/propeller-rpm"] * math.pi / 30 == pytest.approx(s["engine_speed"], rel=1e-9)
+    V0, h0 = fdm["velocities/vt-fps"] * 0.3048, fdm["position/h-sl-ft"] * 0.3048
+    for _ in range(round(10.0 / fdm.get_delta_t())):
+        fdm.run()
+    assert abs(fdm["velocities/vt-fps"] * 0.3048 - V0) < 0.01          # measured: 5e-5 m/s
+    assert abs(fdm["position/h-sl-ft"] * 0.3048 - h0) < 0.1            # measured: 4e-4 m
 
 
 def test_c172x_agrees_with_jsbsim_full_trim():
@@ -334,27 +357,27 @@ def test_cli_bad_input_exits_non_zero_with_one_line(case):
 def test_the_plain_float_solve_equals_lapack():
     """The solver's own Gaussian elimination (plain floats, the same bits on any processor)
     against LAPACK on random well-conditioned systems of the trim's size."""
-    from uavtools.trimming.solver import _solve
+    from uavtools.trimming.dense import solve
     rng = np.random.default_rng(3)
     for _ in range(20):
         A = rng.normal(size=(11, 11)) + 5 * np.eye(11)
         b = rng.normal(size=11)
-        assert _solve(A, b) == pytest.approx(np.linalg.solve(A, b), rel=1e-12, abs=1e-13)
-    assert _solve(np.zeros((3, 3)), np.ones(3)) is None
+        assert solve(A, b) == pytest.approx(np.linalg.solve(A, b), rel=1e-12, abs=1e-13)
+    assert solve(np.zeros((3, 3)), np.ones(3)) is None
     B = rng.normal(size=(11, 4))
-    assert _solve(A, B) == pytest.approx(np.linalg.solve(A, B), rel=1e-12, abs=1e-13)
+    assert solve(A, B) == pytest.approx(np.linalg.solve(A, B), rel=1e-12, abs=1e-13)
 
 
 def test_the_inverse_broyden_update_meets_the_secant_condition():
     """H+ y = s (the inverse maps the residual change along the step back to the step), and H+ is
     the inverse of Broyden's update J + (y - J s) s^T / (s^T s) of J = H^-1."""
-    from uavtools.trimming.solver import _broyden_rows, _inverse
+    from uavtools.trimming.dense import broyden_rows, inverse
     rng = np.random.default_rng(4)
     J = rng.normal(size=(5, 5)) + 3 * np.eye(5)
     s, y = rng.normal(size=5), rng.normal(size=5)
-    H = _inverse(J)
+    H = inverse(J)
     assert H @ J == pytest.approx(np.eye(5), abs=1e-12)
-    updated = np.array(_broyden_rows(H.tolist(), s.tolist(), y.tolist()))
+    updated = np.array(broyden_rows(H.tolist(), s.tolist(), y.tolist()))
     assert updated @ y == pytest.approx(s, rel=1e-10, abs=1e-12)
     broyden = J + np.outer(y - J @ s, s) / (s @ s)
     assert updated == pytest.approx(np.linalg.inv(broyden), rel=1e-9, abs=1e-11)
@@ -387,13 +410,48 @@ def test_a_neighbour_of_another_target_shape_lends_no_jacobian(plant):
 
 
 def test_the_sweep_reports_points_per_second_and_continues_from_neighbours():
+    """The sweep's wall time and evaluation count against a clock and the plant's counter read
+    around the call, and its rows against each speed trimmed and linearized alone on a fresh
+    plant: the same trim and modes, and continuation from the neighbours spends fewer trim
+    evaluations than the cold starts do."""
+    from uavtools.linearization import linearize
     from uavtools.simulation.workflows import airspeed_sweep
-    sweep = airspeed_sweep("UltraStick25e", [16.0, 16.5, 17.0, 17.5, 18.0], progress=False)
+    speeds = [16.0, 16.5, 17.0, 17.5, 18.0]
+    plant = open_plant("UltraStick25e", ROOT, "flat")
+    evaluations_before = plant.evaluations
+    started = time.perf_counter()
+    sweep = airspeed_sweep(plant, speeds, progress=False)
+    outside_s = time.perf_counter() - started
     assert all(r["ok"] for r in sweep.rows)
-    assert sweep.wall_time_s > 0 and sweep.points_per_second == pytest.approx(5 / sweep.wall_time_s)
+    # the sweep's clock runs inside the call: no longer than the call, and most of it
+    assert 0.5 * outside_s <= sweep.wall_time_s <= outside_s
+    assert 5 / outside_s <= sweep.points_per_second <= 5 / (0.5 * outside_s)
     assert sweep.to_dict()["points_per_second"] == sweep.points_per_second
-    # every trim and linearization counted: a linearization alone is 2 (states + inputs) evaluations
-    assert sweep.evaluations > 5 * 2 * (13 + 8)
+    assert sweep.evaluations == plant.evaluations - evaluations_before
+    cold_trim_evaluations = linearization_evaluations = 0
+    for row, V in zip(sweep.rows, speeds):
+        alone = open_plant("UltraStick25e", ROOT, "flat")
+        cold = trim(alone, {"V_s": V})
+        cold_trim_evaluations += alone.evaluations
+        before = alone.evaluations
+        modes = {m.name: m for m in linearize(cold).modes()
+                 if m.model in ("longitudinal", "lateral") and m.name not in ("altitude", "heading")}
+        linearization_evaluations += alone.evaluations - before
+        assert row["V_s"] == V
+        for name in ("alpha", "theta"):
+            assert row[name] == pytest.approx(cold.state[name], abs=1e-10), (V, name)
+        assert row["engine_speed"] == pytest.approx(cold.state["engine_speed"], rel=1e-9), V
+        for name, value in cold.inputs.items():
+            assert row[name] == pytest.approx(value, abs=1e-10), (V, name)
+        assert set(row["modes"]) == set(modes) >= {"short period", "phugoid", "Dutch roll"}, V
+        for name, mode in modes.items():
+            assert row["modes"][name]["wn"] == pytest.approx(mode.wn, rel=1e-6), (V, name)
+            assert row["modes"][name]["zeta"] == pytest.approx(mode.zeta, abs=1e-6), (V, name)
+    # a linearization does not depend on where its trim started: what is left is the trims', and
+    # the continued trims take fewer (measured: 76 against 150)
+    sweep_trim_evaluations = sweep.evaluations - linearization_evaluations
+    assert 0 < sweep_trim_evaluations < 0.75 * cold_trim_evaluations, (sweep_trim_evaluations,
+                                                                       cold_trim_evaluations)
 
 
 def test_a_trim_reports_the_last_evaluation_the_solver_made(plant):

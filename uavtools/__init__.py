@@ -4,40 +4,62 @@ describe aircraft (:mod:`uavtools.describe`) -> generate JSBSim XML (:mod:`uavto
 -> run JSBSim (:mod:`uavtools.fdm`) -> trim (:mod:`uavtools.trimming`), linearize
 (:mod:`uavtools.linearization`), simulate (:mod:`uavtools.simulation`) -> analyse and plot.
 
-The heavier parts (python-control, matplotlib) load on first use, so the command line starts fast.
+Every name loads its sub-module on first use, so the command line starts fast and a part that
+does not need JSBSim (describing, generating XML) does not load it.
 """
 
 from __future__ import annotations
 
 import importlib
-
-from .describe import AircraftDescription, DescriptionError, builtin_descriptions, load_builtin, load_description
-from .errors import InputError, UavtoolsError
-from .fdm import Plant, PlantSpec, open_plant
-from .generate import build
-from .trimming import (
-    TrimError,
-    TrimResult,
-    TrimTargetError,
-    climb,
-    climbing_turn,
-    level_turn,
-    pull_up,
-    sideslip,
-    skidding_turn,
-    steady_roll,
-    straight_and_level,
-    trim,
-)
+from typing import TYPE_CHECKING
 
 __version__ = "0.1.0"
-_LAZY = {"linearize": "linearization", "LinearModels": "linearization", "simulate": "simulation",
-         "SimulationLog": "simulation", "Environment": "environment", "derivatives": "state_derivatives"}
+
+#: every public name and the sub-module it lives in; each loads on first use, so that
+#: ``import uavtools.generate`` does not load JSBSim nor ``import uavtools`` python-control
+_LAZY = {
+    **dict.fromkeys(["AircraftDescription", "DescriptionError", "builtin_descriptions", "load_builtin",
+                     "load_description"], "describe"),
+    **dict.fromkeys(["InputError", "UavtoolsError"], "errors"),
+    **dict.fromkeys(["Plant", "PlantSpec", "open_plant"], "fdm"),
+    "build": "generate",
+    **dict.fromkeys(["TrimError", "TrimResult", "TrimTargetError", "climb", "climbing_turn", "level_turn",
+                     "pull_up", "sideslip", "skidding_turn", "steady_roll", "straight_and_level", "trim"],
+                    "trimming"),
+    **dict.fromkeys(["linearize", "LinearModels"], "linearization"),
+    **dict.fromkeys(["simulate", "SimulationLog", "RunSettings"], "simulation"),
+    "Environment": "environment", "derivatives": "state_derivatives",
+}
 __all__ = ["AircraftDescription", "DescriptionError", "UavtoolsError", "InputError", "Plant",
            "PlantSpec", "open_plant", "build", "builtin_descriptions",
            "load_builtin", "load_description", "trim", "TrimResult", "TrimError", "TrimTargetError",
            "straight_and_level", "climb", "level_turn", "climbing_turn", "sideslip", "pull_up",
-           "steady_roll", "skidding_turn", *_LAZY, "__version__"]
+           "steady_roll", "skidding_turn", "linearize", "LinearModels", "simulate", "SimulationLog", "RunSettings",
+           "Environment", "derivatives", "__version__"]
+
+if TYPE_CHECKING:
+    from .describe import AircraftDescription, DescriptionError, builtin_descriptions, load_builtin, load_description
+    from .environment import Environment
+    from .errors import InputError, UavtoolsError
+    from .fdm import Plant, PlantSpec, open_plant
+    from .generate import build
+    from .linearization import LinearModels, linearize
+    from .simulation import RunSettings, SimulationLog, simulate
+    from .state_derivatives import derivatives
+    from .trimming import (
+        TrimError,
+        TrimResult,
+        TrimTargetError,
+        climb,
+        climbing_turn,
+        level_turn,
+        pull_up,
+        sideslip,
+        skidding_turn,
+        steady_roll,
+        straight_and_level,
+        trim,
+    )
 
 
 def __getattr__(name):

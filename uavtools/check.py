@@ -18,8 +18,9 @@ from typing import Optional, Sequence, Union
 from lxml import etree
 
 from .errors import UavtoolsError
+from .fdm.errors import LoadError
 from .fdm.mass import mass_properties
-from .fdm.session import LoadError, open_fdm, resolve_root
+from .fdm.session import open_fdm, resolve_root
 from .xmlio import SchemaSet, parse_xml, schema_dir_from_env
 
 __all__ = ["CheckResult", "check_aircraft", "scan_folder"]

@@ -43,10 +43,10 @@ def compute_cases(aircraft: str, root=None) -> dict:
     """This run's results of every case for ``aircraft`` (plain numbers, JSON-ready)."""
     from .control.references import umn_phi_steps
     from .control.sil import run_sil
+    from .fdm.plant import plant_for
     from .linearization import linearize
     from .simulation import Doublet, simulate
     from .trimming import trim
-    from .trimming.solver import plant_for
     plant = plant_for(aircraft, root)
     result = trim(plant, {})
     cases = {"trim": {**{f"state.{k}": v for k, v in result.state.items()},
@@ -132,12 +132,12 @@ def run_checkcases(aircraft: Optional[Sequence[str]] = None, root=None,
     CheckcaseReport
     """
     if folder is None and update and source_tree() is None:
-        raise InputError("folder: an installed package's stored check cases are not rewritten; give the "
-                         "folder to store this run's cases in (--folder)")
+        raise InputError("an installed package's stored check cases are not rewritten; give the "
+                         "folder to store this run's cases in (--folder)", field="folder")
     folder = Path(folder) if folder is not None else default_checkcases()
     names = list(aircraft or sorted(p.stem for p in folder.glob("*.json")))
     if not names:
-        raise InputError(f"checkcases: no stored cases in {folder} (run with --update and aircraft names)")
+        raise InputError(f"no stored cases in {folder} (run with --update and aircraft names)", field="checkcases")
     report = CheckcaseReport()
     for name in names:
         path = folder / f"{name}.json"
@@ -151,10 +151,10 @@ def run_checkcases(aircraft: Optional[Sequence[str]] = None, root=None,
             report.updated.append(str(path))
             continue
         if not path.is_file():
-            raise InputError(f"checkcases: no stored cases for {name} ({path}); store them with --update")
+            raise InputError(f"no stored cases for {name} ({path}); store them with --update", field="checkcases")
         try:
             stored = json.loads(path.read_text(encoding="utf-8"))["cases"]
         except (OSError, ValueError, KeyError, TypeError) as exc:
-            raise InputError(f"checkcases: {path} is not a check-case file ({exc})") from None
+            raise InputError(f"{path} is not a check-case file ({exc})", field="checkcases") from None
         _compare(name, stored, now, report)
     return report

@@ -63,14 +63,14 @@ def parse_quantity(text: str, unit: str, field: str, allow_free: bool = False) -
         return None
     match = _NUMBER.match(t)
     if not match:
-        raise InputError(f"{field}: {text!r} is not {hint}")
+        raise InputError(f"{text!r} is not {hint}", field=field)
     value, suffix = float(match.group(1)), match.group(2)
     if suffix:
         factor = accepted.get(suffix) or accepted.get(suffix.lower())
         if factor is None:
-            raise InputError(f"{field}: {text!r} has the unit {suffix!r}, which is not a unit of "
-                             f"{field} [{unit}]; give {hint}")
+            raise InputError(f"{text!r} has the unit {suffix!r}, which is not a unit of "
+                             f"{field} [{unit}]; give {hint}", field=field)
         value *= factor
     if not math.isfinite(value):
-        raise InputError(f"{field}: {text!r} is not a finite number")
+        raise InputError(f"{text!r} is not a finite number", field=field)
     return value

@@ -1,7 +1,7 @@
 """The flight state, inputs and outputs in the UMN order, SI units and radians.
 
 This is the vocabulary the numeric core (trim, linearization, simulation) shares; the inputs are
-each aircraft's own (its registry, :mod:`uavtools.describe.controls`). Nothing here knows about
+each aircraft's own (its registry, :mod:`uavtools.describe.input_registry`). Nothing here knows about
 JSBSim; :mod:`uavtools.fdm.plant` maps it onto JSBSim properties.
 
 State vector (UMN ``UAV_NL`` order, Stevens & Lewis symbols)::
@@ -30,13 +30,25 @@ from typing import Mapping
 import numpy as np
 
 __all__ = ["STATE_NAMES", "DERIVATIVE_NAMES", "OUTPUT_NAMES", "UNITS", "velocity_body", "wind_axes",
-           "euler_rates", "state_vector", "TRIM_FLIGHT_FIELDS"]
+           "euler_rates", "state_vector", "TRIM_FLIGHT_FIELDS", "STATE_INDEX", "OUTPUT_INDEX",
+           "EULER_ANGLES", "BODY_RATES", "BODY_VELOCITY", "POSITION_NED", "ENGINE_SPEED"]
 
 STATE_NAMES = ("phi", "theta", "psi", "p", "q", "r", "u", "v", "w", "Xe", "Ye", "Ze", "engine_speed")
 DERIVATIVE_NAMES = ("phidot", "thetadot", "psidot", "pdot", "qdot", "rdot", "udot", "vdot", "wdot",
                     "Xedot", "Yedot", "Zedot", "engine_speed_dot")
 OUTPUT_NAMES = ("V_s", "beta", "alpha", "h", "phi", "theta", "psi", "p", "q", "r", "gamma",
                 "ax", "ay", "az")
+#: position of each state in a state vector (STATE_NAMES order; its derivative has the same position
+#: in a derivative vector, DERIVATIVE_NAMES order) and of each output in an output vector
+STATE_INDEX: Mapping[str, int] = {name: i for i, name in enumerate(STATE_NAMES)}
+OUTPUT_INDEX: Mapping[str, int] = {name: i for i, name in enumerate(OUTPUT_NAMES)}
+#: the groups of a state (or derivative) vector, as slices: ``x[BODY_VELOCITY]`` is (u, v, w)
+EULER_ANGLES = slice(STATE_INDEX["phi"], STATE_INDEX["psi"] + 1)       # phi theta psi, rad
+BODY_RATES = slice(STATE_INDEX["p"], STATE_INDEX["r"] + 1)             # p q r, rad/s
+BODY_VELOCITY = slice(STATE_INDEX["u"], STATE_INDEX["w"] + 1)          # u v w, m/s
+POSITION_NED = slice(STATE_INDEX["Xe"], STATE_INDEX["Ze"] + 1)         # Xe Ye Ze, m
+#: the propeller shaft speed's position (the last state; absent for aircraft without a propeller)
+ENGINE_SPEED = STATE_INDEX["engine_speed"]
 #: the flight fields of a trim target (UMN ``trim_UAV``; the inputs come on top)
 TRIM_FLIGHT_FIELDS = ("V_s", "alpha", "beta", "gamma", "phi", "theta", "psi", "phidot", "thetadot",
                       "psidot", "p", "q", "r", "h")

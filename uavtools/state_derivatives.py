@@ -58,25 +58,25 @@ def derivatives(aircraft, state: Mapping[str, float], inputs: Optional[Mapping[s
     InputError
         A state or input that is missing, unknown or not a finite number.
     """
-    from .trimming.solver import plant_for
+    from .fdm.plant import plant_for
     plant = plant_for(aircraft, root, planet)
     if state_set is None:
         state_set = plant.interface.state_set if plant.interface is not None else "umn"
     if state_set not in STATE_SETS:
-        raise InputError(f"state_set: must be one of {', '.join(STATE_SETS)}, not {state_set!r}")
+        raise InputError(f"must be one of {', '.join(STATE_SETS)}, not {state_set!r}", field="state_set")
     names = state_names(state_set, plant.state_names)
     if not isinstance(state, Mapping):
-        raise InputError(f"state: must be a mapping of state name to value, not {type(state).__name__}")
+        raise InputError(f"must be a mapping of state name to value, not {type(state).__name__}", field="state")
     unknown = [k for k in state if k not in names]
     missing = [n for n in names if n not in state]
     if unknown or missing:
-        raise InputError(f"state: the {state_set} state is {' '.join(names)}"
+        raise InputError(f"the {state_set} state is {' '.join(names)}"
                          + (f"; unknown: {', '.join(map(str, unknown))}" if unknown else "")
-                         + (f"; missing: {', '.join(missing)}" if missing else ""))
+                         + (f"; missing: {', '.join(missing)}" if missing else ""), field="state")
     x_given = {n: real_number(f"state {n}", state[n]) for n in names}
     if state_set == "fdc":
         if not x_given["V"] > 0:
-            raise InputError(f"state V: the airspeed must be > 0 m/s, not {x_given['V']:g}")
+            raise InputError(f"the airspeed must be > 0 m/s, not {x_given['V']:g}", field="state V")
         x_umn = umn_from_fdc(x_given)
         x_umn.update({n: x_given[n] for n in names if n in plant.state_names and n not in x_umn})
     elif state_set == "aerosim":
@@ -86,8 +86,8 @@ def derivatives(aircraft, state: Mapping[str, float], inputs: Optional[Mapping[s
     inputs = dict(inputs or {})
     unknown = [k for k in inputs if k not in plant.input_names]
     if unknown:
-        raise InputError(f"inputs: {', '.join(map(str, unknown))} not inputs of {plant.aircraft}; its "
-                         f"inputs: {', '.join(plant.input_names)}")
+        raise InputError(f"{', '.join(map(str, unknown))} not inputs of {plant.aircraft}; its "
+                         f"inputs: {', '.join(plant.input_names)}", field="inputs")
     u = {}
     for name in plant.input_names:
         spec = plant.inputs[name].spec
@@ -97,10 +97,11 @@ def derivatives(aircraft, state: Mapping[str, float], inputs: Optional[Mapping[s
         elif spec.trim is not None:
             value = spec.trim
         else:
-            raise InputError(f"inputs: {name} has no default; give it ({spec.minimum:g}..{spec.maximum:g} "
-                             f"{spec.unit})")
+            raise InputError(f"{name} has no default; give it ({spec.minimum:g}..{spec.maximum:g} "
+                             f"{spec.unit})", field="inputs")
         u[name] = value
     x_vector = [x_umn[n] for n in plant.state_names]
+    plant.reset()                      # the derivatives do not depend on what ran on the plant before
     xdot, _ = plant.evaluate(x_vector, [u[n] for n in plant.input_names])
     xdot_umn = {f"{n}dot": float(v) for n, v in zip(plant.state_names, xdot)}
     if state_set == "fdc":

@@ -49,7 +49,7 @@ def state_names(state_set: str, umn_names: Sequence[str] = STATE_NAMES) -> tuple
         return FDC_STATES + tuple(n for n in umn_names if n not in STATE_NAMES[:12])
     if state_set == "aerosim":
         return tuple(AEROSIM_RENAME.get(n, (n, 1.0))[0] for n in umn_names)
-    raise InputError(f"state_set: must be one of {', '.join(STATE_SETS)}, not {state_set!r}")
+    raise InputError(f"must be one of {', '.join(STATE_SETS)}, not {state_set!r}", field="state_set")
 
 
 def fdc_from_umn(x: Mapping[str, float]) -> dict[str, float]:

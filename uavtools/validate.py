@@ -1,7 +1,8 @@
 """Checks of the numbers, paths and choices a user hands the API: one
 :class:`~uavtools.errors.InputError` that names the field and what is allowed, instead of a coercion
 (``"17"`` or ``True`` read as a number), a ``TypeError`` from deep inside, or a result computed from
-a meaningless value.
+a meaningless value. The error carries the field (:attr:`InputError.field`), its message starts
+with it.
 """
 
 from __future__ import annotations
@@ -30,8 +31,8 @@ def file_path(field: str, value: Any, *, optional: bool = False) -> Optional[Pat
         return None
     if isinstance(value, (str, os.PathLike)) and not isinstance(value, bytes) and str(value) != "":
         return Path(value)
-    raise InputError(f"{field}: a file or folder path (str or pathlib.Path{', or None' if optional else ''}), "
-                     f"not {value!r}")
+    raise InputError(f"a file or folder path (str or pathlib.Path{', or None' if optional else ''}), "
+                     f"not {value!r}", field=field)
 
 
 def choice(field: str, value: Any, allowed: Sequence[str]) -> str:
@@ -40,10 +41,11 @@ def choice(field: str, value: Any, allowed: Sequence[str]) -> str:
     Raises
     ------
     InputError
+        Naming ``field`` and the allowed strings.
     """
     if isinstance(value, str) and value in allowed:
         return value
-    raise InputError(f"{field}: one of {', '.join(map(repr, allowed))}, not {value!r}")
+    raise InputError(f"one of {', '.join(map(repr, allowed))}, not {value!r}", field=field)
 
 
 def _interval(low: float, high: float, low_open: bool, high_open: bool, unit: str) -> str:
@@ -85,11 +87,11 @@ def real_number(field: str, value: Any, *, low: float = -math.inf, high: float =
     """
     allowed = _interval(low, high, low_open, high_open, unit)
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise InputError(f"{field}: must be {allowed}, not {type(value).__name__} {value!r:.40}")
+        raise InputError(f"must be {allowed}, not {type(value).__name__} {value!r:.40}", field=field)
     number = float(value)
     if not math.isfinite(number) or number < low or number > high or (low_open and number == low) \
             or (high_open and number == high):
-        raise InputError(f"{field}: must be {allowed}, not {number:g}")
+        raise InputError(f"must be {allowed}, not {number:g}", field=field)
     return number
 
 
@@ -115,5 +117,5 @@ def whole_number(field: str, value: Any, *, low: int = 0, high: int = 2 ** 63 - 
         Naming ``field`` and the allowed range.
     """
     if isinstance(value, bool) or not isinstance(value, numbers.Integral) or not low <= value <= high:
-        raise InputError(f"{field}: must be a whole number in {low}..{high}, not {value!r:.40}")
+        raise InputError(f"must be a whole number in {low}..{high}, not {value!r:.40}", field=field)
     return int(value)

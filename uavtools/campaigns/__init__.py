@@ -1,7 +1,8 @@
 """Campaigns: envelope sweeps and Monte Carlo runs of many independent cases.
 
 specification (:mod:`~uavtools.campaigns.spec`, parameters in :mod:`~uavtools.campaigns.parameters`)
--> cases run chunk by chunk (:mod:`~uavtools.campaigns.cases`) on an executor
+-> cases run chunk by chunk (:mod:`~uavtools.campaigns.cases`; what a case of each kind does, its
+fields and its records: the registry :mod:`~uavtools.campaigns.kinds`) on an executor
 (:mod:`~uavtools.campaigns.executors`: this process, local processes, Dask) -> one record per case in
 the results folder (:mod:`~uavtools.campaigns.store`) -> summary and plots
 (:mod:`~uavtools.campaigns.report`).

@@ -16,7 +16,8 @@ from ..files import remove_stale_temporaries, write_text_atomic
 from ..validate import whole_number
 from .cases import check_case
 from .executors import run_dask, run_processes, run_serial
-from .report import summarize, write_plots
+from .kinds import case_kind
+from .report import record_units, summarize, write_plots
 from .spec import CampaignSpec, load_spec
 from .store import flat_row, open_folder, read_records, write_record, write_table
 
@@ -76,9 +77,11 @@ class CampaignResult:
                 "reasons": self.reasons, "summary": self.summary()}
 
     def write_plots(self, folder: Union[str, Path]) -> list[Path]:
-        """The PNG plots of :func:`uavtools.campaigns.report.write_plots`."""
+        """The PNG plots of :func:`uavtools.campaigns.report.write_plots` (every metric, one figure
+        per group, units from the case kind and the records)."""
         return write_plots(folder, self.rows, [d.name for d in self.spec.dispersions],
-                           [d.name for d in self.spec.dispersions if d.grid is not None], self.spec.name)
+                           [d.name for d in self.spec.dispersions if d.grid is not None], self.spec.name,
+                           units=record_units(self.records), kind=self.spec.kind)
 
 
 class _Progress:
@@ -107,8 +110,8 @@ class _Progress:
 
 def _check_before_the_start(spec, cases) -> None:
     """What can be checked before the first case, so that a campaign that can never work fails at
-    once: every case's trim target within its physical ranges, the controller
-    (:func:`_check_controller`)."""
+    once: every case's trim target within its physical ranges, and what the case kind checks
+    (:attr:`~uavtools.campaigns.kinds.CaseKind.preflight`: a sil campaign's controller)."""
     from ..trimming.target import TrimTargetError, check_target_ranges
     base = dict(spec.case.get("target", {}))
     for case in cases:
@@ -117,32 +120,12 @@ def _check_before_the_start(spec, cases) -> None:
         try:
             check_target_ranges({k: v for k, v in target.items() if isinstance(v, (int, float))})
         except TrimTargetError as exc:
-            raise InputError(f"target.{exc} (case {case.case_id})") from None
-    if spec.kind == "sil":
-        _check_controller(spec.case["controller"], spec.allow_code)
-
-
-def _check_controller(controller: str, allow_code: bool) -> None:
-    """A sil campaign's controller, before any case: code only with the caller's consent, a module's
-    class made once (a controller class, or the one-line refusal), a library that exists, a
-    compiler for the C flight code."""
-    from ..control.sil import controller_form, controller_from
-    form = controller_form(controller)
-    if form in ("library", "module") and not allow_code:
-        raise InputError(f"case.controller: {controller!r} loads code; a campaign "
-                         "specification runs it only with --allow-code on the command line "
-                         "(allow_code=True)")
-    if form == "module":
-        controller_from(controller, allow_code=True)
-    elif form == "library" and not Path(controller).is_file():
-        raise InputError(f"case.controller: {controller!r} is not a file (a controller library "
-                         "implementing uavtools_controller.h)")
-    elif form == "c-law":
-        from ..control.cbuild import find_compiler
-        if find_compiler() is None:
-            raise InputError(f"case.controller: {controller!r} is the C flight code and no C "
-                             "compiler was found ($CC, cc, gcc or clang): install one, or use the Python law "
-                             f"{controller[:-2]!r}")
+            if exc.field is None:
+                raise InputError(f"target.{exc} (case {case.case_id})") from None
+            raise InputError(f"{exc.problem} (case {case.case_id})", field=f"target.{exc.field}") from None
+    kind = case_kind(spec.kind)
+    if kind.preflight is not None:
+        kind.preflight(spec)
 
 
 def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int] = None,
@@ -186,13 +169,13 @@ def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int]
     from ..validate import file_path
     out = file_path("out", out, optional=True)
     if not isinstance(allow_code, bool):
-        raise InputError(f"allow_code: True or False, not {allow_code!r}")
+        raise InputError(f"True or False, not {allow_code!r}", field="allow_code")
     spec = dataclasses.replace(spec, allow_code=allow_code)
     if workers is None:
         workers = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
     workers = whole_number("workers", workers, low=1, high=4096)
     if resume and out is None:
-        raise InputError("resume: needs the results folder (out) of the campaign to resume")
+        raise InputError("needs the results folder (out) of the campaign to resume", field="resume")
     cases = spec.cases()
     _check_before_the_start(spec, cases)
     checked = set()

@@ -1,12 +1,10 @@
-"""Running the cases of a campaign: one chunk at a time, on a plant opened for the chunk.
+"""Running the cases of a campaign: one chunk at a time, on plants opened once for the chunk.
 
-Why chunks: JSBSim's initial-condition object keeps roundoff of the states it was given before
-(its wind and terrain are derived from the last velocities and heights written, some 1e-13 of
-them), so a trim on a plant that has flown other cases differs from one on a fresh plant in the
-last digits (about 1e-12). To give the same bits whatever the number of workers, the cases of a
-chunk (``campaign.chunk_size`` consecutive cases) always run in order on a freshly opened plant:
-the plant is opened once per chunk and reused across its cases, and the result of every case
-depends only on the specification.
+Chunks are for speed only: a chunk's cases (``campaign.chunk_size`` consecutive cases) share the
+plants the chunk opens. What a case records does not depend on the cases before it on that plant
+(every trim, linearization and run starts from :meth:`uavtools.fdm.plant.Plant.reset`, which
+clears JSBSim's history), so the records are the same bits whatever the chunk size, the number of
+workers or the order, and a resumed chunk runs only its missing cases.
 
 A case with airframe dispersions flies an aircraft generated from the dispersed description
 (built into a temporary JSBSim root); its plant is opened for it.
@@ -23,22 +21,15 @@ import traceback
 from pathlib import Path
 from typing import Any, Mapping, Optional, Sequence
 
-import numpy as np
-
 from ..errors import InputError, UavtoolsError
-from .parameters import parameter
+from .flight import case_environment, stage_values
+from .kinds import CaseRun, case_kind
 from .spec import CampaignSpec, Case
 
 __all__ = ["run_chunk", "dispersed_description", "case_environment", "check_case"]
 
 #: the trim values every record keeps
-_TRIM_STATE = ("V_s", "alpha", "beta", "gamma", "phi", "theta", "h", "engine_speed")
-#: the flight signals whose extremes every flying case records
-_PEAKS = ("alpha", "beta", "phi", "theta", "p", "q", "r", "V_s", "h")
-
-
-def _stage_values(case: Case, stage: str) -> dict:
-    return {k: v for k, v in case.parameters.items() if parameter(k).stage == stage}
+TRIM_STATE = ("V_s", "alpha", "beta", "gamma", "phi", "theta", "h", "engine_speed")
 
 
 def _scaled(scalar, factor: float, what: str):
@@ -85,13 +76,13 @@ def dispersed_description(description, values: Mapping[str, float]):
             continue
         coefficient, _, regressor = name[len("aero_scale."):].partition(".")
         if coefficient not in coefficients:
-            raise InputError(f"dispersions.{name}: {description.name} has no aerodynamic coefficient "
-                             f"{coefficient!r}; it has {', '.join(coefficients)}")
+            raise InputError(f"{description.name} has no aerodynamic coefficient "
+                             f"{coefficient!r}; it has {', '.join(coefficients)}", field=f"dispersions.{name}")
         terms = coefficients[coefficient]
         if regressor and not any(t.regressor_text == regressor for t in terms):
-            raise InputError(f"dispersions.{name}: {coefficient} of {description.name} has no term with "
+            raise InputError(f"{coefficient} of {description.name} has no term with "
                              f"regressor {regressor!r}; its regressors: "
-                             + ", ".join(repr(t.regressor_text) for t in terms))
+                             + ", ".join(repr(t.regressor_text) for t in terms), field=f"dispersions.{name}")
         coefficients[coefficient] = tuple(
             dataclasses.replace(t, value=t.value * factor,
                                 source=f"{t.source}; x {factor:.12g} (campaign dispersion)")
@@ -113,65 +104,6 @@ def dispersed_description(description, values: Mapping[str, float]):
                                aerodynamics=dataclasses.replace(aero, coefficients=coefficients))
 
 
-def case_environment(base: Mapping[str, float], values: Mapping[str, float]):
-    """The :class:`~uavtools.environment.Environment` of a case (base values, then dispersions).
-
-    Parameters
-    ----------
-    base : mapping
-        The base case's environment parameters (``case.environment``), SI.
-    values : mapping
-        The case's dispersed environment parameters, SI (they override ``base``).
-
-    Returns
-    -------
-    Environment
-        Wind where its speed is not 0, turbulence where its W20 is not 0, a gust where any of its
-        amplitudes is not 0.
-    """
-    from ..environment import DiscreteGust, Environment, SteadyWind, Turbulence
-    e = {**base, **values}
-    wind = (SteadyWind(e.get("wind_speed_mps", 0.0), e.get("wind_from_rad", 0.0))
-            if e.get("wind_speed_mps", 0.0) else None)
-    turbulence = (Turbulence(e["turbulence_wind20_mps"], e.get("turbulence_direction_rad", 0.0))
-                  if e.get("turbulence_wind20_mps", 0.0) else None)
-    amplitude = tuple(e.get(f"gust_{a}_mps", 0.0) for a in "uvw")
-    gust = (DiscreteGust(e.get("gust_start_s", 0.0), (e.get("gust_length_m", 1.0),) * 3, amplitude)
-            if any(amplitude) else None)
-    return Environment(wind=wind, gust=gust, turbulence=turbulence)
-
-
-def _sensors(plant, values: Mapping[str, float]):
-    from ..sensors import SensorSuite
-    suite = SensorSuite.from_description(plant.interface) if plant.interface else SensorSuite()
-    channels = dict(suite.channels)
-    for name, value in values.items():
-        family, _, channel = name.partition(".")
-        if channel not in channels:
-            raise InputError(f"dispersions.{name}: {plant.aircraft} has no sensor channel {channel!r}; "
-                             f"its channels: {', '.join(channels)}")
-        c = channels[channel]
-        channels[channel] = (dataclasses.replace(c, bias=c.bias + value) if family == "sensor_bias"
-                             else dataclasses.replace(c, scale_factor=c.scale_factor * value))
-    return SensorSuite(channels, suite.noise_on)
-
-
-def _servos(plant, values: Mapping[str, float]):
-    from ..actuators import Servo, ServoBank
-    bank = ServoBank.from_description(plant.interface)
-    servos = {}
-    for name, servo in bank.servos.items():
-        factor = values.get("servo_bandwidth_scale", 1.0) * values.get(f"servo_bandwidth_scale.{name}", 1.0)
-        servos[name] = Servo(name, servo.bandwidth_hz * factor, servo.rate_limit_rad_s,
-                             servo.position_min_rad, servo.position_max_rad)
-    unknown = [k for k in values if k.startswith("servo_bandwidth_scale.")
-               and k.partition(".")[2] not in bank.servos]
-    if unknown:
-        raise InputError(f"dispersions.{unknown[0]}: {plant.aircraft} has no servo "
-                         f"{unknown[0].partition('.')[2]!r}; its servos: {', '.join(bank.servos)}")
-    return ServoBank(servos)
-
-
 class _Plants:
     """The plants of one chunk: the aircraft as built, or generated from a dispersed description."""
 
@@ -183,7 +115,7 @@ class _Plants:
     def get(self, case: Case):
         from ..fdm import open_plant
         aircraft = case.parameters.get("aircraft", self.spec.aircraft)
-        airframe = _stage_values(case, "airframe")
+        airframe = stage_values(case, "airframe")
         key = (aircraft, tuple(sorted(airframe.items())))
         if key in self.plants:
             return self.plants[key]
@@ -204,9 +136,9 @@ class _Plants:
         from ..fdm import open_plant
         from ..generate.build import generate_tree
         if self.spec.root is not None or aircraft not in builtin_names():
-            raise InputError(f"dispersions: airframe parameters ({', '.join(airframe)}) need a built-in "
+            raise InputError(f"airframe parameters ({', '.join(airframe)}) need a built-in "
                              f"aircraft described by uavtools (one of {', '.join(builtin_names())}), "
-                             f"not {aircraft!r} in {self.spec.root or 'the project root'}")
+                             f"not {aircraft!r} in {self.spec.root or 'the project root'}", field="dispersions")
         description = dispersed_description(load_builtin(aircraft), airframe)
         folder = Path(tempfile.mkdtemp(prefix="uavtools-airframe-"))
         try:
@@ -229,36 +161,9 @@ class _Plants:
 
 
 def _trim_record(result) -> dict:
-    out = {k: float(result.state[k]) for k in _TRIM_STATE if k in result.state}
+    out = {k: float(result.state[k]) for k in TRIM_STATE if k in result.state}
     out.update({f"input.{k}": float(v) for k, v in result.inputs.items()})
     out["max_residual"] = float(result.max_residual)
-    return out
-
-
-def _modes(models) -> dict:
-    from ..simulation.workflows import DECOUPLED_MODELS
-    out: dict[str, float] = {}
-    for m in models.modes():
-        if m.model not in DECOUPLED_MODELS or m.name in ("altitude", "heading"):
-            continue
-        base = f"{m.model}.{m.name}"
-        k, name = 2, base
-        while f"{name}.real" in out:
-            name, k = f"{base}{k}", k + 1
-        out.update({f"{name}.real": m.real, f"{name}.imag": m.imag, f"{name}.wn": m.wn,
-                    f"{name}.zeta": m.zeta})
-    return out
-
-
-def _flight_metrics(log) -> dict:
-    out: dict[str, float] = {"frames": len(log)}
-    for k in _PEAKS:
-        x = np.asarray(log[k])
-        if len(x):
-            out[f"max_abs_{k}"] = float(np.max(np.abs(x)))
-    if len(log):
-        out["min_h"] = float(np.min(log["h"]))
-        out["peak_alpha"] = float(np.max(log["alpha"]))
     return out
 
 
@@ -275,7 +180,7 @@ def check_case(spec: CampaignSpec, case: Case) -> None:
     ------
     InputError
     """
-    airframe = _stage_values(case, "airframe")
+    airframe = stage_values(case, "airframe")
     if airframe:
         from ..describe import builtin_names, load_builtin
         aircraft = case.parameters.get("aircraft", spec.aircraft)
@@ -283,56 +188,11 @@ def check_case(spec: CampaignSpec, case: Case) -> None:
             dispersed_description(load_builtin(aircraft), airframe)
 
 
-def _fly(spec: CampaignSpec, case: Case, plant, result, folder: Optional[Path]) -> tuple[str, str, dict, Optional[str]]:
-    from ..simulation import Doublet, simulate
-    base = spec.case
-    env = case_environment(base.get("environment", {}), _stage_values(case, "environment"))
-    sensors = _sensors(plant, _stage_values(case, "sensors")) if base["sensors"] or spec.kind == "sil" else None
-    servos = (_servos(plant, _stage_values(case, "servos"))
-              if base["actuators"] and plant.registry.surfaces else None)
-    seed = int(case.parameters["seed"])
-    common = dict(trim=result, plant=plant, env=env, duration=base["duration_s"], seed=seed,
-                  sensors=sensors, actuators=servos, frame_rate=base["frame_rate_hz"])
-    metrics: dict[str, float] = {}
-    if spec.kind == "sil":
-        from ..control.metrics import tracking_metrics
-        from ..control.references import umn_phi_steps
-        from ..control.sil import controller_from
-        from ..simulation.controller import SIL_REFERENCES
-        from ..simulation.signals import sample
-        references = umn_phi_steps()
-        log = simulate(**common, controller=controller_from(base["controller"], allow_code=spec.allow_code),
-                       references=references)
-        table = sample(references, log.time, SIL_REFERENCES)
-        values = {n: table[:, i] for i, n in enumerate(SIL_REFERENCES)}
-        for loop, m in tracking_metrics(log, values, result.state).items():
-            metrics[f"{loop}.rms_error"] = m["rms_error"]
-            metrics[f"{loop}.max_error"] = m["max_error"]
-            for key, value in (m["step"] or {}).items():
-                if isinstance(value, (int, float)) and not isinstance(value, bool):
-                    metrics[f"{loop}.{key}"] = value
-    else:
-        d = base.get("doublet")
-        signal = None
-        if d is not None:
-            if d["input"] not in plant.inputs:
-                raise InputError(f"case.doublet.input: {d['input']!r} is not an input of {plant.aircraft}; "
-                                 f"its inputs: {', '.join(plant.input_names)}")
-            signal = Doublet(d["input"], d["start_s"], d["duration_s"], d["amplitude"])
-        log = simulate(**common, inputs=signal)
-    metrics.update(_flight_metrics(log))
-    log_path = None
-    if base.get("keep_logs") and folder is not None:
-        path = folder / "logs" / f"{case.case_id}.npz"
-        path.parent.mkdir(parents=True, exist_ok=True)
-        log.save_npz(path)
-        log_path = str(path.relative_to(folder))
-    status = "ok" if log.status == "completed" else "diverged"
-    return status, "" if status == "ok" else log.message, metrics, log_path
-
-
 def run_case(spec: CampaignSpec, case: Case, plants: _Plants, folder: Optional[Path] = None) -> dict:
     """Run one case and return its record (a failure is recorded with its reason, never raised).
+
+    The case is trimmed (every kind starts from a trim), then its kind
+    (:func:`uavtools.campaigns.kinds.case_kind`) runs it.
 
     Parameters
     ----------
@@ -346,27 +206,27 @@ def run_case(spec: CampaignSpec, case: Case, plants: _Plants, folder: Optional[P
     Returns
     -------
     dict
-        ``case_id index chunk status reason parameters trim modes metrics log_path wall_time_s``;
-        ``status`` is ``ok``, ``no_trim``, ``diverged``, ``failed`` (uavtools refused an input of
-        the case) or ``error`` (anything else, with its traceback's last line).
+        ``case_id index chunk status reason parameters trim modes metrics log_path units
+        wall_time_s``; ``status`` is ``ok``, ``no_trim``, ``diverged``, ``failed`` (uavtools refused
+        an input of the case) or ``error`` (anything else, with its traceback's last line);
+        ``units`` gives the unit of every ``trim.input.<name>`` column (the aircraft's inputs).
     """
-    from ..linearization import linearize
     from ..trimming import TrimError, trim
     started = time.perf_counter()
     record: dict[str, Any] = {"case_id": case.case_id, "index": case.index, "chunk": case.chunk,
                               "status": "ok", "reason": "", "parameters": dict(case.parameters),
-                              "trim": {}, "modes": {}, "metrics": {}, "log_path": None}
+                              "trim": {}, "modes": {}, "metrics": {}, "log_path": None, "units": {}}
     try:
+        kind = case_kind(spec.kind)
         plant = plants.get(case)
+        record["units"] = {f"trim.input.{name}": c.unit for name, c in plant.inputs.items()}
         target = {**spec.case.get("target", {}),
-                  **{k.partition(".")[2]: v for k, v in _stage_values(case, "target").items()}}
+                  **{k.partition(".")[2]: v for k, v in stage_values(case, "target").items()}}
         result = trim(plant, target)
         record["trim"] = _trim_record(result)
-        if spec.kind == "linearize":
-            record["modes"] = _modes(linearize(result, plant=plant))
-        elif spec.kind in ("simulate", "sil"):
-            status, reason, metrics, log_path = _fly(spec, case, plant, result, folder)
-            record.update(status=status, reason=reason, metrics=metrics, log_path=log_path)
+        outcome = kind.run(CaseRun(spec, case, plant, result, folder))
+        record.update(status=outcome.status, reason=outcome.reason, modes=dict(outcome.modes),
+                      metrics=dict(outcome.metrics), log_path=outcome.log_path)
     except TrimError as exc:
         record.update(status="no_trim", reason=str(exc))
         record["trim"] = _trim_record(exc.best)
@@ -381,42 +241,40 @@ def run_case(spec: CampaignSpec, case: Case, plants: _Plants, folder: Optional[P
 
 def run_chunk(spec: CampaignSpec, cases: Sequence[Case], folder: Optional[str] = None,
               recorded: Sequence[str] = ()) -> list[dict]:
-    """Run the cases of one chunk in order on freshly opened plants.
+    """Run the cases of one chunk that are not recorded yet, on plants opened once for the chunk.
+
+    A case's record does not depend on what ran before it on the same plant (every trim,
+    linearization and run starts from :meth:`uavtools.fdm.plant.Plant.reset`), so a resumed
+    chunk runs only its missing cases and gives the records an uninterrupted run gives.
 
     Parameters
     ----------
     spec : CampaignSpec
     cases : sequence of Case
-        The chunk's cases, in index order (from its first; ``recorded`` ones are run again only when
-        a later case needs the plant's history, and not written again).
+        The chunk's cases.
     folder : str, optional
         The campaign's results folder: each case's record is written there atomically as it
         finishes (where the folder is reachable from this process).
     recorded : sequence of str
-        Ids of cases already recorded.
+        Ids of cases already recorded (skipped).
 
     Returns
     -------
     list of dict
-        The records of the cases not in ``recorded``.
+        The records of the cases not in ``recorded``, in the order of ``cases``.
     """
     from .store import write_record
     done = set(recorded)
     todo = [c for c in cases if c.case_id not in done]
     if not todo:
         return []
-    last = max(c.index for c in todo)
     path = Path(folder) if folder is not None else None
     writable = path is not None and path.is_dir() and os.access(path, os.W_OK)
     plants = _Plants(spec)
     records = []
     try:
-        for case in cases:
-            if case.index > last:
-                break
+        for case in todo:
             record = run_case(spec, case, plants, path if writable else None)
-            if case.case_id in done:
-                continue
             if writable:
                 write_record(path, record)
             records.append(record)

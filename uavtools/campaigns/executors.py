@@ -153,13 +153,13 @@ def run_dask(spec: CampaignSpec, chunks: Sequence[tuple], folder: Optional[str],
     try:
         from distributed import Client, as_completed
     except ImportError:
-        raise InputError("--dask: needs the 'distributed' package (pip install 'dask[distributed]')") from None
+        raise InputError("needs the 'distributed' package (pip install 'dask[distributed]')", field="--dask") from None
     report = ExecutorReport()
     own = not isinstance(address, Client)
     try:
         client = Client(address, timeout="20s") if own else address
     except (OSError, TimeoutError) as exc:
-        raise InputError(f"--dask: cannot reach a Dask scheduler at {address!r} ({exc})") from None
+        raise InputError(f"cannot reach a Dask scheduler at {address!r} ({exc})", field="--dask") from None
     try:
         futures = {client.submit(run_chunk, spec, cases, folder, recorded, pure=False): cases
                    for cases, recorded in chunks}

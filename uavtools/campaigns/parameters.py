@@ -63,17 +63,17 @@ class Parameter:
         """``value`` if it is allowed, else an :class:`InputError` naming ``field``."""
         if self.stage == "aircraft":
             if not isinstance(value, str) or not value:
-                raise InputError(f"{field}: an aircraft name (a string), not {value!r}")
+                raise InputError(f"an aircraft name (a string), not {value!r}", field=field)
             return value
         if self.stage == "seed":
             if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value < 2 ** 32:
-                raise InputError(f"{field}: a seed is an integer in [0, 2^32), not {value!r}")
+                raise InputError(f"a seed is an integer in [0, 2^32), not {value!r}", field=field)
             return value
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-            raise InputError(f"{field}: must be a finite number ({self.unit}), not {value!r}")
+            raise InputError(f"must be a finite number ({self.unit}), not {value!r}", field=field)
         if not self.low <= value <= self.high:
-            raise InputError(f"{field}: {value!r} is outside [{self.low:g}, {self.high:g}] {self.unit} "
-                             f"({self.description})")
+            raise InputError(f"{value!r} is outside [{self.low:g}, {self.high:g}] {self.unit} "
+                             f"({self.description})", field=field)
         return float(value)
 
 
@@ -138,11 +138,11 @@ def parameter(name: str, field: Optional[str] = None) -> Parameter:
         return PARAMETERS[name]
     family, _, member = name.partition(".")
     if family not in FAMILIES or not member:
-        raise InputError(f"{field}: unknown parameter {name!r}; allowed: {', '.join(PARAMETERS)}, "
-                         + ", ".join(f"{f}.<member>" for f in FAMILIES))
+        raise InputError(f"unknown parameter {name!r}; allowed: {', '.join(PARAMETERS)}, "
+                         + ", ".join(f"{f}.<member>" for f in FAMILIES), field=field)
     stage, unit, low, high, description, members = FAMILIES[family]
     if members is not None and member not in members:
-        raise InputError(f"{field}: {family} has no member {member!r}; allowed: {', '.join(members)}")
+        raise InputError(f"{family} has no member {member!r}; allowed: {', '.join(members)}", field=field)
     if family == "target":
         unit = UNITS.get(member, "m/s" if member == "V_s" else "m")
     elif family == "sensor_bias":

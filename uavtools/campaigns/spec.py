@@ -7,10 +7,10 @@
     aircraft = "UltraStick25e"     # the default aircraft (a grid over "aircraft" flies several)
     samples = 200                  # random draws at every grid point (1 for a pure grid)
     seed = 2026                    # the seed of every draw and of every case's own seed
-    chunk_size = 8                 # cases run in order on one freshly opened plant
+    chunk_size = 8                 # cases that share the plants one worker opens
 
     [case]
-    kind = "sil"                   # trim | linearize | simulate | sil
+    kind = "sil"                   # trim | linearize | simulate | sil (uavtools.campaigns.kinds)
     duration_s = 20.0
     controller = "baseline"        # sil
     target = { V_s = 17.0 }        # the trim target
@@ -46,19 +46,19 @@ import numpy as np
 
 from ..errors import InputError
 from ..files import read_capped_text
+from .fields import integer as _integer
+from .fields import no_unknown_keys as _unknown
+from .fields import table as _table
+from .kinds import CaseKind, case_kind, loaded_case_kinds
 from .parameters import parameter
 
-__all__ = ["CampaignSpec", "Case", "Dispersion", "load_spec", "spec_from_dict", "CASE_KINDS",
+__all__ = ["CampaignSpec", "Case", "Dispersion", "load_spec", "spec_from_dict",
            "MAX_CASES"]
 
-CASE_KINDS = ("trim", "linearize", "simulate", "sil")
 MAX_CASES = 1_000_000
 MAX_SPEC_BYTES = 1 << 20
 _DISTRIBUTIONS = {"normal": ("mean", "sigma"), "uniform": ("low", "high")}
 _CAMPAIGN_KEYS = {"name", "aircraft", "samples", "seed", "chunk_size", "root", "planet"}
-_CASE_KEYS = {"kind", "duration_s", "controller", "target", "environment", "keep_logs", "doublet",
-              "sensors", "actuators", "frame_rate_hz"}
-_DOUBLET_KEYS = {"input", "start_s", "duration_s", "amplitude"}
 
 
 @dataclass(frozen=True)
@@ -119,13 +119,14 @@ class CampaignSpec:
     name : str
     aircraft : str
     kind : str
-        ``trim linearize simulate sil``.
+        A case kind's name (:mod:`uavtools.campaigns.kinds`: ``trim linearize simulate sil`` and
+        any registered).
     samples : int
     seed : int
     chunk_size : int
     case : dict
-        The base case: ``duration_s controller target environment keep_logs doublet sensors
-        actuators frame_rate_hz``.
+        The base case: ``kind``, ``target`` and the kind's own fields (``duration_s controller
+        environment keep_logs doublet sensors actuators frame_rate_hz`` for the built-in ones).
     dispersions : tuple of Dispersion
     root : str or None
         JSBSim root (default: the built-in aircraft, :func:`uavtools.layout.default_root`).
@@ -185,30 +186,6 @@ class CampaignSpec:
         return json.loads(self.text)
 
 
-def _table(value, field: str) -> dict:
-    if not isinstance(value, Mapping):
-        raise InputError(f"{field}: must be a table, not {type(value).__name__}")
-    return dict(value)
-
-
-def _unknown(table: Mapping, allowed: set, field: str) -> None:
-    extra = sorted(set(table) - allowed)
-    if extra:
-        raise InputError(f"{field}.{extra[0]}: unknown key; allowed: {', '.join(sorted(allowed))}")
-
-
-def _integer(value, field: str, low: int, high: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
-        raise InputError(f"{field}: must be an integer in [{low}, {high}], not {value!r}")
-    return value
-
-
-def _positive(value, field: str, high: float, unit: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value <= high:
-        raise InputError(f"{field}: must be a number in (0, {high:g}] {unit}, not {value!r}")
-    return float(value)
-
-
 def _dispersion(name: str, value, field: str) -> Dispersion:
     p = parameter(name, field)
     value = _table(value, field)
@@ -219,122 +196,69 @@ def _dispersion(name: str, value, field: str) -> Dispersion:
             _unknown(grid, {"start", "stop", "num"}, f"{field}.grid")
             missing = {"start", "stop", "num"} - set(grid)
             if missing:
-                raise InputError(f"{field}.grid.{sorted(missing)[0]}: missing (a grid is a list of "
-                                 "values or start, stop, num)")
+                raise InputError("missing (a grid is a list of "
+                                 "values or start, stop, num)", field=f"{field}.grid.{sorted(missing)[0]}")
             num = _integer(grid["num"], f"{field}.grid.num", 1, MAX_CASES)
             ends = [p.check(grid[k], f"{field}.grid.{k}") for k in ("start", "stop")]
             grid = np.linspace(ends[0], ends[1], num).tolist()
         if not isinstance(grid, list) or not grid:
-            raise InputError(f"{field}.grid: a non-empty list of values, or {{start, stop, num}}")
+            raise InputError("a non-empty list of values, or {start, stop, num}", field=f"{field}.grid")
         values = tuple(p.check(v, f"{field}.grid[{i}]") for i, v in enumerate(grid))
         if len(set(values)) != len(values):
-            raise InputError(f"{field}.grid: repeats a value; a grid lists each value once")
+            raise InputError("repeats a value; a grid lists each value once", field=f"{field}.grid")
         return Dispersion(name, grid=values)
     kind = value.get("distribution")
     if kind not in _DISTRIBUTIONS:
-        raise InputError(f"{field}: needs grid = [...] or distribution = "
-                         f"{' | '.join(map(repr, _DISTRIBUTIONS))}, not {kind!r}")
+        raise InputError(f"needs grid = [...] or distribution = "
+                         f"{' | '.join(map(repr, _DISTRIBUTIONS))}, not {kind!r}", field=field)
     if p.stage in ("aircraft", "seed"):
-        raise InputError(f"{field}: {name} takes a grid, not a distribution")
+        raise InputError(f"{name} takes a grid, not a distribution", field=field)
     keys = _DISTRIBUTIONS[kind]
     _unknown(value, {"distribution", *keys}, field)
     arguments = []
     for key in keys:
         if key not in value:
-            raise InputError(f"{field}.{key}: missing (a {kind} distribution has {' and '.join(keys)})")
+            raise InputError(f"missing (a {kind} distribution has {' and '.join(keys)})", field=f"{field}.{key}")
         v = value[key]
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-            raise InputError(f"{field}.{key}: must be a finite number ({p.unit}), not {v!r}")
+            raise InputError(f"must be a finite number ({p.unit}), not {v!r}", field=f"{field}.{key}")
         arguments.append((key, float(v)))
     a = dict(arguments)
     if kind == "normal":
         if a["sigma"] < 0:
-            raise InputError(f"{field}.sigma: must be >= 0, not {a['sigma']!r}")
+            raise InputError(f"must be >= 0, not {a['sigma']!r}", field=f"{field}.sigma")
         p.check(a["mean"], f"{field}.mean")
         for k in (-4, 4):   # 4 sigma either side stays allowed: a draw outside would fail the case
             edge = a["mean"] + k * a["sigma"]
             if not p.low <= edge <= p.high:
-                raise InputError(f"{field}: mean {a['mean']:g} {k:+d} sigma = {edge:g} leaves the "
-                                 f"allowed [{p.low:g}, {p.high:g}] {p.unit}")
+                raise InputError(f"mean {a['mean']:g} {k:+d} sigma = {edge:g} leaves the "
+                                 f"allowed [{p.low:g}, {p.high:g}] {p.unit}", field=field)
     else:
         if not a["low"] < a["high"]:
-            raise InputError(f"{field}: low must be below high, got {a['low']!r} and {a['high']!r}")
+            raise InputError(f"low must be below high, got {a['low']!r} and {a['high']!r}", field=field)
         p.check(a["low"], f"{field}.low")
         p.check(a["high"], f"{field}.high")
     return Dispersion(name, distribution=kind, arguments=tuple(arguments))
 
 
-def _base_case(raw: Mapping, kind: str) -> dict:
-    _unknown(raw, _CASE_KEYS, "case")
-    case: dict[str, Any] = {"kind": kind}
-    if kind in ("simulate", "sil"):
-        case["duration_s"] = _positive(raw.get("duration_s", 20.0), "case.duration_s", 3600.0, "s")
-        case["frame_rate_hz"] = _positive(raw.get("frame_rate_hz", 50.0), "case.frame_rate_hz", 1000.0, "Hz")
-        from ..simulation.runner import DEFAULT_JSBSIM_RATE_HZ
-        if case["frame_rate_hz"] * case["duration_s"] < 1.0:
-            raise InputError(f"case.frame_rate_hz: {case['frame_rate_hz']:g} Hz gives no frame in the "
-                             f"{case['duration_s']:g} s of case.duration_s")
-        steps = DEFAULT_JSBSIM_RATE_HZ / case["frame_rate_hz"]
-        if not math.isfinite(steps) or abs(steps - round(steps)) > 1e-9 * steps or round(steps) < 1:
-            raise InputError(f"case.frame_rate_hz: JSBSim steps at {DEFAULT_JSBSIM_RATE_HZ:g} Hz, a whole "
-                             f"number of steps a frame: give {DEFAULT_JSBSIM_RATE_HZ:g} Hz divided by a whole "
-                             f"number (100, 50, 25, 20, 10, ...), not {case['frame_rate_hz']:g}")
-        keep = raw.get("keep_logs", False)
-        if not isinstance(keep, bool):
-            raise InputError(f"case.keep_logs: true or false, not {keep!r}")
-        case["keep_logs"] = keep
-        for switch in ("sensors", "actuators"):
-            on = raw.get(switch, True)
-            if not isinstance(on, bool):
-                raise InputError(f"case.{switch}: true or false, not {on!r}")
-            case[switch] = on
-    else:
-        for key in ("duration_s", "keep_logs", "controller", "doublet", "environment"):
-            if key in raw:
-                raise InputError(f"case.{key}: a {kind} case does not fly; only simulate and sil "
-                                 "cases take it")
-    if kind == "sil":
-        controller = raw.get("controller", "baseline")
-        if not isinstance(controller, str) or not controller:
-            raise InputError(f"case.controller: a controller name, not {controller!r}")
-        from ..control.sil import CONTROLLER_NAMES, controller_form, registered_controllers
-        if controller_form(controller) == "unknown":
-            raise InputError(f"case.controller: {controller!r} is not a controller; give one of "
-                             f"{', '.join(CONTROLLER_NAMES + tuple(registered_controllers()))} (or, with "
-                             "--allow-code, a library path or package.module:Class)")
-        case["controller"] = controller
-    elif "controller" in raw:
-        raise InputError("case.controller: only sil cases take a controller")
-    if "doublet" in raw:
-        if kind != "simulate":
-            raise InputError("case.doublet: only simulate cases take an open-loop doublet")
-        d = _table(raw["doublet"], "case.doublet")
-        _unknown(d, _DOUBLET_KEYS, "case.doublet")
-        if not isinstance(d.get("input"), str):
-            raise InputError("case.doublet.input: the name of an input of the aircraft")
-        case["doublet"] = {"input": d["input"],
-                           "start_s": _positive(d.get("start_s", 1.0), "case.doublet.start_s", 1e6, "s"),
-                           "duration_s": _positive(d.get("duration_s", 1.0), "case.doublet.duration_s", 1e6, "s"),
-                           "amplitude": _number(d.get("amplitude"), "case.doublet.amplitude")}
+def _base_case(raw: Mapping, kind: CaseKind) -> dict:
+    """The base case: ``kind``, the kind's own fields (:attr:`CaseKind.load`) and ``target``."""
+    kinds = {**loaded_case_kinds(), kind.name: kind}
+    known = {"kind", "target"}.union(kind.fields, *(k.fields for k in kinds.values()))
+    _unknown(raw, known, "case")
+    for key in raw:
+        if key in ("kind", "target") or key in kind.fields:
+            continue
+        takers = [k for k in kinds.values() if key in k.fields]
+        names = " and ".join(k.name for k in takers)
+        if not kind.flies and all(k.flies for k in takers):
+            raise InputError(f"a {kind.name} case does not fly; only {names} cases take it", field=f"case.{key}")
+        raise InputError(f"only {names} cases take {takers[0].fields[key]}", field=f"case.{key}")
+    case: dict[str, Any] = {"kind": kind.name, **kind.load(raw)}
     target = _table(raw.get("target", {}), "case.target")
     case["target"] = {k: parameter(f"target.{k}", f"case.target.{k}").check(v, f"case.target.{k}")
                       for k, v in target.items()}
-    environment = _table(raw.get("environment", {}), "case.environment")
-    for k, v in environment.items():
-        p = parameter(k, f"case.environment.{k}")
-        if p.stage != "environment":
-            raise InputError(f"case.environment.{k}: not an environment parameter; those are "
-                             "wind_speed_mps wind_from_rad turbulence_wind20_mps turbulence_direction_rad "
-                             "gust_u_mps gust_v_mps gust_w_mps gust_start_s gust_length_m")
-        environment[k] = p.check(v, f"case.environment.{k}")
-    case["environment"] = environment
     return case
-
-
-def _number(value, field: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise InputError(f"{field}: must be a finite number, not {value!r}")
-    return float(value)
 
 
 def spec_from_dict(raw: Mapping, source: str = "<spec>") -> CampaignSpec:
@@ -362,37 +286,38 @@ def spec_from_dict(raw: Mapping, source: str = "<spec>") -> CampaignSpec:
     _unknown(top, _CAMPAIGN_KEYS, "campaign")
     name = top.get("name", Path(source).stem)
     if not isinstance(name, str) or not name:
-        raise InputError(f"campaign.name: a non-empty string, not {name!r}")
+        raise InputError(f"a non-empty string, not {name!r}", field="campaign.name")
     aircraft = top.get("aircraft", "UltraStick25e")
     if not isinstance(aircraft, str) or not aircraft:
-        raise InputError(f"campaign.aircraft: an aircraft name, not {aircraft!r}")
+        raise InputError(f"an aircraft name, not {aircraft!r}", field="campaign.aircraft")
     samples = _integer(top.get("samples", 1), "campaign.samples", 1, MAX_CASES)
     seed = _integer(top.get("seed", 0), "campaign.seed", 0, 2 ** 32 - 1)
     chunk_size = _integer(top.get("chunk_size", 8), "campaign.chunk_size", 1, 10_000)
     root = top.get("root")
     if root is not None and (not isinstance(root, str) or not root):
-        raise InputError(f"campaign.root: a JSBSim root folder (a string), not {root!r}")
+        raise InputError(f"a JSBSim root folder (a string), not {root!r}", field="campaign.root")
     planet = top.get("planet", "flat")
     if planet not in ("flat", "wgs84", "fdc"):
-        raise InputError(f"campaign.planet: one of flat, wgs84, fdc, not {planet!r}")
+        raise InputError(f"one of flat, wgs84, fdc, not {planet!r}", field="campaign.planet")
     case_raw = _table(raw.get("case", {}), "case")
-    kind = case_raw.get("kind", "trim")
-    if kind not in CASE_KINDS:
-        raise InputError(f"case.kind: one of {', '.join(CASE_KINDS)}, not {kind!r}")
-    case = _base_case(case_raw, kind)
+    kind_entry = case_kind(case_raw.get("kind", "trim"))
+    kind = kind_entry.name
+    case = _base_case(case_raw, kind_entry)
     dispersions = []
     for key, value in _table(raw.get("dispersions", {}), "dispersions").items():
         d = _dispersion(key, value, f"dispersions.{key}")
         stage = parameter(key).stage
-        if kind in ("trim", "linearize") and stage in ("environment", "sensors", "servos", "seed"):
-            raise InputError(f"dispersions.{key}: a {kind} case does not fly, so {stage} "
-                             "parameters change nothing; disperse them in simulate or sil cases")
+        if stage not in kind_entry.stages:
+            users = " or ".join(k.name for k in loaded_case_kinds().values() if stage in k.stages)
+            why = "does not fly, so" if not kind_entry.flies else "does not use them:"
+            raise InputError(f"a {kind} case {why} {stage} "
+                             f"parameters change nothing; disperse them in {users} cases", field=f"dispersions.{key}")
         dispersions.append(d)
     spec = CampaignSpec(name, aircraft, kind, samples, seed, chunk_size, case, tuple(dispersions),
                         root, planet)
     if spec.case_count > MAX_CASES:
-        raise InputError(f"dispersions: the campaign expands into {spec.case_count} cases; at most "
-                         f"{MAX_CASES}")
+        raise InputError(f"the campaign expands into {spec.case_count} cases; at most "
+                         f"{MAX_CASES}", field="dispersions")
     text = json.dumps({"campaign": {"name": name, "aircraft": aircraft, "samples": samples, "seed": seed,
                                     "chunk_size": chunk_size, "root": root, "planet": planet},
                        "case": case,
@@ -425,8 +350,8 @@ def load_spec(path_or_spec: Union[str, Path, Mapping, CampaignSpec]) -> Campaign
     if isinstance(path_or_spec, Mapping):
         return spec_from_dict(path_or_spec)
     if not isinstance(path_or_spec, (str, Path)):
-        raise InputError(f"spec: a TOML file, a mapping of its tables or a CampaignSpec, not "
-                         f"{type(path_or_spec).__name__}")
+        raise InputError(f"a TOML file, a mapping of its tables or a CampaignSpec, not "
+                         f"{type(path_or_spec).__name__}", field="spec")
     path = Path(path_or_spec)
 
     def fail(problem: str):
@@ -436,5 +361,5 @@ def load_spec(path_or_spec: Union[str, Path, Mapping, CampaignSpec]) -> Campaign
     try:
         raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: not valid TOML: {exc}") from None
+        raise InputError(f"not valid TOML: {exc}", field=path) from None
     return spec_from_dict(raw, str(path))

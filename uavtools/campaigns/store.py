@@ -66,24 +66,24 @@ def open_folder(folder: Union[str, Path], spec: CampaignSpec, resume: bool) -> P
         try:
             old = json.loads(manifest.read_text())
         except (OSError, ValueError):
-            raise InputError(f"--out: {manifest} exists but is not a campaign manifest; choose another "
-                             "folder") from None
+            raise InputError(f"{manifest} exists but is not a campaign manifest; choose another "
+                             "folder", field="--out") from None
         if not resume:
-            raise InputError(f"--out: {folder} already holds campaign {old.get('name')!r}; pass --resume "
-                             "to finish it, or choose another folder")
+            raise InputError(f"{folder} already holds campaign {old.get('name')!r}; pass --resume "
+                             "to finish it, or choose another folder", field="--out")
         if old.get("digest") != spec.digest:
-            raise InputError(f"--resume: {folder} holds a campaign of another specification (digest "
+            raise InputError(f"{folder} holds a campaign of another specification (digest "
                              f"{str(old.get('digest'))[:12]}, this one {spec.digest[:12]}); resume it with "
-                             "the specification it was started with")
+                             "the specification it was started with", field="--resume")
     elif resume and folder.exists() and any(folder.iterdir()):
-        raise InputError(f"--resume: {folder} holds no campaign ({MANIFEST} is missing)")
+        raise InputError(f"{folder} holds no campaign ({MANIFEST} is missing)", field="--resume")
     elif folder.exists() and not folder.is_dir():
-        raise InputError(f"--out: {folder} is not a folder; choose a new folder for the results")
+        raise InputError(f"{folder} is not a folder; choose a new folder for the results", field="--out")
     elif folder.exists() and any(folder.iterdir()):
         # a folder that is not a campaign's: its summary.json, results.parquet or plots/ are the
         # user's, and a campaign would replace them
-        raise InputError(f"--out: {folder} exists and holds files that are not a campaign's ({MANIFEST} is "
-                         "missing); choose a new or empty folder")
+        raise InputError(f"{folder} exists and holds files that are not a campaign's ({MANIFEST} is "
+                         "missing); choose a new or empty folder", field="--out")
     (folder / "cases").mkdir(parents=True, exist_ok=True)
     remove_stale_temporaries(folder / "cases")
     if not manifest.exists():

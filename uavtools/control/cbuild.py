@@ -23,6 +23,7 @@ from typing import Optional
 
 from ..errors import UavtoolsError
 from ..files import write_text_atomic
+from .gains import default_gains, flatten_gains
 
 __all__ = ["FlightCodeBuildError", "flightcode_library", "board_program", "find_compiler", "SOURCES_DIR", "HEADER", "LAWS_C"]
 
@@ -146,8 +147,6 @@ def board_program(law: str, out_dir, aircraft: str = "UltraStick25e") -> tuple[P
     FlightCodeBuildError
         Without a C compiler, or if it fails.
     """
-    from ..files import write_text_atomic
-    from .clib import default_gains, flatten_gains
     if law not in LAWS_C:
         raise FlightCodeBuildError(f"flight code: no C law {law!r}; C laws: {', '.join(LAWS_C)}")
     compiler = find_compiler()

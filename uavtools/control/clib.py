@@ -18,9 +18,9 @@ from typing import Mapping, Optional, Union
 from ..errors import InputError, UavtoolsError
 from ..simulation.controller import ControllerError
 from .cbuild import LAWS_C, flightcode_library
-from .gains import gains_for
+from .gains import default_gains, flatten_gains
 
-__all__ = ["FlightCode", "flatten_gains"]
+__all__ = ["FlightCode"]
 
 ABI_VERSION = 1
 _ERROR_SIZE = 512
@@ -47,26 +47,6 @@ def _doubles(values) -> ctypes.Array:
     return (ctypes.c_double * len(values))(*[float(v) for v in values])
 
 
-def default_gains(law: str, aircraft: str) -> dict:
-    """The gains a C law gets by default: its own for ``aircraft``; the heading law's on top of
-    the baseline's, whose inner loops it uses."""
-    gains = gains_for(law, aircraft)
-    if law == "heading":
-        gains = {**gains_for("baseline", aircraft), **gains}
-    return gains
-
-
-def flatten_gains(gains: Mapping[str, object]) -> dict[str, float]:
-    """Gains as the C ABI's parameters: a vector ``K`` becomes ``K[0]``, ``K[1]``, ..."""
-    out = {}
-    for name, value in gains.items():
-        if isinstance(value, (tuple, list)):
-            out.update({f"{name}[{i}]": float(v) for i, v in enumerate(value)})
-        else:
-            out[name] = float(value)
-    return out
-
-
 class FlightCode:
     """A C controller library in the loop.
 
@@ -83,9 +63,9 @@ class FlightCode:
     def __init__(self, law: Optional[str] = None, *, path: Union[str, Path, None] = None,
                  gains: Optional[Mapping[str, object]] = None):
         if (law is None) == (path is None):
-            raise InputError("FlightCode: give a uavtools law or the path of a controller library")
+            raise InputError("give a uavtools law or the path of a controller library", field="FlightCode")
         if law is not None and law not in LAWS_C:
-            raise InputError(f"FlightCode: no C law {law!r}; C laws: {', '.join(LAWS_C)}")
+            raise InputError(f"no C law {law!r}; C laws: {', '.join(LAWS_C)}", field="FlightCode")
         self.law, self.gains = law, gains
         self.path = Path(path) if path is not None else None
         self.name = f"{law}-c" if law else self.path.name
@@ -143,7 +123,8 @@ class FlightCode:
         error = ctypes.create_string_buffer(_ERROR_SIZE)
         handle = self._lib.uavtools_controller_create(ctypes.byref(cfg), error, _ERROR_SIZE)
         if not handle:
-            raise InputError(f"controller {self.name}: {error.value.decode(errors='replace') or 'create failed'}")
+            raise InputError(f"{error.value.decode(errors='replace') or 'create failed'}",
+                             field=f"controller {self.name}")
         self._handle = handle
         self._sensors = (ctypes.c_double * len(self.sensor_names))()
         self._references = (ctypes.c_double * len(self.reference_names))()

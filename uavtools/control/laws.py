@@ -30,7 +30,7 @@ from typing import Mapping, Optional, Sequence
 
 from ..errors import InputError
 from .blocks import LowPass, PILoop, Washout, clip, wrap_angle
-from .gains import gains_for
+from .gains import default_gains
 
 __all__ = ["Baseline", "Heading", "Lqr", "LAWS"]
 
@@ -38,8 +38,8 @@ __all__ = ["Baseline", "Heading", "Lqr", "LAWS"]
 def _need(config, names: Sequence[str], law: str) -> None:
     missing = [n for n in names if n not in config.input_names]
     if missing:
-        raise InputError(f"controller {law}: {config.aircraft} has no input {', '.join(missing)}; the "
-                         f"UMN {law} law commands {', '.join(names)}")
+        raise InputError(f"{config.aircraft} has no input {', '.join(missing)}; the "
+                         f"UMN {law} law commands {', '.join(names)}", field=f"controller {law}")
 
 
 class _Law:
@@ -57,7 +57,7 @@ class _Law:
         self.config = config
         self.dt = config.frame_period_s
         self.trim = config.trim_sensors
-        return self.gains if self.gains is not None else gains_for(self.law, config.aircraft)
+        return self.gains if self.gains is not None else default_gains(self.law, config.aircraft)
 
 
 class Baseline(_Law):
@@ -111,8 +111,6 @@ class Heading(Baseline):
 
     def reset(self, config) -> None:
         g = self._setup(config)
-        if self.gains is None:
-            g = {**gains_for("baseline", config.aircraft), **g}
         self._attitude(g, config)
         dt, trim = self.dt, self.trim
         low, high = config.input_ranges["throttle"]

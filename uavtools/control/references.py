@@ -72,14 +72,14 @@ def parse_reference(text: str) -> Signal:
     name, sep, rest = text.partition("=")
     kind, sep2, spec = rest.partition(":")
     if not (sep and sep2):
-        raise InputError(f"--reference: {text!r}: {forms}")
+        raise InputError(f"{text!r}: {forms}", field="--reference")
     name = name.strip()
     name = name if name.endswith("_cmd") else f"{name}_cmd"
     if name not in SIL_REFERENCES:
-        raise InputError(f"--reference: {text!r}: no reference {name!r}; {forms}")
+        raise InputError(f"{text!r}: no reference {name!r}; {forms}", field="--reference")
     amplitude_text, at, timing = spec.partition("@")
     if not at:
-        raise InputError(f"--reference: {text!r}: missing @START; {forms}")
+        raise InputError(f"{text!r}: missing @START; {forms}", field="--reference")
     amplitude = parse_quantity(amplitude_text, REFERENCE_UNITS[name], f"--reference {name}")
     times = timing.split(":")
     start = parse_quantity(times[0], "s", f"--reference {name} start")
@@ -88,7 +88,7 @@ def parse_reference(text: str) -> Signal:
     if kind == "doublet" and len(times) == 2:
         return Doublet(name, start, parse_quantity(times[1], "s", f"--reference {name} duration"),
                        amplitude)
-    raise InputError(f"--reference: {text!r}: {forms}")
+    raise InputError(f"{text!r}: {forms}", field="--reference")
 
 
 def combine(signals) -> Optional[Signal]:

@@ -24,12 +24,13 @@ from typing import Mapping, Optional, Union
 import numpy as np
 
 from ..errors import InputError
+from ..fdm.plant import plant_for
 from ..plotting import pyplot, save_png
-from ..simulation.controller import DEFAULT_SENSOR_DELAY_FRAMES, SIL_REFERENCES
+from ..simulation.controller import SIL_REFERENCES
 from ..simulation.runner import simulate
+from ..simulation.settings import RunSettings, merged_settings
 from ..simulation.signals import Signal, sample
 from ..trimming import trim
-from ..trimming.solver import plant_for
 from .cbuild import LAWS_C
 from .clib import FlightCode
 from .laws import LAWS
@@ -37,7 +38,7 @@ from .metrics import LOOPS, tracking_metrics
 from .references import umn_phi_steps
 
 __all__ = ["controller_from", "run_sil", "SilResult", "CONTROLLER_NAMES", "CONTROLLER_ENTRY_POINTS",
-           "registered_controllers", "loads_code", "controller_form", "CONTROLLER_FORMS"]
+           "registered_controllers", "loads_code", "controller_form", "CONTROLLER_FORMS", "SIL_SETTINGS"]
 
 #: the controllers named on the command line
 CONTROLLER_NAMES = tuple(LAWS) + tuple(f"{law}-c" for law in LAWS_C)
@@ -82,12 +83,13 @@ def loads_code(spec) -> bool:
 def _controller_class(obj, spec: str):
     """``obj`` made without arguments, once it is known to be a controller class."""
     if not isinstance(obj, type):
-        raise InputError(f"controller: {spec!r} is not a controller class (a class with reset(config) and "
-                         f"step(t, sensors, references)); it is a {type(obj).__name__} and is not called")
+        raise InputError(f"{spec!r} is not a controller class (a class with reset(config) and "
+                         f"step(t, sensors, references)); it is a {type(obj).__name__} and is not called",
+                         field="controller")
     missing = [m for m in ("reset", "step") if not callable(getattr(obj, m, None))]
     if missing:
-        raise InputError(f"controller: {spec!r} is a class without {' and '.join(missing)}(): not a "
-                         "controller (reset(config), step(t, sensors, references)); it is not made")
+        raise InputError(f"{spec!r} is a class without {' and '.join(missing)}(): not a "
+                         "controller (reset(config), step(t, sensors, references)); it is not made", field="controller")
     return controller_from(obj())
 
 
@@ -116,12 +118,12 @@ def controller_from(spec, gains: Optional[Mapping[str, object]] = None, *, allow
         that is not a controller class.
     """
     if not isinstance(allow_code, bool):
-        raise InputError(f"allow_code: True or False, not {allow_code!r}")
+        raise InputError(f"True or False, not {allow_code!r}", field="allow_code")
     if not isinstance(spec, str):
         if callable(getattr(spec, "reset", None)) and callable(getattr(spec, "step", None)):
             return spec
-        raise InputError(f"controller: needs reset(config) and step(t, sensors, references), not "
-                         f"{type(spec).__name__}")
+        raise InputError(f"needs reset(config) and step(t, sensors, references), not "
+                         f"{type(spec).__name__}", field="controller")
     form = controller_form(spec)
     if form == "law":
         return LAWS[spec](gains)
@@ -131,29 +133,30 @@ def controller_from(spec, gains: Optional[Mapping[str, object]] = None, *, allow
         try:
             obj = registered_controllers()[spec].load()
         except Exception as exc:       # the registering package's own import error
-            raise InputError(f"controller: the registered controller {spec!r} cannot be loaded: {exc}") from None
+            raise InputError(f"the registered controller {spec!r} cannot be loaded: {exc}",
+                             field="controller") from None
         return _controller_class(obj, spec)
     if form == "unknown":
-        raise InputError(f"controller: {spec!r}: give one of "
+        raise InputError(f"{spec!r}: give one of "
                          f"{', '.join(CONTROLLER_NAMES + tuple(registered_controllers()))}, "
-                         "a controller library (.so) or package.module:Class")
+                         "a controller library (.so) or package.module:Class", field="controller")
     library = form == "library"
     if not allow_code:
-        raise InputError(f"controller: {spec!r} loads code ({'a library' if library else 'a Python module'}); "
+        raise InputError(f"{spec!r} loads code ({'a library' if library else 'a Python module'}); "
                          "that needs --allow-code on the command line (allow_code=True); a campaign "
                          f"specification can name only {', '.join(CONTROLLER_NAMES)} or a controller "
-                         f"registered under the entry points {CONTROLLER_ENTRY_POINTS!r}")
+                         f"registered under the entry points {CONTROLLER_ENTRY_POINTS!r}", field="controller")
     if library:
         path = Path(spec)
         if not path.is_file():
-            raise InputError(f"controller: {spec!r} is not a file (a controller library implementing "
-                             "uavtools_controller.h)")
+            raise InputError(f"{spec!r} is not a file (a controller library implementing "
+                             "uavtools_controller.h)", field="controller")
         return FlightCode(path=path.resolve(), gains=gains)
     module, _, attribute = spec.partition(":")
     try:
         obj = getattr(importlib.import_module(module), attribute)
     except (ImportError, AttributeError) as exc:
-        raise InputError(f"controller: cannot import {spec!r}: {exc}") from None
+        raise InputError(f"cannot import {spec!r}: {exc}", field="controller") from None
     return _controller_class(obj, spec)
 
 
@@ -194,15 +197,16 @@ class SilResult:
         axes[-1].set_xlabel("time [s]")
         fig.suptitle(f"{self.trim.aircraft}, {self.controller}: references and responses")
         written = [save_png(fig, folder / "sil_tracking.png")]
-        surfaces = [n[:-4] for n in log.signals if n.endswith("_pos")]
+        # position and servo target, both with the trim
+        from .sil_plots import surface_series
+        surfaces = surface_series(log, self.trim.registry)
         fig, axes = plt.subplots(len(surfaces), 1, figsize=(8, 2 + 1.4 * len(surfaces)), sharex=True,
                                  squeeze=False)
-        for ax, name in zip(axes[:, 0], surfaces):
-            scale, unit = (1.0, "1") if name == "throttle" else (180 / math.pi, "deg")
-            ax.plot(t, log[f"{name}_pos"] * scale, label="position")
-            if f"cmd_{name}" in log.signals:
-                ax.plot(t, log[f"cmd_{name}"] * scale, "--", label="command")
-            ax.set_ylabel(f"{name} [{unit}]")
+        for ax, (name, series) in zip(axes[:, 0], surfaces.items()):
+            ax.plot(t, series.position * series.display_scale, label="position")
+            if series.command is not None:
+                ax.plot(t, series.command * series.display_scale, "--", label="command")
+            ax.set_ylabel(f"{name} [{series.display_unit}]")
             ax.grid(True)
             ax.legend(loc="upper right", fontsize=7)
         axes[-1, 0].set_xlabel("time [s]")
@@ -211,11 +215,17 @@ class SilResult:
         return written
 
 
+#: run_sil's own defaults: a 60 s run (the UMN phi steps take 13 s), the rest as simulate's
+SIL_SETTINGS = RunSettings(duration=60.0)
+#: what run_sil takes besides the run settings (RunSettings fields)
+SIL_PARAMETERS = ("aircraft", "controller", "target", "references", "gains", "root", "planet", "allow_code",
+                  "settings")
+
+
 def run_sil(aircraft="UltraStick25e", controller="baseline", *, target: Optional[Mapping] = None,
-            references: Union[Signal, Mapping[str, float], None] = None, duration: float = 60.0,
-            env=None, seed: int = 0, controller_rate: Optional[float] = None,
-            sensor_delay_frames: int = DEFAULT_SENSOR_DELAY_FRAMES, gains=None, root=None,
-            planet: str = "flat", allow_code: bool = False) -> SilResult:
+            references: Union[Signal, Mapping[str, float], None] = None, gains=None, root=None,
+            planet: str = "flat", allow_code: bool = False, settings: Optional[RunSettings] = None,
+            **options) -> SilResult:
     """Trim, then fly with a controller in the loop and measure its tracking.
 
     Parameters
@@ -228,14 +238,6 @@ def run_sil(aircraft="UltraStick25e", controller="baseline", *, target: Optional
         Trim target (default straight and level at the initial speed).
     references : Signal or mapping, optional
         Reference commands (default: UMN ``control_input.mdl``'s phi steps).
-    duration : float
-        Run length, s.
-    env : Environment, optional
-    seed : int
-    controller_rate : float, optional
-        Hz (default the 50 Hz frame rate).
-    sensor_delay_frames : int
-        Controller samples of sensor delay (UMN: 2).
     gains : mapping, optional
         The controller's gains (default the aircraft's).
     root : str or pathlib.Path, optional
@@ -244,19 +246,26 @@ def run_sil(aircraft="UltraStick25e", controller="baseline", *, target: Optional
         The planet, when ``aircraft`` is a name.
     allow_code : bool
         Let ``controller`` name a library or a Python module (:func:`controller_from`).
+    settings : RunSettings, optional
+        How the run flies (default :data:`SIL_SETTINGS`: 60 s at 50 Hz, the aircraft's sensors and
+        servos, the UMN sensor delay of 2 samples).
+    **options : RunSettings fields
+        Fields of :class:`~uavtools.simulation.settings.RunSettings` (``duration``, ``env``,
+        ``seed``, ``controller_rate``, ``sensor_delay_frames``, ``frame_rate``, ...), each
+        replacing that field of ``settings``.
 
     Returns
     -------
     SilResult
     """
+    settings = merged_settings(settings, options, default=SIL_SETTINGS, caller="run_sil",
+                               parameters=SIL_PARAMETERS)
     law = controller_from(controller, gains, allow_code=allow_code)
     name = controller if isinstance(controller, str) else (getattr(law, "name", None) or type(law).__name__)
     plant = plant_for(aircraft, root, planet)
     result = trim(plant, dict(target or {}))
     references = umn_phi_steps() if references is None else references
-    log = simulate(trim=result, plant=plant, env=env, duration=duration, seed=seed, controller=law,
-                   references=references, controller_rate=controller_rate,
-                   sensor_delay_frames=sensor_delay_frames)
+    log = simulate(trim=result, plant=plant, controller=law, references=references, settings=settings)
     if isinstance(references, Signal):
         table = sample(references, log.time, SIL_REFERENCES)
         values = {n: table[:, i] for i, n in enumerate(SIL_REFERENCES)}

@@ -125,16 +125,16 @@ def _row(line: str, header, file: str, number: int) -> Optional[dict]:
         centre = 0.5 * (start + end)
         name = min(centres, key=lambda c: abs(c[1] - centre))[0]
         if name in values:
-            raise DatcomError(f"{file}:{number}: two values under column {name} ({token!r}): the row "
-                              "does not line up with its header")
+            raise DatcomError(f"two values under column {name} ({token!r}): the row "
+                              "does not line up with its header", field=f"{file}:{number}")
         if token.upper() in _MISSING:
             values[name] = None
             continue
         if not _NUMBER.match(token):
-            raise DatcomError(f"{file}:{number}: {token!r} under column {name} is not a number")
+            raise DatcomError(f"{token!r} under column {name} is not a number", field=f"{file}:{number}")
         value = float(token)
         if not math.isfinite(value):
-            raise DatcomError(f"{file}:{number}: {token!r} under column {name} is not finite")
+            raise DatcomError(f"{token!r} under column {name} is not finite", field=f"{file}:{number}")
         values[name] = value
     return values
 
@@ -149,8 +149,8 @@ def _unit_factor(lines: list[str], index: int, file: str) -> float:
             return 1.0
         if "MACH" in upper and "ALTITUDE" in upper:
             break                         # the page's flight condition: no unit line on this page
-    raise DatcomError(f"{file}:{index + 1}: no 'PER DEGREE' or 'PER RADIAN' line above this table: "
-                      "the unit of its derivatives is unknown")
+    raise DatcomError("no 'PER DEGREE' or 'PER RADIAN' line above this table: "
+                      "the unit of its derivatives is unknown", field=f"{file}:{index + 1}")
 
 
 def _condition_above(lines: list[str], index: int, file: str) -> tuple[float, float, tuple, int, str]:
@@ -165,17 +165,17 @@ def _condition_above(lines: list[str], index: int, file: str) -> tuple[float, fl
                     numbers = []
                     for t in tokens:
                         if not _NUMBER.match(t):
-                            raise DatcomError(f"{file}:{j + 1}: {t!r} in the flight-condition row is "
-                                              "not a number")
+                            raise DatcomError(f"{t!r} in the flight-condition row is "
+                                              "not a number", field=f"{file}:{j + 1}")
                         numbers.append(float(t))
                     if not all(map(math.isfinite, numbers)) or len(numbers) < 2:
-                        raise DatcomError(f"{file}:{j + 1}: a flight-condition row needs the Mach "
-                                          "number and the altitude")
+                        raise DatcomError("a flight-condition row needs the Mach "
+                                          "number and the altitude", field=f"{file}:{j + 1}")
                     reference = tuple(numbers[-2:]) if len(numbers) >= 10 else ()
                     return numbers[0], numbers[1], reference, j + 1, title
-            raise DatcomError(f"{file}:{k + 1}: a flight-condition header without its value row")
-    raise DatcomError(f"{file}:{index + 1}: no flight-condition (MACH ALTITUDE ...) line above this "
-                      "table")
+            raise DatcomError("a flight-condition header without its value row", field=f"{file}:{k + 1}")
+    raise DatcomError("no flight-condition (MACH ALTITUDE ...) line above this "
+                      "table", field=f"{file}:{index + 1}")
 
 
 def _table(lines, start, header, file) -> tuple[list[dict], int]:
@@ -191,11 +191,11 @@ def _table(lines, start, header, file) -> tuple[list[dict], int]:
         if row is None:
             break
         if "ALPHA" in row and row["ALPHA"] is None:
-            raise DatcomError(f"{file}:{k + 1}: a row without its angle of attack")
+            raise DatcomError("a row without its angle of attack", field=f"{file}:{k + 1}")
         rows.append(row)
         k += 1
     if not rows:
-        raise DatcomError(f"{file}:{start}: a table header with no rows under it")
+        raise DatcomError("a table header with no rows under it", field=f"{file}:{start}")
     return rows, k
 
 
@@ -227,7 +227,7 @@ def _alpha_table(lines: list[str], k: int, header, file: str, columns: tuple, de
     rows, end = _table(lines, k + 1, header, file)
     alpha = [r["ALPHA"] for r in rows]
     if any(not b > a for a, b in zip(alpha, alpha[1:])):
-        raise DatcomError(f"{file}:{k + 2}: the angles of attack must increase down the table, got {alpha}")
+        raise DatcomError(f"the angles of attack must increase down the table, got {alpha}", field=f"{file}:{k + 2}")
     return alpha, _columns(rows, columns, {n: factor for n in derivatives}, file, k + 1, filled), end
 
 
@@ -255,8 +255,9 @@ def _check_unit_line(case: "DatcomCase", file: str, k: int) -> None:
                 "the numbers look per radian: is the unit line PER DEGREE where they are per radian?"
                 if abs(math.log(ratio / (180.0 / math.pi))) < math.log(_SLOPE_AGREEMENT) else
                 "check the unit line and the CLA column")
-        raise DatcomError(f"{file}:{k + 1}: the CLA column read with the page's unit line is {given:.4g} per rad, "
-                          f"but the CL column rises {slope:.4g} per rad over alpha ({ratio:.3g} times): {hint}")
+        raise DatcomError(f"the CLA column read with the page's unit line is {given:.4g} per rad, "
+                          f"but the CL column rises {slope:.4g} per rad over alpha ({ratio:.3g} times): {hint}",
+                          field=f"{file}:{k + 1}")
 
 
 def parse_datcom(text: str, file: str = "for006.dat") -> list[DatcomCase]:
@@ -310,7 +311,7 @@ def parse_datcom(text: str, file: str = "for006.dat") -> list[DatcomCase]:
                                                             _STATIC_DERIVATIVES, case.filled)
             for required in ("CL", "CD", "CM"):
                 if required not in case.static:
-                    raise DatcomError(f"{file}:{k + 1}: the static table has no {required} values")
+                    raise DatcomError(f"the static table has no {required} values", field=f"{file}:{k + 1}")
             _check_unit_line(case, file, k)
             k = end
             continue
@@ -326,16 +327,16 @@ def parse_datcom(text: str, file: str = "for006.dat") -> list[DatcomCase]:
             rows, end = _table(lines, k + 1, control, file)
             deltas = [r.get("DELTA") for r in rows]
             if any(d is None for d in deltas):
-                raise DatcomError(f"{file}:{k + 2}: a deflection row without its DELTA")
+                raise DatcomError("a deflection row without its DELTA", field=f"{file}:{k + 2}")
             radians = [math.radians(d) for d in deltas]
             norm = sum(d * d for d in radians)
             if norm == 0.0:
-                raise DatcomError(f"{file}:{k + 2}: the deflections are all 0: no control slope")
+                raise DatcomError("the deflections are all 0: no control slope", field=f"{file}:{k + 2}")
             case.control = {}
             for column, name in zip(("D(CL)", "D(CM)"), names):
                 values = [r.get(column) for r in rows]
                 if any(v is None for v in values):
-                    raise DatcomError(f"{file}:{k + 2}: a deflection row without its {column}")
+                    raise DatcomError(f"a deflection row without its {column}", field=f"{file}:{k + 2}")
                 case.control[name] = sum(d * v for d, v in zip(radians, values)) / norm
             case.control_deflections_deg = deltas
             k = end
@@ -343,8 +344,8 @@ def parse_datcom(text: str, file: str = "for006.dat") -> list[DatcomCase]:
         k += 1
     result = [cases[m] for m in order]
     if not any(c.static for c in result):
-        raise DatcomError(f"{file}: no static table (a header 'ALPHA CD CL CM ...' under a "
-                          "'CHARACTERISTICS AT ANGLE OF ATTACK' page): not a DATCOM for006 output?")
+        raise DatcomError("no static table (a header 'ALPHA CD CL CM ...' under a "
+                          "'CHARACTERISTICS AT ANGLE OF ATTACK' page): not a DATCOM for006 output?", field=file)
     return [c for c in result if c.static]
 
 

@@ -163,15 +163,15 @@ def per_rad(spec: DerivativeSpec, value: float, unit: str, where: str) -> float:
         elif u in _PER_DEG:
             converted = value * _DEG_PER_RAD
         else:
-            raise DerivativeTableError(f"{where}: {spec.name}: unit {unit!r}: {spec.name} ({spec.meaning}) "
-                                       "is per angle: give per-rad or per-deg")
+            raise DerivativeTableError(f"{spec.name}: unit {unit!r}: {spec.name} ({spec.meaning}) "
+                                       "is per angle: give per-rad or per-deg", field=where)
     else:
         if u not in _NONE:
-            raise DerivativeTableError(f"{where}: {spec.name}: unit {unit!r}: {spec.name} ({spec.meaning}) "
-                                       "is dimensionless: give 1 (or leave the unit empty)")
+            raise DerivativeTableError(f"{spec.name}: unit {unit!r}: {spec.name} ({spec.meaning}) "
+                                       "is dimensionless: give 1 (or leave the unit empty)", field=where)
         converted = value
     if not math.isfinite(converted):
-        raise DerivativeTableError(f"{where}: {spec.name}: {value!r} is not a finite number")
+        raise DerivativeTableError(f"{spec.name}: {value!r} is not a finite number", field=where)
     if not spec.low <= converted <= spec.high:
         hint = ""
         if spec.per_angle and u in _PER_RAD and spec.low <= value * _DEG_PER_RAD <= spec.high:
@@ -180,9 +180,9 @@ def per_rad(spec: DerivativeSpec, value: float, unit: str, where: str) -> float:
         elif spec.per_angle and u in _PER_DEG and spec.low <= value <= spec.high:
             hint = "; read as per-rad it is within the range: a per-radian value labelled per-deg?"
         raise DerivativeTableError(
-            f"{where}: {spec.name} = {converted:.6g}{' per rad' if spec.per_angle else ''} is outside "
+            f"{spec.name} = {converted:.6g}{' per rad' if spec.per_angle else ''} is outside "
             f"the physical range {spec.low:g}..{spec.high:g}{' per rad' if spec.per_angle else ''} of "
-            f"{spec.meaning}{hint}")
+            f"{spec.meaning}{hint}", field=where)
     return converted
 
 
@@ -200,24 +200,24 @@ def _number(text: str, where: str, name: str) -> float:
     try:
         value = float(text)
     except ValueError:
-        raise DerivativeTableError(f"{where}: {name}: value {text!r} is not a number") from None
+        raise DerivativeTableError(f"{name}: value {text!r} is not a number", field=where) from None
     if not math.isfinite(value):
-        raise DerivativeTableError(f"{where}: {name}: value {text!r} is not a finite number")
+        raise DerivativeTableError(f"{name}: value {text!r} is not a finite number", field=where)
     return value
 
 
 def _resolve(raw_name: str, where: str) -> DerivativeSpec:
     name = canonical_name(raw_name)
     if name is None:
-        raise DerivativeTableError(f"{where}: unknown derivative {raw_name!r}; known names: "
-                                   f"{' '.join(DERIVATIVES)} (and C_L_alpha-style spellings)")
+        raise DerivativeTableError(f"unknown derivative {raw_name!r}; known names: "
+                                   f"{' '.join(DERIVATIVES)} (and C_L_alpha-style spellings)", field=where)
     return DERIVATIVES[name]
 
 
 def _add(found: dict, spec: DerivativeSpec, value: float, source: str, line: int, where: str) -> None:
     if spec.name in found:
-        raise DerivativeTableError(f"{where}: {spec.name} given twice (first on line "
-                                   f"{found[spec.name].line})")
+        raise DerivativeTableError(f"{spec.name} given twice (first on line "
+                                   f"{found[spec.name].line})", field=where)
     found[spec.name] = Derivative(spec.name, value, source, line)
 
 
@@ -227,7 +227,7 @@ def _parse_csv(text: str, file: str, default_source: str) -> dict[str, Derivativ
     try:
         rows = list(reader)
     except csv.Error as exc:
-        raise DerivativeTableError(f"{file}:{reader.line_num}: not a CSV row: {exc}") from None
+        raise DerivativeTableError(f"not a CSV row: {exc}", field=f"{file}:{reader.line_num}") from None
     first = True
     for number, row in enumerate(rows, start=1):
         cells = [c.strip() for c in row]
@@ -239,12 +239,12 @@ def _parse_csv(text: str, file: str, default_source: str) -> dict[str, Derivativ
             continue                                    # the header line
         first = False
         if len(cells) < 2:
-            raise DerivativeTableError(f"{where}: a row is name, value, unit[, source]; got {row!r}")
+            raise DerivativeTableError(f"a row is name, value, unit[, source]; got {row!r}", field=where)
         spec = _resolve(cells[0], where)
         value = _number(cells[1], where, spec.name)
         unit = cells[2] if len(cells) > 2 else ("per-rad" if spec.per_angle else "1")
         if len(cells) > 2 and spec.per_angle and not cells[2]:
-            raise DerivativeTableError(f"{where}: {spec.name}: the unit is empty; give per-rad or per-deg")
+            raise DerivativeTableError(f"{spec.name}: the unit is empty; give per-rad or per-deg", field=where)
         source = cells[3] if len(cells) > 3 and cells[3] else default_source
         _add(found, spec, per_rad(spec, value, unit, where), source, number, where)
     return found
@@ -262,20 +262,21 @@ def _parse_toml(text: str, file: str, default_source: str) -> dict[str, Derivati
     try:
         raw = tomllib.loads(text)
     except (tomllib.TOMLDecodeError, ValueError, RecursionError) as exc:
-        raise DerivativeTableError(f"{file}: not valid TOML: {exc}") from None
+        raise DerivativeTableError(f"not valid TOML: {exc}", field=file) from None
     unknown = sorted(set(raw) - {"derivatives", "unit", "source"})
     if unknown:
-        raise DerivativeTableError(f"{_where(text, file, unknown[0])}: {unknown[0]}: unknown field; "
-                                   "allowed: derivatives, unit (the default unit), source")
+        raise DerivativeTableError(f"{unknown[0]}: unknown field; "
+                                   "allowed: derivatives, unit (the default unit), source",
+                                   field=_where(text, file, unknown[0]))
     default_unit = raw.get("unit", "per-rad")
     source = raw.get("source", default_source)
     if not isinstance(default_unit, str) or not isinstance(source, str):
         key = "unit" if not isinstance(default_unit, str) else "source"
-        raise DerivativeTableError(f"{_where(text, file, key)}: {key} must be a string")
+        raise DerivativeTableError(f"{key} must be a string", field=_where(text, file, key))
     table = raw.get("derivatives")
     if not isinstance(table, dict) or not table:
-        raise DerivativeTableError(f"{file}: needs a [derivatives] table of NAME = value or "
-                                   "NAME = {{ value, unit, source }}")
+        raise DerivativeTableError("needs a [derivatives] table of NAME = value or "
+                                   "NAME = {{ value, unit, source }}", field=file)
     found: dict[str, Derivative] = {}
     for raw_name, entry in table.items():
         where = _where(text, file, raw_name)
@@ -285,23 +286,23 @@ def _parse_toml(text: str, file: str, default_source: str) -> dict[str, Derivati
         if isinstance(entry, dict):
             extra = sorted(set(entry) - {"value", "unit", "source"})
             if extra:
-                raise DerivativeTableError(f"{where}: {raw_name}.{extra[0]}: unknown field; allowed: "
-                                           "value, unit, source")
+                raise DerivativeTableError(f"{raw_name}.{extra[0]}: unknown field; allowed: "
+                                           "value, unit, source", field=where)
             if "value" not in entry:
-                raise DerivativeTableError(f"{where}: {raw_name}: missing value")
+                raise DerivativeTableError(f"{raw_name}: missing value", field=where)
             unit = entry.get("unit", unit)
             entry_source = entry.get("source", entry_source)
             entry = entry["value"]
         if isinstance(entry, bool) or not isinstance(entry, (int, float)):
-            raise DerivativeTableError(f"{where}: {raw_name}: value must be a number, got "
-                                       f"{type(entry).__name__}")
+            raise DerivativeTableError(f"{raw_name}: value must be a number, got "
+                                       f"{type(entry).__name__}", field=where)
         try:
             entry = float(entry)
         except OverflowError:
-            raise DerivativeTableError(f"{where}: {raw_name}: {str(entry)[:20]}... is too large") from None
+            raise DerivativeTableError(f"{raw_name}: {str(entry)[:20]}... is too large", field=where) from None
         if not isinstance(unit, str) or not isinstance(entry_source, str):
-            raise DerivativeTableError(f"{where}: {raw_name}: unit and source must be strings, got "
-                                       f"{type(unit).__name__} and {type(entry_source).__name__}")
+            raise DerivativeTableError(f"{raw_name}: unit and source must be strings, got "
+                                       f"{type(unit).__name__} and {type(entry_source).__name__}", field=where)
         _add(found, spec, per_rad(spec, entry, unit, where), entry_source, line, where)
     return found
 

@@ -23,8 +23,9 @@ from ..errors import InputError
 from ..files import read_capped_text, write_text_atomic
 from .datcom import DatcomCase, read_datcom
 from .derivatives import DERIVATIVES, Derivative, consistency_problems, missing_required, read_derivative_table
-from .loader import MAX_DESCRIPTION_BYTES, _apply_variant, _builtin_path, builtin_names, loads_description
+from .loader import MAX_DESCRIPTION_BYTES, _builtin_path, builtin_names, loads_description
 from .toml_writer import dumps
+from .variants import apply_variant
 
 __all__ = ["base_description_raw", "derivatives_description", "datcom_description",
            "write_description", "import_derivatives", "import_datcom", "select_case", "DescriptionImportError"]
@@ -41,15 +42,15 @@ def base_description_raw(base: str) -> tuple[dict, str]:
     """The raw description (TOML data) of a built-in aircraft (``"<name>[_<variant>]"``) or of a
     description file, with its variant applied, and the label it goes by."""
     if not isinstance(base, (str, Path)) or str(base) == "":
-        raise DescriptionImportError(f"base: a built-in aircraft's name or a description file, not {base!r}")
+        raise DescriptionImportError(f"a built-in aircraft's name or a description file, not {base!r}", field="base")
     base = str(base)
     path = Path(base)
     if base.endswith(".toml") or path.is_file():
         if not path.exists():
-            raise DescriptionImportError(f"--base: no description file {base}")
+            raise DescriptionImportError(f"no description file {base}", field="--base")
 
         def fail(problem: str):
-            raise DescriptionImportError(f"--base: {problem}")
+            raise DescriptionImportError(f"{problem}", field="--base")
         # the project's capped reader: a huge file, a FIFO or a device is refused unread
         text = read_capped_text(path, MAX_DESCRIPTION_BYTES, "base description", fail)
         loads_description(text, str(path), source_file=path)     # a valid description, or its error
@@ -61,10 +62,10 @@ def base_description_raw(base: str) -> tuple[dict, str]:
             text = _builtin_path(name).read_text(encoding="utf-8")
             raw = tomllib.loads(text)
             if base != name:
-                raw, _ = _apply_variant(raw, base[len(name) + 1:], f"{name}.toml")
+                raw, _ = apply_variant(raw, base[len(name) + 1:], f"{name}.toml")
             return {k: v for k, v in raw.items() if k != "variants"}, base
-    raise DescriptionImportError(f"--base: {base!r} is neither a description file nor a built-in aircraft; "
-                       f"built-in: {', '.join(names)}")
+    raise DescriptionImportError(f"{base!r} is neither a description file nor a built-in aircraft; "
+                       f"built-in: {', '.join(names)}", field="--base")
 
 
 def _signed_sum(drives: Mapping[str, float]) -> str:
@@ -106,8 +107,8 @@ def _regressor(spec_regressor: str, controls: Mapping[str, str], name: str) -> s
 
 def _control(symbol: str, controls: Mapping[str, str], name: str) -> str:
     if symbol not in controls:
-        raise DescriptionImportError(f"{name}: the base aircraft has no input of the role {_ROLES[symbol]} "
-                           f"for {symbol}; drop {name} or choose a base with such an input")
+        raise DescriptionImportError(f"the base aircraft has no input of the role {_ROLES[symbol]} "
+                           f"for {symbol}; drop {name} or choose a base with such an input", field=name)
     return controls[symbol]
 
 
@@ -158,9 +159,9 @@ def derivatives_description(derivatives: Mapping[str, Derivative], base: str, na
     """
     missing = missing_required(derivatives)
     if missing:
-        raise DescriptionImportError(f"{table_label}: missing required derivatives: {', '.join(missing)} "
+        raise DescriptionImportError(f"missing required derivatives: {', '.join(missing)} "
                            "(without them the model has no lift, drag, stiffness, damping or control "
-                           "authority)")
+                           "authority)", field=table_label)
     raw, base_label = base_description_raw(base)
     controls = _controls(raw)
     base_aero = raw["aerodynamics"]
@@ -177,8 +178,8 @@ def derivatives_description(derivatives: Mapping[str, Derivative], base: str, na
             parameters[key] = {"value": 0.0, "unit": "1",
                                "source": "project: not in the table nor the base; the polar about CL = 0"}
         else:
-            raise DescriptionImportError(f"{table_label}: osw (the Oswald efficiency of the drag polar) is neither "
-                               f"in the table nor a parameter e_oswald of the base {base_label}")
+            raise DescriptionImportError(f"osw (the Oswald efficiency of the drag polar) is neither "
+                               f"in the table nor a parameter e_oswald of the base {base_label}", field=table_label)
     coefficients: dict[str, list] = {c: [] for c in _ORDER}
     absent = []
     for spec in DERIVATIVES.values():
@@ -265,13 +266,13 @@ def datcom_description(cases: list[DatcomCase], base: str, name: str, file_label
     has |= set(case.control)
     twice = sorted(set(extra) & has)
     if twice:
-        raise DescriptionImportError(f"{extra_label}: {', '.join(twice)} also given by {file_label}; give in the "
-                           "table only what DATCOM does not")
+        raise DescriptionImportError(f"{', '.join(twice)} also given by {file_label}; give in the "
+                           "table only what DATCOM does not", field=extra_label)
     missing = [n for n in missing_required({**{k: 1 for k in has}, **extra})]
     if missing:
-        raise DescriptionImportError(f"{file_label}: missing required derivatives: {', '.join(missing)}; DATCOM "
+        raise DescriptionImportError(f"missing required derivatives: {', '.join(missing)}; DATCOM "
                            "gives no aileron or rudder derivatives (and the elevator only with a "
-                           "symmetric deflection case): add them with --derivatives TABLE")
+                           "symmetric deflection case): add them with --derivatives TABLE", field=file_label)
     raw, base_label = base_description_raw(base)
     controls = _controls(raw)
     base_aero = raw["aerodynamics"]
@@ -327,8 +328,8 @@ def datcom_description(cases: list[DatcomCase], base: str, name: str, file_label
     for derivative, d in extra.items():
         spec = DERIVATIVES[derivative]
         if spec.coefficient == "parameter":
-            raise DescriptionImportError(f"{extra_label}: {derivative}: DATCOM gives CD per alpha; no drag polar "
-                               "parameter applies")
+            raise DescriptionImportError(f"{derivative}: DATCOM gives CD per alpha; no drag polar "
+                               "parameter applies", field=extra_label)
         coefficients[spec.coefficient].append(_term(_regressor(spec.regressor, controls, derivative),
                                                     d.value, d.source))
     filled = f" DATCOM left blank and taken from the nearest alpha: {'; '.join(case.filled)}." if case.filled else ""
@@ -362,15 +363,15 @@ def select_case(cases: list[DatcomCase], mach: Optional[float], file_label: str)
     if mach is None:
         return cases[0]
     if not math.isfinite(mach):
-        raise DescriptionImportError(f"--mach: must be a finite Mach number, got {mach!r}")
+        raise DescriptionImportError(f"must be a finite Mach number, got {mach!r}", field="--mach")
     matching = [c for c in cases if abs(c.mach - mach) <= 1e-6]
     if not matching:
-        raise DescriptionImportError(f"--mach {mach:g}: {file_label} has the Mach numbers "
-                           f"{', '.join(sorted({f'{c.mach:g}' for c in cases}))}")
+        raise DescriptionImportError(f"{file_label} has the Mach numbers "
+                           f"{', '.join(sorted({f'{c.mach:g}' for c in cases}))}", field=f"--mach {mach:g}")
     if len(matching) > 1:
-        raise DescriptionImportError(f"--mach {mach:g}: {file_label} has {len(matching)} flight conditions at "
+        raise DescriptionImportError(f"{file_label} has {len(matching)} flight conditions at "
                            f"Mach {mach:g} (altitudes {', '.join(f'{c.altitude:g}' for c in matching)}); "
-                           "give a file with one")
+                           "give a file with one", field=f"--mach {mach:g}")
     return matching[0]
 
 
@@ -410,11 +411,11 @@ def check_output(output: Union[str, Path], inputs, force: bool) -> None:
     path = file_path("output", output)
     for given in inputs:
         if given is not None and Path(given).exists() and path.exists() and path.resolve() == Path(given).resolve():
-            raise DescriptionImportError(f"-o: {output} is an input of the import ({given}); the import never "
-                                         "writes over its inputs: give another file")
+            raise DescriptionImportError(f"{output} is an input of the import ({given}); the import never "
+                                         "writes over its inputs: give another file", field="-o")
     if path.exists() and not force:
-        raise DescriptionImportError(f"-o: {output} exists; the import does not replace a file it did not "
-                                     "create: give another file, or --force to replace it")
+        raise DescriptionImportError(f"{output} exists; the import does not replace a file it did not "
+                                     "create: give another file, or --force to replace it", field="-o")
 
 
 def import_derivatives(table: Union[str, Path], base: str, output: Union[str, Path],
@@ -449,9 +450,9 @@ def import_derivatives(table: Union[str, Path], base: str, output: Union[str, Pa
     derivatives = read_derivative_table(Path(table))
     problems = consistency_problems({n: d.value for n, d in derivatives.items()})
     if problems and not accept_inconsistent:
-        raise DescriptionImportError(f"{Path(table).name}: the derivatives do not fit together: "
+        raise DescriptionImportError("the derivatives do not fit together: "
                                      + "; ".join(problems) + " (check the units; --accept-inconsistent "
-                                     "imports it as it is)")
+                                     "imports it as it is)", field=Path(table).name)
     name = name or Path(output).stem
     raw, header = derivatives_description(derivatives, base, name, Path(table).name)
     return write_description(raw, header, output), derivatives

@@ -2,6 +2,9 @@
 
 These classes are plain data. :mod:`uavtools.describe.loader` builds them from a description file and
 validates them; :mod:`uavtools.generate` turns them into JSBSim XML. Nothing here knows about JSBSim.
+The value types (:class:`Scalar`, :class:`Location`, ...) are in :mod:`uavtools.describe.values`, the
+propulsion kinds each in its module of :mod:`uavtools.describe.propulsion`; both are importable
+from here too.
 
 Frames: locations are stored in **body axes** (x forward, y right, z down, metres from the description's
 reference origin), whatever frame the file used; :meth:`Location.structural_m` gives JSBSim's structural
@@ -12,75 +15,29 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Mapping, Optional, Union
+from typing import Mapping, Optional
 
 import numpy as np
 
-from .controls import ControlRegistry
 from .expressions import Expr
+from .input_registry import ControlRegistry
+from .propulsion.coefficient_terms import CoefficientTermsPropulsion
+from .propulsion.electric import ElectricPropulsion, Motor
+from .propulsion.none import NoPropulsion
+from .propulsion.propeller import Propeller
+from .propulsion.quantities import PropulsionInput, PropulsionQuantity
+from .propulsion.registry import PropulsionModel
+from .propulsion.table_engine import Table2D, TableEngine, TableEnginePropulsion
+from .values import Curve, Location, Parameter, Polynomial, Scalar, Table1D
 
 __all__ = [
     "Scalar", "Location", "Polynomial", "Table1D", "Curve", "MassProperties", "Geometry", "AeroTerm",
     "Parameter", "TableAxis", "AeroTable", "TermsAerodynamics", "Motor", "Propeller", "ElectricPropulsion",
     "Table2D", "TableEngine", "TableEnginePropulsion", "Fuel", "propeller_of", "shaft_inertia_kgm2",
-    "NoPropulsion", "PropulsionInput", "PropulsionQuantity", "CoefficientTermsPropulsion", "Propulsion",
-    "Analysis", "Actuator", "ThrottleLimits", "Sensor", "Sensors", "GroundContact",
+    "NoPropulsion", "PropulsionInput", "PropulsionQuantity", "CoefficientTermsPropulsion",
+    "PropulsionModel", "Analysis", "Actuator", "ThrottleLimits", "Sensor", "Sensors", "GroundContact",
     "InitialCondition", "AircraftDescription",
 ]
-
-
-@dataclass(frozen=True)
-class Scalar:
-    """A number with its SI unit and source note."""
-
-    value: float
-    unit: str
-    source: str
-
-
-@dataclass(frozen=True)
-class Location:
-    """A point of the airframe, stored in body axes (x forward, y right, z down) in metres."""
-
-    body_m: tuple[float, float, float]
-    source: str
-
-    def structural_m(self) -> tuple[float, float, float]:
-        """The same point in JSBSim's structural frame (x aft, y right, z up), metres."""
-        x, y, z = self.body_m
-        return (-x, y, -z)
-
-    def relative_to(self, origin: "Location") -> np.ndarray:
-        """Body-axis vector from ``origin`` to this point, metres."""
-        return np.subtract(self.body_m, origin.body_m)
-
-
-@dataclass(frozen=True)
-class Polynomial:
-    """Polynomial, coefficients highest power first (MATLAB ``polyval`` order)."""
-
-    coefficients: tuple[float, ...]
-    unit: str
-    source: str
-
-    def __call__(self, x: Union[float, np.ndarray]) -> Union[float, np.ndarray]:
-        return np.polyval(self.coefficients, x)
-
-
-@dataclass(frozen=True)
-class Table1D:
-    """Piecewise-linear table, held constant beyond its end breakpoints."""
-
-    breakpoints: tuple[float, ...]
-    values: tuple[float, ...]
-    unit: str
-    source: str
-
-    def __call__(self, x: Union[float, np.ndarray]) -> Union[float, np.ndarray]:
-        return np.interp(x, self.breakpoints, self.values)
-
-
-Curve = Union[Polynomial, Table1D]
 
 
 def _tensor(Ixx: float, Iyy: float, Izz: float, Ixz: float) -> np.ndarray:
@@ -176,21 +133,6 @@ class AeroTerm:
     regressor: Expr
     value: float
     source: str
-
-
-@dataclass(frozen=True)
-class Parameter:
-    """A named constant of the aerodynamic model.
-
-    A ``runtime`` parameter becomes a JSBSim property holding ``value`` at load time, so that it can be
-    switched in a running simulation (e.g. an asymmetry switch); the others are folded into the
-    generated functions.
-    """
-
-    value: float
-    unit: str
-    source: str
-    runtime: bool = False
 
 
 @dataclass(frozen=True)
@@ -293,253 +235,6 @@ class TermsAerodynamics:
         from .expressions import names_in
         return any(name in names_in(t.regressor) for group in (self.auxiliary, self.coefficients)
                    for terms in group.values() for t in terms)
-
-
-@dataclass(frozen=True)
-class Motor:
-    """Electric motor with its speed controller.
-
-    Shaft power P = clip(power(throttle), power_min, power_max); torque
-    tau = min(P / clip(omega, omega_min, omega_max), torque_max).
-    """
-
-    name: str
-    power: Curve
-    power_min: Scalar
-    power_max: Scalar
-    omega_min: Scalar
-    omega_max: Scalar
-    torque_max: Scalar
-
-    def shaft_power_W(self, throttle: float) -> float:
-        """Commanded shaft power for a throttle setting (clipped to 0..1), W."""
-        t = min(max(throttle, 0.0), 1.0)
-        return float(np.clip(self.power(t), self.power_min.value, self.power_max.value))
-
-    def torque_Nm(self, throttle: float, omega_rad_s: float) -> float:
-        """Motor torque at a throttle setting and shaft speed, N m."""
-        omega = min(max(omega_rad_s, self.omega_min.value), self.omega_max.value)
-        return min(self.shaft_power_W(throttle) / omega, self.torque_max.value)
-
-
-@dataclass(frozen=True)
-class Propeller:
-    """Fixed-pitch propeller: CT(J), CP(J) with J held inside ``advance_ratio_range``."""
-
-    name: str
-    radius: Scalar
-    inertia: Scalar
-    thrust_coefficient: Curve
-    power_coefficient: Curve
-    advance_ratio_range: tuple[float, float]
-    location: Location
-    reaction_torque_sign: int
-
-    @property
-    def diameter_m(self) -> float:
-        return 2.0 * self.radius.value
-
-
-@dataclass(frozen=True)
-class ElectricPropulsion:
-    """``kind = "electric_propeller"``: an electric motor with its speed controller driving a
-    fixed-pitch propeller; the throttle actuator commands the motor."""
-
-    motor: Motor
-    propeller: Propeller
-    note: str = ""
-    kind = "electric_propeller"
-
-
-@dataclass(frozen=True)
-class Table2D:
-    """Bilinear table ``values[i][j]`` at ``rows[i]`` (``row_name``) and ``columns[j]``
-    (``column_name``), each axis in its unit; held at the end values beyond the breakpoints."""
-
-    row_name: str
-    row_unit: str
-    rows: tuple[float, ...]
-    column_name: str
-    column_unit: str
-    columns: tuple[float, ...]
-    values: tuple[tuple[float, ...], ...]
-    unit: str
-    source: str
-
-    def __call__(self, row: float, column: float) -> float:
-        """The table, interpolated bilinearly (ends held).
-
-        Parameters
-        ----------
-        row : float
-            The row variable (speed, rpm).
-        column : float
-            The column variable (manifold pressure, kPa).
-
-        Returns
-        -------
-        float
-        """
-        def weights(breakpoints, x):
-            bp = np.asarray(breakpoints)
-            x = min(max(float(x), bp[0]), bp[-1])
-            i = int(np.clip(np.searchsorted(bp, x, side="right") - 1, 0, len(bp) - 2))
-            t = (x - bp[i]) / (bp[i + 1] - bp[i])
-            return i, t
-        i, s = weights(self.rows, row)
-        j, t = weights(self.columns, column)
-        v = self.values
-        return float((1 - s) * ((1 - t) * v[i][j] + t * v[i][j + 1])
-                     + s * ((1 - t) * v[i + 1][j] + t * v[i + 1][j + 1]))
-
-    @property
-    def maximum(self) -> float:
-        return max(max(row) for row in self.values)
-
-
-@dataclass(frozen=True)
-class TableEngine:
-    """An engine (AeroSim's piston engine) whose shaft power and fuel flow are tables of the shaft
-    speed (rpm) and the manifold pressure (kPa).
-
-    ``manifold_pressure`` (kPa) is an expression of the throttle (0..1), the static pressure ``p``
-    (Pa) and temperature ``T`` (K) and the ``parameters``; ``correction`` (1) is an expression of
-    ``p``, ``T`` and the parameters that scales the power and the fuel flow (the density
-    correction). Below the tables' lowest speed the engine gives the torque, and burns the fuel per
-    revolution, it has there (power and flow fall with the speed), so that it starts from rest
-    without JSBSim's P/omega blowing up.
-    """
-
-    name: str
-    power: Table2D
-    fuel_flow: Table2D
-    manifold_pressure: "PropulsionQuantity"
-    correction: "PropulsionQuantity"
-    parameters: Mapping[str, Parameter]
-    inertia: Scalar
-
-    def _names(self, throttle: float, p_Pa: float, T_K: float) -> dict:
-        names = {k: v.value for k, v in self.parameters.items()}
-        names.update(throttle=min(max(float(throttle), 0.0), 1.0), p=float(p_Pa), T=float(T_K))
-        return names
-
-    def manifold_pressure_kPa(self, throttle: float, p_Pa: float, T_K: float) -> float:
-        """Manifold pressure at a throttle setting and ambient air, kPa."""
-        from .expressions import evaluate
-        return float(evaluate(self.manifold_pressure.expr, self._names(throttle, p_Pa, T_K)))
-
-    def correction_factor(self, p_Pa: float, T_K: float) -> float:
-        """The density correction of power and fuel flow."""
-        from .expressions import evaluate
-        return float(evaluate(self.correction.expr, self._names(0.0, p_Pa, T_K)))
-
-    def shaft_power_W(self, speed_rpm: float, throttle: float, p_Pa: float, T_K: float) -> float:
-        """Shaft power, W (the table above its lowest speed, constant torque below).
-
-        Parameters
-        ----------
-        speed_rpm : float
-            Shaft speed.
-        throttle : float
-            0..1 (held there).
-        p_Pa, T_K : float
-            Static pressure and temperature of the air.
-
-        Returns
-        -------
-        float
-        """
-        return self._per_revolution_below(self.power, speed_rpm, throttle, p_Pa, T_K)
-
-    def fuel_flow_kg_s(self, speed_rpm: float, throttle: float, p_Pa: float, T_K: float) -> float:
-        """Fuel flow, kg/s (the table is in g/h; below its lowest speed, the fuel per revolution
-        there).
-
-        Parameters
-        ----------
-        speed_rpm : float
-            Shaft speed.
-        throttle : float
-            0..1 (held there).
-        p_Pa, T_K : float
-            Static pressure and temperature of the air.
-
-        Returns
-        -------
-        float
-        """
-        return self._per_revolution_below(self.fuel_flow, speed_rpm, throttle, p_Pa, T_K) / 3.6e6
-
-    def _per_revolution_below(self, table: "Table2D", speed_rpm: float, throttle: float, p_Pa: float,
-                              T_K: float) -> float:
-        """``table`` (power or fuel flow) at the speed and the throttle's manifold pressure, times
-        the correction; below the table's lowest speed its value there per revolution (x rpm/lowest)."""
-        lowest = table.rows[0]
-        value = (table(max(float(speed_rpm), lowest), self.manifold_pressure_kPa(throttle, p_Pa, T_K))
-                 * self.correction_factor(p_Pa, T_K))
-        return value * min(max(float(speed_rpm), 0.0) / lowest, 1.0)
-
-
-@dataclass(frozen=True)
-class TableEnginePropulsion:
-    """``kind = "table_engine_propeller"``: a :class:`TableEngine` driving a fixed-pitch propeller
-    (on the same shaft: ``engine.inertia`` adds to the propeller's); the throttle actuator commands
-    the manifold pressure, and the fuel flow burns the aircraft's fuel (``mass_properties.fuel``)."""
-
-    engine: TableEngine
-    propeller: "Propeller"
-    note: str = ""
-    kind = "table_engine_propeller"
-
-
-@dataclass(frozen=True)
-class NoPropulsion:
-    """``kind = "none"``: no engine (a glider)."""
-
-    note: str = ""
-    kind = "none"
-
-
-@dataclass(frozen=True)
-class PropulsionInput:
-    """A command of the propulsion other than a throttle (the Beaver's engine speed ``n`` in rpm,
-    manifold pressure ``pz`` in inHg): saturated to its range, in its own unit."""
-
-    name: str
-    unit: str
-    minimum: float
-    maximum: float
-    source: str
-
-
-@dataclass(frozen=True)
-class PropulsionQuantity:
-    """A named quantity of the propulsion model, an expression of the propulsion inputs, the flight
-    variables, the air density ``rho`` (kg/m^3), the parameters and the quantities before it."""
-
-    name: str
-    text: str
-    expr: Expr
-    unit: str
-    source: str
-
-
-@dataclass(frozen=True)
-class CoefficientTermsPropulsion:
-    """``kind = "coefficient_terms"``: an engine that acts through terms of the aerodynamic
-    coefficients only (no thrust force, no engine state), as Delft's FDC Beaver model: the
-    ``quantities`` (e.g. the shaft power ``P`` and the total-pressure increase ``dpt``) are names
-    the aerodynamic terms may use; ``inputs`` are its commands."""
-
-    inputs: Mapping[str, PropulsionInput]
-    quantities: Mapping[str, PropulsionQuantity]
-    parameters: Mapping[str, Parameter] = field(default_factory=dict)
-    note: str = ""
-    kind = "coefficient_terms"
-
-
-#: the propulsion kinds of the description format (a tagged union on ``kind``)
-Propulsion = Union[ElectricPropulsion, TableEnginePropulsion, NoPropulsion, CoefficientTermsPropulsion]
 
 
 def propeller_of(propulsion) -> Optional[Propeller]:
@@ -645,7 +340,7 @@ class AircraftDescription:
     mass_properties: MassProperties
     geometry: Geometry
     aerodynamics: TermsAerodynamics
-    propulsion: Propulsion
+    propulsion: PropulsionModel
     actuators: Mapping[str, Actuator]
     throttle: Optional[ThrottleLimits]
     sensors: Sensors
@@ -658,15 +353,3 @@ class AircraftDescription:
     variant_note: str = ""
     extra: Mapping[str, object] = field(default_factory=dict)
     analysis: Analysis = field(default_factory=Analysis)
-
-    def interface(self):
-        """The run-time part of the description (:class:`~uavtools.describe.interface.AircraftInterface`)."""
-        from .interface import AircraftInterface
-        latitude = self.initial_condition.values.get("latitude")
-        return AircraftInterface(self.name, self.title, self.inputs, dict(self.actuators),
-                                 self.throttle, self.sensors, self.propulsion.kind,
-                                 latitude.value if latitude is not None else 0.0,
-                                 state_set=self.analysis.state_set,
-                                 trim_defaults=dict(self.analysis.trim_defaults),
-                                 fuel_capacity_kg=(self.mass_properties.fuel.capacity.value
-                                                   if self.mass_properties.fuel else 0.0))

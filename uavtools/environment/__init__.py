@@ -62,9 +62,9 @@ class Environment:
         for name, kind in (("wind", SteadyWind), ("gust", DiscreteGust), ("turbulence", Turbulence)):
             value = getattr(self, name)
             if value is not None and not isinstance(value, kind):
-                raise InputError(f"{name}: a {kind.__name__} or None, not {value!r}")
+                raise InputError(f"a {kind.__name__} or None, not {value!r}", field=name)
         if not isinstance(self.magnetic_field, MagneticField):
-            raise InputError(f"magnetic_field: a MagneticField, not {self.magnetic_field!r}")
+            raise InputError(f"a MagneticField, not {self.magnetic_field!r}", field="magnetic_field")
 
     @classmethod
     def umn(cls, turbulence: bool = False, gust: bool = False, wind: bool = False) -> "Environment":

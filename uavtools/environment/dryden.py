@@ -127,14 +127,15 @@ class DrydenTurbulence:
         for name in ("wind20_mps", "airspeed_mps", "height_m", "span_m", "sample_time_s"):
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value)):
-                raise InputError(f"turbulence {name}: must be a finite number, not {value!r}")
+                raise InputError(f"must be a finite number, not {value!r}", field=f"turbulence {name}")
         if self.wind20_mps < 0:
-            raise InputError(f"turbulence wind20_mps: must be >= 0, not {self.wind20_mps}")
+            raise InputError(f"must be >= 0, not {self.wind20_mps}", field="turbulence wind20_mps")
         if self.airspeed_mps <= 0 or self.span_m <= 0 or self.sample_time_s <= 0:
-            raise InputError("turbulence: airspeed, span and sample time must be > 0")
+            raise InputError("airspeed, span and sample time must be > 0", field="turbulence")
         if self.height_m > LOW_ALTITUDE_LIMIT_M:
-            raise InputError(f"turbulence height_m: {self.height_m:g} m is above 1000 ft AGL, where "
-                             "MIL-F-8785C's medium/high-altitude model applies (not implemented)")
+            raise InputError(f"{self.height_m:g} m is above 1000 ft AGL, where "
+                             "MIL-F-8785C's medium/high-altitude model applies (not implemented)",
+                             field="turbulence height_m")
         #: the flight condition, the key of the filter designs made once per condition
         self._condition = (float(self.wind20_mps), float(self.airspeed_mps), float(self.height_m),
                            float(self.span_m), float(self.sample_time_s))

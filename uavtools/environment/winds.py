@@ -74,7 +74,7 @@ class DiscreteGust:
                                       ("amplitude_mps", -MAX_WIND_MPS, MAX_WIND_MPS, "m/s")):
             values = getattr(self, name)
             if isinstance(values, (str, bytes)) or not hasattr(values, "__len__") or len(values) != 3:
-                raise InputError(f"gust {name}: needs three values [x, y, z], got {values!r:.40}")
+                raise InputError(f"needs three values [x, y, z], got {values!r:.40}", field=f"gust {name}")
             for v in values:
                 _finite(f"gust {name}", v, low, high, unit)
         object.__setattr__(self, "_longest_m", float(max(self.length_m)))
@@ -118,6 +118,6 @@ class MagneticField:
 
     def __post_init__(self):
         if len(self.ned_nT) != 3:
-            raise InputError("magnetic field ned_nT: needs three values [north, east, down]")
+            raise InputError("needs three values [north, east, down]", field="magnetic field ned_nT")
         for v in self.ned_nT:
             _finite("magnetic field ned_nT", v)

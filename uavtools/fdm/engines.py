@@ -31,7 +31,7 @@ from pathlib import Path
 from ..layout import aircraft_folder
 from ..xmlio import parse_xml
 from . import properties as P
-from .session import PlantError
+from .errors import PlantError
 
 __all__ = ["engine_model", "jsbsim_engine_kinds", "NoEngine", "PlacedPropeller", "QuasiSteadyEngine",
            "QUASI_STEADY_STEP_S", "PISTON_MIXTURE"]
@@ -86,6 +86,10 @@ class NoEngine:
 
     def reset(self, u) -> None:
         pass
+
+    def restart(self, u) -> None:
+        """After JSBSim's models were reset to their load-time state (:meth:`Plant.reset`)."""
+        self.reset(u)
 
 
 class PlacedPropeller(NoEngine):
@@ -256,6 +260,9 @@ class QuasiSteadyEngine(NoEngine):
         self._rpm, self._power, self._running = (pm.get_node(prop, True).get_double_value
                                                  for prop in (P.PROPELLER_RPM, P.ENGINE_POWER_HP,
                                                               P.ENGINE_RUNNING))
+        self.start()
+
+    def restart(self, u) -> None:
         self.start()
 
     def impose(self, x, u) -> None:

@@ -78,8 +78,8 @@ def jsbsim_trim(session: Session, target: Mapping[str, float], *, latitude: floa
     allowed = {"V_s", "gamma", "h", "psi", "beta", "psidot"}
     extra = set(target) - allowed
     if extra:
-        raise InputError(f"{', '.join(sorted(extra))}: not a JSBSim trim option (allowed: "
-                         f"{', '.join(sorted(allowed))})")
+        raise InputError(f"not a JSBSim trim option (allowed: "
+                         f"{', '.join(sorted(allowed))})", field=', '.join(sorted(extra)))
     f = session.fdm
     session.activate()
     V = float(target["V_s"])

@@ -30,7 +30,7 @@ def planet_for(name: str, origin_latitude_rad: float) -> Planet:
         return WGS84
     if name == "fdc":
         return fdc_planet()
-    raise InputError(f"planet: {name!r} is not known; allowed: {', '.join(PLANET_NAMES)}")
+    raise InputError(f"{name!r} is not known; allowed: {', '.join(PLANET_NAMES)}", field="planet")
 
 
 def _sub(parent, tag, text, **attributes):

@@ -26,16 +26,17 @@ import numpy as np
 from ..errors import InputError
 from ..state import OUTPUT_NAMES, STATE_NAMES
 from . import properties as P
-from .controls import control_inputs
 from .engines import engine_model
-from .initial import initial_condition_of
-from .session import DEFAULT_DT_S, DEFAULT_INTEGRATORS, PlantError, Session, open_fdm
+from .errors import PlantError
+from .initial import canonical_ic_file, initial_condition_of
+from .input_properties import control_inputs
+from .session import DEFAULT_DT_S, DEFAULT_INTEGRATORS, Session, open_fdm
 from .units import KG_PER_SLUG, KGM2_PER_SLUGFT2, M_PER_FT
 
 #: the longest integration step a plant takes, s (the fastest modes of a small UAV need far less)
 MAX_DT_S = 0.1
 
-__all__ = ["Plant", "PlantError", "PlantSpec", "open_plant"]
+__all__ = ["Plant", "PlantError", "PlantSpec", "open_plant", "plant_for"]
 
 
 @dataclass(frozen=True)
@@ -120,7 +121,7 @@ class Plant:
     state_names : tuple of str
         ``STATE_NAMES``, without ``engine_speed`` for an aircraft with no engine-speed state.
     input_names : tuple of str
-        The aircraft's inputs (its registry, :mod:`uavtools.describe.controls`).
+        The aircraft's inputs (its registry, :mod:`uavtools.describe.input_registry`).
     output_names : tuple of str
         ``OUTPUT_NAMES``.
     registry : ControlRegistry
@@ -169,7 +170,7 @@ class Plant:
 
     @property
     def interface(self):
-        """The aircraft's :class:`~uavtools.describe.interface.AircraftInterface`, or None for an
+        """The aircraft's :class:`~uavtools.describe.aircraft_interface.AircraftInterface`, or None for an
         aircraft without an interface file (JSBSim's stock aircraft)."""
         return self.session.link.interface if self.session.link is not None else None
 
@@ -257,10 +258,10 @@ class Plant:
         """
         known = self.aero_parameters()
         if name not in known:
-            raise InputError(f"aero parameter {name!r}: {self.aircraft} has no such runtime "
-                             f"parameter; it has: {', '.join(known) or '(none)'}")
+            raise InputError(f"{self.aircraft} has no such runtime "
+                             f"parameter; it has: {', '.join(known) or '(none)'}", field=f"aero parameter {name!r}")
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-            raise InputError(f"aero parameter {name!r}: value must be a finite number, got {value!r}")
+            raise InputError(f"value must be a finite number, got {value!r}", field=f"aero parameter {name!r}")
         self.fdm[P.parameter(name)] = float(value)
 
     def input_vector(self, values: Mapping[str, float]) -> np.ndarray:
@@ -381,13 +382,13 @@ class Plant:
             For an aircraft without fuel, or a value outside 0..capacity.
         """
         if not self.has_fuel:
-            raise InputError(f"fuel: {self.aircraft} carries no fuel (no mass_properties.fuel in "
-                             "its description)")
+            raise InputError(f"{self.aircraft} carries no fuel (no mass_properties.fuel in "
+                             "its description)", field="fuel")
         capacity = self.fuel_capacity_kg
         if (isinstance(fuel_kg, bool) or not isinstance(fuel_kg, (int, float))
                 or not math.isfinite(fuel_kg) or not 0.0 <= fuel_kg <= capacity):
-            raise InputError(f"fuel: must be a mass in 0..{capacity:g} kg (the capacity of "
-                             f"{self.aircraft}), got {fuel_kg!r}")
+            raise InputError(f"must be a mass in 0..{capacity:g} kg (the capacity of "
+                             f"{self.aircraft}), got {fuel_kg!r}", field="fuel")
         self.fdm[P.FUEL_INITIAL_KG] = float(fuel_kg)
         self.run_ic()
 
@@ -424,6 +425,49 @@ class Plant:
         self.session.activate()
         self.engine.reset(u)
         self.evaluate(x, u)
+
+    def reset(self) -> None:
+        """Forget everything that ran on this plant: what is evaluated or flown next gives the same
+        bits as on a freshly opened plant.
+
+        JSBSim keeps history between calls. Its initial-condition object converts each new ``ic/``
+        value from the position, attitude and velocity it holds (a latitude over the previous
+        height, an Euler angle through the previous quaternion, a body velocity through the
+        previous attitude), so the same values land some ulps apart after different predecessors;
+        its models keep filter, actuator, engine and fuel states; a run leaves its wind. This
+        restores JSBSim's models to their load-time state (``ResetToInitialConditions`` without its
+        ``RunIC``), starts the initial condition from one fixed point (a ``load`` of
+        :data:`uavtools.fdm.initial.CANONICAL_IC_XML`: position, attitude, velocity and rates),
+        zeroes wind, gust and turbulence rates, keeps the fuel as set, the runtime aero parameters
+        and this plant's evaluation switches, starts the engine and stops its propeller.
+        :func:`uavtools.trim`, :func:`uavtools.linearize` and :func:`uavtools.simulate` call it
+        before they start (about 0.1 ms).
+        """
+        f = self.fdm
+        self.session.activate()
+        fuel_kg = f[P.FUEL_INITIAL_KG] if self.has_fuel else None     # as set, not as burned
+        parameters = self.aero_parameters()
+        f.reset_to_initial_conditions(_RESET_WITHOUT_RUN_IC)
+        for name, value in parameters.items():
+            f[P.parameter(name)] = value
+        if not f.get_ic().load(canonical_ic_file(), False):
+            raise PlantError("JSBSim could not load the canonical initial condition")
+        pm = f.get_property_manager()
+        for prop in P.WIND_NED_FPS + P.GUST_NED_FPS + tuple(P.TURBULENCE_RATE_RAD_S.values()):
+            if pm.hasNode(prop):
+                f[prop] = 0.0
+        f[P.IC["wind_speed_fps"]] = 0.0
+        if self.has_fuel:
+            f[P.FUEL_HOLD] = 1.0
+            f[P.FUEL_INITIAL_KG] = fuel_kg
+        if self._set_alphadot is not None:
+            f[P.ALPHADOT_EXTERNAL] = 1.0
+            self._set_alphadot(0.0)
+        self._run_ic_time = None
+        rest = self.input_vector({})
+        self.write_inputs(rest)
+        self.run_ic()
+        self.engine.restart(rest)
 
     def set_integration(self, dt_s: float) -> None:
         """Integrate with step ``dt_s`` and the project's integrators (Adams-Bashforth 2 on all four:
@@ -598,6 +642,8 @@ _ALPHADOT_TOLERANCE = 1e-15
 _ALPHADOT_ROUNDING = 1e-12
 _ALPHADOT_MIN_UW2_FPS2 = 1e-6            # (ft/s)^2: below, alpha is undefined
 #: the initial-condition properties an evaluation writes, in :meth:`Plant._write_airframe` order
+#: ``reset_to_initial_conditions`` mode: bit 2, leave the ``RunIC`` to the caller
+_RESET_WITHOUT_RUN_IC = 2
 _IC_AIRFRAME_KEYS = ("latitude_rad", "longitude_rad", "height_agl_ft", "phi_rad", "theta_rad", "psi_rad",
                      "u_fps", "v_fps", "w_fps", "p_rad_s", "q_rad_s", "r_rad_s")
 
@@ -611,3 +657,15 @@ def _standard_surface_positions(fdm) -> dict[str, float]:
         if pm.hasNode(prop):
             out[surface] = fdm[prop]
     return out
+
+
+def plant_for(aircraft: Union[str, Session, Plant], root=None, planet: str = "flat") -> Plant:
+    """``aircraft`` itself if it is a plant; a plant on an open session; else a newly opened one."""
+    if isinstance(aircraft, Plant):
+        return aircraft
+    if isinstance(aircraft, Session):
+        return Plant(aircraft)
+    if not isinstance(aircraft, str):
+        raise InputError(f"must be an aircraft name (str), a Plant or a Session, not "
+                         f"{type(aircraft).__name__} {aircraft!r:.40}", field="aircraft")
+    return open_plant(aircraft, root, planet)

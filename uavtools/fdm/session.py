@@ -13,13 +13,13 @@ from typing import Optional, Union
 import jsbsim
 
 from ..earth import Planet
-from ..errors import UavtoolsError
 from ..layout import aircraft_folder, default_root
-from .interface import AircraftLink, read_link
+from .aircraft_link import AircraftLink, read_link
+from .errors import LoadError
 from .messages import MessageLog, activate
 from .planets import load_planet, planet_for
 
-__all__ = ["MessageLog", "LoadError", "PlantError", "Session", "open_fdm", "resolve_root", "DEFAULT_DT_S",
+__all__ = ["MessageLog", "Session", "open_fdm", "resolve_root", "DEFAULT_DT_S",
            "DEFAULT_INTEGRATORS"]
 
 #: JSBSim integration step uavtools uses by default: 100 Hz, two steps per 50 Hz UMN frame (the UMN
@@ -35,14 +35,6 @@ DEFAULT_INTEGRATORS = {"simulation/integrator/rate/rotational": 3,
                        "simulation/integrator/rate/translational": 3,
                        "simulation/integrator/position/rotational": 3,
                        "simulation/integrator/position/translational": 3}
-
-
-class LoadError(UavtoolsError, RuntimeError):
-    """JSBSim could not load an aircraft; the message carries JSBSim's own explanation."""
-
-
-class PlantError(UavtoolsError, RuntimeError):
-    """The state or inputs cannot be imposed on the JSBSim model."""
 
 
 def resolve_root(root: Union[str, Path, None]) -> Path:

@@ -18,8 +18,8 @@ from ..describe.expressions import Binary, Number, names_in, substitute
 from ..describe.model import AircraftDescription
 from ..fdm import properties as P
 from ..fdm.units import M_PER_FT
-from .coefficient_terms import quantity_functions
 from .functions import expression_element, number_text
+from .propulsion import propulsion_part
 from .tables import TableLookups
 from .xmltree import comment, sub
 
@@ -90,14 +90,13 @@ def aerodynamics_element(d: AircraftDescription) -> etree._Element:
         sub(s, "property", P.TURBULENCE_RATE_RAD_S[rate])
     if aero.uses("alphadot_hat"):
         _alphadot_functions(el)
-    quantities = (d.propulsion.quantities.values() if d.propulsion.kind == "coefficient_terms" else ())
+    quantities = d.propulsion.aerodynamic_quantities().values()
     if aero.uses("airspeed") or any("airspeed" in names_in(q.expr) for q in quantities):
         f = sub(el, "function", name=P.AIRSPEED_MPS)
         product = sub(f, "product")
         sub(product, "property", P.AIRSPEED_FPS)
         sub(product, "value", M_PER_FT)
-    if d.propulsion.kind == "coefficient_terms":     # the propulsion's quantities (P, dpt, ...)
-        quantity_functions(d, el, variables)
+    propulsion_part(d).aerodynamic_functions(d, el, variables)    # the propulsion's (P, dpt, ...)
     lookups = TableLookups(aero.tables, variables.__getitem__)
     for kind, group in (("auxiliary", aero.auxiliary), ("coefficient", aero.coefficients)):
         for name, terms in group.items():

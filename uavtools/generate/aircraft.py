@@ -25,7 +25,7 @@ from .flightgear import flightgear_files
 from .fuel import fuel_layout, fuel_system, pointmass_elements
 from .functions import number_text
 from .initial_condition import initial_condition_xml
-from .interface import interface_json
+from .interface_file import interface_json
 from .jsbsim2020 import SYSTEM_NAME, needs_variant, variant_aircraft, variant_name, variant_system
 from .propulsion import propulsion_part
 from .xmltree import comment, location, serialize, sub
@@ -130,6 +130,8 @@ def _aircraft(d: AircraftDescription) -> etree._Element:
 
     part = propulsion_part(d)
     root.append(part.element(d))
+    for element in part.aircraft_elements(d):
+        root.append(element)
     fuel = ("fuel",) if m.fuel is not None else ()
     for system in BASE_SYSTEMS + tuple(part.systems(d)) + fuel:
         sub(root, "system", file=system)

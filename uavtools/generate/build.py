@@ -100,12 +100,12 @@ def build(out: Union[str, Path, None] = None,
     root = file_path("out", out) if out is not None else default_build_root()
     if isinstance(descriptions, (str, bytes, AircraftDescription)) or (
             descriptions is not None and not hasattr(descriptions, "__iter__")):
-        raise InputError(f"descriptions: an iterable of AircraftDescription (load_description(...), "
-                         f"load_builtin(...)), not {descriptions!r}")
+        raise InputError(f"an iterable of AircraftDescription (load_description(...), "
+                         f"load_builtin(...)), not {descriptions!r}", field="descriptions")
     descriptions = list(builtin_descriptions() if descriptions is None else descriptions)
     wrong = [d for d in descriptions if not isinstance(d, AircraftDescription)]
     if wrong:
-        raise InputError(f"descriptions: every item must be an AircraftDescription, not {wrong[0]!r}")
+        raise InputError(f"every item must be an AircraftDescription, not {wrong[0]!r}", field="descriptions")
     tree = generate_tree(descriptions)
     changed, removed = [], []
     with root_lock(root):

@@ -39,6 +39,7 @@ from ..errors import InputError
 from ..fdm import properties as P
 from ..fdm.units import KG_PER_LBM, M_PER_IN
 from .functions import number_text
+from .propulsion import propulsion_part
 from .xmltree import comment, location, sub
 
 __all__ = ["FuelLayout", "fuel_layout", "pointmass_elements", "fuel_system", "PAIR_SHARE"]
@@ -120,9 +121,10 @@ def fuel_layout(m: MassProperties) -> FuelLayout:
     weight = PAIR_SHARE * me
     base = m.inertia_tensor_kgm2() - offset
     if np.min(np.linalg.eigvalsh(base)) <= 0.0:
-        raise InputError(f"mass_properties.fuel: the fuel's inertia increments ({np.diag(dJ).round(6)} "
+        raise InputError(f"the fuel's inertia increments ({np.diag(dJ).round(6)} "
                          "kg m^2) need more inertia than the empty aircraft has to carry them in "
-                         "JSBSim's point masses; check Ixx_full .. Izz_full against Ixx .. Izz")
+                         "JSBSim's point masses; check Ixx_full .. Izz_full against Ixx .. Izz",
+                         field="mass_properties.fuel")
     return FuelLayout(empty_weight_kg=me - 10 * weight,
                       base_inertia_kgm2=base,
                       cg_empty_m=cg_e, fuel_location_m=(cg_e + me * dc / F, dc / F),
@@ -175,10 +177,12 @@ def fuel_system(d: AircraftDescription) -> etree._Element:
     f = sub(channel, "fcs_function", name=P.FUEL_FLOW_KG_S)
     comment(f, "the engine's fuel flow, g/h -> kg/s")
     product = sub(sub(f, "function"), "product")
-    if getattr(d.propulsion, "engine", None) is not None:
-        sub(product, "property", P.ENGINE_FUEL_FLOW_GPH)
-    sub(product, "value", 1.0 / 3.6e6 if getattr(d.propulsion, "engine", None) is not None else 0.0)
-    if getattr(d.propulsion, "engine", None) is None:
+    flow_gph = propulsion_part(d).fuel_flow_property()
+    if flow_gph is not None:
+        sub(product, "property", flow_gph)
+        sub(product, "value", 1.0 / 3.6e6)
+    else:                                         # an engine that burns no fuel
+        sub(product, "value", 0.0)
         sub(product, "value", 1.0)                # <product> takes two or more arguments
     f = sub(channel, "fcs_function", name=P.FUEL_BURNED_KG)
     comment(f, "burned = (1 - hold) (burned + flow dt): explicit Euler with JSBSim's step of the "

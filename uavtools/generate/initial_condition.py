@@ -50,7 +50,7 @@ def initial_condition_xml(name: str, values: Mapping[str, float], comments: Sequ
     """
     unknown = [k for k in values if k not in IC_FIELDS]
     if unknown:
-        raise InputError(f"initial condition: unknown fields {unknown}; allowed: {', '.join(IC_FIELDS)}")
+        raise InputError(f"unknown fields {unknown}; allowed: {', '.join(IC_FIELDS)}", field="initial condition")
     root = etree.Element("initialize", name=name)
     for text in comments:
         comment(root, text)

@@ -95,6 +95,7 @@ def jacobians(plant, x0: Sequence[float], u0: Sequence[float],
     """
     x0 = np.asarray(x0, dtype=float)
     u0 = np.asarray(u0, dtype=float)
+    plant.reset()                      # the Jacobians do not depend on what ran on the plant before
     names = list(plant.input_names)
     chosen = list(input_names) if input_names is not None else names
     hx, hu_all = step_sizes(plant.state_names, x0, names, relative_step)

@@ -50,22 +50,22 @@ def linearize(trim: TrimResult, *, relative_step: float = DEFAULT_RELATIVE_STEP,
         and ``lateral`` ``v p r phi psi``), with transfer functions and mode tables.
     """
     if not isinstance(trim, TrimResult):
-        raise InputError(f"trim: must be a TrimResult (from uavtools.trim), not {type(trim).__name__}")
+        raise InputError(f"must be a TrimResult (from uavtools.trim), not {type(trim).__name__}", field="trim")
     if not (isinstance(relative_step, float) and 0.0 < relative_step < 0.1):
-        raise InputError(f"relative_step: must be a float in (0, 0.1), not {relative_step!r}")
+        raise InputError(f"must be a float in (0, 0.1), not {relative_step!r}", field="relative_step")
     if not trim.converged:
-        raise InputError("trim: the operating point did not converge; linearize a converged trim")
+        raise InputError("the operating point did not converge; linearize a converged trim", field="trim")
     plant = plant or trim.open_plant()
     if tuple(plant.state_names) != tuple(trim.state_names):
-        raise InputError("plant: its states differ from the trim's; use the plant the trim ran on")
+        raise InputError("its states differ from the trim's; use the plant the trim ran on", field="plant")
     if inputs is not None and (isinstance(inputs, str) or not hasattr(inputs, "__iter__")
                                or not all(isinstance(n, str) for n in inputs)):
-        raise InputError(f"inputs: a sequence of input names, not {inputs!r}")
+        raise InputError(f"a sequence of input names, not {inputs!r}", field="inputs")
     chosen = list(inputs) if inputs is not None else list(plant.registry.linear_model_inputs())
     unknown = [n for n in chosen if n not in plant.input_names]
     if unknown:
-        raise InputError(f"inputs: {', '.join(unknown)} not inputs of {trim.aircraft} "
-                         f"({', '.join(plant.input_names)})")
+        raise InputError(f"{', '.join(unknown)} not inputs of {trim.aircraft} "
+                         f"({', '.join(plant.input_names)})", field="inputs")
     if state_set is None:
         state_set = plant.interface.state_set if plant.interface is not None else "umn"
     names = state_names(state_set, plant.state_names)       # checks the name

@@ -45,6 +45,7 @@ import control
 import numpy as np
 
 from .. import strict_json
+from ..equality import fields_equal
 from ..files import write_atomic, write_text_atomic
 from ..state import UNITS
 from ..state_sets import AEROSIM_UNITS, FDC_UNITS
@@ -87,9 +88,12 @@ MAT_NAMES = {"full": "linmodel", "longitudinal": "longmod", "short_period": "spm
              "symmetric": "symmod", "asymmetric": "asymmod"}
 
 
-@dataclass
+@dataclass(eq=False)
 class LinearModels:
     """Linear models about a trim, as python-control ``StateSpace`` objects with named signals.
+
+    Two are equal when their trims are equal and every model has the same matrices and signal
+    names, with the same step, units and roles (the wall time does not take part).
 
     Attributes
     ----------
@@ -119,6 +123,14 @@ class LinearModels:
     roles: dict = field(default_factory=dict)
     state_set: str = "umn"
     _modes: Optional[list] = field(default=None, repr=False)
+
+    def __eq__(self, other) -> bool:
+        if not isinstance(other, LinearModels):
+            return NotImplemented
+        return fields_equal(self, other, ("trim", "by_name", "units", "relative_step", "roles",
+                                          "state_set"))
+
+    __hash__ = None
 
     # ---------------------------------------------------------------------------------------------
     def __getstate__(self):

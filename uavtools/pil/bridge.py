@@ -121,7 +121,7 @@ def failsafe_throttle_offset(config: ControllerConfig, failsafe_throttle: Option
     safe = trim if failsafe_throttle is None else failsafe_throttle
     low, high = config.input_ranges.get("throttle", (-np.inf, np.inf))
     if not low <= safe <= high:
-        raise InputError(f"--failsafe-throttle: {safe} is outside the throttle's range [{low:g}, {high:g}]")
+        raise InputError(f"{safe} is outside the throttle's range [{low:g}, {high:g}]", field="--failsafe-throttle")
     return safe - trim
 
 
@@ -317,9 +317,9 @@ class LinkController:
             if not configured:
                 time.sleep(0.002)
         if not configured:
-            raise InputError(f"--link: no flight software answered on {self.link.address} within "
+            raise InputError(f"no flight software answered on {self.link.address} within "
                              f"{self.connect_timeout_s:g} s (start 'uavtools flightcode --link "
-                             f"{self.link.address}')")
+                             f"{self.link.address}')", field="--link")
 
     def _configure(self, sender) -> None:
         if not self.link.stream:

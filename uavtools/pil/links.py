@@ -51,7 +51,7 @@ def parse_link(text: str, field: str = "--link") -> LinkAddress:
     InputError
     """
     if not isinstance(text, str):
-        raise InputError(f"{field}: udp:HOST:PORT or serial:DEVICE:BAUD, not {text!r}")
+        raise InputError(f"udp:HOST:PORT or serial:DEVICE:BAUD, not {text!r}", field=field)
     kind, _, rest = text.partition(":")
     if kind == "udp":
         host, _, port = rest.rpartition(":")
@@ -60,17 +60,17 @@ def parse_link(text: str, field: str = "--link") -> LinkAddress:
             ipaddress.ip_address(host)
         except ValueError:
             if host != "localhost":
-                raise InputError(f"{field}: {host!r} is not an IP address (udp:127.0.0.1:PORT)") from None
+                raise InputError(f"{host!r} is not an IP address (udp:127.0.0.1:PORT)", field=field) from None
             host = "127.0.0.1"
         if not port.isdigit() or not 0 < int(port) < 65536:
-            raise InputError(f"{field}: the UDP port must be 1..65535, not {port!r}")
+            raise InputError(f"the UDP port must be 1..65535, not {port!r}", field=field)
         return LinkAddress("udp", host=host, port=int(port))
     if kind == "serial":
         device, _, baud = rest.rpartition(":")
         if not device or not baud.isdigit() or not 300 <= int(baud) <= 10_000_000:
-            raise InputError(f"{field}: serial:DEVICE:BAUD with a baud rate of 300..10000000, not {text!r}")
+            raise InputError(f"serial:DEVICE:BAUD with a baud rate of 300..10000000, not {text!r}", field=field)
         return LinkAddress("serial", device=device, baud=int(baud))
-    raise InputError(f"{field}: udp:HOST:PORT or serial:DEVICE:BAUD, not {text!r}")
+    raise InputError(f"udp:HOST:PORT or serial:DEVICE:BAUD, not {text!r}", field=field)
 
 
 def same_address(sender, peer) -> bool:
@@ -114,7 +114,7 @@ class UdpLink:
             self.sock.bind((address.host, address.port) if serve else (client, 0))
         except OSError as exc:
             self.sock.close()
-            raise InputError(f"--link: cannot bind {address}: {exc.strerror}") from None
+            raise InputError(f"cannot bind {address}: {exc.strerror}", field="--link") from None
         self.sock.setblocking(False)
         self.peer: Optional[tuple] = None if serve else (address.host, address.port)
         self.address = address
@@ -158,11 +158,11 @@ class SerialLink:
         try:
             import serial
         except ImportError:
-            raise InputError("--link serial: needs pyserial (pip install pyserial)") from None
+            raise InputError("needs pyserial (pip install pyserial)", field="--link serial") from None
         try:
             self.port = serial.Serial(address.device, address.baud, timeout=0, write_timeout=0.05)
         except (serial.SerialException, OSError) as exc:
-            raise InputError(f"--link: cannot open {address.device}: {exc}") from None
+            raise InputError(f"cannot open {address.device}: {exc}", field="--link") from None
         self.address = address
         self.peer = address.device
 

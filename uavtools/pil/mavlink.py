@@ -39,7 +39,7 @@ def new_mavlink(system: int = 1, component: int = 1):
     try:
         from pymavlink.dialects.v20 import common
     except ImportError:
-        raise InputError("--wire mavlink: needs pymavlink (pip install pymavlink)") from None
+        raise InputError("needs pymavlink (pip install pymavlink)", field="--wire mavlink") from None
     mav = common.MAVLink(None, srcSystem=system, srcComponent=component)
     mav.robust_parsing = True
     return mav, common
@@ -103,8 +103,9 @@ class MavlinkController:
         self.config = config
         for channel, (name, _) in self.channels.items():
             if name not in config.input_names:
-                raise InputError(f"--mavlink-channels: {channel}={name}: {name!r} is not an input of "
-                                 f"{config.aircraft}; its inputs: {', '.join(config.input_names)}")
+                raise InputError(f"{channel}={name}: {name!r} is not an input of "
+                                 f"{config.aircraft}; its inputs: {', '.join(config.input_names)}",
+                                 field="--mavlink-channels")
         self.index = {n: i for i, n in enumerate(config.sensor_names)}
         self.latest = {name: 0.0 for name, _ in self.channels.values()}
         self.frame, self.last_heartbeat = 0, -math.inf
@@ -122,8 +123,8 @@ class MavlinkController:
                         self.link.peer = sender
                     return
             time.sleep(0.002)
-        raise InputError(f"--link: no MAVLink heartbeat on {self.link.address} within "
-                         f"{self.connect_timeout_s:g} s")
+        raise InputError(f"no MAVLink heartbeat on {self.link.address} within "
+                         f"{self.connect_timeout_s:g} s", field="--link")
 
     def _receive(self):
         out = []

@@ -31,7 +31,7 @@ import struct
 from dataclasses import dataclass
 from typing import Optional, Sequence
 
-from ..errors import InputError
+from ..errors import InputError, UavtoolsError
 
 __all__ = ["Packet", "PacketError", "encode", "decode", "StreamFramer", "MAGIC", "VERSION",
            "SENSORS", "COMMANDS", "HELLO", "CONFIG", "BYE", "HEADER_BYTES", "MAX_VALUES",
@@ -53,9 +53,14 @@ def crc16(data: bytes) -> int:
     return binascii.crc_hqx(data, 0xFFFF)
 
 
-class PacketError(ValueError):
+class PacketError(UavtoolsError, ValueError):
     """A packet that is not a valid frame; ``reason`` is one of ``short long magic version type
-    crc count values``."""
+    crc count values``.
+
+    Bytes from the link, not the user's input: a failure (exit status 1,
+    :data:`~uavtools.errors.EXIT_FAILURE`). The PIL runs count rejected packets by reason; they do
+    not stop on one.
+    """
 
     def __init__(self, reason: str, message: str):
         super().__init__(message)
@@ -111,11 +116,11 @@ def encode(kind: int, sequence: int, time_s: float = 0.0, values: Sequence[float
     if kind == CONFIG:
         payload = text.encode("utf-8")
         if len(payload) > MAX_CONFIG_BYTES:
-            raise InputError(f"config: {len(payload)} bytes, at most {MAX_CONFIG_BYTES}")
+            raise InputError(f"{len(payload)} bytes, at most {MAX_CONFIG_BYTES}", field="config")
         count = len(payload)
     else:
         if len(values) > MAX_VALUES:
-            raise InputError(f"values: {len(values)}, at most {MAX_VALUES}")
+            raise InputError(f"{len(values)}, at most {MAX_VALUES}", field="values")
         payload = struct.pack(f"<{len(values)}d", *values)
         count = len(values)
     body = _HEADER.pack(MAGIC, VERSION, kind, sequence & 0xFFFFFFFF, ack & 0xFFFFFFFF, time_s, count) + payload

@@ -2,18 +2,16 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Mapping, Optional
 
 import numpy as np
 
 from ..errors import InputError
+from ..fdm.plant import plant_for
 from ..simulation import SimulationLog, simulate
-from ..simulation.controller import DEFAULT_SENSOR_DELAY_FRAMES
-from ..simulation.runner import DEFAULT_JSBSIM_RATE_HZ
+from ..simulation.settings import RunSettings, SimulationError, merged_settings
 from ..trimming import TrimResult, trim
-from ..trimming.solver import plant_for
 from . import packets as pk
 from .bridge import LinkController
 from .links import LinkAddress, open_link, parse_link
@@ -21,12 +19,14 @@ from .links import LinkAddress, open_link, parse_link
 #: bytes of a sensor packet (19 sensors and 12 references)
 SENSOR_PACKET_BYTES = pk.HEADER_BYTES + 8 * 31 + 2
 
-__all__ = ["run_pil", "PilResult", "pil_jsbsim_rate"]
+__all__ = ["run_pil", "PilResult", "PIL_SETTINGS"]
 
-
-def pil_jsbsim_rate(frame_rate: float) -> float:
-    """The smallest whole multiple of ``frame_rate`` that is at least JSBSim's 100 Hz."""
-    return frame_rate * max(1, math.ceil(DEFAULT_JSBSIM_RATE_HZ / frame_rate - 1e-9))
+#: run_pil's own defaults: a 60 s run, the rest as simulate's
+PIL_SETTINGS = RunSettings(duration=60.0)
+#: what run_pil takes besides the run settings (RunSettings fields)
+PIL_PARAMETERS = ("aircraft", "link", "wire", "target", "references", "paced", "failsafe_after_s",
+                  "failsafe_throttle", "connect_timeout_s", "answer_wait_s", "mavlink_channels", "root",
+                  "allow_reconnect", "settings")
 
 
 @dataclass
@@ -47,12 +47,11 @@ class PilResult:
 
 
 def run_pil(aircraft="UltraStick25e", link="udp:127.0.0.1:5600", *, wire: str = "umn",
-            target: Optional[Mapping] = None, references=None, duration: float = 60.0, env=None,
-            seed: int = 0, frame_rate: float = 50.0, paced: bool = True,
-            sensor_delay_frames: int = DEFAULT_SENSOR_DELAY_FRAMES, failsafe_after_s: float = 0.5,
-            failsafe_throttle: Optional[float] = None, connect_timeout_s: float = 30.0,
-            answer_wait_s: float = 0.005, mavlink_channels=None, root=None,
-            jsbsim_rate: Optional[float] = None, allow_reconnect: bool = False) -> PilResult:
+            target: Optional[Mapping] = None, references=None, paced: bool = True,
+            failsafe_after_s: float = 0.5, failsafe_throttle: Optional[float] = None,
+            connect_timeout_s: float = 30.0, answer_wait_s: float = 0.005, mavlink_channels=None,
+            root=None, allow_reconnect: bool = False, settings: Optional[RunSettings] = None,
+            **options) -> PilResult:
     """Trim, then fly with the flight software on ``link`` closing the loop.
 
     Parameters
@@ -66,17 +65,10 @@ def run_pil(aircraft="UltraStick25e", link="udp:127.0.0.1:5600", *, wire: str = 
         Trim target (default straight and level at the initial speed).
     references : Signal or mapping, optional
         Reference commands sent to the flight software (default: UMN phi steps; UMN wire only).
-    duration : float
-        s.
-    env : Environment, optional
-    seed : int
-    frame_rate : float
-        Hz (50 default); the sensor packet goes out every frame.
     paced : bool
-        Paced to the wall clock (True), or lock-step: every frame waits for the answer to its
-        sensor packet, which gives the SIL run of the same controller (UMN wire only).
-    sensor_delay_frames : int
-        The SIL sensor delay the run adds before the link, frames.
+        Paced to the wall clock (True: the run's ``pace`` is 1, real time), or lock-step: every
+        frame waits for the answer to its sensor packet, which gives the SIL run of the same
+        controller (UMN wire only).
     failsafe_after_s : float
         Simulated time without a fresh command before the failsafe, s.
     failsafe_throttle : float, optional
@@ -89,34 +81,43 @@ def run_pil(aircraft="UltraStick25e", link="udp:127.0.0.1:5600", *, wire: str = 
         MAVLink: ``{channel: (input, scale)}`` (default :data:`uavtools.pil.mavlink.DEFAULT_CHANNELS`).
     root : str or pathlib.Path, optional
         JSBSim root when ``aircraft`` is a name.
-    jsbsim_rate : float, optional
-        JSBSim steps per second (default the smallest whole multiple of ``frame_rate`` of at least
-        100 Hz: 100 at 50 Hz frames, 200 at 200 Hz).
     allow_reconnect : bool
         Pick up flight software that restarted (a hello or heartbeat from a new address), once the
         link is lost; without it the session stays bound to its first peer and every other
         sender's packets are refused (:class:`~uavtools.pil.bridge.PeerGuard`).
+    settings : RunSettings, optional
+        How the run flies (default :data:`PIL_SETTINGS`: 60 s at 50 Hz; the sensor packet goes out
+        every frame; JSBSim at the smallest whole multiple of the frame rate of at least 100 Hz).
+        Its ``pace`` must be None: ``paced`` sets it.
+    **options : RunSettings fields
+        Fields of :class:`~uavtools.simulation.settings.RunSettings` (``duration``, ``env``,
+        ``seed``, ``frame_rate``, ``jsbsim_rate``, ``sensor_delay_frames`` (the SIL sensor delay the
+        run adds before the link), ...), each replacing that field of ``settings``.
 
     Returns
     -------
     PilResult
     """
     from ..control.references import umn_phi_steps
+    settings = merged_settings(settings, options, default=PIL_SETTINGS, caller="run_pil",
+                               parameters=PIL_PARAMETERS)
+    if settings.pace is not None:
+        raise SimulationError(f"run_pil sets the pace from paced (real time, or lock-step with "
+                              f"none); leave the settings' pace None, not {settings.pace:g}", field="pace")
     address = link if isinstance(link, LinkAddress) else parse_link(link)
     if wire not in ("umn", "mavlink"):
-        raise InputError(f"--wire: umn or mavlink, not {wire!r}")
+        raise InputError(f"umn or mavlink, not {wire!r}", field="--wire")
     if wire == "mavlink" and not paced:
-        raise InputError("--lockstep: the MAVLink HIL protocol has no lock-step; use the UMN wire")
-    if jsbsim_rate is None:
-        jsbsim_rate = pil_jsbsim_rate(frame_rate)
+        raise InputError("the MAVLink HIL protocol has no lock-step; use the UMN wire", field="--lockstep")
+    frame_rate = settings.frame_rate
     plant = plant_for(aircraft, root)
     result = trim(plant, dict(target or {}))
     if address.kind == "serial" and paced:
         carried = address.baud / (10.0 * SENSOR_PACKET_BYTES)
         if carried < frame_rate:
-            raise InputError(f"--link: a serial line at {address.baud} baud carries {carried:.0f} sensor "
+            raise InputError(f"a serial line at {address.baud} baud carries {carried:.0f} sensor "
                              f"packets ({SENSOR_PACKET_BYTES} bytes) a second, fewer than the {frame_rate:g} Hz "
-                             "frame rate; raise the baud rate or lower --frame-rate")
+                             "frame rate; raise the baud rate or lower --frame-rate", field="--link")
     channel = open_link(address, serve=True)
     try:
         if wire == "umn":
@@ -131,11 +132,9 @@ def run_pil(aircraft="UltraStick25e", link="udp:127.0.0.1:5600", *, wire: str = 
                                            connect_timeout_s=connect_timeout_s, channels=mavlink_channels,
                                            answer_wait_s=answer_wait_s, allow_reconnect=allow_reconnect)
         try:
-            log = simulate(trim=result, plant=plant, env=env, duration=duration, seed=seed,
-                           frame_rate=frame_rate, controller=controller,
+            log = simulate(trim=result, plant=plant, controller=controller,
                            references=umn_phi_steps() if references is None else references,
-                           sensor_delay_frames=sensor_delay_frames, pace=1.0 if paced else None,
-                           jsbsim_rate=jsbsim_rate)
+                           settings=settings, pace=1.0 if paced else None)
         finally:
             controller.close()              # bye, also when the run fails or is interrupted
     finally:

@@ -8,8 +8,8 @@ import io
 from pathlib import Path
 from typing import Union
 
+from ..fdm.plant import plant_for
 from ..files import write_atomic
-from ..trimming.solver import plant_for
 from .runner import signal_catalog
 
 __all__ = ["icd_rows", "write_icd"]

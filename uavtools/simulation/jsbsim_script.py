@@ -26,12 +26,12 @@ from typing import Mapping, Optional, Sequence, Union
 import numpy as np
 
 from ..errors import InputError
+from ..fdm.plant import plant_for
 from ..files import write_atomic
 from ..generate.script import ScriptCase, ScriptSignal, script_xml
 from ..layout import project_scripts as project_scripts_folder
 from ..sensors import ned_to_body
 from ..trimming import trim
-from ..trimming.solver import plant_for
 
 __all__ = ["make_script", "ScriptFiles", "PROJECT_SCRIPTS", "write_project_scripts", "parse_signal",
            "run_command", "SCRIPT_RATE_HZ"]
@@ -86,21 +86,22 @@ def parse_signal(kind: str, text: str, units: Mapping[str, str]) -> ScriptSignal
     amplitude_text, at, timing = rest.partition("@")
     form = f"--{kind} INPUT:AMPLITUDE@START" + (":DURATION" if kind == "doublet" else "")
     if not (sep and at and name):
-        raise InputError(f"--{kind}: {text!r}: give {form}, e.g. elevator:2deg@1" + (":1" if kind == "doublet" else ""))
+        raise InputError(f"{text!r}: give {form}, e.g. elevator:2deg@1" + (":1" if kind == "doublet" else ""),
+                         field=f"--{kind}")
     if name not in units:
-        raise InputError(f"--{kind}: {name!r} is not an input; inputs: {', '.join(units)}")
+        raise InputError(f"{name!r} is not an input; inputs: {', '.join(units)}", field=f"--{kind}")
     amplitude = parse_quantity(amplitude_text, units[name], f"--{kind} amplitude")
     times = timing.split(":")
     start = parse_quantity(times[0], "s", f"--{kind} start")
     if start < 0:
-        raise InputError(f"--{kind} start: must be >= 0 s, not {start:g}")
+        raise InputError(f"must be >= 0 s, not {start:g}", field=f"--{kind} start")
     if kind == "step":
         if len(times) != 1:
-            raise InputError(f"--step: {text!r}: give {form}")
+            raise InputError(f"{text!r}: give {form}", field="--step")
         return ScriptSignal("step", name, amplitude, start)
     duration = parse_quantity(times[1], "s", "--doublet duration") if len(times) == 2 else 1.0
     if len(times) > 2 or not duration > 0:
-        raise InputError(f"--doublet: {text!r}: give {form} with a duration > 0")
+        raise InputError(f"{text!r}: give {form} with a duration > 0", field="--doublet")
     return ScriptSignal("doublet", name, amplitude, start, duration)
 
 
@@ -168,21 +169,21 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
     from ..environment.winds import MAX_WIND_MPS, SteadyWind
     from ..validate import real_number
     if not str(output).endswith(".xml"):
-        raise InputError(f"-o: the script file must end in .xml, not {str(output)!r}")
+        raise InputError(f"the script file must end in .xml, not {str(output)!r}", field="-o")
     end_s = real_number("--end", end_s, low=0.0, low_open=True, high=86400.0, unit="s")
     rate_hz = real_number("--rate", rate_hz, low=1.0, high=10000.0, unit="Hz")
     csv_rate_hz = real_number("--csv-rate", csv_rate_hz, low=0.0, low_open=True, high=rate_hz, unit="Hz")
     real_number("--wind-speed", wind_speed_mps, low=0.0, high=MAX_WIND_MPS, unit="m/s")
     plant = plant_for(aircraft, root, "wgs84")
     if plant.session.link is None:
-        raise InputError(f"aircraft: {plant.aircraft} has no uavtools interface file (its input "
-                         "properties); scripts are written for uavtools aircraft")
+        raise InputError(f"{plant.aircraft} has no uavtools interface file (its input "
+                         "properties); scripts are written for uavtools aircraft", field="aircraft")
     for s in signals:
         if s.input not in plant.inputs:
-            raise InputError(f"signal: {s.input!r} is not an input of {plant.aircraft}")
+            raise InputError(f"{s.input!r} is not an input of {plant.aircraft}", field="signal")
         if s.start_s + s.duration_s > end_s:
-            raise InputError(f"signal: the {s.kind} on {s.input} ends at {s.start_s + s.duration_s:g} s, "
-                             f"after the flight (--end {end_s:g} s)")
+            raise InputError(f"the {s.kind} on {s.input} ends at {s.start_s + s.duration_s:g} s, "
+                             f"after the flight (--end {end_s:g} s)", field="signal")
     result = trim(plant, dict(target or {}))
     for s in signals:           # what the script writes is trim + amplitude (and - for a doublet)
         spec = plant.inputs[s.input].spec
@@ -190,14 +191,14 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
         values = (trimmed + s.amplitude,) + ((trimmed - s.amplitude,) if s.kind == "doublet" else ())
         if not all(math.isfinite(v) and spec.minimum <= v <= spec.maximum for v in values):
             unit = "" if spec.unit == "1" else f" {spec.unit}"
-            raise InputError(f"--{s.kind}: the {s.kind} on {s.input} would set it to "
+            raise InputError(f"the {s.kind} on {s.input} would set it to "
                              f"{', '.join(f'{v:g}' for v in values)}{unit} from its trim {trimmed:g}{unit}, "
-                             f"outside its range {spec.minimum:g}..{spec.maximum:g}{unit}")
+                             f"outside its range {spec.minimum:g}..{spec.maximum:g}{unit}", field=f"--{s.kind}")
     script = Path(output)
     ic_path = script.with_name(script.stem + "_ic.xml")
     if ic_path.exists() and not force and not _written_by_uavtools(ic_path):
-        raise InputError(f"-o: {ic_path} exists and is not an initial condition uavtools wrote for a script; "
-                         "the script's initial condition would replace it: give another -o, or --force")
+        raise InputError(f"{ic_path} exists and is not an initial condition uavtools wrote for a script; "
+                         "the script's initial condition would replace it: give another -o, or --force", field="-o")
     state = dict(result.state)
     wind_ned = SteadyWind(wind_speed_mps, wind_from_rad).ned_mps() if wind_speed_mps else np.zeros(3)
     if wind_speed_mps:          # the ground velocity = the trimmed air velocity + the wind
@@ -278,8 +279,8 @@ def write_project_scripts(folder: Union[str, Path, None] = None, root=None) -> l
     """
     project_scripts = project_scripts_folder()
     if folder is None and project_scripts is None:
-        raise InputError("folder: the project's scripts/ exists only in a source tree; give the folder "
-                         "to write the catalogue into (--out-folder)")
+        raise InputError("the project's scripts/ exists only in a source tree; give the folder "
+                         "to write the catalogue into (--out-folder)", field="folder")
     folder = Path(folder) if folder is not None else project_scripts
     project_scripts = project_scripts or folder
     plants = {}

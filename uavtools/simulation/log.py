@@ -10,6 +10,7 @@ from typing import Union
 
 import numpy as np
 
+from ..equality import fields_equal
 from ..errors import InputError
 from ..files import write_atomic
 
@@ -23,9 +24,12 @@ class UnknownSignalError(InputError, KeyError):
         return self.args[0]
 
 
-@dataclass
+@dataclass(eq=False)
 class SimulationLog:
     """Signals of one run, every array one value per frame.
+
+    Two logs are equal when they hold the same signals value for value (NaN equal to NaN), with the
+    same units, descriptions, status, message and metadata.
 
     Attributes
     ----------
@@ -49,6 +53,14 @@ class SimulationLog:
     status: str = "completed"
     message: str = ""
     metadata: dict = field(default_factory=dict)
+
+    def __eq__(self, other) -> bool:
+        if not isinstance(other, SimulationLog):
+            return NotImplemented
+        return fields_equal(self, other, ("time", "signals", "units", "descriptions", "status",
+                                          "message", "metadata"))
+
+    __hash__ = None
 
     def __getitem__(self, name: str) -> np.ndarray:
         if name == "time":

@@ -1,6 +1,10 @@
 """``simulate``: a nonlinear JSBSim run from a trim with inputs, environment, actuators, sensors and,
 optionally, a controller in the loop.
 
+How the run flies (length, rates, seed, environment, sensors, servos, controller timing, pace) is a
+:class:`~uavtools.simulation.settings.RunSettings`, checked once where it is made; ``simulate``
+checks only what needs the aircraft (the trim, the input signals against its travel, the memory).
+
 The per-frame loop (``frame_rate``, default 50 Hz = the UMN 0.02 s; JSBSim integrates ``jsbsim_rate``
 / ``frame_rate`` steps per frame) runs these stages, in order (:mod:`uavtools.simulation.stages`):
 
@@ -28,33 +32,33 @@ import os
 import time
 from array import array
 from dataclasses import dataclass
-from typing import Mapping, Optional, Union
+from typing import Any, Mapping, Optional, Union
 
 import numpy as np
 
 from ..actuators import ServoBank
-from ..environment import Environment
-from ..errors import InputError
 from ..fdm.frame import SPECIFIC_FORCE, AirWriter, FrameReader, InputWriter
-from ..fdm.session import DEFAULT_DT_S
+from ..fdm.plant import plant_for
 from ..sensors import CHANNEL_UNITS, CHANNELS, SIL_SENSORS, SensorSuite, ned_to_body, sensor_truth
+from ..state import BODY_VELOCITY, EULER_ANGLES
 from ..trimming.result import TrimResult
-from ..trimming.solver import plant_for, trim_plant
-from ..validate import real_number
-from .controller import DEFAULT_SENSOR_DELAY_FRAMES, SIL_REFERENCES, ControllerConfig, ControllerError, command_names
+from ..trimming.solver import trim_plant
+from ..validate import choice, real_number
+from .controller import SIL_REFERENCES, ControllerConfig, ControllerError, command_names
 from .log import SimulationLog
+from .settings import (
+    DEFAULT_FRAME_RATE_HZ,
+    DEFAULT_JSBSIM_RATE_HZ,
+    RunSettings,
+    SimulationError,
+    merged_settings,
+)
 from .signals import Signal, sample
 from .stages import ActuatorStage, AirStage, CommandStage, SensorDelay
 
 __all__ = ["simulate", "SimulationError", "signal_catalog", "DEFAULT_JSBSIM_RATE_HZ",
-           "DEFAULT_FRAME_RATE_HZ", "log_memory_bytes", "available_memory_bytes"]
+           "DEFAULT_FRAME_RATE_HZ", "log_memory_bytes", "available_memory_bytes", "RunSettings"]
 
-DEFAULT_JSBSIM_RATE_HZ = 1.0 / DEFAULT_DT_S
-DEFAULT_FRAME_RATE_HZ = 50.0
-#: longest run, s (a year; the memory check usually refuses far shorter ones)
-MAX_DURATION_S = 3.2e7
-#: highest frame or JSBSim rate, Hz
-MAX_RATE_HZ = 1e5
 #: doubles per logged channel and frame at a run's peak memory (see log_memory_bytes)
 PEAK_DOUBLES_PER_CHANNEL = 3
 #: signals derived from the frame reads (not read from JSBSim)
@@ -77,10 +81,9 @@ _DERIVED = (
 _APPLIED = ("gust_u", "gust_v", "gust_w", "turb_p", "turb_q", "turb_r")
 #: the sensor channels a controller sees: the UMN SIL vector first, then the others
 CONTROLLER_SENSORS = SIL_SENSORS + tuple(n for n in CHANNELS if n not in SIL_SENSORS)
-
-
-class SimulationError(InputError):
-    """Bad simulation settings (the field and what is allowed are in the message)."""
+#: what simulate() takes besides the run settings (RunSettings fields)
+SIMULATE_PARAMETERS = ("aircraft", "trim", "inputs", "settings", "root", "planet", "plant", "controller",
+                       "references")
 
 
 @dataclass(frozen=True)
@@ -114,18 +117,6 @@ def signal_catalog(plant, sensors: bool = True) -> list[_Channel]:
     return out
 
 
-#: the slowest pace (simulated seconds per wall second) and the longest wall time of a paced run
-MIN_PACE = 1e-3
-MAX_PACED_WALL_S = 86400.0
-
-
-def _number(name, value, high, unit):
-    try:
-        return real_number(name, value, low=0.0, low_open=True, high=high, unit=unit)
-    except InputError as exc:
-        raise SimulationError(str(exc)) from None
-
-
 def available_memory_bytes() -> Optional[int]:
     """Memory the system can give this process without swapping (Linux ``MemAvailable``), or None."""
     try:
@@ -156,22 +147,16 @@ def _check_memory(duration: float, frame_rate: float, frames: int, channels: int
         return
     longest = duration * available / need
     raise SimulationError(
-        f"duration: {duration:g} s at {frame_rate:g} Hz is {frames} frames of {channels} logged "
+        f"{duration:g} s at {frame_rate:g} Hz is {frames} frames of {channels} logged "
         f"signals; the run would need about {need / 1e9:.3g} GB at its peak and this machine has "
         f"{available / 1e9:.3g} GB available. The longest run it holds is about {longest:.4g} s; "
-        "split a longer one into runs that start where the last one ended")
+        "split a longer one into runs that start where the last one ended", field="duration")
 
 
 def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = None,
-             inputs: Optional[Signal] = None, env: Optional[Environment] = None,
-             sensors: Union[SensorSuite, str, None] = "default",
-             actuators: Union[ServoBank, str, None] = "default", duration: float = 10.0,
-             frame_rate: float = DEFAULT_FRAME_RATE_HZ, seed: int = 0,
-             jsbsim_rate: float = DEFAULT_JSBSIM_RATE_HZ, root=None, planet: str = "flat", *,
-             controller=None, sensor_delay_frames: int = DEFAULT_SENSOR_DELAY_FRAMES,
-             references: Union[Mapping[str, float], Signal, None] = None, plant=None,
-             controller_rate: Optional[float] = None, pace: Optional[float] = None,
-             allow_unconverged_trim: bool = False) -> SimulationLog:
+             inputs: Optional[Signal] = None, *, settings: Optional[RunSettings] = None, root=None,
+             planet: str = "flat", plant=None, controller=None,
+             references: Union[Mapping[str, float], Signal, None] = None, **options: Any) -> SimulationLog:
     """Fly the aircraft from a trim.
 
     Parameters
@@ -182,43 +167,27 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
         Starting point (default: straight and level at the aircraft's initial speed).
     inputs : Signal, optional
         Added to the trim inputs (:mod:`uavtools.simulation.signals`).
-    env : Environment, optional
-        Wind, gust, turbulence, magnetic field (default: all off).
-    sensors : SensorSuite, "default" or None
-        ``"default"``: the aircraft's sensors (its interface); None: no sensor outputs.
-    actuators : ServoBank, "default" or None
-        ``"default"``: the aircraft's servos; None: surfaces follow the commands at once.
-    duration : float
-        Simulated time, s.
-    frame_rate : float
-        Frames per second (inputs, environment, controller, sensors, log).
-    seed : int
-        Seed of the run's one numpy Generator (turbulence, then sensor noise).
-    jsbsim_rate : float
-        JSBSim steps per second (a whole multiple of ``frame_rate``).
+    settings : RunSettings, optional
+        How the run flies: duration, frame and JSBSim rates, seed, environment, sensors,
+        actuators, sensor delay, controller rate, pace (default ``RunSettings()``: 10 s at 50 Hz).
     root : str or pathlib.Path, optional
         JSBSim root when no trim is given.
     planet : {"flat", "wgs84", "fdc"}
         When no trim is given.
+    plant : Plant, optional
+        The plant to fly (default: the trim's, or one opened from its ``plant_spec``).
     controller : Controller, optional
         A flight-control law in the loop (:mod:`uavtools.simulation.controller`); its commands are
         perturbations added to the trim and the open-loop ``inputs``.
-    sensor_delay_frames : int
-        Controller samples between a sensor output and the controller seeing it (UMN: 2).
     references : mapping or Signal, optional
         Reference commands handed to the controller (names of
         :data:`~uavtools.simulation.controller.SIL_REFERENCES`, perturbations from the trim):
         constants, or a signal of time (:mod:`uavtools.control.references`); the others are 0.
-    controller_rate : float, optional
-        The controller's rate, Hz (default the frame rate; the frame rate must be a whole multiple
-        of it: its commands are held between its samples).
-    pace : float, optional
-        Run paced to the wall clock, ``pace`` simulated seconds per second (1: real time; for a live
-        view in FlightGear, see ``Plant.stream_flightgear``); default as fast as possible.
-    plant : Plant, optional
-        The plant to fly (default: the trim's, or one opened from its ``plant_spec``).
-    allow_unconverged_trim : bool
-        Fly from a trim that did not converge (``TrimError.best``); refused otherwise.
+    **options : RunSettings fields
+        Fields of :class:`~uavtools.simulation.settings.RunSettings` (``duration``, ``frame_rate``,
+        ``jsbsim_rate``, ``seed``, ``env``, ``sensors``, ``actuators``, ``sensor_delay_frames``,
+        ``controller_rate``, ``pace``, ``allow_unconverged_trim``), each replacing that field of
+        ``settings``.
 
     Returns
     -------
@@ -228,101 +197,83 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
     Raises
     ------
     SimulationError
-        A setting out of its range (named in the message), a signal or gust that starts after the
-        run ends, a signal beyond an input's travel, a trim that did not converge, or a run whose
-        log would not fit in the memory available (:func:`log_memory_bytes`).
+        A setting out of its range or a keyword that is no setting (named in the message), a
+        signal or gust that starts after the run ends, a signal beyond an input's travel, a trim
+        that did not converge, or a run whose log would not fit in the memory available
+        (:func:`log_memory_bytes`).
     """
-    duration = _number("duration", duration, MAX_DURATION_S, "s")
-    frame_rate = _number("frame_rate", frame_rate, MAX_RATE_HZ, "Hz")
-    jsbsim_rate = _number("jsbsim_rate", jsbsim_rate, MAX_RATE_HZ, "Hz")
-    if round(duration * frame_rate) < 1:
-        raise SimulationError(f"duration: {duration:g} s is shorter than one frame "
-                              f"({1 / frame_rate:g} s at {frame_rate:g} Hz)")
-    steps = round(jsbsim_rate / frame_rate)
-    if steps < 1 or abs(steps * frame_rate - jsbsim_rate) > 1e-9 * jsbsim_rate:
-        raise SimulationError(f"jsbsim_rate: must be a whole multiple of frame_rate ({frame_rate:g} Hz), "
-                              f"not {jsbsim_rate:g} Hz")
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise SimulationError(f"seed: must be an integer >= 0, not {seed!r}")
-    env = env if env is not None else Environment()
-    if not isinstance(env, Environment):
-        raise SimulationError("env: must be a uavtools.environment.Environment")
+    settings = merged_settings(settings, options, caller="simulate", parameters=SIMULATE_PARAMETERS)
+    _check_inputs(inputs, settings.duration)
+    plant, trim = _plant_and_trim(aircraft, trim, plant, root, planet, settings.allow_unconverged_trim)
+    _check_memory(settings.duration, settings.frame_rate, settings.frames,
+                  len(signal_catalog(plant, settings.sensors is not None)))
+    sensors, actuators = _sensors_and_servos(plant, settings, controller)
+    _check_references(references)
+    return _Run(plant, trim, inputs, settings, sensors, actuators, controller, references).fly()
+
+
+def _check_inputs(inputs, duration: float) -> None:
     if inputs is not None and not isinstance(inputs, Signal):
-        raise SimulationError(f"inputs: must be a Signal (Doublet, Step, ...), not {type(inputs).__name__}")
+        raise SimulationError(f"must be a Signal (Doublet, Step, ...), not {type(inputs).__name__}", field="inputs")
     if inputs is not None and inputs.start_s >= duration:
-        raise SimulationError(f"inputs: the signal starts at {inputs.start_s:g} s, after the run ends "
-                              f"(duration {duration:g} s); start it within the run")
-    if env.gust is not None and env.gust.start_time_s >= duration:
-        raise SimulationError(f"env.gust: starts at {env.gust.start_time_s:g} s, after the run ends "
-                              f"(duration {duration:g} s)")
-    from ..validate import choice
+        raise SimulationError(f"the signal starts at {inputs.start_s:g} s, after the run ends "
+                              f"(duration {duration:g} s); start it within the run", field="inputs")
+
+
+def _plant_and_trim(aircraft, trim, plant, root, planet: str, allow_unconverged_trim: bool):
+    """The plant to fly and the trim to start from (trimmed here when none is given)."""
     choice("planet", planet, ("flat", "wgs84", "fdc"))
     if trim is not None and plant is None and isinstance(trim, TrimResult) and planet != "flat" \
             and trim.plant_spec is not None and trim.plant_spec.planet != planet:
-        raise SimulationError(f"planet: the trim was made on the {trim.plant_spec.planet!r} planet; a run "
-                              f"from it flies there, not on {planet!r} (trim on that planet instead)")
+        raise SimulationError(f"the trim was made on the {trim.plant_spec.planet!r} planet; a run "
+                              f"from it flies there, not on {planet!r} (trim on that planet instead)", field="planet")
     if trim is None:
         plant = plant or plant_for(aircraft or "UltraStick25e", root, planet)
         trim = trim_plant(plant, {})
     elif not isinstance(trim, TrimResult):
-        raise SimulationError(f"trim: must be a TrimResult, not {type(trim).__name__}")
+        raise SimulationError(f"must be a TrimResult, not {type(trim).__name__}", field="trim")
     elif aircraft is not None and aircraft != trim.aircraft:
-        raise SimulationError(f"aircraft: {aircraft!r} differs from the trim's {trim.aircraft!r}")
+        raise SimulationError(f"{aircraft!r} differs from the trim's {trim.aircraft!r}", field="aircraft")
     if not trim.converged and not allow_unconverged_trim:
-        raise SimulationError(f"trim: not converged (largest residual {trim.max_residual:.3g}); the run "
+        raise SimulationError(f"not converged (largest residual {trim.max_residual:.3g}); the run "
                               "would start from a state that is not steady. Pass "
-                              "allow_unconverged_trim=True to fly it anyway")
-    plant = plant or trim.open_plant()
-    _check_memory(duration, frame_rate, int(round(duration * frame_rate)),
-                  len(signal_catalog(plant, sensors is not None)))
+                              "allow_unconverged_trim=True to fly it anyway", field="trim")
+    return plant or trim.open_plant(), trim
+
+
+def _sensors_and_servos(plant, settings: RunSettings, controller):
+    """The SensorSuite (or None) and the ServoBank (or None) of the run: ``"default"`` the
+    aircraft's; a controller always gets sensors to read."""
     interface = plant.interface
-    if isinstance(sensors, str):
-        if sensors != "default":
-            raise SimulationError(f"sensors: 'default', None or a SensorSuite, not {sensors!r}")
+    sensors, actuators = settings.sensors, settings.actuators
+    if isinstance(sensors, str):                   # "default" (RunSettings allows no other string)
         sensors = SensorSuite.from_description(interface) if interface else None
     if isinstance(actuators, str):
-        if actuators != "default":
-            raise SimulationError(f"actuators: 'default', None or a ServoBank, not {actuators!r}")
         actuators = ServoBank.from_description(interface) if interface else None
     if actuators is not None and not plant.registry.surfaces:
-        raise SimulationError("actuators: servos need an aircraft with servo-driven surfaces (other "
-                              "aircraft have their own FCS); pass actuators=None")
+        raise SimulationError("servos need an aircraft with servo-driven surfaces (other "
+                              "aircraft have their own FCS); pass actuators=None", field="actuators")
     if controller is not None:
         if not (callable(getattr(controller, "reset", None)) and callable(getattr(controller, "step", None))):
-            raise SimulationError("controller: needs reset(config) and step(t, sensors, references) "
-                                  "methods (uavtools.simulation.controller)")
+            raise SimulationError("needs reset(config) and step(t, sensors, references) "
+                                  "methods (uavtools.simulation.controller)", field="controller")
         if sensors is None:
             sensors = SensorSuite.from_description(interface) if interface else SensorSuite()
-        if isinstance(sensor_delay_frames, bool) or not isinstance(sensor_delay_frames, (int, np.integer)) \
-                or sensor_delay_frames < 0:
-            raise SimulationError(f"sensor_delay_frames: must be an integer >= 0, not {sensor_delay_frames!r}")
-    every = 1
-    if controller_rate is not None:
-        controller_rate = _number("controller_rate", controller_rate, frame_rate, "Hz")
-        every = round(frame_rate / controller_rate)
-        if abs(every * controller_rate - frame_rate) > 1e-9 * frame_rate:
-            raise SimulationError(f"controller_rate: the frame rate {frame_rate:g} Hz must be a whole "
-                                  f"multiple of it, not {controller_rate:g} Hz")
-    if references is not None:
-        names = (references.values(np.zeros(1)).keys() if isinstance(references, Signal)
-                 else references.keys() if isinstance(references, Mapping) else None)
-        if names is None:
-            raise SimulationError("references: must be a mapping of reference name to value or a "
-                                  f"Signal, not {type(references).__name__}")
-        unknown = [n for n in names if n not in SIL_REFERENCES]
-        if unknown:
-            raise SimulationError(f"references: {', '.join(map(str, unknown))} not reference commands; "
-                                  f"they are {', '.join(SIL_REFERENCES)}")
-    if pace is not None:
-        pace = _number("pace", pace, 1e3, "")
-        if pace < MIN_PACE or duration / pace > MAX_PACED_WALL_S:
-            raise SimulationError(f"pace: {pace:g} simulated s per wall s would take {duration / pace:.3g} s "
-                                  f"of wall time for this {duration:g} s run; pace must be at least {MIN_PACE:g} "
-                                  f"and the paced run at most {MAX_PACED_WALL_S:g} s of wall time")
-    run = _Run(plant, trim, inputs, env, sensors, actuators, duration, frame_rate, steps, int(seed),
-               controller, int(sensor_delay_frames), references, every)
-    run.pace = pace
-    return run.fly()
+    return sensors, actuators
+
+
+def _check_references(references) -> None:
+    if references is None:
+        return
+    names = (references.values(np.zeros(1)).keys() if isinstance(references, Signal)
+             else references.keys() if isinstance(references, Mapping) else None)
+    if names is None:
+        raise SimulationError("must be a mapping of reference name to value or a "
+                              f"Signal, not {type(references).__name__}", field="references")
+    unknown = [n for n in names if n not in SIL_REFERENCES]
+    if unknown:
+        raise SimulationError(f"{', '.join(map(str, unknown))} not reference commands; "
+                              f"they are {', '.join(SIL_REFERENCES)}", field="references")
 
 
 def _divergence(reader, row, t: float) -> str:
@@ -343,15 +294,17 @@ def _divergence(reader, row, t: float) -> str:
 class _Run:
     """One run: sets up the stages, flies the frames, assembles the log."""
 
-    def __init__(self, plant, trim, inputs, env, sensors, actuators, duration, frame_rate, steps,
-                 seed, controller, delay, references, every=1):
-        self.plant, self.trim, self.env = plant, trim, env
+    def __init__(self, plant, trim, inputs, settings: RunSettings, sensors, actuators, controller,
+                 references):
+        self.plant, self.trim, self.env = plant, trim, settings.environment
         self.sensors, self.actuators = sensors, actuators
-        self.frame_rate, self.steps = frame_rate, steps
-        self.frames = int(round(duration * frame_rate))
-        self.times = np.arange(self.frames) / frame_rate
-        self.rng = np.random.default_rng(seed)
-        self.seed = seed
+        self.frame_rate, self.steps = settings.frame_rate, settings.jsbsim_steps_per_frame
+        #: simulated seconds per wall second (None: as fast as possible)
+        self.pace = settings.pace
+        self.frames = settings.frames
+        self.times = np.arange(self.frames) / self.frame_rate
+        self.rng = np.random.default_rng(settings.seed)
+        self.seed = settings.seed
         self.input_names = list(plant.input_names)
         signal = sample(inputs, self.times, self.input_names)
         for i, name in enumerate(self.input_names):
@@ -359,10 +312,11 @@ class _Run:
             peak = float(np.max(np.abs(signal[:, i]))) if len(signal) else 0.0
             if peak > spec.maximum - spec.minimum:
                 unit = "" if spec.unit == "1" else f" {spec.unit}"
-                raise SimulationError(f"inputs: the signal on {name} reaches {peak:g}{unit}, more than "
-                                      f"its whole travel ({spec.minimum:g}..{spec.maximum:g}{unit})")
+                raise SimulationError(f"the signal on {name} reaches {peak:g}{unit}, more than "
+                                      f"its whole travel ({spec.minimum:g}..{spec.maximum:g}{unit})", field="inputs")
         self.commands = trim.u[None, :] + signal
-        self.controller, self.delay, self.every = controller, delay, every
+        self.controller, self.delay = controller, settings.sensor_delay_frames
+        self.every = settings.frames_per_controller_sample
         #: frames x SIL_REFERENCES: the reference commands of every frame
         self.references = np.zeros((self.frames, len(SIL_REFERENCES)))
         if isinstance(references, Signal):
@@ -371,7 +325,7 @@ class _Run:
             for name, value in references.items():
                 self.references[:, SIL_REFERENCES.index(name)] = real_number(
                     f"references {name}", value)
-        self.field_ned = tuple(env.magnetic_field.ned_nT)
+        self.field_ned = tuple(self.env.magnetic_field.ned_nT)
         self.air_writer = AirWriter(plant)
         self._free_flight = contextlib.ExitStack()
 
@@ -391,7 +345,8 @@ class _Run:
         plant, trim = self.plant, self.trim
         self.wind_ned = self.env.wind.ned_mps() if self.env.wind else np.zeros(3)
         x0 = trim.x.copy()
-        x0[6:9] = x0[6:9] + np.array(ned_to_body(*x0[:3], self.wind_ned))
+        x0[BODY_VELOCITY] = x0[BODY_VELOCITY] + np.array(ned_to_body(*x0[EULER_ANGLES], self.wind_ned))
+        plant.reset()                  # the run does not depend on what ran on the plant before
         self.air_writer.calm()
         self.air_writer.set_steady_wind(self.wind_ned)
         plant.apply(x0, trim.u)
@@ -403,7 +358,7 @@ class _Run:
     def _fly(self) -> SimulationLog:
         plant = self.plant
         if self.env.turbulence is not None and not self.air_writer.has_turbulence_rates:
-            raise SimulationError("env.turbulence: needs a uavtools aircraft (turbulence-rate inputs)")
+            raise SimulationError("needs a uavtools aircraft (turbulence-rate inputs)", field="env.turbulence")
         self._start()
         dt_frame = 1.0 / self.frame_rate
         air = AirStage(self.env, self.air_writer, self.trim, plant.span_m, self.frames, dt_frame,
@@ -436,7 +391,7 @@ class _Run:
         delay, seen_names = None, None
         status, message = "completed", ""
         times, windy, controlled = self.times.tolist(), air.windy, self.controller is not None
-        pace = getattr(self, "pace", None)
+        pace = self.pace
         # the stages' per-frame methods bound once (the loop below runs every frame)
         read, air_step, command_frame, actuate = reader.read, air.step, commands.frame, actuator.frame
         log_row, log_applied, isnan = rows.extend, applied.extend, math.isnan

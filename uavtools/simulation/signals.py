@@ -40,7 +40,7 @@ class Signal:
 
 def _check(name, input_, **numbers):
     if not isinstance(input_, str) or not input_:
-        raise InputError(f"{name} input: must be a control input name, not {input_!r}")
+        raise InputError(f"must be a control input name, not {input_!r}", field=f"{name} input")
     for key, value in numbers.items():
         if key in ("duration", "unit_duration"):
             real_number(f"{name} {key}", value, low=0.0, low_open=True, high=MAX_TIME_S, unit="s")
@@ -114,7 +114,7 @@ class Sum(Signal):
 
     def __post_init__(self):
         if not self.parts or not all(isinstance(p, Signal) for p in self.parts):
-            raise InputError("signal sum: parts must be one or more Signals")
+            raise InputError("parts must be one or more Signals", field="signal sum")
 
     @property
     def start_s(self) -> float:
@@ -135,7 +135,7 @@ def sample(signal, times: np.ndarray, input_names: Sequence[str]) -> np.ndarray:
         return out
     for name, values in signal.values(times).items():
         if name not in input_names:
-            raise InputError(f"signal input: {name!r} is not an input here; inputs: "
-                             f"{', '.join(input_names)}")
+            raise InputError(f"{name!r} is not an input here; inputs: "
+                             f"{', '.join(input_names)}", field="signal input")
         out[:, list(input_names).index(name)] += values
     return out

@@ -15,10 +15,10 @@ import numpy as np
 
 from ..actuators import ServoBank
 from ..errors import InputError
+from ..fdm.plant import plant_for
 from ..plotting import pyplot, save_png
 from ..trimming import TrimError, trim
 from ..trimming.result import GUESS_KEYS
-from ..trimming.solver import plant_for
 from ..trimming.target import MAX_AIRSPEED_MPS
 from ..validate import real_number
 from .runner import DEFAULT_JSBSIM_RATE_HZ, simulate
@@ -108,7 +108,7 @@ class DoubletResponse:
 
 def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] = None, *,
                      surface: str = "elevator", amplitude: float = math.radians(2.0),
-                     start: float = 1.0, duration: float = 1.0, run_time: float = 10.0,
+                     start: float = 1.0, doublet_duration: float = 1.0, run_time: float = 10.0,
                      jsbsim_rate: float = DEFAULT_JSBSIM_RATE_HZ, actuators: bool = True,
                      root=None, planet: str = "flat") -> DoubletResponse:
     """UMN example1: trim, linearize, fly a doublet, compare with the full and decoupled models.
@@ -124,10 +124,12 @@ def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] 
         ``aileron``, ``rudder``).
     amplitude : float
         Doublet amplitude, rad (throttle: 0..1 units).
-    start, duration : float
-        Doublet start and total length, s: the whole doublet within the run.
+    start : float
+        Doublet start, s.
+    doublet_duration : float
+        The doublet's total length (both halves), s: the whole doublet within the run.
     run_time : float
-        Simulated time, s (at most a day).
+        Simulated time of the whole run, s (at most a day); ``simulate``'s ``duration``.
     jsbsim_rate : float
         JSBSim steps per second.
     actuators : bool
@@ -146,25 +148,26 @@ def doublet_response(aircraft: str = "UltraStick25e", target: Optional[Mapping] 
     plant = plant_for(aircraft, root, planet)
     roles = {spec.name: spec.role for spec in plant.registry if spec.role in _DECOUPLED["umn"]}
     if surface not in roles:
-        raise InputError(f"surface: {surface!r} is not an input of {plant.aircraft} with a role; "
-                         f"choose one of {', '.join(roles) or '(none)'}")
+        raise InputError(f"{surface!r} is not an input of {plant.aircraft} with a role; "
+                         f"choose one of {', '.join(roles) or '(none)'}", field="surface")
     run_time = real_number("run_time", run_time, low=0.0, low_open=True, high=MAX_RUN_TIME_S, unit="s")
     start = real_number("start", start, low=0.0, high=run_time, high_open=True, unit="s")
-    duration = real_number("duration", duration, low=0.0, low_open=True, high=run_time - start, unit="s")
+    doublet_duration = real_number("doublet_duration", doublet_duration, low=0.0, low_open=True,
+                                   high=run_time - start, unit="s")
     spec = plant.inputs[surface].spec
     amplitude = real_number("amplitude", amplitude, low=-(spec.maximum - spec.minimum),
                             high=spec.maximum - spec.minimum, unit=spec.unit)
     if amplitude == 0.0:
-        raise InputError("amplitude: must not be 0 (a zero doublet excites nothing to compare)")
+        raise InputError("must not be 0 (a zero doublet excites nothing to compare)", field="amplitude")
     result = trim(plant, dict(target or {}))
     trimmed = result.inputs[surface]
     if not (spec.minimum <= trimmed - abs(amplitude) and trimmed + abs(amplitude) <= spec.maximum):
         unit = "" if spec.unit == "1" else f" {spec.unit}"
-        raise InputError(f"amplitude: the doublet {trimmed:.4g} +- {abs(amplitude):g}{unit} leaves the "
+        raise InputError(f"the doublet {trimmed:.4g} +- {abs(amplitude):g}{unit} leaves the "
                          f"range of {surface} ({spec.minimum:g}..{spec.maximum:g}{unit}); the linear "
-                         "models cannot follow a saturated input, give a smaller amplitude")
+                         "models cannot follow a saturated input, give a smaller amplitude", field="amplitude")
     models = linearize(result)
-    signal = Doublet(surface, start, duration, amplitude)
+    signal = Doublet(surface, start, doublet_duration, amplitude)
     servos = ServoBank.from_description(plant.interface) if (actuators and plant.interface) else None
     log = simulate(trim=result, inputs=signal, duration=run_time, jsbsim_rate=jsbsim_rate,
                    sensors=None, actuators=servos)
@@ -348,9 +351,9 @@ def airspeed_sweep(aircraft: str = "UltraStick25e", speeds: Sequence[float] = ()
     """
     from ..linearization import linearize
     if isinstance(speeds, (str, bytes)) or not hasattr(speeds, "__len__"):
-        raise InputError(f"speeds: must be a sequence of airspeeds in m/s, not {type(speeds).__name__}")
+        raise InputError(f"must be a sequence of airspeeds in m/s, not {type(speeds).__name__}", field="speeds")
     if not 0 < len(speeds) <= MAX_SWEEP_POINTS:
-        raise InputError(f"speeds: give 1..{MAX_SWEEP_POINTS} airspeeds, not {len(speeds)}")
+        raise InputError(f"give 1..{MAX_SWEEP_POINTS} airspeeds, not {len(speeds)}", field="speeds")
     speeds = [real_number(f"speeds[{i}]", v, low=0.0, low_open=True, high=MAX_AIRSPEED_MPS, unit="m/s")
               for i, v in enumerate(speeds)]
     plant = plant_for(aircraft, root, planet)

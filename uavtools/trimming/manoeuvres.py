@@ -53,14 +53,14 @@ def sideslip(V_s: float, beta: float, **extra) -> dict:
 def pull_up(V_s: float, thetadot: Optional[float] = None, q: Optional[float] = None,
             **extra) -> dict:
     if (thetadot is None) == (q is None):
-        raise InputError("pull_up: give exactly one of thetadot and q")
+        raise InputError("give exactly one of thetadot and q", field="pull_up")
     return {"V_s": V_s, "gamma": 0.0, **({"thetadot": thetadot} if q is None else {"q": q}), **extra}
 
 
 def steady_roll(V_s: float, phidot: Optional[float] = None, p: Optional[float] = None,
                 **extra) -> dict:
     if (phidot is None) == (p is None):
-        raise InputError("steady_roll: give exactly one of phidot and p")
+        raise InputError("give exactly one of phidot and p", field="steady_roll")
     return {"V_s": V_s, "gamma": 0.0, **({"phidot": phidot} if p is None else {"p": p}), **extra}
 
 

@@ -10,7 +10,8 @@ from typing import Optional, Union
 import numpy as np
 
 from .. import strict_json
-from ..describe.controls import ControlRegistry
+from ..describe.input_registry import ControlRegistry
+from ..equality import fields_equal
 from ..errors import EXIT_NO_TRIM, UavtoolsError
 from ..files import write_atomic, write_text_atomic
 from ..state import DERIVATIVE_NAMES, UNITS
@@ -21,9 +22,14 @@ __all__ = ["TrimResult", "TrimError", "LimitFinding"]
 GUESS_KEYS = ("phi", "theta", "p", "q", "r", "V_s", "alpha", "beta", "engine_speed")
 
 
-@dataclass
+@dataclass(eq=False)
 class TrimResult:
     """A trimmed (or best-found) flight condition.
+
+    Two results are equal when they hold the same flight condition, value for value: the same aircraft,
+    planet and plant recipe, target, state, inputs, outputs, derivatives, residuals and solver
+    counts. The wall time, the live plant and the solver's last Jacobian are bookkeeping and do
+    not take part.
 
     Attributes
     ----------
@@ -88,6 +94,18 @@ class TrimResult:
     #: (unknowns, equations, Jacobian of the residuals) the solver ended with: the start of a
     #: neighbouring trim's Newton iteration (:func:`uavtools.trim` with ``initial=`` this result)
     solver_jacobian: object = field(repr=False, compare=False, default=None)
+
+    #: the fields that make two results the same flight condition (:meth:`__eq__`)
+    COMPARED = ("aircraft", "planet", "plant_spec", "target", "freed", "state", "inputs", "surfaces",
+                "outputs", "derivatives", "residuals", "converged", "iterations", "evaluations", "x",
+                "u", "state_names", "input_names", "input_units")
+
+    def __eq__(self, other) -> bool:
+        if not isinstance(other, TrimResult):
+            return NotImplemented
+        return fields_equal(self, other, self.COMPARED)
+
+    __hash__ = None
 
     def __getstate__(self):
         state = dict(self.__dict__)

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import itertools
 import math
-import operator
 import time
 from pathlib import Path
 from typing import Mapping, Optional, Union
@@ -23,14 +22,15 @@ from scipy.optimize import brentq, least_squares, minimize_scalar, root
 
 from ..errors import InputError
 from ..fdm.initial import initial_condition_of
-from ..fdm.plant import Plant, PlantError, open_plant
+from ..fdm.plant import Plant, PlantError, plant_for
 from ..fdm.session import Session
-from ..state import velocity_body
+from ..state import DERIVATIVE_NAMES, ENGINE_SPEED, OUTPUT_INDEX, velocity_body
 from ..validate import real_number, whole_number
+from .dense import broyden_rows, inverse, matvec_rows, weighted_norm
 from .result import LimitFinding, TrimError, TrimResult
 from .target import DYNAMIC_EQUATIONS, TrimProblem, TrimTargetError, resolve_target
 
-__all__ = ["trim", "DEFAULT_TOLERANCE", "trim_plant", "plant_for"]
+__all__ = ["trim", "DEFAULT_TOLERANCE", "trim_plant"]
 
 #: largest residual (SI: m/s^2, rad/s^2, rad/s, rad) accepted as converged
 DEFAULT_TOLERANCE = 1e-9
@@ -50,8 +50,8 @@ _BOUNDS = {"phi": (-_ANGLE_LIMIT, _ANGLE_LIMIT), "theta": (-_ANGLE_LIMIT, _ANGLE
            "alpha": (-_ANGLE_LIMIT, _ANGLE_LIMIT), "beta": (-_ANGLE_LIMIT, _ANGLE_LIMIT),
            "V_s": (0.1, math.inf), "p": (-math.inf, math.inf), "q": (-math.inf, math.inf),
            "r": (-math.inf, math.inf), "engine_speed": (0.0, math.inf)}
-_INDEX = {"pdot": 3, "qdot": 4, "rdot": 5, "udot": 6, "vdot": 7, "wdot": 8, "engine_speed_dot": 12,
-          "phidot": 0, "thetadot": 1, "psidot": 2}
+#: position of each derivative in a derivative vector
+_INDEX = {name: i for i, name in enumerate(DERIVATIVE_NAMES)}
 
 
 def trim(aircraft: Union[str, Session, Plant], target: Optional[Mapping[str, Optional[float]]] = None,
@@ -97,18 +97,6 @@ def trim(aircraft: Union[str, Session, Plant], target: Optional[Mapping[str, Opt
                       max_evaluations=max_evaluations, started=started)
 
 
-def plant_for(aircraft: Union[str, Session, Plant], root=None, planet: str = "flat") -> Plant:
-    """``aircraft`` itself if it is a plant; a plant on an open session; else a newly opened one."""
-    if isinstance(aircraft, Plant):
-        return aircraft
-    if isinstance(aircraft, Session):
-        return Plant(aircraft)
-    if not isinstance(aircraft, str):
-        raise InputError(f"aircraft: must be an aircraft name (str), a Plant or a Session, not "
-                         f"{type(aircraft).__name__} {aircraft!r:.40}")
-    return open_plant(aircraft, root, planet)
-
-
 def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
                initial: Union[TrimResult, Mapping[str, float], None] = None, *,
                tolerance: float = DEFAULT_TOLERANCE, max_evaluations: int = 3000,
@@ -140,9 +128,10 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
     tolerance = real_number("tolerance", tolerance, low=0.0, low_open=True, high=MAX_TOLERANCE)
     max_evaluations = whole_number("max_evaluations", max_evaluations, low=10, high=10 ** 6)
     if initial is not None and not isinstance(initial, (TrimResult, Mapping)):
-        raise InputError(f"initial: must be a TrimResult or a mapping of field to value, not "
-                         f"{type(initial).__name__}")
+        raise InputError(f"must be a TrimResult or a mapping of field to value, not "
+                         f"{type(initial).__name__}", field="initial")
     evaluations_before = plant.evaluations
+    plant.reset()                      # the result does not depend on what ran on the plant before
     ic = initial_condition_of(plant.session)
     guess = dict(initial.initial_guess() if isinstance(initial, TrimResult) else (initial or {}))
     if isinstance(target, Mapping) and "V_s" not in target and "alpha" not in target:
@@ -295,7 +284,7 @@ class _System:
         self._fixed = {**problem.fixed_flight, **problem.fixed_inputs}
         self._layout = self._plan()
         self._rates = [(_INDEX[k], v) for k, v in problem.rate_targets.items()]
-        self._dynamic = [_INDEX[k] for k in DYNAMIC_EQUATIONS] + ([12] if problem.engine else [])
+        self._dynamic = [_INDEX[k] for k in DYNAMIC_EQUATIONS] + ([ENGINE_SPEED] if problem.engine else [])
 
     # --- z <-> (x, u) -----------------------------------------------------------------------------
     def state_and_inputs(self, z) -> tuple[np.ndarray, np.ndarray]:
@@ -342,7 +331,7 @@ class _System:
         r = [xdot[i] for i in self._dynamic]
         r += [xdot[i] - value for i, value in self._rates]
         if self.problem.gamma is not None:
-            r.append(y[10] - self.problem.gamma)
+            r.append(y[OUTPUT_INDEX["gamma"]] - self.problem.gamma)
         return np.array(r)
 
     # --- starting points ---------------------------------------------------------------------------
@@ -395,7 +384,7 @@ class _System:
                 zz = z.copy()
                 zz[k] = omega
                 x, u = self.state_and_inputs(zz)
-                seen[omega] = self.plant.evaluate(x, u)[0][12]
+                seen[omega] = self.plant.evaluate(x, u)[0][ENGINE_SPEED]
             return seen[omega]
         try:
             a = start
@@ -450,11 +439,11 @@ class _System:
                            else self.forward_jacobian(np.array(z), np.array(F)))
         except PlantError:
             return None
-        H = _inverse(differences)
+        H = inverse(differences)
         if H is None:
             return None
         H = H.tolist()
-        norm = _weighted_norm(F, weights)
+        norm = weighted_norm(F, weights)
         fresh = jacobian is None              # H inverts the forward differences at z
         isfinite = math.isfinite
         iteration = 0
@@ -462,7 +451,7 @@ class _System:
             worst = max(map(abs, F))
             if worst <= _NEWTON_MARGIN * tolerance:
                 break
-            dz = [-a for a in _matvec_rows(H, F)]
+            dz = [-a for a in matvec_rows(H, F)]
             if not all(map(isfinite, dz)):
                 return None
             step, accepted = 1.0, None
@@ -474,7 +463,7 @@ class _System:
                     except PlantError:
                         F_new = None
                     if F_new is not None and all(map(isfinite, F_new)):
-                        norm_new = _weighted_norm(F_new, weights)
+                        norm_new = weighted_norm(F_new, weights)
                         if norm_new < norm:
                             accepted = z_new, F_new, norm_new
                             break
@@ -486,14 +475,14 @@ class _System:
                     differences = self.forward_jacobian(np.array(z), np.array(F))
                 except PlantError:
                     return None
-                H, fresh = _inverse(differences), True
+                H, fresh = inverse(differences), True
                 if H is None:
                     return None
                 H = H.tolist()
                 continue
             fresh = False
             z_new, F_new, norm = accepted
-            H = _broyden_rows(H, [a - b for a, b in zip(z_new, z)], [a - b for a, b in zip(F_new, F)])
+            H = broyden_rows(H, [a - b for a, b in zip(z_new, z)], [a - b for a, b in zip(F_new, F)])
             if H is None:
                 return None
             z, F = z_new, F_new
@@ -628,76 +617,6 @@ class _System:
         return TrimResult.from_evaluation(self.plant, self.problem, x, u, xdot, y, residuals,
                                           converged=converged, iterations=iterations,
                                           evaluations=evaluations, wall_time_s=wall_time_s)
-
-
-# The small dense algebra of the Newton iteration without BLAS or LAPACK, whose kernels numpy
-# picks by processor: elementwise numpy operations (each product and difference rounded on its
-# own) and math.fsum (correctly rounded sums), so that a trim gives the same bits on every machine
-# (the committed JSBSim scripts hold trimmed values and are regenerated byte for byte).
-
-def _solve(A: np.ndarray, b: np.ndarray) -> Optional[np.ndarray]:
-    """``A X = B`` (``B`` a vector or a matrix of right-hand sides) by Gaussian elimination with
-    partial pivoting; None if ``A`` is singular. Plain Python floats: at the trim's size (about
-    10 unknowns) a tenth of the time numpy's per-call overhead takes."""
-    M = np.asarray(A, dtype=float).tolist()
-    rhs = np.asarray(b, dtype=float)
-    vector = rhs.ndim == 1
-    R = (rhs[:, None] if vector else rhs).tolist()
-    n = len(M)
-    mul, fsum = operator.mul, math.fsum
-    for k in range(n):
-        pivot = max(range(k, n), key=lambda i: abs(M[i][k]))
-        Mkk = M[pivot][k]
-        if Mkk == 0.0 or not math.isfinite(Mkk):
-            return None
-        if pivot != k:
-            M[k], M[pivot] = M[pivot], M[k]
-            R[k], R[pivot] = R[pivot], R[k]
-        tail, Rk = M[k][k:], R[k]
-        for i in range(k + 1, n):
-            Mi = M[i]
-            factor = Mi[k] / Mkk
-            M[i] = Mi[:k] + [a - factor * b for a, b in zip(Mi[k:], tail)]
-            R[i] = [a - factor * b for a, b in zip(R[i], Rk)]
-    X = [None] * n
-    for i in range(n - 1, -1, -1):
-        Mi = M[i]
-        row = Mi[i + 1:]
-        columns = zip(*X[i + 1:]) if i + 1 < n else ([] for _ in R[i])
-        X[i] = [(r - fsum(map(mul, row, column))) / Mi[i] for r, column in zip(R[i], columns)]
-    out = np.array(X)
-    return out[:, 0] if vector else out
-
-
-def _inverse(A: np.ndarray) -> Optional[np.ndarray]:
-    """``A^-1``, or None if ``A`` is singular."""
-    return _solve(A, np.eye(len(A)))
-
-
-def _matvec_rows(rows: list, v: list) -> list:
-    """``M v`` for ``M`` given as a list of rows, with correctly rounded row sums."""
-    mul, fsum = operator.mul, math.fsum
-    return [fsum(map(mul, row, v)) for row in rows]
-
-
-def _broyden_rows(rows: list, s_: list, y: list) -> Optional[list]:
-    """Broyden's good update of the inverse Jacobian ``H`` (Sherman-Morrison), on lists:
-    ``H + (s - H y) s^T H / (s^T H y)`` (``rows`` the rows of ``H``, ``s_`` the step, ``y`` the
-    change of the residual); None where the update is singular."""
-    mul, fsum = operator.mul, math.fsum
-    Hy = _matvec_rows(rows, y)
-    sH = [fsum(map(mul, column, s_)) for column in zip(*rows)]
-    denominator = fsum(map(mul, s_, Hy))
-    if denominator == 0.0 or not math.isfinite(denominator):
-        return None
-    return [[h + c * b for h, b in zip(row, sH)]
-            for row, c in zip(rows, [(a - b) / denominator for a, b in zip(s_, Hy)])]
-
-
-def _weighted_norm(v: np.ndarray, weights: list) -> float:
-    """The 2-norm of ``v`` weighted elementwise (correctly rounded sum)."""
-    w = [a * b for a, b in zip(v.tolist() if isinstance(v, np.ndarray) else v, weights)]
-    return math.sqrt(math.fsum(map(operator.mul, w, w)))
 
 
 class _Solution:

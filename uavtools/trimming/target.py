@@ -2,7 +2,7 @@
 
 A target is a mapping of field name to value (SI units, radians) or ``None``. ``None`` frees a field
 that would otherwise take a default (the UMN ``[]``). The fields are the flight variables
-(:data:`FLIGHT_FIELDS`) and the aircraft's inputs (its registry, :mod:`uavtools.describe.controls`).
+(:data:`FLIGHT_FIELDS`) and the aircraft's inputs (its registry, :mod:`uavtools.describe.input_registry`).
 The rules (``../shared/notes/umn-sim-model.md`` section 9):
 
 * defaults ``beta = 0``, ``gamma = 0``, ``phidot = thetadot = psidot = 0``, and every input held at
@@ -37,7 +37,7 @@ import numbers
 from dataclasses import dataclass, field
 from typing import Mapping, Optional, Sequence
 
-from ..describe.controls import ControlRegistry
+from ..describe.input_registry import ControlRegistry
 from ..errors import InputError
 from ..state import TRIM_FLIGHT_FIELDS
 
@@ -68,12 +68,14 @@ def target_fields(registry: ControlRegistry) -> tuple[str, ...]:
 
 
 class TrimTargetError(InputError):
-    """A trim target that cannot be solved as given; ``fields`` names the fields at fault."""
+    """A trim target that cannot be solved as given; ``fields`` names the fields at fault.
+
+    ``field`` is the fields joined by ``", "`` (the message's lead, None where there are none).
+    """
 
     def __init__(self, fields: Sequence[str], problem: str):
         self.fields = tuple(fields)
-        self.problem = problem
-        super().__init__(f"{', '.join(self.fields)}: {problem}" if self.fields else problem)
+        super().__init__(problem, field=", ".join(self.fields) if self.fields else None)
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,8 @@
-"""Propulsion kind ``coefficient_terms``: an engine that acts only through terms of the aerodynamic
-coefficients, with no thrust force and no engine state (Delft's FDC Beaver: the shaft power from the
-engine speed, the manifold pressure and the density, the total-pressure increase ``dpt`` of the
-propeller, and dpt terms in all six coefficients).
+"""The generator part of propulsion kind ``coefficient_terms``: an engine that acts only through terms
+of the aerodynamic coefficients, with no thrust force and no engine state (Delft's FDC Beaver: the
+shaft power from the engine speed, the manifold pressure and the density, the total-pressure increase
+``dpt`` of the propeller, and dpt terms in all six coefficients; the model:
+:mod:`uavtools.describe.propulsion.coefficient_terms`).
 
 Files, relative to the aircraft folder::
 
@@ -9,31 +10,31 @@ Files, relative to the aircraft folder::
                                layer writes (in the input's own unit), saturated to its range
 
 The quantities (``P``, ``dpt``, ...) are functions at the top of the ``<aerodynamics>`` element
-(:func:`quantity_functions`), evaluated after JSBSim's air data of the same step and before the
+(:func:`quantity_functions`, the part's ``aerodynamic_functions``), evaluated after JSBSim's air data of the same step and before the
 coefficients that use them; ``rho`` is the density in kg/m^3.
 """
 
 from __future__ import annotations
 
-from typing import Optional
-
 from lxml import etree
 
-from ..describe.controls import InputSpec
-from ..describe.expressions import substitute
-from ..describe.model import AircraftDescription
-from ..fdm import properties as P
-from ..fdm.units import KGM3_PER_SLUGFT3
-from .functions import expression_element
-from .xmltree import comment, sub
+from ...describe.expressions import substitute
+from ...describe.input_registry import InputSpec
+from ...describe.model import AircraftDescription
+from ...describe.propulsion.coefficient_terms import CoefficientTermsPropulsion
+from ...fdm import properties as P
+from ...fdm.units import KGM3_PER_SLUGFT3
+from ..functions import expression_element
+from ..xmltree import comment, sub
+from .base import PropulsionPart
 
 __all__ = ["CoefficientTermsPart", "quantity_functions"]
 
 
-class CoefficientTermsPart:
+class CoefficientTermsPart(PropulsionPart):
     """The generator part of ``coefficient_terms``."""
 
-    kind = "coefficient_terms"
+    kind = CoefficientTermsPropulsion.kind
 
     def element(self, d: AircraftDescription) -> etree._Element:
         propulsion = etree.Element("propulsion")
@@ -52,8 +53,10 @@ class CoefficientTermsPart:
         """An input of a propulsion command writes its own property, in its unit."""
         return [P.propulsion_input(spec.name)]
 
-    def throttle_position_property(self) -> Optional[str]:
-        return None
+    def aerodynamic_functions(self, d: AircraftDescription, aerodynamics: etree._Element,
+                              variables: dict[str, str]) -> None:
+        """The propulsion's quantities (``P``, ``dpt``, ...) before the coefficients that use them."""
+        quantity_functions(d, aerodynamics, variables)
 
 
 def _propulsion_system(d: AircraftDescription) -> etree._Element:

@@ -1,9 +1,9 @@
 """Read an aircraft's interface file (``aircraft/<name>/uavtools.json``, written by the generator).
 
-The file holds the aircraft's :class:`~uavtools.describe.interface.AircraftInterface` (inputs,
+The file holds the aircraft's :class:`~uavtools.describe.aircraft_interface.AircraftInterface` (inputs,
 actuators, sensors, propulsion kind, origin; SI units) and the JSBSim properties its inputs write.
 An aircraft without one (e.g. JSBSim's stock aircraft) is driven through JSBSim's standard pilot
-commands instead (:mod:`uavtools.fdm.controls`).
+commands instead (:mod:`uavtools.fdm.input_properties`).
 """
 
 from __future__ import annotations
@@ -13,9 +13,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping, Optional
 
-from ..describe.interface import INTERFACE_FORMAT, AircraftInterface
+from ..describe.aircraft_interface import INTERFACE_FORMAT, AircraftInterface
 from ..errors import UavtoolsError
 from ..layout import INTERFACE_FILE, MAX_INTERFACE_BYTES, aircraft_folder
+from .errors import LoadError
 
 __all__ = ["AircraftLink", "read_link", "MAX_INTERFACE_BYTES"]
 
@@ -43,7 +44,6 @@ class AircraftLink:
 
 def read_link(root: Path, aircraft: str) -> Optional[AircraftLink]:
     """The interface of ``aircraft`` in ``root``, or None if it has no interface file."""
-    from .session import LoadError
     path = aircraft_folder(root, aircraft) / INTERFACE_FILE
     if not path.exists():
         return None

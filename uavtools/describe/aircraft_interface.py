@@ -11,10 +11,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Mapping, Optional
+from typing import TYPE_CHECKING, Mapping, Optional
 
-from .controls import ControlRegistry
+from .input_registry import ControlRegistry
 from .model import Actuator, Sensor, Sensors, ThrottleLimits
+
+if TYPE_CHECKING:
+    from .model import AircraftDescription
 
 __all__ = ["AircraftInterface", "INTERFACE_FORMAT"]
 
@@ -84,6 +87,16 @@ class AircraftInterface:
             "trim_defaults": dict(self.trim_defaults),
             **fuel,
         }
+
+    @classmethod
+    def from_description(cls, d: "AircraftDescription") -> "AircraftInterface":
+        """The run-time part of an aircraft description."""
+        latitude = d.initial_condition.values.get("latitude")
+        return cls(d.name, d.title, d.inputs, dict(d.actuators), d.throttle, d.sensors,
+                   d.propulsion.kind, latitude.value if latitude is not None else 0.0,
+                   state_set=d.analysis.state_set, trim_defaults=dict(d.analysis.trim_defaults),
+                   fuel_capacity_kg=(d.mass_properties.fuel.capacity.value
+                                     if d.mass_properties.fuel else 0.0))
 
     @classmethod
     def from_dict(cls, d: Mapping) -> "AircraftInterface":

@@ -1,6 +1,6 @@
 """The inputs of a loaded aircraft: the registry and the JSBSim property each input writes.
 
-* **uavtools aircraft**: the registry of the aircraft's interface file (:mod:`uavtools.fdm.interface`):
+* **uavtools aircraft**: the registry of the aircraft's interface file (:mod:`uavtools.fdm.aircraft_link`):
   surface-driving inputs write their direct inputs ``fcs/direct/<name>-rad`` (rad, the description's
   signs), which bypass JSBSim's servo; the throttle writes ``fcs/throttle-cmd-norm``.
 * **any other JSBSim aircraft** (e.g. the stock ``c172x``): JSBSim's normalised pilot commands,
@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..describe.controls import ControlRegistry, InputSpec
+from ..describe.input_registry import ControlRegistry, InputSpec
 from . import properties as P
 
 __all__ = ["ControlInput", "control_inputs", "standard_registry"]

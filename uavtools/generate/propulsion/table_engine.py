@@ -1,5 +1,6 @@
-"""Propulsion kind ``table_engine_propeller``: an engine whose shaft power and fuel flow are tables
-of speed and manifold pressure (AeroSim's piston engine), driving a fixed-pitch propeller.
+"""The generator part of propulsion kind ``table_engine_propeller``: an engine whose shaft power and
+fuel flow are tables of speed and manifold pressure (AeroSim's piston engine), driving a fixed-pitch
+propeller (the model: :mod:`uavtools.describe.propulsion.table_engine`).
 
 Files, relative to the aircraft folder::
 
@@ -13,8 +14,8 @@ Why JSBSim's electric engine and not its ``<piston_engine>``: FGPiston is a phys
 its own (volumetric efficiency, a lagged manifold pressure that cannot be set, its own fuel flow
 from the mixture); it cannot be made to deliver a power table. The electric engine delivers
 ``P_rated * fcs/throttle-pos-norm`` and nothing else, so ``Systems/engine.xml`` writes the table
-power into it, as the electric motor system does (:mod:`uavtools.generate.electric`): the propeller
-speed stays a state that the plant places exactly (:class:`uavtools.fdm.engines.PlacedPropeller`).
+power into it, as the electric motor system does (:mod:`uavtools.generate.propulsion.electric`):
+the propeller speed stays a state that the plant places exactly (:class:`uavtools.fdm.engines.PlacedPropeller`).
 """
 
 from __future__ import annotations
@@ -24,14 +25,16 @@ from typing import Optional
 
 from lxml import etree
 
-from ..describe.controls import InputSpec
-from ..describe.expressions import substitute
-from ..describe.model import AircraftDescription, Table2D
-from ..fdm import properties as P
-from ..fdm.units import JSBSIM_W_PER_HP, PA_PER_PSF, W_PER_HP
-from .electric import JSBSIM_PROP_OMEGA_FLOOR_RAD_S, propeller_file, thruster_element
-from .functions import expression_element, number_text
-from .xmltree import comment, sub
+from ...describe.expressions import substitute
+from ...describe.input_registry import InputSpec
+from ...describe.model import AircraftDescription, Table2D
+from ...describe.propulsion.table_engine import TableEnginePropulsion
+from ...fdm import properties as P
+from ...fdm.units import JSBSIM_W_PER_HP, PA_PER_PSF, W_PER_HP
+from ..functions import expression_element, number_text
+from ..xmltree import comment, sub
+from .base import PropulsionPart
+from .propeller import JSBSIM_PROP_OMEGA_FLOOR_RAD_S, propeller_file, thruster_element
 
 __all__ = ["TableEnginePart", "RATED_POWER_MARGIN"]
 
@@ -40,10 +43,10 @@ __all__ = ["TableEnginePart", "RATED_POWER_MARGIN"]
 RATED_POWER_MARGIN = 2.0
 
 
-class TableEnginePart:
+class TableEnginePart(PropulsionPart):
     """The generator part of ``table_engine_propeller``."""
 
-    kind = "table_engine_propeller"
+    kind = TableEnginePropulsion.kind
 
     def element(self, d: AircraftDescription) -> etree._Element:
         propulsion = etree.Element("propulsion")
@@ -66,7 +69,12 @@ class TableEnginePart:
         return [P.THROTTLE_CMD]
 
     def throttle_position_property(self) -> Optional[str]:
+        """The throttle after its saturation."""
         return P.ENGINE_THROTTLE
+
+    def fuel_flow_property(self) -> Optional[str]:
+        """The table engine's fuel flow, g/h."""
+        return P.ENGINE_FUEL_FLOW_GPH
 
 
 def rated_power_W(d: AircraftDescription) -> float:
