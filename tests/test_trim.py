@@ -288,7 +288,7 @@ BAD_TARGETS = {
     "not a number": ({"V_s": "fast"}, ["V_s"], "must be a number"),
     "over-determined": ({"V_s": 17.0, "throttle": 0.5, "gamma": 0.0}, ["V_s", "throttle"], "over-determined"),
     "under-determined": ({"V_s": 17.0, "gamma": None}, ["phi"], "under-determined"),
-    "below ground": ({"V_s": 17.0, "h": -1.0}, ["h"], "in (0, 30000] m"),
+    "below ground": ({"V_s": 17.0, "h": -1.0}, ["h"], "in (0, 86000] m"),
 }
 
 

@@ -79,7 +79,7 @@ def _cmd_trim(args) -> int:
 
 def _speed_range(text: str) -> list:
     """``12:30:1`` (start:stop:step, inclusive) or ``12,15,17`` -> list of speeds (m/s, or each
-    with a unit of speed); at most MAX_SWEEP_POINTS of them, each in (0, 340] m/s."""
+    with a unit of speed); at most MAX_SWEEP_POINTS of them, each above 0 and at most MAX_AIRSPEED_MPS (Mach 5 at sea level)."""
     from ..simulation.workflows import MAX_SWEEP_POINTS
     from ..trimming.target import MAX_AIRSPEED_MPS
     hint = "give start:stop:step (e.g. 12:30:1) or a list 12,15,17 in m/s"

@@ -37,6 +37,7 @@ import numbers
 from dataclasses import dataclass, field
 from typing import Mapping, Optional, Sequence
 
+from ..atmosphere import TOP_HEIGHT_M, speed_of_sound_mps
 from ..describe.input_registry import ControlRegistry
 from ..errors import InputError
 from ..state import TRIM_FLIGHT_FIELDS
@@ -54,10 +55,15 @@ RATE_EQUATIONS = ("phidot", "thetadot", "psidot")
 #: the body rate and the attitude target that each replace an Euler-rate requirement
 _RATE_REPLACED_BY = {"phidot": ("p",), "thetadot": ("q",), "psidot": ("r", "phi")}
 _HALF_PI = 0.5 * math.pi
-#: largest airspeed target, m/s (the aircraft models are subsonic)
-MAX_AIRSPEED_MPS = 340.0
-#: largest height target, m (the standard atmosphere of the UMN model ends at 20 km; JSBSim's above)
-MAX_HEIGHT_M = 30000.0
+#: the fastest trim target as a Mach number at the target's height: uavtools' documented ceiling, the
+#: hypersonic boundary (JSBSim's aerodynamics there are the aircraft's own tables; beyond it the
+#: standard atmosphere and a rigid airframe stop being the model an aircraft file assumes)
+MAX_MACH = 5.0
+#: the fastest airspeed target at any height, m/s: Mach 5 in the warmest air of the standard
+#: atmosphere (sea level, 340.294 m/s); at the target's height the Mach limit applies
+MAX_AIRSPEED_MPS = MAX_MACH * speed_of_sound_mps(0.0)
+#: largest height target, m: the top of the U.S. Standard Atmosphere 1976 that JSBSim flies in
+MAX_HEIGHT_M = TOP_HEIGHT_M
 #: largest steady body or Euler rate, rad/s
 MAX_RATE_RAD_S = 2 * math.pi
 
@@ -240,7 +246,20 @@ def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegis
                           psi=explicit.get("psi", psi), h=explicit.get("h", h), engine=engine,
                           equations=equations, unknowns=unknowns)
     _check_count(problem, explicit)
+    _check_mach(resolved.get("V_s"), problem.h)
     return problem
+
+
+def _check_mach(airspeed_mps: Optional[float], height_m: float) -> None:
+    """The airspeed target within :data:`MAX_MACH` at the target's height (the height above ground
+    taken as above sea level, the standard atmosphere's)."""
+    if airspeed_mps is None or not 0.0 < height_m <= MAX_HEIGHT_M:
+        return
+    sound_mps = speed_of_sound_mps(height_m)
+    if airspeed_mps > MAX_MACH * sound_mps:
+        raise TrimTargetError(["V_s"], f"{airspeed_mps:g} m/s is Mach {airspeed_mps / sound_mps:.3g} at "
+                                       f"{height_m:g} m; uavtools trims up to Mach {MAX_MACH:g}, "
+                                       f"{MAX_MACH * sound_mps:.5g} m/s there")
 
 
 def check_target_ranges(explicit: Mapping[str, float]) -> None:
@@ -249,8 +268,8 @@ def check_target_ranges(explicit: Mapping[str, float]) -> None:
     if "V_s" in explicit and explicit["V_s"] <= 0.0:
         raise TrimTargetError(["V_s"], f"airspeed must be > 0 m/s, not {explicit['V_s']}")
     if "V_s" in explicit and explicit["V_s"] > MAX_AIRSPEED_MPS:
-        raise TrimTargetError(["V_s"], f"airspeed must be at most {MAX_AIRSPEED_MPS:g} m/s (Mach 1 at "
-                                       f"sea level; the models are subsonic), not {explicit['V_s']:g}")
+        raise TrimTargetError(["V_s"], f"airspeed must be at most {MAX_AIRSPEED_MPS:.5g} m/s (Mach "
+                                       f"{MAX_MACH:g} at sea level), not {explicit['V_s']:g}")
     if "h" in explicit and not 0.0 < explicit["h"] <= MAX_HEIGHT_M:
         raise TrimTargetError(["h"], f"height above ground must be in (0, {MAX_HEIGHT_M:g}] m, not "
                                      f"{explicit['h']:g}")

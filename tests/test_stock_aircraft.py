@@ -1,0 +1,59 @@
+"""Any JSBSim aircraft: the limits follow physics (the standard atmosphere's speed of sound, Mach 5),
+supersonic trims agree with JSBSim's own trim and hold in free flight."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import uavtools as ut
+from uavtools.atmosphere import speed_of_sound_mps, temperature_K
+from uavtools.fdm import open_plant
+from uavtools.fdm.jsbsim_trim import jsbsim_trim
+from uavtools.simulation import simulate
+from uavtools.trimming import TrimTargetError
+
+#: U.S. Standard Atmosphere 1976 (NOAA-S/T 76-1562), table I: geometric height m -> (T K, a m/s)
+US76_TABLE = {0.0: (288.150, 340.294), 5000.0: (255.676, 320.545), 10000.0: (223.252, 299.532),
+              11000.0: (216.774, 295.154), 15000.0: (216.650, 295.069), 30000.0: (226.509, 301.709),
+              50000.0: (270.650, 329.799)}
+
+#: the free-flight hold of a trim: 10 s of free JSBSim flight from it (as JSBSim's own trims hold)
+HOLD_AIRSPEED_MPS = 0.3
+HOLD_PITCH_RAD = 0.005
+
+
+def _holds(result):
+    log = simulate(trim=result, duration=10.0, sensors=None, actuators=None)
+    assert log.status == "completed", log.message
+    return (float(np.max(np.abs(log["V_s"] - log["V_s"][0]))),
+            float(np.max(np.abs(log["theta"] - log["theta"][0]))))
+
+
+@pytest.mark.parametrize("height_m", sorted(US76_TABLE))
+def test_the_atmosphere_is_the_published_us76(height_m):
+    T, a = US76_TABLE[height_m]
+    assert temperature_K(height_m) == pytest.approx(T, abs=6e-4)
+    assert speed_of_sound_mps(height_m) == pytest.approx(a, abs=6e-4)
+
+
+def test_a_supersonic_trim_agrees_with_jsbsim_and_holds():
+    """The F-16 at 400 m/s at 10 km, Mach 1.34 (the old 340 m/s cap refused it)."""
+    plant = open_plant("f16", "jsbsim", "wgs84")
+    target = {"V_s": 400.0, "h": 10000.0}
+    ours = ut.trim(plant, target)
+    theirs = jsbsim_trim(plant.session, target)
+    assert ours.converged and theirs.success
+    assert ours.state["V_s"] / speed_of_sound_mps(10000.0) == pytest.approx(1.335, abs=1e-3)
+    assert ours.state["alpha"] == pytest.approx(theirs.values["alpha"], abs=1e-5)
+    airspeed_change, pitch_change = _holds(ours)
+    assert airspeed_change < HOLD_AIRSPEED_MPS and pitch_change < HOLD_PITCH_RAD
+
+
+def test_the_airspeed_limit_is_mach_5_at_the_target_height():
+    plant = open_plant("f16", "jsbsim", "wgs84")
+    limit = 5.0 * speed_of_sound_mps(11000.0)
+    with pytest.raises(TrimTargetError, match=r"^V_s: 1600 m/s is Mach 5\.42 at 11000 m; uavtools trims "
+                                              r"up to Mach 5, 1475\.8 m/s there$") as error:
+        ut.trim(plant, {"V_s": 1600.0, "h": 11000.0})
+    assert error.value.field == "V_s" and limit == pytest.approx(1475.77, abs=0.01)
