@@ -57,3 +57,54 @@ def test_the_airspeed_limit_is_mach_5_at_the_target_height():
                                               r"up to Mach 5, 1475\.8 m/s there$") as error:
         ut.trim(plant, {"V_s": 1600.0, "h": 11000.0})
     assert error.value.field == "V_s" and limit == pytest.approx(1475.77, abs=0.01)
+
+
+# --- properties FlightGear sets -------------------------------------------------------------------
+
+def test_a_property_only_flightgear_sets_is_named_in_one_line_with_the_way_to_define_it():
+    """The L17 reads fcs/flaps-pos-deg, which FlightGear's L17 sets; JSBSim raised
+    'LogExceptionError ... does not exist' through every trim."""
+    import subprocess
+    import sys
+    from uavtools.fdm.errors import MissingPropertyError
+    plant = open_plant("L17", "jsbsim")
+    with pytest.raises(MissingPropertyError) as error:
+        ut.trim(plant, {"V_s": 40.0})
+    assert error.value.property == "fcs/flaps-pos-deg"
+    assert "--define fcs/flaps-pos-deg=VALUE" in str(error.value)
+    run = subprocess.run([sys.executable, "-m", "uavtools", "trim", "dr1", "--root", "jsbsim"],
+                         capture_output=True, text=True)
+    assert run.returncode == 1 and run.stdout == ""
+    assert run.stderr.strip().splitlines() == [run.stderr.strip()]
+    assert "reads the property /sim/model/pushback/position-norm" in run.stderr
+    assert "--define /sim/model/pushback/position-norm=VALUE" in run.stderr
+
+
+def test_a_defined_property_lets_the_aircraft_trim_and_travels_with_its_plant():
+    import pickle
+    plant = open_plant("L17", "jsbsim", define={"fcs/flaps-pos-deg": 0.0})
+    result = ut.trim(plant, {"V_s": 40.0})
+    assert result.converged and plant.spec.define == (("fcs/flaps-pos-deg", 0.0),)
+    again = ut.trim(pickle.loads(pickle.dumps(plant.spec)).open(), {"V_s": 40.0})
+    assert again == result
+    # the same trim through the command line
+    import json
+    import subprocess
+    import sys
+    run = subprocess.run([sys.executable, "-m", "uavtools", "trim", "L17", "--root", "jsbsim", "--V_s", "40",
+                          "--define", "fcs/flaps-pos-deg=0", "--json"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert json.loads(run.stdout)["state"]["alpha"] == result.state["alpha"]
+
+
+@pytest.mark.parametrize("define, message", [
+    ({"fcs/aileron-cmd-norm": 0.0}, "is a property L17 defines itself"),
+    ({"fcs/flaps pos": 0.0}, "is not a property name"),
+    ({"fcs/flaps-pos-deg": float("nan")}, "define fcs/flaps-pos-deg: must be any finite number"),
+    ([("fcs/flaps-pos-deg", 0.0)], "must be a mapping"),
+])
+def test_a_bad_definition_is_refused_naming_it(define, message):
+    from uavtools.errors import InputError
+    with pytest.raises(InputError, match=message) as error:
+        open_plant("L17", "jsbsim", define=define)
+    assert error.value.field.startswith("define")

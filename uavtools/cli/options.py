@@ -169,7 +169,8 @@ def add_target_options(p: argparse.ArgumentParser, input_names: Sequence[str],
 
 
 def add_plant_options(p: argparse.ArgumentParser) -> None:
-    """``--root``, ``--planet``, ``--aero-parameter`` and ``--fuel``: the plant a command flies."""
+    """``--root``, ``--planet``, ``--aero-parameter``, ``--fuel`` and ``--define``: the plant a command
+    flies."""
     p.add_argument("--root", default=None,
                    help="JSBSim root (default: the built-in aircraft; 'jsbsim' = the data in the jsbsim wheel)")
     p.add_argument("--planet", choices=PLANETS, default="flat",
@@ -182,13 +183,16 @@ def add_plant_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--fuel", type=quantity_type("--fuel", "kg", False, 0.0), default=None,
                    metavar="MASS", help="fuel on board, kg or with a unit (e.g. 2kg, 1500g); the "
                                         "mass, CG and inertia follow it (aircraft with fuel: Aerosonde)")
+    p.add_argument("--define", action="append", default=[], metavar="PROP=VALUE",
+                   help="give a property the aircraft reads but neither it nor JSBSim defines (one "
+                        "FlightGear sets, e.g. /controls/flight/wing-fold=0) a value (repeatable)")
 
 
 def plant_from(args: argparse.Namespace):
     """The open plant of the command (aircraft, ``--root``, ``--planet``) with its ``--fuel`` and
     ``--aero-parameter`` settings applied."""
     from ..fdm import open_plant
-    plant = open_plant(args.aircraft, args.root, args.planet)
+    plant = open_plant(args.aircraft, args.root, args.planet, define=definitions_from(args))
     if getattr(args, "fuel", None) is not None:
         plant.set_fuel_mass_kg(args.fuel)
     for item in getattr(args, "aero_parameter", []):
@@ -201,6 +205,17 @@ def plant_from(args: argparse.Namespace):
         except UavtoolsError as exc:
             raise InputError(f"{exc}", field="--aero-parameter") from None
     return plant
+
+
+def definitions_from(args: argparse.Namespace) -> Optional[dict]:
+    """The ``--define PROP=VALUE`` options as a mapping (None without any)."""
+    out = {}
+    for item in getattr(args, "define", []) or []:
+        name, sep, text = item.partition("=")
+        if not sep or not name.strip():
+            raise InputError(f"must be PROP=VALUE with a number, got {item!r}", field="--define")
+        out[name.strip()] = parse_quantity(text, "1", f"--define {name.strip()}")
+    return out or None
 
 
 def target_from(args: argparse.Namespace, plant) -> dict:

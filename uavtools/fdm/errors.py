@@ -3,9 +3,11 @@ be imposed. Both derive from :class:`uavtools.errors.UavtoolsError`."""
 
 from __future__ import annotations
 
+import re
+
 from ..errors import UavtoolsError
 
-__all__ = ["LoadError", "PlantError"]
+__all__ = ["LoadError", "PlantError", "MissingPropertyError", "missing_property"]
 
 
 class LoadError(UavtoolsError, RuntimeError):
@@ -14,3 +16,25 @@ class LoadError(UavtoolsError, RuntimeError):
 
 class PlantError(UavtoolsError, RuntimeError):
     """The state or inputs cannot be imposed on the JSBSim model."""
+
+
+class MissingPropertyError(LoadError):
+    """The aircraft reads a property that neither it nor JSBSim defines: one that FlightGear sets
+    (``/sim/...``, ``/controls/...``) or a system the file leaves out. ``property`` names it; the
+    message says how to give it a value (``define=`` of :func:`uavtools.fdm.open_plant`,
+    ``--define`` on the command line)."""
+
+    def __init__(self, aircraft: str, prop: str):
+        self.property = prop
+        super().__init__(f"aircraft: {aircraft} reads the property {prop}, which neither it nor JSBSim "
+                         f"defines (FlightGear or another program sets it); give it a value: "
+                         f"--define {prop}=VALUE (Python: open_plant(..., define={{{prop!r}: VALUE}}))")
+
+
+_MISSING = re.compile(r"The property (\S+) does not exist")
+
+
+def missing_property(exc: BaseException) -> "str | None":
+    """The property a JSBSim exception says does not exist, or None for any other exception."""
+    match = _MISSING.search(str(exc))
+    return match.group(1) if match else None

@@ -21,13 +21,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping, Optional, Sequence, Union
 
+import jsbsim
 import numpy as np
 
 from ..errors import InputError
 from ..state import OUTPUT_NAMES, STATE_NAMES
 from . import properties as P
 from .engines import engine_model
-from .errors import PlantError
+from .errors import MissingPropertyError, PlantError, missing_property
 from .initial import canonical_ic_file, initial_condition_of
 from .input_properties import control_inputs
 from .session import DEFAULT_DT_S, DEFAULT_INTEGRATORS, Session, open_fdm
@@ -55,6 +56,9 @@ class PlantSpec:
         JSBSim step.
     fuel_kg : float, optional
         Fuel on board (aircraft with fuel; None: the load-time fuel).
+    define : tuple of (str, float)
+        Properties the aircraft reads and nobody defines, with their values (see
+        :func:`open_plant`).
     """
 
     aircraft: str
@@ -63,17 +67,20 @@ class PlantSpec:
     aero_parameters: tuple = ()
     dt_s: float = DEFAULT_DT_S
     fuel_kg: Optional[float] = None
+    define: tuple = ()
 
     def open(self) -> "Plant":
         """Open a new plant."""
         return open_plant(self.aircraft, self.root, self.planet, dt_s=self.dt_s,
-                          aero_parameters=dict(self.aero_parameters), fuel_kg=self.fuel_kg)
+                          aero_parameters=dict(self.aero_parameters), fuel_kg=self.fuel_kg,
+                          define=dict(self.define) or None)
 
 
 def open_plant(aircraft: str, root: Union[str, Path, None] = None, planet: str = "flat", *,
                dt_s: float = DEFAULT_DT_S,
                aero_parameters: Optional[Mapping[str, float]] = None,
-               fuel_kg: Optional[float] = None) -> "Plant":
+               fuel_kg: Optional[float] = None,
+               define: Optional[Mapping[str, float]] = None) -> "Plant":
     """Load an aircraft into JSBSim and wrap it as a :class:`Plant`.
 
     Parameters
@@ -90,6 +97,9 @@ def open_plant(aircraft: str, root: Union[str, Path, None] = None, planet: str =
         Runtime parameters of the aerodynamic model to set (see :meth:`Plant.set_aero_parameter`).
     fuel_kg : float, optional
         Fuel on board (see :meth:`Plant.set_fuel_mass_kg`); default the aircraft's load-time fuel.
+    define : mapping of str to float, optional
+        Values of properties the aircraft reads and neither it nor JSBSim defines (FlightGear's,
+        e.g. ``{"/controls/flight/wing-fold": 0.0}``): see :func:`uavtools.fdm.session.open_fdm`.
 
     Returns
     -------
@@ -98,7 +108,7 @@ def open_plant(aircraft: str, root: Union[str, Path, None] = None, planet: str =
     """
     from ..validate import real_number
     dt_s = real_number("dt_s", dt_s, low=0.0, low_open=True, high=MAX_DT_S, unit="s")
-    plant = Plant(open_fdm(aircraft, root=root, planet=planet, dt_s=dt_s))
+    plant = Plant(open_fdm(aircraft, root=root, planet=planet, dt_s=dt_s, define=define))
     for name, value in (aero_parameters or {}).items():
         plant.set_aero_parameter(name, value)
     if fuel_kg is not None:
@@ -179,7 +189,7 @@ class Plant:
         """The recipe to open this plant again (with its current runtime aero parameters)."""
         return PlantSpec(self.aircraft, str(self.session.root), self.planet,
                          tuple(self.aero_parameters().items()), self.fdm.get_delta_t(),
-                         self.fuel_mass_kg if self.has_fuel else None)
+                         self.fuel_mass_kg if self.has_fuel else None, self.session.defined)
 
     @property
     def mass_kg(self) -> float:
@@ -551,11 +561,25 @@ class Plant:
         self._run_ic_time = None
         f.set_trim_status(True)
         try:
-            if not f.run_ic():
-                raise PlantError("JSBSim's run_ic() failed")
+            with self.jsbsim_errors():
+                if not f.run_ic():
+                    raise PlantError("JSBSim's run_ic() failed")
         finally:
             f.set_trim_status(False)
         self._run_ic_time = f.get_sim_time()
+
+    @contextlib.contextmanager
+    def jsbsim_errors(self):
+        """JSBSim's own exceptions as uavtools errors: a property the aircraft reads and nobody
+        defines (a FlightGear property) is a :class:`~uavtools.fdm.errors.MissingPropertyError`
+        naming it; any other is a :class:`PlantError` with JSBSim's message on one line."""
+        try:
+            yield
+        except jsbsim.BaseError as exc:
+            prop = missing_property(exc)
+            if prop is not None:
+                raise MissingPropertyError(self.aircraft, prop) from None
+            raise PlantError(f"JSBSim: {' '.join(str(exc).split())}") from None
 
     def holds_run_ic(self) -> bool:
         """Whether JSBSim's last pass through its models was this plant's last :meth:`run_ic`
@@ -581,7 +605,8 @@ class Plant:
             set_dt(dt_s)
             run()
         try:
-            yield step
+            with self.jsbsim_errors():
+                yield step
         finally:
             f.set_trim_status(False)
             f.set_dt(dt_saved)

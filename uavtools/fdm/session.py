@@ -6,13 +6,15 @@ This is the thin adapter between the SI numeric core and JSBSim: property names 
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Optional, Union
+from typing import Mapping, Optional, Union
 
 import jsbsim
 
 from ..earth import Planet
+from ..errors import InputError
 from ..layout import aircraft_folder, default_root
 from .aircraft_link import AircraftLink, read_link
 from .errors import LoadError
@@ -70,6 +72,8 @@ class Session:
     planet_model : uavtools.earth.Planet
     link : AircraftLink or None
         The aircraft's interface file (inputs, actuators, sensors) for a uavtools aircraft.
+    defined : tuple of (str, float)
+        Properties the aircraft reads and does not define, given values when it was opened.
     """
 
     fdm: jsbsim.FGFDMExec
@@ -79,6 +83,7 @@ class Session:
     planet: str
     planet_model: Planet
     link: Optional[AircraftLink] = None
+    defined: tuple = ()
     #: the aircraft's ``script_start`` initial condition once read (see uavtools.fdm.initial)
     initial: Optional[dict] = field(default=None, repr=False)
 
@@ -88,7 +93,8 @@ class Session:
 
 
 def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "flat",
-             dt_s: float = DEFAULT_DT_S, log: Optional[MessageLog] = None) -> Session:
+             dt_s: float = DEFAULT_DT_S, log: Optional[MessageLog] = None,
+             define: Optional[Mapping[str, float]] = None) -> Session:
     """Load ``aircraft`` into a new FGFDMExec.
 
     Parameters
@@ -105,6 +111,11 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
         Integration step, s (the integrators are set to ``DEFAULT_INTEGRATORS``).
     log : MessageLog, optional
         Receives JSBSim's messages (a fresh one is made otherwise).
+    define : mapping of str to float, optional
+        Values of properties the aircraft reads but neither it nor JSBSim defines (FlightGear's
+        ``/sim/...`` and ``/controls/...``, or systems the file leaves out), set after loading. A
+        property the aircraft defines itself is refused (set it through the plant's inputs or
+        aero parameters instead).
 
     Returns
     -------
@@ -153,4 +164,32 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
     fdm.set_dt(dt_s)
     for name, value in DEFAULT_INTEGRATORS.items():
         fdm[name] = value
-    return Session(fdm, log, aircraft, root_path, planet, model, link)
+    defined = _define(fdm, aircraft, define)
+    return Session(fdm, log, aircraft, root_path, planet, model, link, defined)
+
+
+#: a JSBSim property path: names of letters, digits, ``_ - .`` and an index ``[n]``, separated by ``/``
+_PROPERTY_PATH = re.compile(r"^/?[A-Za-z_][\w.\-]*(\[\d+\])?(/[A-Za-z_][\w.\-]*(\[\d+\])?)*$")
+
+
+def _define(fdm, aircraft: str, define: Optional[Mapping[str, float]]) -> tuple:
+    """Create and set the properties of ``define`` (see :func:`open_fdm`); the sorted pairs."""
+    from ..validate import real_number
+    if define is None:
+        return ()
+    if not isinstance(define, Mapping):
+        raise InputError(f"must be a mapping of property name to value, not {type(define).__name__}",
+                         field="define")
+    pm = fdm.get_property_manager()
+    pairs = []
+    for name, value in sorted(define.items(), key=lambda item: str(item[0])):
+        if not isinstance(name, str) or len(name) > 200 or not _PROPERTY_PATH.match(name):
+            raise InputError(f"{name!r:.60} is not a property name (a path such as /controls/flight/"
+                             "wing-fold or fcs/flaps-pos-deg)", field="define")
+        value = real_number(f"define {name}", value)
+        if pm.hasNode(name):
+            raise InputError(f"{name} is a property {aircraft} defines itself; define gives values only "
+                             "to properties it reads and nobody defines", field="define")
+        pm.get_node(name, True).set_double_value(value)
+        pairs.append((name, value))
+    return tuple(pairs)

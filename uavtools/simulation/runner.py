@@ -333,7 +333,8 @@ class _Run:
         plant = self.plant
         plant.session.activate()
         try:
-            return self._fly()
+            with plant.jsbsim_errors():
+                return self._fly()
         finally:
             self.air_writer.still_air()
             self._free_flight.close()
