@@ -66,6 +66,7 @@ def test_a_property_only_flightgear_sets_is_named_in_one_line_with_the_way_to_de
     'LogExceptionError ... does not exist' through every trim."""
     import subprocess
     import sys
+
     from uavtools.fdm.errors import MissingPropertyError
     plant = open_plant("L17", "jsbsim")
     with pytest.raises(MissingPropertyError) as error:
@@ -108,3 +109,39 @@ def test_a_bad_definition_is_refused_naming_it(define, message):
     with pytest.raises(InputError, match=message) as error:
         open_plant("L17", "jsbsim", define=define)
     assert error.value.field.startswith("define")
+
+
+# --- failing fast and saying why -------------------------------------------------------------------
+
+@pytest.mark.parametrize("aircraft, target", [("pc7", {"V_s": 110.0}), ("wrightFlyer1903", {"V_s": 15.0}),
+                                               ("pogo-jsbsim", {"V_s": 20.0})])
+def test_a_target_that_cannot_be_trimmed_ends_within_2_s(aircraft, target):
+    """They took 123 s, 244 s and minutes before (JSBSim's own trim gives up in 5-540 ms); now the
+    trim, its diagnosis included, gives up at its time limit and says so."""
+    import time
+    from uavtools.trimming import TrimError
+    from uavtools.trimming.solver import DEFAULT_TIME_LIMIT_S
+    plant = open_plant(aircraft, "jsbsim", "wgs84")
+    started = time.perf_counter()
+    with pytest.raises(TrimError) as error:
+        ut.trim(plant, target)
+    assert time.perf_counter() - started < 2.0
+    assert DEFAULT_TIME_LIMIT_S < 2.0 and "\n" not in str(error.value)
+    assert str(error.value).startswith(f"no trim of {aircraft} for ")
+    if error.value.out_of_time is not None:
+        assert "within the time limit" in str(error.value) and "--time-limit" in str(error.value)
+
+
+def test_a_glider_at_the_default_target_is_told_to_free_gamma():
+    with pytest.raises(TrimTargetError, match=r"no thrust input \(it glides\): free the flight-path "
+                                              r"angle, gamma=None \(--gamma none\)"):
+        ut.trim(open_plant("SGS", "jsbsim"), {"V_s": 25.0})
+    glide = ut.trim(open_plant("SGS", "jsbsim"), {"V_s": 25.0, "gamma": None})
+    assert glide.converged and glide.state["gamma"] < 0.0
+
+
+def test_the_time_limit_is_checked_and_can_be_lifted():
+    from uavtools.errors import InputError
+    with pytest.raises(InputError, match="time_limit_s"):
+        ut.trim("UltraStick25e", {}, time_limit_s=0.0)
+    assert ut.trim("UltraStick25e", {}, time_limit_s=None) == ut.trim("UltraStick25e", {})

@@ -166,6 +166,17 @@ def add_target_options(p: argparse.ArgumentParser, input_names: Sequence[str],
     for name in input_names:
         group.add_argument(f"--{name}", dest=f"{_INPUT_DEST}{name}", default=argparse.SUPPRESS, metavar="X",
                            help=f"input {name} (in its unit: rad for surfaces, 1 for a throttle)")
+    from ..trimming.solver import DEFAULT_TIME_LIMIT_S
+    p.add_argument("--time-limit", type=time_limit_type, default=DEFAULT_TIME_LIMIT_S, metavar="S",
+                   help=f"give the trim up after S seconds of wall time, its diagnosis included (default "
+                        f"{DEFAULT_TIME_LIMIT_S:g}; 'none': no limit)")
+
+
+def time_limit_type(text: str) -> Optional[float]:
+    """argparse type of ``--time-limit``: a time > 0 s, at most a day, or ``none``."""
+    if text.strip().lower() == "none":
+        return None
+    return positive_time_type("--time-limit", 86400.0)(text)
 
 
 def add_plant_options(p: argparse.ArgumentParser) -> None:
@@ -237,8 +248,10 @@ def trim_for(args: argparse.Namespace, plant, json_best: bool = False):
     """Trim to the command's target options; on failure print the reason (and with ``json_best``
     the best point as JSON on stdout) and raise :class:`NoTrim`."""
     from ..trimming import TrimError, trim
+    from ..trimming.solver import DEFAULT_TIME_LIMIT_S
     try:
-        return trim(plant, target_from(args, plant), tolerance=getattr(args, "tolerance", 1e-9))
+        return trim(plant, target_from(args, plant), tolerance=getattr(args, "tolerance", 1e-9),
+                    time_limit_s=getattr(args, "time_limit", DEFAULT_TIME_LIMIT_S))
     except TrimError as exc:
         if json_best:
             print_json({**exc.best.to_dict(), "error": str(exc)})

@@ -10,11 +10,11 @@ from .manoeuvres import (
     steady_roll,
     straight_and_level,
 )
-from .result import TrimError, TrimResult
+from .result import TrimError, TrimResult, TrimTimeError
 from .solver import DEFAULT_TOLERANCE, trim, trim_plant
 from .target import FLIGHT_FIELDS, TrimTargetError, resolve_target, target_fields
 
-__all__ = ["trim", "trim_plant", "TrimResult", "TrimError", "TrimTargetError", "resolve_target",
+__all__ = ["trim", "trim_plant", "TrimResult", "TrimError", "TrimTimeError", "TrimTargetError", "resolve_target",
            "DEFAULT_TOLERANCE", "FLIGHT_FIELDS", "target_fields",
            "straight_and_level", "climb", "level_turn", "climbing_turn", "sideslip", "pull_up",
            "steady_roll", "skidding_turn"]

@@ -16,7 +16,7 @@ from ..errors import EXIT_NO_TRIM, UavtoolsError
 from ..files import write_atomic, write_text_atomic
 from ..state import DERIVATIVE_NAMES, UNITS
 
-__all__ = ["TrimResult", "TrimError", "LimitFinding"]
+__all__ = ["TrimResult", "TrimError", "TrimTimeError", "LimitFinding"]
 
 #: the state fields a trim can solve for (what a result hands the next trim as its guess)
 GUESS_KEYS = ("phi", "theta", "p", "q", "r", "V_s", "alpha", "beta", "engine_speed")
@@ -310,8 +310,11 @@ class TrimError(UavtoolsError, RuntimeError):
 
     exit_code = EXIT_NO_TRIM
 
-    def __init__(self, best: TrimResult, active_bounds, tolerance: float, beyond=(), limits=()):
+    def __init__(self, best: TrimResult, active_bounds, tolerance: float, beyond=(), limits=(),
+                 out_of_time: Optional[float] = None):
         self.best = best
+        #: the wall time after which the trim gave up (its time limit), s; None if it did not
+        self.out_of_time = out_of_time
         self.residuals = dict(best.residuals)
         self.active_bounds = list(active_bounds)
         #: inputs a trim without surface limits needs beyond their stops: (name, value, limit)
@@ -320,6 +323,13 @@ class TrimError(UavtoolsError, RuntimeError):
         self.limits = list(limits)
         self.tolerance = tolerance
         super().__init__(self._message())
+
+    @classmethod
+    def out_of_time(cls, aircraft: str, target, elapsed_s: float) -> "TrimTimeError":
+        """A trim that ran out of time before its first evaluation ended (an engine that does not
+        settle, for example): nothing to report as a best point."""
+        return TrimTimeError(f"no trim of {aircraft}: no evaluation finished within the time limit "
+                             f"(gave up after {elapsed_s:.2g} s)")
 
     def _message(self) -> str:
         b, t = self.best, self.best.target
@@ -341,6 +351,9 @@ class TrimError(UavtoolsError, RuntimeError):
         reasons += [_reason(name, roles.get(name), side, value, what)
                     for name, side, value in self.active_bounds if name not in named]
         text = f"no trim of {b.aircraft} for {what}"
+        if self.out_of_time is not None:
+            text += (f" within the time limit (gave up after {self.out_of_time:.2g} s and {b.evaluations} "
+                     "evaluations; --time-limit S or time_limit_s= gives it longer)")
         if reasons:
             text += ": " + "; ".join(reasons)
         if self.limits:
@@ -376,3 +389,8 @@ def _reason(name: str, role, side: str, value: float, what: str) -> str:
         cause = f"{name} cannot go further {'up' if side == 'upper' else 'down'}"
     return f"{name} at {value:g} ({side} limit): " + cause.format(what=what, name=name)
 
+
+class TrimTimeError(UavtoolsError, RuntimeError):
+    """A trim that ran out of time before any point was evaluated (no best point to report)."""
+
+    exit_code = EXIT_NO_TRIM

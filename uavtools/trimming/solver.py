@@ -27,10 +27,10 @@ from ..fdm.session import Session
 from ..state import DERIVATIVE_NAMES, ENGINE_SPEED, OUTPUT_INDEX, velocity_body
 from ..validate import real_number, whole_number
 from .dense import broyden_rows, inverse, matvec_rows, weighted_norm
-from .result import LimitFinding, TrimError, TrimResult
+from .result import LimitFinding, TrimError, TrimResult, TrimTimeError
 from .target import DYNAMIC_EQUATIONS, TrimProblem, TrimTargetError, resolve_target
 
-__all__ = ["trim", "DEFAULT_TOLERANCE", "trim_plant"]
+__all__ = ["trim", "DEFAULT_TOLERANCE", "DEFAULT_TIME_LIMIT_S", "trim_plant"]
 
 #: largest residual (SI: m/s^2, rad/s^2, rad/s, rad) accepted as converged
 DEFAULT_TOLERANCE = 1e-9
@@ -50,6 +50,11 @@ _BOUNDS = {"phi": (-_ANGLE_LIMIT, _ANGLE_LIMIT), "theta": (-_ANGLE_LIMIT, _ANGLE
            "alpha": (-_ANGLE_LIMIT, _ANGLE_LIMIT), "beta": (-_ANGLE_LIMIT, _ANGLE_LIMIT),
            "V_s": (0.1, math.inf), "p": (-math.inf, math.inf), "q": (-math.inf, math.inf),
            "r": (-math.inf, math.inf), "engine_speed": (0.0, math.inf)}
+#: the wall time a trim may take, diagnosis included, s: a target that converges takes a few ms to
+#: some 100 ms (the stock aircraft with quasi-steady engines); one that cannot be trimmed gives up
+#: there, and ends within 2 s with the evaluation under way and its report (JSBSim's own trim gives
+#: up in 5-540 ms)
+DEFAULT_TIME_LIMIT_S = 1.5
 #: position of each derivative in a derivative vector
 _INDEX = {name: i for i, name in enumerate(DERIVATIVE_NAMES)}
 
@@ -57,7 +62,8 @@ _INDEX = {name: i for i, name in enumerate(DERIVATIVE_NAMES)}
 def trim(aircraft: Union[str, Session, Plant], target: Optional[Mapping[str, Optional[float]]] = None,
          initial: Union[TrimResult, Mapping[str, float], None] = None, *,
          root: Union[str, Path, None] = None, planet: str = "flat",
-         tolerance: float = DEFAULT_TOLERANCE, max_evaluations: int = 3000) -> TrimResult:
+         tolerance: float = DEFAULT_TOLERANCE, max_evaluations: int = 3000,
+         time_limit_s: Optional[float] = DEFAULT_TIME_LIMIT_S) -> TrimResult:
     """Trim an aircraft to a target.
 
     Parameters
@@ -79,6 +85,9 @@ def trim(aircraft: Union[str, Session, Plant], target: Optional[Mapping[str, Opt
         Largest residual accepted, SI; finite, in (0, 0.01].
     max_evaluations : int
         Budget of derivative evaluations, 10..10**6.
+    time_limit_s : float, optional
+        Wall time after which a trim gives up, diagnosis included (default 2 s,
+        :data:`DEFAULT_TIME_LIMIT_S`; None: no limit).
 
     Returns
     -------
@@ -94,13 +103,15 @@ def trim(aircraft: Union[str, Session, Plant], target: Optional[Mapping[str, Opt
     started = time.perf_counter()
     plant = plant_for(aircraft, root, planet)
     return trim_plant(plant, target or {}, initial, tolerance=tolerance,
-                      max_evaluations=max_evaluations, started=started)
+                      max_evaluations=max_evaluations, started=started, time_limit_s=time_limit_s)
 
 
 def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
                initial: Union[TrimResult, Mapping[str, float], None] = None, *,
                tolerance: float = DEFAULT_TOLERANCE, max_evaluations: int = 3000,
-               started: Optional[float] = None, diagnose: bool = True) -> TrimResult:
+               started: Optional[float] = None, diagnose: bool = True,
+               time_limit_s: Optional[float] = DEFAULT_TIME_LIMIT_S,
+               deadline: Optional[float] = None) -> TrimResult:
     """:func:`trim` on an open :class:`~uavtools.fdm.plant.Plant` (reused across trims).
 
     Parameters
@@ -119,12 +130,22 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
         ``time.perf_counter()`` the wall time counts from (default: now).
     diagnose : bool
         On failure, find the limit that makes the target infeasible (a few more trims).
+    time_limit_s : float, optional
+        Give up after this much wall time, diagnosis included (default
+        :data:`DEFAULT_TIME_LIMIT_S`; None: no limit). A target that converges takes a fraction of
+        it; one that cannot be trimmed ends with a :class:`TrimError` saying so.
+    deadline : float, optional
+        Instead, the ``time.perf_counter()`` to give up at (the diagnosis's trims share their
+        parent's).
 
     Returns
     -------
     TrimResult
     """
     started = time.perf_counter() if started is None else started
+    if time_limit_s is not None:
+        time_limit_s = real_number("time_limit_s", time_limit_s, low=0.0, low_open=True, high=86400.0,
+                                   unit="s")
     tolerance = real_number("tolerance", tolerance, low=0.0, low_open=True, high=MAX_TOLERANCE)
     max_evaluations = whole_number("max_evaluations", max_evaluations, low=10, high=10 ** 6)
     if initial is not None and not isinstance(initial, (TrimResult, Mapping)):
@@ -144,53 +165,66 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
                              aircraft=plant.aircraft,
                              defaults=interface.trim_defaults if interface is not None else None)
     system = _System(plant, problem)
-    first = system.initial_vector(guess, ic)
-    # the other starts only when they are needed (each balances the engine: several evaluations)
-    starts = itertools.chain([first], system.alternative_starts(guess, ic))
-    best, iterations, beyond = None, 0, []
-    # Newton with Broyden updates from the first start (with the neighbour's Jacobian when
-    # ``initial`` is a result of the same problem shape); Powell's hybrid method where it fails
-    jacobian = None
-    stored = getattr(initial, "solver_jacobian", None)
-    if stored is not None and stored[0] == system.unknowns and stored[1] == system.equations:
-        jacobian = stored[2]
-    newton = system.newton(first, jacobian, tolerance)
-    if newton is not None:
-        best, jacobian = newton
-        iterations += best.iterations
-    for z0 in (starts if newton is None else ()):
-        solution = system.hybrid(z0, max_evaluations)
-        iterations += solution.iterations
-        if system.inside(solution.x) and system.converged(solution, tolerance):
-            best = solution
-            break
-        candidate = system.clipped(solution)
-        if best is None or system.worst(candidate) < system.worst(best):
-            best = candidate
-    if best is None or not (system.inside(best.x) and system.converged(best, tolerance)):
-        # no trim inside the limits: would one exist with the surfaces unlimited?
-        free = system.hybrid(first, max_evaluations, surfaces_limited=False)
-        iterations += free.iterations
-        if system.converged(free, tolerance):
-            beyond = system.beyond_limits(free.x)
-        bounded = system.bounded_least_squares(best.x, budget=30 * (len(system.unknowns) + 1))
-        iterations += bounded.iterations
-        if system.worst(bounded) < system.worst(best):
-            best = bounded
-    result = system.result(best.x, converged=system.converged(best, tolerance) and
-                           system.inside(best.x), iterations=iterations,
+    system.deadline = deadline if deadline is not None else (
+        math.inf if time_limit_s is None else started + time_limit_s)
+    best, iterations, beyond, newton, jacobian = None, 0, [], None, None
+    try:
+        first = system.initial_vector(guess, ic)
+        # the other starts only when they are needed (each balances the engine: several evaluations)
+        starts = itertools.chain([first], system.alternative_starts(guess, ic))
+        # Newton with Broyden updates from the first start (with the neighbour's Jacobian when
+        # ``initial`` is a result of the same problem shape); Powell's hybrid method where it fails
+        stored = getattr(initial, "solver_jacobian", None)
+        if stored is not None and stored[0] == system.unknowns and stored[1] == system.equations:
+            jacobian = stored[2]
+        newton = system.newton(first, jacobian, tolerance)
+        if newton is not None:
+            best, jacobian = newton
+            iterations += best.iterations
+        for z0 in (starts if newton is None else ()):
+            solution = system.hybrid(z0, max_evaluations)
+            iterations += solution.iterations
+            if system.inside(solution.x) and system.converged(solution, tolerance):
+                best = solution
+                break
+            candidate = system.clipped(solution)
+            if best is None or system.worst(candidate) < system.worst(best):
+                best = candidate
+        if best is None or not (system.inside(best.x) and system.converged(best, tolerance)):
+            # no trim inside the limits: would one exist with the surfaces unlimited?
+            free = system.hybrid(first, max_evaluations, surfaces_limited=False)
+            iterations += free.iterations
+            if system.converged(free, tolerance):
+                beyond = system.beyond_limits(free.x)
+            bounded = system.bounded_least_squares(best.x, budget=30 * (len(system.unknowns) + 1))
+            iterations += bounded.iterations
+            if system.worst(bounded) < system.worst(best):
+                best = bounded
+        out_of_time = None
+    except _OutOfTime:
+        out_of_time = time.perf_counter() - started
+        newton = None
+    deadline, system.deadline = system.deadline, math.inf       # the result's own evaluations
+    if out_of_time is not None:
+        if system.best_seen[1] is None:
+            raise TrimError.out_of_time(plant.aircraft, target, out_of_time) from None
+        best = system.clipped(_Solution(system.best_seen[1], [system.best_seen[0]], iterations))
+    result = system.result(best.x, converged=out_of_time is None and system.converged(best, tolerance)
+                           and system.inside(best.x), iterations=iterations,
                            evaluations=plant.evaluations - evaluations_before,
                            wall_time_s=time.perf_counter() - started)
     if not result.converged:
-        limits = _limit_analysis(plant, target, problem, tolerance) if diagnose else []
+        limits = (_limit_analysis(plant, target, problem, tolerance, deadline)
+                  if diagnose and out_of_time is None else [])
         raise TrimError(result, system.active_bounds(best.x), tolerance, beyond=beyond,
-                        limits=limits)
+                        limits=limits, out_of_time=out_of_time)
     if newton is not None:
         result.solver_jacobian = (system.unknowns, system.equations, jacobian)
     return result
 
 
-def _limit_analysis(plant: Plant, target, problem: TrimProblem, tolerance: float) -> list[LimitFinding]:
+def _limit_analysis(plant: Plant, target, problem: TrimProblem, tolerance: float,
+                    deadline: float = math.inf) -> list[LimitFinding]:
     """Why a target has no trim: re-trim with the throttle at each end and the flight-path angle
     freed (the steepest climb / descent there is), and with the elevator at each stop and the
     airspeed freed (the speed range it can trim). Each finding is a trim that converged and shows
@@ -205,12 +239,16 @@ def _limit_analysis(plant: Plant, target, problem: TrimProblem, tolerance: float
         checks += [(pitch, control.minimum, "V_s", -1), (pitch, control.maximum, "V_s", +1)]
     found = []
     for name, value, freed, sign in checks:
-        edge = _edge_trim(plant, {**target, name: value, freed: None}, freed, tolerance)
+        edge = _edge_trim(plant, {**target, name: value, freed: None}, freed, tolerance, deadline)
         wanted = problem.gamma if freed == "gamma" else problem.fixed_flight["V_s"]
         if name == pitch and sign < 0 and edge is not None:
             # the slowest trim need not be at the elevator stop: past the maximum lift (stall) the
             # trim speed rises again, so the elevator range is searched for a slower one
-            slowest = _slowest_trim(plant, target, pitch, value, edge, tolerance)
+            slowest = _slowest_trim(plant, target, pitch, value, edge, tolerance, deadline)
+            if slowest is not None and any(
+                    _edge_trim(plant, {**target, "V_s": speed}, "V_s", tolerance, deadline) is None
+                    for speed in (slowest[1], 1.05 * slowest[1])):
+                slowest = None             # said only where the target trims there and a little faster
             if slowest is not None and slowest[1] < edge - 1e-3 and wanted < slowest[1]:
                 found.append(LimitFinding(pitch, slowest[0], "V_s", slowest[1], wanted, -1,
                                           at_stop=False))
@@ -220,16 +258,18 @@ def _limit_analysis(plant: Plant, target, problem: TrimProblem, tolerance: float
     return found
 
 
-def _edge_trim(plant: Plant, target, freed: str, tolerance: float) -> Optional[float]:
-    """``freed`` of the trim of ``target``, or None if it has none."""
+def _edge_trim(plant: Plant, target, freed: str, tolerance: float,
+               deadline: float = math.inf) -> Optional[float]:
+    """``freed`` of the trim of ``target``, or None if it has none (or no time is left)."""
     try:
-        return trim_plant(plant, target, tolerance=tolerance, diagnose=False).state[freed]
-    except (TrimError, TrimTargetError, PlantError):
+        return trim_plant(plant, target, tolerance=tolerance, diagnose=False,
+                          deadline=deadline).state[freed]
+    except (TrimError, TrimTimeError, TrimTargetError, PlantError):
         return None
 
 
 def _slowest_trim(plant: Plant, target, pitch: str, stop: float, stop_speed: float,
-                  tolerance: float, grid: int = 10):
+                  tolerance: float, deadline: float = math.inf, grid: int = 10):
     """(elevator, V_s) of the slowest trim when it lies inside the elevator range, else None.
 
     ``pitch`` is the aircraft's pitch input (the elevator). Trims at up to ``grid`` settings of it
@@ -244,7 +284,7 @@ def _slowest_trim(plant: Plant, target, pitch: str, stop: float, stop_speed: flo
     def speed(de: float) -> float:
         if de not in speeds:
             speeds[de] = _edge_trim(plant, {**target, pitch: float(de), "V_s": None}, "V_s",
-                                    tolerance)
+                                    tolerance, deadline)
         V = speeds[de]
         return V if V is not None else 10.0 * stop_speed
 
@@ -281,6 +321,10 @@ class _System:
         self.low, self.high = np.array(low), np.array(high)
         self._bounds = list(zip(low, high))
         self._last = None
+        #: ``time.perf_counter()`` after which an evaluation raises :class:`_OutOfTime`
+        self.deadline = math.inf
+        #: (largest residual, unknowns) of the best point evaluated so far
+        self.best_seen = (math.inf, None)
         self._fixed = {**problem.fixed_flight, **problem.fixed_inputs}
         self._layout = self._plan()
         self._rates = [(_INDEX[k], v) for k, v in problem.rate_targets.items()]
@@ -319,9 +363,14 @@ class _System:
         return x, u
 
     def residual(self, z) -> np.ndarray:
+        if time.perf_counter() > self.deadline:
+            raise _OutOfTime
         x, u = self._state_and_input_lists(z)
         xdot, y = self.plant.evaluate_lists(x, u)
         r = self._residual_of(xdot, y)
+        worst = max(map(abs, r), default=0.0)
+        if worst < self.best_seen[0]:          # what a trim that runs out of time reports
+            self.best_seen = (worst, np.array(z, dtype=float))
         # the last evaluation, which result() reuses when the trim ends on it (as JSBSim holds it)
         self._last = (list(z.tolist() if isinstance(z, np.ndarray) else z), self.plant.evaluations,
                       xdot, y, r)
@@ -617,6 +666,10 @@ class _System:
         return TrimResult.from_evaluation(self.plant, self.problem, x, u, xdot, y, residuals,
                                           converged=converged, iterations=iterations,
                                           evaluations=evaluations, wall_time_s=wall_time_s)
+
+
+class _OutOfTime(Exception):
+    """A trim's time limit has passed (raised by the next evaluation, caught by :func:`trim_plant`)."""
 
 
 class _Solution:

@@ -245,7 +245,7 @@ def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegis
                           rate_targets=rate_targets, gamma=gamma,
                           psi=explicit.get("psi", psi), h=explicit.get("h", h), engine=engine,
                           equations=equations, unknowns=unknowns)
-    _check_count(problem, explicit)
+    _check_count(problem, explicit, glider=registry.by_role("thrust") is None)
     _check_mach(resolved.get("V_s"), problem.h)
     return problem
 
@@ -286,17 +286,20 @@ def check_target_ranges(explicit: Mapping[str, float]) -> None:
         raise TrimTargetError(["psi"], f"heading must be within -2 pi..2 pi rad, not {explicit['psi']}")
 
 
-def _check_count(problem: TrimProblem, explicit: Mapping[str, float]) -> None:
+def _check_count(problem: TrimProblem, explicit: Mapping[str, float], glider: bool = False) -> None:
     n_eq, n_unknown = len(problem.equations), len(problem.unknowns)
     if n_eq == n_unknown:
         return
     targeted = [k for k in problem.target if k not in ("psi", "h")]
     if n_eq > n_unknown:
+        hint = ("Remove a target or free a defaulted field with None")
+        if glider and problem.gamma is not None and "gamma" not in explicit and n_eq == n_unknown + 1:
+            hint = ("The aircraft has no thrust input (it glides): free the flight-path angle, "
+                    "gamma=None (--gamma none), and it glides at the angle its airspeed gives")
         raise TrimTargetError(
             [k for k in targeted if k in explicit] or targeted,
             f"over-determined: {n_eq} equations ({', '.join(problem.equations)}) for {n_unknown} "
-            f"unknowns ({', '.join(problem.unknowns)}); held: {_listing(problem.target)}. Remove a "
-            "target or free a defaulted field with None")
+            f"unknowns ({', '.join(problem.unknowns)}); held: {_listing(problem.target)}. {hint}")
     raise TrimTargetError(
         list(problem.free_flight + problem.free_inputs),
         f"under-determined: {n_unknown} unknowns ({', '.join(problem.unknowns)}) for {n_eq} equations "
