@@ -26,15 +26,12 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
-from ..layout import aircraft_folder
-from ..xmlio import parse_xml
 from . import properties as P
 from .errors import PlantError
 
-__all__ = ["engine_model", "jsbsim_engine_kinds", "NoEngine", "PlacedPropeller", "QuasiSteadyEngine",
-           "QUASI_STEADY_STEP_S", "PISTON_MIXTURE"]
+__all__ = ["engine_model", "engine_kind", "engine_property", "jsbsim_engine_kinds", "ENGINE_KINDS",
+           "NoEngine", "PlacedPropeller", "QuasiSteadyEngine", "QUASI_STEADY_STEP_S", "PISTON_MIXTURE"]
 
 _RPM_PER_RAD_S = 30.0 / math.pi
 _FTLBF_PER_HP_S = 550.0            # FGEngine hands the thruster HP * 550 ft lbf/s
@@ -52,22 +49,57 @@ _QUASI_STEADY_STEPS = 20000
 #: mixture command held for piston engines (full rich, as the stock c172x scripts and JSBSim's
 #: ``set-running`` leave it)
 PISTON_MIXTURE = 1.0
-_ENGINE_FOLDERS = ("Engines", "engines", "Engine", "engine")
+
+#: JSBSim's engine kinds, named by the element of their engine files, each with the property node(s)
+#: its FGEngine class ties under ``propulsion/engine[i]/`` that no kind before it here ties (JSBSim
+#: 1.3.3 sources, checked on every stock engine of the wheel): FGRocket ties ``isp``, FGTurbine
+#: ``n2`` (FGTurboProp has ``n1`` only), FGTurboProp ``itt-c``, FGPiston ``map-pa``,
+#: FGBrushLessDCMotor ``current-amperes`` (``current-a`` in later sources); FGElectric ties only
+#: ``power-hp``, which the piston, turboprop and brushless engines tie too, so it comes last.
+ENGINE_KINDS = (("rocket_engine", ("isp",)), ("turbine_engine", ("n2",)),
+                ("turboprop_engine", ("itt-c",)), ("piston_engine", ("map-pa",)),
+                ("brushless_dc_motor", ("current-amperes", "current-a")),
+                ("electric_engine", ("power-hp",)))
+#: what the settling test of a quasi-steady engine watches, by kind (each where the engine has it):
+#: its speeds, the power it gives and, for jets and rockets, its thrust; an unknown kind: all of them
+SETTLING_QUANTITIES = {
+    "piston_engine": ("propeller-rpm", "power-hp"),
+    "turbine_engine": ("n1", "n2", "thrust-lbs"),
+    "turboprop_engine": ("propeller-rpm", "n1", "power-hp", "blade-angle", "thrust-lbs"),
+    "rocket_engine": ("thrust-lbs",),
+    "brushless_dc_motor": ("propeller-rpm", "power-hp"),
+    "electric_engine": ("propeller-rpm", "power-hp"),
+}
+_ALL_SETTLING_QUANTITIES = ("propeller-rpm", "n1", "n2", "power-hp", "blade-angle", "thrust-lbs")
+
+
+def engine_property(index: int, name: str) -> str:
+    """A property of JSBSim's engine ``index`` (``propulsion/engine[1]/n2``; engine 0 unindexed,
+    as JSBSim lists it)."""
+    return f"propulsion/engine[{index}]/{name}" if index else f"propulsion/engine/{name}"
+
+
+def engine_kind(fdm, index: int) -> str:
+    """The kind of JSBSim engine number ``index`` of the loaded aircraft, asked of JSBSim itself.
+
+    The kind is named by the element of its engine file (``piston_engine``, ``turbine_engine``,
+    ...) and recognised by a property that its FGEngine class, and none before it in
+    :data:`ENGINE_KINDS`, ties under ``propulsion/engine[i]/`` (:func:`engine_property`): JSBSim
+    reads the propulsion and every ``file=`` include, so this finds the engines wherever they are
+    defined. ``unknown`` for an engine whose class ties none of them.
+    """
+    pm = fdm.get_property_manager()
+    for kind, markers in ENGINE_KINDS:
+        if any(pm.hasNode(engine_property(index, marker)) for marker in markers):
+            return kind
+    return "unknown"
 
 
 def jsbsim_engine_kinds(session) -> list[str]:
-    """The root element of each engine file of the loaded aircraft (``electric_engine``,
-    ``piston_engine``, ``turbine_engine``, ...; ``unknown`` where the file is not found), found the
-    way JSBSim finds them: the aircraft folder, its engine folders, the root's ``engine/``."""
-    folder = aircraft_folder(session.root, session.aircraft)
-    doc = parse_xml(folder / f"{session.aircraft}.xml")
-    kinds = []
-    for engine in doc.getroot().iterfind("propulsion/engine"):
-        name = engine.get("file", "")
-        candidates = [folder] + [folder / f for f in _ENGINE_FOLDERS] + [Path(session.fdm.get_engine_path())]
-        path = next((c / f"{name}.xml" for c in candidates if (c / f"{name}.xml").is_file()), None)
-        kinds.append(parse_xml(path).getroot().tag if path is not None else "unknown")
-    return kinds
+    """The kind of every engine JSBSim has loaded for ``session``'s aircraft (:func:`engine_kind`),
+    in engine order: as many as ``get_propulsion().get_num_engines()``."""
+    fdm = session.fdm
+    return [engine_kind(fdm, i) for i in range(fdm.get_propulsion().get_num_engines())]
 
 
 class NoEngine:
@@ -252,21 +284,42 @@ class PlacedPropeller(NoEngine):
 
 
 class QuasiSteadyEngine(NoEngine):
-    """An engine marched to its equilibrium, airframe frozen, at every evaluation."""
+    """Every engine of the aircraft marched together to its equilibrium, airframe frozen, at every
+    evaluation.
 
-    def __init__(self, plant):
+    Parameters
+    ----------
+    plant : Plant
+    kinds : sequence of str, optional
+        The kind of each engine (:func:`jsbsim_engine_kinds`; default asked of JSBSim).
+
+    Attributes
+    ----------
+    kinds : tuple of str
+        The kind of each engine, in JSBSim's engine order.
+    """
+
+    def __init__(self, plant, kinds=None):
         super().__init__(plant)
+        self.kinds = tuple(jsbsim_engine_kinds(plant.session) if kinds is None else kinds)
         pm = plant.fdm.get_property_manager()
-        self._rpm, self._power, self._running = (pm.get_node(prop, True).get_double_value
-                                                 for prop in (P.PROPELLER_RPM, P.ENGINE_POWER_HP,
-                                                              P.ENGINE_RUNNING))
+        #: per engine: the names and getters of what the settling test watches, and its running flag
+        self._watched = []
+        for i, kind in enumerate(self.kinds):
+            names = [name for name in SETTLING_QUANTITIES.get(kind, _ALL_SETTLING_QUANTITIES)
+                     if pm.hasNode(engine_property(i, name))]
+            self._watched.append((names, [pm.get_node(engine_property(i, name)).get_double_value
+                                          for name in names]))
+        self._getters = [g for _, getters in self._watched for g in getters]
+        self._running = [pm.get_node(engine_property(i, "set-running"), True).get_double_value
+                         for i in range(len(self.kinds))]
         self.start()
 
     def restart(self, u) -> None:
         self.start()
 
     def impose(self, x, u) -> None:
-        """Frozen-airframe steps until speed and power stop changing.
+        """Frozen-airframe steps until every engine's speeds, power and thrust stop changing.
 
         The steady state is the fixed point of the step whatever its length. The length is
         ``QUASI_STEADY_STEP_S``, the 0.5 s of JSBSim's own ``GetSteadyState``, which is stable for
@@ -276,8 +329,8 @@ class QuasiSteadyEngine(NoEngine):
         """
         plant = self.plant
         plant.run_ic()
-        rpm, power, running = self._rpm, self._power, self._running
-        previous = (rpm(), power())
+        getters, running = self._getters, self._running
+        previous = [g() for g in getters]
         calm, steps = 0, 0
         with plant.frozen() as step:
             for dt, budget in ((QUASI_STEADY_STEP_S, _QUASI_STEADY_FAST_STEPS),
@@ -285,16 +338,33 @@ class QuasiSteadyEngine(NoEngine):
                 for _ in range(budget):
                     step(dt)
                     steps += 1
-                    if not running():
+                    if not all(r() for r in running):
                         self.start()
-                    now = (rpm(), power())
-                    change = max(abs(a - b) / max(abs(a), 1.0) for a, b in zip(now, previous))
+                    now = [g() for g in getters]
+                    change = max((abs(a - b) / max(abs(a), 1.0) for a, b in zip(now, previous)),
+                                 default=0.0)
+                    last = previous
                     previous = now
                     calm = calm + 1 if change <= _QUASI_STEADY_TOLERANCE else 0
                     if calm >= 3:
                         return
                 calm = 0
-        raise PlantError(f"engine: no steady state within {steps} frozen-airframe steps")
+        raise PlantError(self._unsettled_message(steps, last, previous))
+
+    def _unsettled_message(self, steps: int, before: list, after: list) -> str:
+        """Which engine did not settle, what still moved, and what to do."""
+        k, worst = 0, (-1.0, 0, "")
+        for i, (names, _) in enumerate(self._watched):
+            for name in names:
+                change = abs(after[k] - before[k]) / max(abs(after[k]), 1.0)
+                worst = max(worst, (change, i, name))
+                k += 1
+        change, i, name = worst
+        what = f" ({name} still changes by {change:.1e} per step)" if name else ""
+        return (f"engine {i} ({self.kinds[i] if self.kinds else 'none'}): no steady state within "
+                f"{steps} frozen-airframe steps{what}; JSBSim's engine does not settle at this state "
+                "and these inputs: trim at another airspeed, height or throttle, or fix the throttle "
+                "in the target")
 
     def start(self) -> None:
         """Mixture rich and every engine running."""
@@ -307,11 +377,11 @@ class QuasiSteadyEngine(NoEngine):
 
 
 def engine_model(plant):
-    """The engine treatment of ``plant``'s aircraft (see the module notes)."""
+    """The engine treatment of ``plant``'s aircraft (see the module notes): none; one electric
+    engine, its propeller speed a state; any other set of engines, marched to their equilibrium."""
     kinds = jsbsim_engine_kinds(plant.session)
     if not kinds:
         return NoEngine(plant)
-    if len(kinds) > 1:
-        raise PlantError(f"aircraft: {plant.aircraft} has {len(kinds)} engines; the plant supports "
-                         "one engine (or none)")
-    return PlacedPropeller(plant) if kinds[0] == "electric_engine" else QuasiSteadyEngine(plant)
+    if kinds == ["electric_engine"]:
+        return PlacedPropeller(plant)
+    return QuasiSteadyEngine(plant, kinds)

@@ -96,9 +96,14 @@ def jsbsim_trim(session: Session, target: Mapping[str, float], *, latitude: floa
     for name in ("p_rad_s", "q_rad_s", "r_rad_s"):
         f[P.IC[name]] = 0.0
     if any(kind != "electric_engine" for kind in jsbsim_engine_kinds(session)):
-        # combustion engines run, as JSBSim's trim expects (an electric engine needs no start)
-        if f.get_property_manager().hasNode(P.MIXTURE_CMD):
-            f[P.MIXTURE_CMD] = PISTON_MIXTURE
+        # combustion engines run, as JSBSim's trim expects (an electric engine needs no start),
+        # started once JSBSim's models have seen the IC: started before any pass, the c310's
+        # pistons stall at once
+        f.run_ic()
+        pm = f.get_property_manager()
+        for i in range(f.get_propulsion().get_num_engines()):
+            if pm.hasNode(P.mixture_cmd(i)):
+                f[P.mixture_cmd(i)] = PISTON_MIXTURE
         f[P.SET_RUNNING] = -1
     f.run_ic()
     started = time.perf_counter()
@@ -114,7 +119,9 @@ def jsbsim_trim(session: Session, target: Mapping[str, float], *, latitude: floa
         values = {
             "alpha": f[P.ALPHA_RAD], "beta": f[P.BETA_RAD], "phi": f[P.ATTITUDE_RAD[0]],
             "theta": f[P.ATTITUDE_RAD[1]], "V_s": f[P.AIRSPEED_FPS] * M_PER_FT,
-            "gamma": f[P.GAMMA_RAD], "engine_speed": f[P.PROPELLER_RPM] * math.pi / 30.0,
+            "gamma": f[P.GAMMA_RAD],
+            "engine_speed": (f[P.PROPELLER_RPM] * math.pi / 30.0
+                             if f.get_property_manager().hasNode(P.PROPELLER_RPM) else 0.0),
             "throttle": f[P.THROTTLE_CMD], "pitch_trim": f[pitch[2]],
             "elevator_norm": f[pitch[2]] + f[pitch[1]],
             "elevator_position": f[P.surface_position_rad("elevator")],

@@ -129,7 +129,7 @@ class Plant:
     inputs : dict of str to ControlInput
         Registry entry and JSBSim properties of every input.
     engine : NoEngine, PlacedPropeller or QuasiSteadyEngine
-        How the engine is treated (:mod:`uavtools.fdm.engines`).
+        How the engines are treated (:mod:`uavtools.fdm.engines`).
     evaluations : int
         Number of :meth:`evaluate` calls so far.
     """
@@ -153,6 +153,7 @@ class Plant:
         self._bind_nodes()
         self._bind_evaluation_switches()
         self.engine = engine_model(self)
+        self._has_propeller_speed = self.fdm.get_property_manager().hasNode(P.PROPELLER_RPM)
         self.state_names = STATE_NAMES if self.engine.has_speed_state else STATE_NAMES[:-1]
 
     def __getstate__(self):
@@ -200,8 +201,9 @@ class Plant:
         return inertia * KGM2_PER_SLUGFT2
 
     def engine_speed_rad_s(self) -> float:
-        """Current propeller speed in JSBSim, rad/s (0 without an engine)."""
-        if not self.fdm.get_propulsion().get_num_engines():
+        """Current propeller speed of engine 0 in JSBSim, rad/s (0 without an engine or a
+        propeller)."""
+        if not self.fdm.get_propulsion().get_num_engines() or not self._has_propeller_speed:
             return 0.0
         return self.fdm[P.PROPELLER_RPM] * math.pi / 30.0
 
