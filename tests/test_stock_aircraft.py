@@ -119,6 +119,7 @@ def test_a_target_that_cannot_be_trimmed_ends_within_2_s(aircraft, target):
     """They took 123 s, 244 s and minutes before (JSBSim's own trim gives up in 5-540 ms); now the
     trim, its diagnosis included, gives up at its time limit and says so."""
     import time
+
     from uavtools.trimming import TrimError
     from uavtools.trimming.solver import DEFAULT_TIME_LIMIT_S
     plant = open_plant(aircraft, "jsbsim", "wgs84")
