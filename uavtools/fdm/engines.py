@@ -123,6 +123,9 @@ class NoEngine:
         """After JSBSim's models were reset to their load-time state (:meth:`Plant.reset`)."""
         self.reset(u)
 
+    def settle_for_flight(self) -> None:
+        """Before free flight starts from an evaluated state (:meth:`Plant.free_flight`)."""
+
 
 class PlacedPropeller(NoEngine):
     """An electric engine's propeller speed as a state, placed exactly (see the module notes)."""
@@ -327,12 +330,29 @@ class QuasiSteadyEngine(NoEngine):
         evaluation, against 114 at 0.1 s); where it does not settle within
         ``_QUASI_STEADY_FAST_STEPS`` the march goes on at a fifth of it.
         """
+        self.plant.run_ic()
+        self._march(trim_status=True)
+
+    def settle_for_flight(self) -> None:
+        """The same march with the trim status off, from the evaluated state, before free flight.
+
+        JSBSim runs some engines as another model while its trim status is set: FGTurboProp is in
+        its trim phase, which balances the spool and the propeller governor but reports no power
+        and leaves the run phase's own states behind, so free flight from the trim would start
+        with a transient (the stock pc7 at 80 m/s: the blade angle from 18 to -2.8 deg, 2.7 m/s of
+        airspeed lost in 10 s). Marching the engines in their run phase, airframe still frozen,
+        lands them on the run phase's equilibrium at the trimmed state (the pc7's thrust moves by
+        0.1 %); for a piston engine, which has one model, nothing moves.
+        """
+        self._march(trim_status=False)
+
+    def _march(self, trim_status: bool) -> None:
         plant = self.plant
-        plant.run_ic()
         getters, running = self._getters, self._running
         previous = [g() for g in getters]
+        last = previous
         calm, steps = 0, 0
-        with plant.frozen() as step:
+        with plant.frozen(trim_status) as step:
             for dt, budget in ((QUASI_STEADY_STEP_S, _QUASI_STEADY_FAST_STEPS),
                                (QUASI_STEADY_STEP_S / 5, _QUASI_STEADY_STEPS)):
                 for _ in range(budget):

@@ -414,6 +414,7 @@ class Plant:
                 f[P.FUEL_HOLD] = 0.0
             if self._set_alphadot is not None:
                 f[P.ALPHADOT_EXTERNAL] = 0.0
+            self.engine.settle_for_flight()
             yield self
         finally:
             if self.has_fuel:
@@ -589,10 +590,10 @@ class Plant:
         return self._run_ic_time is not None and self.fdm.get_sim_time() == self._run_ic_time
 
     @contextlib.contextmanager
-    def frozen(self):
-        """Airframe integrators off and the trim status set for a series of frozen steps; yields
-        ``step(dt_s)`` (one JSBSim step of that length: only the engine moves). The integrators,
-        the status and the step are restored at the end."""
+    def frozen(self, trim_status: bool = True):
+        """Airframe integrators off and the trim status set (``trim_status``) for a series of frozen
+        steps; yields ``step(dt_s)`` (one JSBSim step of that length: only the engine moves). The
+        integrators, the status and the step are restored at the end."""
         f = self.fdm
         self._run_ic_time = None
         nodes = self._integrator_nodes
@@ -600,7 +601,7 @@ class Plant:
         dt_saved = f.get_delta_t()
         for n in nodes:
             n.set_double_value(0.0)
-        f.set_trim_status(True)
+        f.set_trim_status(trim_status)
         set_dt, run = f.set_dt, f.run
 
         def step(dt_s: float) -> None:
