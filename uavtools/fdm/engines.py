@@ -31,7 +31,8 @@ from . import properties as P
 from .errors import PlantError
 
 __all__ = ["engine_model", "engine_kind", "engine_property", "jsbsim_engine_kinds", "ENGINE_KINDS",
-           "NoEngine", "PlacedPropeller", "QuasiSteadyEngine", "QUASI_STEADY_STEP_S", "PISTON_MIXTURE"]
+           "NoEngine", "PlacedPropeller", "QuasiSteadyEngine", "QUASI_STEADY_STEP_S",
+           "QUASI_STEADY_STEP_BY_KIND_S", "PISTON_MIXTURE"]
 
 _RPM_PER_RAD_S = 30.0 / math.pi
 _FTLBF_PER_HP_S = 550.0            # FGEngine hands the thruster HP * 550 ft lbf/s
@@ -70,6 +71,15 @@ SETTLING_QUANTITIES = {
     "brushless_dc_motor": ("propeller-rpm", "power-hp"),
     "electric_engine": ("propeller-rpm", "power-hp"),
 }
+#: frozen-airframe step of the march by kind, where ``QUASI_STEADY_STEP_S`` does not suit it:
+#: FGBrushLessDCMotor's torque is the one that reaches its target speed within the step (its
+#: inertia torque is dRPM / dt), so a 0.5 s step collapses or oscillates the F450's motors, while
+#: at 0.05 s and below they settle on one equilibrium whatever the step (measured: 5887.12 rpm at
+#: throttle 0.5 with steps of 1 ms, 1/120 s and 0.05 s, in 12 steps of 0.05 s)
+QUASI_STEADY_STEP_BY_KIND_S = {"brushless_dc_motor": 0.05}
+#: kinds whose JSBSim class keeps a running flag (``propulsion/engine[i]/set-running``), which the
+#: march restarts when it drops; FGBrushLessDCMotor never sets it (it reads 0 while the motor turns)
+RUNNING_KINDS = frozenset({"piston_engine", "turbine_engine", "turboprop_engine", "rocket_engine"})
 _ALL_SETTLING_QUANTITIES = ("propeller-rpm", "n1", "n2", "power-hp", "blade-angle", "thrust-lbs")
 
 
@@ -312,7 +322,10 @@ class QuasiSteadyEngine(NoEngine):
                                           for name in names]))
         self._getters = [g for _, getters in self._watched for g in getters]
         self._running = [pm.get_node(engine_property(i, "set-running"), True).get_double_value
-                         for i in range(len(self.kinds))]
+                         for i, kind in enumerate(self.kinds) if kind in RUNNING_KINDS or kind == "unknown"]
+        #: the march's step: the shortest any of the engines needs
+        self.step_s = min([QUASI_STEADY_STEP_S] + [QUASI_STEADY_STEP_BY_KIND_S[k] for k in self.kinds
+                                                   if k in QUASI_STEADY_STEP_BY_KIND_S])
         self.start()
 
     def restart(self, u) -> None:
@@ -322,7 +335,8 @@ class QuasiSteadyEngine(NoEngine):
         """Frozen-airframe steps until every engine's speeds, power and thrust stop changing.
 
         The steady state is the fixed point of the step whatever its length. The length is
-        ``QUASI_STEADY_STEP_S``, the 0.5 s of JSBSim's own ``GetSteadyState``, which is stable for
+        ``QUASI_STEADY_STEP_S`` (or shorter where an engine's kind needs it:
+        ``QUASI_STEADY_STEP_BY_KIND_S``), the 0.5 s of JSBSim's own ``GetSteadyState``, which is stable for
         propellers of the stock aircraft's size (the c172x: about 20 steps from a neighbouring
         evaluation, against 114 at 0.1 s); where it does not settle within
         ``_QUASI_STEADY_FAST_STEPS`` the march goes on at a fifth of it.
@@ -333,8 +347,8 @@ class QuasiSteadyEngine(NoEngine):
         previous = [g() for g in getters]
         calm, steps = 0, 0
         with plant.frozen() as step:
-            for dt, budget in ((QUASI_STEADY_STEP_S, _QUASI_STEADY_FAST_STEPS),
-                               (QUASI_STEADY_STEP_S / 5, _QUASI_STEADY_STEPS)):
+            for dt, budget in ((self.step_s, _QUASI_STEADY_FAST_STEPS),
+                               (self.step_s / 5, _QUASI_STEADY_STEPS)):
                 for _ in range(budget):
                     step(dt)
                     steps += 1
