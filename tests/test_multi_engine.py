@@ -116,8 +116,8 @@ def test_an_engine_that_does_not_settle_is_named(monkeypatch):
 
 def test_c310_twin_piston_trims_as_jsbsim_and_holds():
     """Twin piston, gear up, 70 m/s at 1500 m. Alpha agrees with JSBSim's own trim (measured
-    5.3e-7 rad). The throttle does not: JSBSim's trim leaves the pistons short of their thermal
-    equilibrium (0.586 against 0.758; from JSBSim's own trim free flight loses 3.2 m/s in 10 s),
+    5.3e-7 rad). The throttle does not (JSBSim's 0.586 against 0.758): JSBSim's trim does not
+    leave the pistons at their equilibrium (free flight from it loses 3.2 m/s in 10 s, measured),
     while from uavtools' trim the airspeed moves 5e-3 m/s."""
     target = {"V_s": 70.0, "h": 1500.0}
     reference = _jsbsim_reference("c310", target, GEAR_UP)

@@ -1,8 +1,13 @@
-"""How the plant treats an aircraft's engine, chosen by the kind of JSBSim engine it has.
+"""How the plant treats an aircraft's engines, chosen by the kinds of JSBSim engine it has.
+
+The engines are the ones JSBSim loaded (``get_propulsion().get_num_engines()``, wherever they are
+defined: the aircraft file, a ``<propulsion file=...>`` include such as the F450's
+``Propulsion.xml``), each engine's kind asked of JSBSim itself (:func:`engine_kind`: a property node
+its FGEngine class ties, :data:`ENGINE_KINDS`).
 
 * **no engine** (a glider; an aircraft whose propulsion acts through its aerodynamics):
   :class:`NoEngine`, nothing to do, no engine-speed state.
-* **JSBSim electric engine** (``<electric_engine>``, whatever generated it): :class:`PlacedPropeller`.
+* **one JSBSim electric engine** (``<electric_engine>``, whatever generated it): :class:`PlacedPropeller`.
   The propeller speed is a state. JSBSim cannot set it and keeps it across ``run_ic()``, so it is
   *placed* exactly: with the airframe integrators switched off (the airframe is frozen) one JSBSim
   step of a chosen length ``dt`` is taken, during which FGPropeller advances its speed by the
@@ -16,11 +21,14 @@
   the general way where it does not land). The propeller's polar inertia ``I_prop`` is
   measured the same way, once, from one such step. The engine-speed derivative is JSBSim's own
   ``Q_excess / I_prop``: the quantity FGPropeller integrates.
-* **any other JSBSim engine** (the piston engine of the stock ``c172x``, turbines):
+* **any other set of engines** (the piston engine of the stock ``c172x``, the c310's two pistons,
+  the 737's turbofans, the F450's four brushless motors, several electric engines, a mix):
   :class:`QuasiSteadyEngine`. Such engines hold further lagged states that cannot be set (FGPiston's
-  manifold pressure, 1 s lag) and do not respond to a negative step, so every evaluation marches the
-  engine alone, airframe frozen, to its equilibrium at the evaluated state and inputs, and the state
-  vector has no engine speed: the frozen-airframe spin-up of the JSBSim notes, run to convergence.
+  manifold pressure, 1 s lag; FGTurbine's spools) and do not respond
+  to a negative step, so every evaluation marches all engines together, airframe frozen, to their
+  equilibrium at the evaluated state and inputs, and the state vector has no engine speed: the
+  frozen-airframe spin-up of the JSBSim notes, run to convergence. An engine that does not settle
+  is named in the error with its kind.
 """
 
 from __future__ import annotations
