@@ -1,8 +1,13 @@
-"""How the plant treats an aircraft's engine, chosen by the kind of JSBSim engine it has.
+"""How the plant treats an aircraft's engines, chosen by the kinds of JSBSim engine it has.
+
+The engines are the ones JSBSim loaded (``get_propulsion().get_num_engines()``, wherever they are
+defined: the aircraft file, a ``<propulsion file=...>`` include such as the F450's
+``Propulsion.xml``), each engine's kind asked of JSBSim itself (:func:`engine_kind`: a property node
+its FGEngine class ties, :data:`ENGINE_KINDS`).
 
 * **no engine** (a glider; an aircraft whose propulsion acts through its aerodynamics):
   :class:`NoEngine`, nothing to do, no engine-speed state.
-* **JSBSim electric engine** (``<electric_engine>``, whatever generated it): :class:`PlacedPropeller`.
+* **one JSBSim electric engine** (``<electric_engine>``, whatever generated it): :class:`PlacedPropeller`.
   The propeller speed is a state. JSBSim cannot set it and keeps it across ``run_ic()``, so it is
   *placed* exactly: with the airframe integrators switched off (the airframe is frozen) one JSBSim
   step of a chosen length ``dt`` is taken, during which FGPropeller advances its speed by the
@@ -16,22 +21,27 @@
   the general way where it does not land). The propeller's polar inertia ``I_prop`` is
   measured the same way, once, from one such step. The engine-speed derivative is JSBSim's own
   ``Q_excess / I_prop``: the quantity FGPropeller integrates.
-* **any other JSBSim engine** (the piston engine of the stock ``c172x``, turbines):
+* **any other set of engines** (the piston engine of the stock ``c172x``, the c310's two pistons,
+  the 737's turbofans, the F450's four brushless motors, several electric engines, a mix):
   :class:`QuasiSteadyEngine`. Such engines hold further lagged states that cannot be set (FGPiston's
-  manifold pressure, 1 s lag) and do not respond to a negative step, so every evaluation marches the
-  engine alone, airframe frozen, to its equilibrium at the evaluated state and inputs, and the state
-  vector has no engine speed: the frozen-airframe spin-up of the JSBSim notes, run to convergence.
+  manifold pressure, 1 s lag; FGTurbine's spools) and do not respond
+  to a negative step, so every evaluation marches all engines together, airframe frozen, to their
+  equilibrium at the evaluated state and inputs, and the state vector has no engine speed: the
+  frozen-airframe spin-up of the JSBSim notes, run to convergence. An engine that does not settle
+  is named in the error with its kind.
 """
 
 from __future__ import annotations
 
 import math
+import time
 
 from . import properties as P
 from .errors import PlantError
 
 __all__ = ["engine_model", "engine_kind", "engine_property", "jsbsim_engine_kinds", "ENGINE_KINDS",
-           "NoEngine", "PlacedPropeller", "QuasiSteadyEngine", "QUASI_STEADY_STEP_S", "PISTON_MIXTURE"]
+           "NoEngine", "PlacedPropeller", "QuasiSteadyEngine", "QUASI_STEADY_STEP_S",
+           "QUASI_STEADY_STEP_BY_KIND_S", "PISTON_MIXTURE"]
 
 _RPM_PER_RAD_S = 30.0 / math.pi
 _FTLBF_PER_HP_S = 550.0            # FGEngine hands the thruster HP * 550 ft lbf/s
@@ -70,6 +80,15 @@ SETTLING_QUANTITIES = {
     "brushless_dc_motor": ("propeller-rpm", "power-hp"),
     "electric_engine": ("propeller-rpm", "power-hp"),
 }
+#: frozen-airframe step of the march by kind, where ``QUASI_STEADY_STEP_S`` does not suit it:
+#: FGBrushLessDCMotor's torque is the one that reaches its target speed within the step (its
+#: inertia torque is dRPM / dt), so a 0.5 s step collapses or oscillates the F450's motors, while
+#: at 0.05 s and below they settle on one equilibrium whatever the step (measured: 5887.12 rpm at
+#: throttle 0.5 with steps of 1 ms, 1/120 s and 0.05 s, in 12 steps of 0.05 s)
+QUASI_STEADY_STEP_BY_KIND_S = {"brushless_dc_motor": 0.05}
+#: kinds whose JSBSim class keeps a running flag (``propulsion/engine[i]/set-running``), which the
+#: march restarts when it drops; FGBrushLessDCMotor never sets it (it reads 0 while the motor turns)
+RUNNING_KINDS = frozenset({"piston_engine", "turbine_engine", "turboprop_engine", "rocket_engine"})
 _ALL_SETTLING_QUANTITIES = ("propeller-rpm", "n1", "n2", "power-hp", "blade-angle", "thrust-lbs")
 
 
@@ -315,7 +334,10 @@ class QuasiSteadyEngine(NoEngine):
                                           for name in names]))
         self._getters = [g for _, getters in self._watched for g in getters]
         self._running = [pm.get_node(engine_property(i, "set-running"), True).get_double_value
-                         for i in range(len(self.kinds))]
+                         for i, kind in enumerate(self.kinds) if kind in RUNNING_KINDS or kind == "unknown"]
+        #: the march's step: the shortest any of the engines needs
+        self.step_s = min([QUASI_STEADY_STEP_S] + [QUASI_STEADY_STEP_BY_KIND_S[k] for k in self.kinds
+                                                   if k in QUASI_STEADY_STEP_BY_KIND_S])
         self.start()
 
     def restart(self, u) -> None:
@@ -325,7 +347,8 @@ class QuasiSteadyEngine(NoEngine):
         """Frozen-airframe steps until every engine's speeds, power and thrust stop changing.
 
         The steady state is the fixed point of the step whatever its length. The length is
-        ``QUASI_STEADY_STEP_S``, the 0.5 s of JSBSim's own ``GetSteadyState``, which is stable for
+        ``QUASI_STEADY_STEP_S`` (or shorter where an engine's kind needs it:
+        ``QUASI_STEADY_STEP_BY_KIND_S``), the 0.5 s of JSBSim's own ``GetSteadyState``, which is stable for
         propellers of the stock aircraft's size (the c172x: about 20 steps from a neighbouring
         evaluation, against 114 at 0.1 s); where it does not settle within
         ``_QUASI_STEADY_FAST_STEPS`` the march goes on at a fifth of it.
@@ -352,9 +375,10 @@ class QuasiSteadyEngine(NoEngine):
         previous = [g() for g in getters]
         last = previous
         calm, steps = 0, 0
+        deadline = plant.deadline
         with plant.frozen(trim_status) as step:
-            for dt, budget in ((QUASI_STEADY_STEP_S, _QUASI_STEADY_FAST_STEPS),
-                               (QUASI_STEADY_STEP_S / 5, _QUASI_STEADY_STEPS)):
+            for dt, budget in ((self.step_s, _QUASI_STEADY_FAST_STEPS),
+                               (self.step_s / 5, _QUASI_STEADY_STEPS)):
                 for _ in range(budget):
                     step(dt)
                     steps += 1
@@ -368,6 +392,9 @@ class QuasiSteadyEngine(NoEngine):
                     calm = calm + 1 if change <= _QUASI_STEADY_TOLERANCE else 0
                     if calm >= 3:
                         return
+                    if steps % 50 == 0 and time.perf_counter() > deadline:
+                        raise PlantError(self._unsettled_message(steps, last, previous)
+                                         + " (stopped at the trim's time limit)")
                 calm = 0
         raise PlantError(self._unsettled_message(steps, last, previous))
 

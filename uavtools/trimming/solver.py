@@ -167,6 +167,7 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
     system = _System(plant, problem)
     system.deadline = deadline if deadline is not None else (
         math.inf if time_limit_s is None else started + time_limit_s)
+    outer_deadline, plant.deadline = plant.deadline, system.deadline
     best, iterations, beyond, newton, jacobian = None, 0, [], None, None
     try:
         first = system.initial_vector(guess, ic)
@@ -204,6 +205,8 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
     except _OutOfTime:
         out_of_time = time.perf_counter() - started
         newton = None
+    finally:
+        plant.deadline = outer_deadline       # an engine march after this trim has its own time
     deadline, system.deadline = system.deadline, math.inf       # the result's own evaluations
     if out_of_time is not None:
         if system.best_seen[1] is None:
