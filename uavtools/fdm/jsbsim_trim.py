@@ -85,6 +85,9 @@ def jsbsim_trim(session: Session, target: Mapping[str, float], *, latitude: floa
     V = float(target["V_s"])
     psidot = float(target.get("psidot", 0.0))
     mode = "turn" if psidot else "full"
+    # JSBSim's models as loaded (full tanks, filters at rest), as a fresh JSBSim trims: a run
+    # before on the same session would otherwise have burned fuel (stock aircraft do not hold it)
+    f.reset_to_initial_conditions(2)
     f[P.IC["latitude_rad"]] = latitude
     f[P.IC["longitude_rad"]] = longitude
     f[P.IC["height_agl_ft"]] = float(target.get("h", 100.0)) / M_PER_FT
@@ -122,7 +125,9 @@ def jsbsim_trim(session: Session, target: Mapping[str, float], *, latitude: floa
             "gamma": f[P.GAMMA_RAD],
             "engine_speed": (f[P.PROPELLER_RPM] * math.pi / 30.0
                              if f.get_property_manager().hasNode(P.PROPELLER_RPM) else 0.0),
-            "throttle": f[P.THROTTLE_CMD], "pitch_trim": f[pitch[2]],
+            "throttle": (f[P.THROTTLE_CMD] if f.get_property_manager().hasNode(P.THROTTLE_CMD)
+                         else None),
+            "pitch_trim": f[pitch[2]],
             "elevator_norm": f[pitch[2]] + f[pitch[1]],
             "elevator_position": f[P.surface_position_rad("elevator")],
             "aileron_norm": f[roll[2]] + f[roll[1]],

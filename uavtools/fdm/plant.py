@@ -505,24 +505,8 @@ class Plant:
         rate_hz : float
             Packets per second of simulated time.
         """
-        import os
-        import tempfile
-
-        from lxml import etree
-
-        from ..files import temporary_name
-        root = etree.Element("output", name=host, type="FLIGHTGEAR", protocol="UDP", port=str(int(port)),
-                             rate=repr(float(rate_hz)))
-        etree.SubElement(root, "time", type="simulation", resolution="1e-6")
-        path = os.path.join(tempfile.gettempdir(), temporary_name("uavtools-fgnetfdm", False, ".xml"))
-        with open(path, "wb") as f:
-            f.write(etree.tostring(root, xml_declaration=True, encoding="UTF-8"))
-        try:
-            if not self.fdm.set_output_directive(path):
-                raise PlantError(f"flightgear: JSBSim refused the FlightGear output to {host}:{port}")
-        finally:
-            os.unlink(path)
-        self.fdm.enable_output()
+        from .outputs import stream_flightgear
+        stream_flightgear(self.fdm, host, port, rate_hz)
 
     def stop_output(self) -> None:
         """Stop JSBSim's outputs (the FlightGear stream)."""
