@@ -146,3 +146,12 @@ def test_the_time_limit_is_checked_and_can_be_lifted():
     with pytest.raises(InputError, match="time_limit_s"):
         ut.trim("UltraStick25e", {}, time_limit_s=0.0)
     assert ut.trim("UltraStick25e", {}, time_limit_s=None) == ut.trim("UltraStick25e", {})
+
+
+def test_an_electric_engine_without_a_propeller_is_unsupported_in_one_line():
+    """The Pterosaur's electric engine drives a direct thruster: it was 'could not measure the
+    propeller inertia'."""
+    from uavtools.fdm import PlantError
+    with pytest.raises(PlantError, match=r"^unsupported: Pterosaur's electric engine drives a thruster "
+                                         r"that is not a propeller"):
+        open_plant("Pterosaur", "jsbsim", define={"/controls/flight/wing-fold": 0.0})

@@ -430,5 +430,9 @@ def engine_model(plant):
     if not kinds:
         return NoEngine(plant)
     if kinds == ["electric_engine"]:
+        if not plant.fdm.get_property_manager().hasNode(engine_property(0, "propeller-rpm")):
+            raise PlantError(f"unsupported: {plant.aircraft}'s electric engine drives a thruster that is "
+                             "not a propeller (no propeller-rpm); uavtools places an electric engine's "
+                             "propeller speed, and cannot trim this one")
         return PlacedPropeller(plant)
     return QuasiSteadyEngine(plant, kinds)
