@@ -64,21 +64,35 @@ def test_the_airspeed_limit_is_mach_5_at_the_target_height():
 def test_a_property_only_flightgear_sets_is_named_in_one_line_with_the_way_to_define_it():
     """The L17 reads fcs/flaps-pos-deg, which FlightGear's L17 sets; JSBSim raised
     'LogExceptionError ... does not exist' through every trim."""
-    import subprocess
-    import sys
 
     from uavtools.fdm.errors import MissingPropertyError
     plant = open_plant("L17", "jsbsim")
     with pytest.raises(MissingPropertyError) as error:
         ut.trim(plant, {"V_s": 40.0})
-    assert error.value.property == "fcs/flaps-pos-deg"
+    assert error.value.property == "fcs/flaps-pos-deg" and error.value.properties == ("fcs/flaps-pos-deg",)
     assert "--define fcs/flaps-pos-deg=VALUE" in str(error.value)
+
+
+#: what the stock dr1 (and fokker100) read of FlightGear's, in the order JSBSim meets them
+DR1_FLIGHTGEAR_PROPERTIES = ("/sim/model/pushback/position-norm", "/gear/gear/wow", "/sim/model/pushback/ki",
+                             "/sim/model/pushback/kp", "/sim/model/pushback/kd")
+
+
+def test_every_missing_property_is_named_at_once_and_defining_them_all_lets_it_trim():
+    """JSBSim stops at the first missing property; uavtools tries again with each found one
+    defined, so the user learns all five of the dr1's in one run, not one a run."""
+    import subprocess
+    import sys
     run = subprocess.run([sys.executable, "-m", "uavtools", "trim", "dr1", "--root", "jsbsim"],
                          capture_output=True, text=True)
     assert run.returncode == 1 and run.stdout == ""
     assert run.stderr.strip().splitlines() == [run.stderr.strip()]
-    assert "reads the property /sim/model/pushback/position-norm" in run.stderr
-    assert "--define /sim/model/pushback/position-norm=VALUE" in run.stderr
+    assert "reads 5 properties that neither it nor JSBSim defines" in run.stderr
+    assert " ".join(f"--define {p}=VALUE" for p in DR1_FLIGHTGEAR_PROPERTIES) in run.stderr
+    defines = [arg for p in DR1_FLIGHTGEAR_PROPERTIES for arg in ("--define", f"{p}=0")]
+    trimmed = subprocess.run([sys.executable, "-m", "uavtools", "trim", "dr1", "--root", "jsbsim", "--V_s", "40",
+                              *defines, "--json"], capture_output=True, text=True)
+    assert trimmed.returncode == 0, trimmed.stderr
 
 
 def test_a_defined_property_lets_the_aircraft_trim_and_travels_with_its_plant():

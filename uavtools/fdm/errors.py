@@ -20,15 +20,24 @@ class PlantError(UavtoolsError, RuntimeError):
 
 class MissingPropertyError(LoadError):
     """The aircraft reads a property that neither it nor JSBSim defines: one that FlightGear sets
-    (``/sim/...``, ``/controls/...``) or a system the file leaves out. ``property`` names it; the
-    message says how to give it a value (``define=`` of :func:`uavtools.fdm.open_plant`,
-    ``--define`` on the command line)."""
+    (``/sim/...``, ``/controls/...``) or a system the file leaves out. ``property`` names the first
+    one met, ``properties`` every one found (each found by trying again with the ones before
+    defined); the message says how to give them values (``define=`` of
+    :func:`uavtools.fdm.open_plant`, ``--define`` on the command line)."""
 
-    def __init__(self, aircraft: str, prop: str):
+    def __init__(self, aircraft: str, prop: str, more: tuple = ()):
         self.property = prop
-        super().__init__(f"aircraft: {aircraft} reads the property {prop}, which neither it nor JSBSim "
-                         f"defines (FlightGear or another program sets it); give it a value: "
-                         f"--define {prop}=VALUE (Python: open_plant(..., define={{{prop!r}: VALUE}}))")
+        self.properties = (prop, *more)
+        if not more:
+            super().__init__(f"aircraft: {aircraft} reads the property {prop}, which neither it nor JSBSim "
+                             f"defines (FlightGear or another program sets it); give it a value: "
+                             f"--define {prop}=VALUE (Python: open_plant(..., define={{{prop!r}: VALUE}}))")
+            return
+        options = " ".join(f"--define {p}=VALUE" for p in self.properties)
+        super().__init__(f"aircraft: {aircraft} reads {len(self.properties)} properties that neither it nor "
+                         f"JSBSim defines (FlightGear or another program sets them): "
+                         f"{', '.join(self.properties)}; give them values: {options} (Python: "
+                         f"open_plant(..., define={{...}}))")
 
 
 _MISSING = re.compile(r"The property (\S+) does not exist")

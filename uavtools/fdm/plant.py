@@ -31,7 +31,7 @@ from .engines import engine_model
 from .errors import MissingPropertyError, PlantError, missing_property
 from .initial import canonical_ic_file, initial_condition_of
 from .input_properties import control_inputs
-from .session import DEFAULT_DT_S, DEFAULT_INTEGRATORS, Session, open_fdm
+from .session import DEFAULT_DT_S, DEFAULT_INTEGRATORS, Session, missing_after, open_fdm
 from .units import KG_PER_SLUG, KGM2_PER_SLUGFT2, M_PER_FT
 
 #: the longest integration step a plant takes, s (the fastest modes of a small UAV need far less)
@@ -567,7 +567,7 @@ class Plant:
         except jsbsim.BaseError as exc:
             prop = missing_property(exc)
             if prop is not None:
-                raise MissingPropertyError(self.aircraft, prop) from None
+                raise MissingPropertyError(self.aircraft, prop, missing_after(self.session, prop)) from None
             raise PlantError(f"JSBSim: {' '.join(str(exc).split())}") from None
 
     def holds_run_ic(self) -> bool:

@@ -21,7 +21,7 @@ from .errors import LoadError
 from .messages import MessageLog, activate
 from .planets import load_planet, planet_for
 
-__all__ = ["MessageLog", "Session", "open_fdm", "resolve_root", "DEFAULT_DT_S",
+__all__ = ["MessageLog", "Session", "open_fdm", "missing_after", "resolve_root", "DEFAULT_DT_S",
            "DEFAULT_INTEGRATORS"]
 
 #: JSBSim integration step uavtools uses by default: 100 Hz, two steps per 50 Hz UMN frame (the UMN
@@ -193,3 +193,42 @@ def _define(fdm, aircraft: str, define: Optional[Mapping[str, float]]) -> tuple:
         pm.get_node(name, True).set_double_value(value)
         pairs.append((name, value))
     return tuple(pairs)
+
+
+def missing_after(session: Session, first: str, most: int = 20) -> tuple:
+    """The properties ``session``'s aircraft reads after ``first`` that nobody defines either.
+
+    Found by opening the aircraft again with each property found so far defined (at 0) and running
+    its models once, up to ``most`` of them: a few loads, only on the path of that error.
+
+    Parameters
+    ----------
+    session : Session
+        The session that met ``first``.
+    first : str
+        The missing property JSBSim reported.
+    most : int
+        How many more to look for at most.
+
+    Returns
+    -------
+    tuple of str
+    """
+    from .errors import missing_property
+    defined = {**dict(session.defined), first: 0.0}
+    found: list = []
+    try:
+        while len(found) < most:
+            probe = open_fdm(session.aircraft, session.root, session.planet, define=defined)
+            try:
+                probe.fdm.run_ic()
+                break
+            except jsbsim.BaseError as exc:
+                prop = missing_property(exc)
+                if prop is None or prop in defined:
+                    break
+                found.append(prop)
+                defined[prop] = 0.0
+    finally:
+        session.activate()
+    return tuple(found)
