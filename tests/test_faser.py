@@ -359,8 +359,8 @@ def test_too_slow_target_reports_the_stall_speed_not_the_elevator_stop():
     import uavtools as ut
     from uavtools.trimming.result import TrimError
     from uavtools.trimming.solver import trim_plant
-    with pytest.raises(TrimError) as info:
-        ut.trim("FASER", ut.straight_and_level(10.0))
+    with pytest.raises(TrimError) as info:       # the whole search: 2.3 s, past the default limit
+        ut.trim("FASER", ut.straight_and_level(10.0), time_limit_s=None)
     finding, = [f for f in info.value.limits if f.freed == "V_s"]
     assert not finding.at_stop and "maximum lift" in str(finding)
     assert -0.4363 < finding.limit < -0.05

@@ -137,10 +137,10 @@ def test_a_target_that_cannot_be_trimmed_ends_within_2_s(aircraft, target):
     from uavtools.trimming import TrimError
     from uavtools.trimming.solver import DEFAULT_TIME_LIMIT_S
     plant = open_plant(aircraft, "jsbsim", "wgs84")
-    started = time.perf_counter()
+    started = time.process_time()          # the limit is CPU time: another program's load aside
     with pytest.raises(TrimError) as error:
         ut.trim(plant, target)
-    assert time.perf_counter() - started < 2.0
+    assert time.process_time() - started < 2.0
     assert DEFAULT_TIME_LIMIT_S < 2.0 and "\n" not in str(error.value)
     assert str(error.value).startswith(f"no trim of {aircraft} for ")
     if error.value.out_of_time is not None:

@@ -168,7 +168,7 @@ def add_target_options(p: argparse.ArgumentParser, input_names: Sequence[str],
                            help=f"input {name} (in its unit: rad for surfaces, 1 for a throttle)")
     from ..trimming.solver import DEFAULT_TIME_LIMIT_S
     p.add_argument("--time-limit", type=time_limit_type, default=DEFAULT_TIME_LIMIT_S, metavar="S",
-                   help=f"give the trim up after S seconds of wall time, its diagnosis included (default "
+                   help=f"give the trim up after S seconds of CPU time, its diagnosis included (default "
                         f"{DEFAULT_TIME_LIMIT_S:g}; 'none': no limit)")
 
 

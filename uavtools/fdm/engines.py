@@ -392,7 +392,7 @@ class QuasiSteadyEngine(NoEngine):
                     calm = calm + 1 if change <= _QUASI_STEADY_TOLERANCE else 0
                     if calm >= 3:
                         return
-                    if steps % 50 == 0 and time.perf_counter() > deadline:
+                    if steps % 50 == 0 and time.process_time() > deadline:
                         raise PlantError(self._unsettled_message(steps, last, previous)
                                          + " (stopped at the trim's time limit)")
                 calm = 0

@@ -159,7 +159,7 @@ class Plant:
         self.input_names = tuple(self.inputs)
         self.output_names = OUTPUT_NAMES
         self.evaluations = 0
-        #: ``time.perf_counter()`` after which an engine march gives up (a trim's time limit)
+        #: ``time.process_time()`` after which an engine march gives up (a trim's time limit)
         self.deadline = math.inf
         self._run_ic_time = None
         self._bind_nodes()

@@ -313,7 +313,7 @@ class TrimError(UavtoolsError, RuntimeError):
     def __init__(self, best: TrimResult, active_bounds, tolerance: float, beyond=(), limits=(),
                  out_of_time: Optional[float] = None):
         self.best = best
-        #: the wall time after which the trim gave up (its time limit), s; None if it did not
+        #: the CPU time after which the trim gave up (its time limit), s; None if it did not
         self.out_of_time = out_of_time
         self.residuals = dict(best.residuals)
         self.active_bounds = list(active_bounds)

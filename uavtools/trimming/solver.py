@@ -50,7 +50,8 @@ _BOUNDS = {"phi": (-_ANGLE_LIMIT, _ANGLE_LIMIT), "theta": (-_ANGLE_LIMIT, _ANGLE
            "alpha": (-_ANGLE_LIMIT, _ANGLE_LIMIT), "beta": (-_ANGLE_LIMIT, _ANGLE_LIMIT),
            "V_s": (0.1, math.inf), "p": (-math.inf, math.inf), "q": (-math.inf, math.inf),
            "r": (-math.inf, math.inf), "engine_speed": (0.0, math.inf)}
-#: the wall time a trim may take, diagnosis included, s: a target that converges takes a few ms to
+#: the CPU time a trim may take, diagnosis included, s (CPU time of the process, so that other
+#: programs' load does not move the limit): a target that converges takes a few ms to
 #: some 100 ms (the stock aircraft with quasi-steady engines); one that cannot be trimmed gives up
 #: there, and ends within 2 s with the evaluation under way and its report (JSBSim's own trim gives
 #: up in 5-540 ms)
@@ -86,7 +87,7 @@ def trim(aircraft: Union[str, Session, Plant], target: Optional[Mapping[str, Opt
     max_evaluations : int
         Budget of derivative evaluations, 10..10**6.
     time_limit_s : float, optional
-        Wall time after which a trim gives up, diagnosis included (default 2 s,
+        CPU time after which a trim gives up, diagnosis included (default 1.5 s,
         :data:`DEFAULT_TIME_LIMIT_S`; None: no limit).
 
     Returns
@@ -131,11 +132,12 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
     diagnose : bool
         On failure, find the limit that makes the target infeasible (a few more trims).
     time_limit_s : float, optional
-        Give up after this much wall time, diagnosis included (default
-        :data:`DEFAULT_TIME_LIMIT_S`; None: no limit). A target that converges takes a fraction of
-        it; one that cannot be trimmed ends with a :class:`TrimError` saying so.
+        Give up after this much CPU time of the process, diagnosis included (default
+        :data:`DEFAULT_TIME_LIMIT_S`; None: no limit). CPU time, not wall time, so that another
+        program's load does not change which targets give up. A target that converges takes a
+        fraction of it; one that cannot be trimmed ends with a :class:`TrimError` saying so.
     deadline : float, optional
-        Instead, the ``time.perf_counter()`` to give up at (the diagnosis's trims share their
+        Instead, the ``time.process_time()`` to give up at (the diagnosis's trims share their
         parent's).
 
     Returns
@@ -165,8 +167,9 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
                              aircraft=plant.aircraft,
                              defaults=interface.trim_defaults if interface is not None else None)
     system = _System(plant, problem)
+    cpu_started = time.process_time()
     system.deadline = deadline if deadline is not None else (
-        math.inf if time_limit_s is None else started + time_limit_s)
+        math.inf if time_limit_s is None else cpu_started + time_limit_s)
     outer_deadline, plant.deadline = plant.deadline, system.deadline
     best, iterations, beyond, newton, jacobian = None, 0, [], None, None
     try:
@@ -203,7 +206,7 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
                 best = bounded
         out_of_time = None
     except _OutOfTime:
-        out_of_time = time.perf_counter() - started
+        out_of_time = time.process_time() - cpu_started
         newton = None
     finally:
         plant.deadline = outer_deadline       # an engine march after this trim has its own time
@@ -324,7 +327,7 @@ class _System:
         self.low, self.high = np.array(low), np.array(high)
         self._bounds = list(zip(low, high))
         self._last = None
-        #: ``time.perf_counter()`` after which an evaluation raises :class:`_OutOfTime`
+        #: ``time.process_time()`` after which an evaluation raises :class:`_OutOfTime`
         self.deadline = math.inf
         #: (largest residual, unknowns) of the best point evaluated so far
         self.best_seen = (math.inf, None)
@@ -366,7 +369,7 @@ class _System:
         return x, u
 
     def residual(self, z) -> np.ndarray:
-        if time.perf_counter() > self.deadline:
+        if time.process_time() > self.deadline:
             raise _OutOfTime
         x, u = self._state_and_input_lists(z)
         xdot, y = self.plant.evaluate_lists(x, u)
