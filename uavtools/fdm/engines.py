@@ -41,7 +41,7 @@ from .errors import PlantError
 
 __all__ = ["engine_model", "engine_kind", "engine_property", "jsbsim_engine_kinds", "ENGINE_KINDS",
            "NoEngine", "PlacedPropeller", "QuasiSteadyEngine", "QUASI_STEADY_STEP_S",
-           "QUASI_STEADY_STEP_BY_KIND_S", "PISTON_MIXTURE"]
+           "QUASI_STEADY_STEP_BY_KIND_S", "PISTON_MIXTURE", "start_engines"]
 
 _RPM_PER_RAD_S = 30.0 / math.pi
 _FTLBF_PER_HP_S = 550.0            # FGEngine hands the thruster HP * 550 ft lbf/s
@@ -415,12 +415,16 @@ class QuasiSteadyEngine(NoEngine):
 
     def start(self) -> None:
         """Mixture rich and every engine running."""
-        f = self.plant.fdm
-        pm = f.get_property_manager()
-        for i in range(f.get_propulsion().get_num_engines()):
-            if pm.hasNode(P.mixture_cmd(i)):
-                f[P.mixture_cmd(i)] = PISTON_MIXTURE
-        f[P.SET_RUNNING] = -1
+        start_engines(self.plant.fdm)
+
+
+def start_engines(fdm) -> None:
+    """Every piston's mixture rich (:data:`PISTON_MIXTURE`) and every engine running."""
+    pm = fdm.get_property_manager()
+    for i in range(fdm.get_propulsion().get_num_engines()):
+        if pm.hasNode(P.mixture_cmd(i)):
+            fdm[P.mixture_cmd(i)] = PISTON_MIXTURE
+    fdm[P.SET_RUNNING] = -1
 
 
 def engine_model(plant):

@@ -17,7 +17,7 @@ import jsbsim
 
 from ..errors import InputError
 from . import properties as P
-from .engines import PISTON_MIXTURE, jsbsim_engine_kinds
+from .engines import jsbsim_engine_kinds, start_engines
 from .session import Session
 from .units import M_PER_FT
 
@@ -103,11 +103,7 @@ def jsbsim_trim(session: Session, target: Mapping[str, float], *, latitude: floa
         # started once JSBSim's models have seen the IC: started before any pass, the c310's
         # pistons stall at once
         f.run_ic()
-        pm = f.get_property_manager()
-        for i in range(f.get_propulsion().get_num_engines()):
-            if pm.hasNode(P.mixture_cmd(i)):
-                f[P.mixture_cmd(i)] = PISTON_MIXTURE
-        f[P.SET_RUNNING] = -1
+        start_engines(f)
     f.run_ic()
     started = time.perf_counter()
     try:

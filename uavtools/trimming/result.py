@@ -324,13 +324,6 @@ class TrimError(UavtoolsError, RuntimeError):
         self.tolerance = tolerance
         super().__init__(self._message())
 
-    @classmethod
-    def out_of_time(cls, aircraft: str, target, elapsed_s: float) -> "TrimTimeError":
-        """A trim that ran out of time before its first evaluation ended (an engine that does not
-        settle, for example): nothing to report as a best point."""
-        return TrimTimeError(f"no trim of {aircraft}: no evaluation finished within the time limit "
-                             f"(gave up after {elapsed_s:.2g} s)")
-
     def _message(self) -> str:
         b, t = self.best, self.best.target
         condition = []
@@ -394,3 +387,7 @@ class TrimTimeError(UavtoolsError, RuntimeError):
     """A trim that ran out of time before any point was evaluated (no best point to report)."""
 
     exit_code = EXIT_NO_TRIM
+
+    def __init__(self, aircraft: str, elapsed_s: float):
+        super().__init__(f"no trim of {aircraft}: no evaluation finished within the time limit "
+                         f"(gave up after {elapsed_s:.2g} s)")

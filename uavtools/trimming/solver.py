@@ -213,7 +213,7 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
     deadline, system.deadline = system.deadline, math.inf       # the result's own evaluations
     if out_of_time is not None:
         if system.best_seen[1] is None:
-            raise TrimError.out_of_time(plant.aircraft, target, out_of_time) from None
+            raise TrimTimeError(plant.aircraft, out_of_time) from None
         best = system.clipped(_Solution(system.best_seen[1], [system.best_seen[0]], iterations))
     result = system.result(best.x, converged=out_of_time is None and system.converged(best, tolerance)
                            and system.inside(best.x), iterations=iterations,
