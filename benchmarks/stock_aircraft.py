@@ -14,7 +14,9 @@ why). Per point, in a child process of its own (so that no aircraft can hang the
   ``uavtools.simulation.simulate`` with sensors and actuators off; JSBSim's: ``run()`` from its trim),
   the largest change of the airspeed and of the pitch over the run; the bar of issue 28 is
   < 0.3 m/s and < 0.005 rad;
-* time ratio: uavtools' trim time over JSBSim's;
+* time ratio: uavtools' trim time over JSBSim's, each the median of ``TIMING_REPEATS`` trims of
+  the point on the same plant (the first call's time, which includes one-off work such as
+  JSBSim's first pass through the aircraft's functions, is kept beside it);
 * phugoid: uavtools' linear phugoid (``uavtools.linearize``, full model) against a fit of JSBSim's
   own nonlinear flight from uavtools' trim after a 1 s elevator pulse (the airspeed from 5 s on,
   2.5 uavtools phugoid periods, at most 300 s, fitted with c + d t + e^(sigma t) (a cos wt + b sin
@@ -48,6 +50,9 @@ POINTS_FILE = Path(__file__).with_name("stock_points.toml")
 HOLD_SECONDS = 10.0
 HOLD_DV_MPS = 0.3
 HOLD_DTHETA_RAD = 0.005
+#: each successful trim is timed this many times on the same plant (uavtools') or session
+#: (JSBSim's), and the median is the time compared; the first call's time is kept beside it
+TIMING_REPEATS = 3
 #: the guessed flight path JSBSim gets for a free-gamma point that uavtools did not trim, rad
 GLIDE_GUESS_RAD = -0.05
 
@@ -168,8 +173,11 @@ def _worker(point, conn, fglinearization):
     started = time.perf_counter()
     try:
         result = ut.trim(plant, target)
-        row.update(ut_ok=True, ut_time_s=result.wall_time_s, ut_alpha=result.state["alpha"],
-                   ut_gamma=result.state["gamma"], ut_residual=result.max_residual)
+        times = [result.wall_time_s] + [ut.trim(plant, target).wall_time_s
+                                         for _ in range(TIMING_REPEATS - 1)]
+        row.update(ut_ok=True, ut_time_s=statistics.median(times), ut_first_time_s=times[0],
+                   ut_alpha=result.state["alpha"], ut_gamma=result.state["gamma"],
+                   ut_residual=result.max_residual)
     except BaseException as error:
         row.update(ut_ok=False, ut_time_s=time.perf_counter() - started, ut_reason=_reason(error))
     guess = None
@@ -181,7 +189,11 @@ def _worker(point, conn, fglinearization):
         except BaseException as error:
             row["ut_hold"] = {"holds": False, "error": _reason(error)}
         try:
-            guess = _phugoid_of(ut.linearize(result))
+            models = ut.linearize(result)
+            guess = _phugoid_of(models)
+            # the fastest growth of the open-loop linear model: a hold over 10 s is not to be had
+            # from an equilibrium that doubles its disturbances within a second
+            row["ut_growth_per_s"] = float(np.max(np.real(np.linalg.eigvals(models.full.A))))
             row["ut_phugoid"] = [guess.real, guess.imag] if guess is not None else None
         except BaseException as error:
             row["linearize_error"] = _reason(error)
@@ -196,10 +208,16 @@ def _worker(point, conn, fglinearization):
     elif "gamma" in target:
         jsb_target["gamma"] = target["gamma"]
     try:
-        outcome = jsbsim_trim(plant.session, jsb_target, latitude=ic["latitude"],
-                              longitude=ic["longitude"])
-        row.update(jsb_ok=outcome.success, jsb_time_s=outcome.wall_time_s,
-                   jsb_alpha=outcome.values.get("alpha"))
+        def jsbsim_once():
+            return jsbsim_trim(plant.session, jsb_target, latitude=ic["latitude"],
+                               longitude=ic["longitude"])
+        outcome = jsbsim_once()
+        times = [outcome.wall_time_s]
+        for _ in range(TIMING_REPEATS - 1 if outcome.success else 0):
+            outcome = jsbsim_once()          # the last one's state is where JSBSim's hold starts
+            times.append(outcome.wall_time_s)
+        row.update(jsb_ok=outcome.success, jsb_time_s=statistics.median(times),
+                   jsb_first_time_s=times[0], jsb_alpha=outcome.values.get("alpha"))
         if outcome.success:
             row["jsb_hold"] = _jsbsim_hold(plant.session, plant.fdm.get_delta_t())
     except BaseException as error:
@@ -309,8 +327,8 @@ def summary(rows):
         "worst_alpha_diff_rad": worst[0], "worst_alpha_diff_aircraft": worst[1],
         "uavtools_holds": f"{len(ut_holds)}/{len(ut_trimmed)}",
         "jsbsim_holds": f"{len(jsb_holds)}/{len(jsb_trimmed)}",
-        "converged_but_does_not_hold": [f"{r['aircraft']}@{r['V_s']:g}" for r in ut_trimmed
-                                        if not r.get("ut_hold", {}).get("holds")],
+        "converged_but_does_not_hold": [f"{r['aircraft']}@{r['V_s']:g}" + _growth_note(r)
+                                        for r in ut_trimmed if not r.get("ut_hold", {}).get("holds")],
         "only_jsbsim_list": [f"{r['aircraft']}@{r['V_s']:g}" for r in only_jsb],
         "only_uavtools_list": [f"{r['aircraft']}@{r['V_s']:g}" for r in only_ut],
         "phugoid_uavtools_error": [(r["aircraft"], r["ut_phugoid_error"]) for r in rows
@@ -320,6 +338,14 @@ def summary(rows):
         "fglin_failures": [(r["aircraft"], r["fglin"]["error"]) for r in rows
                            if "error" in r.get("fglin", {})],
     }
+
+
+def _growth_note(row) -> str:
+    """For a trim that does not hold: how fast its open-loop linear model grows, if it does."""
+    growth = row.get("ut_growth_per_s")
+    if growth is None or growth <= 0.0:
+        return ""
+    return f" (open-loop unstable: +{growth:.2f}/s, doubles in {math.log(2) / growth:.2g} s)"
 
 
 def _ms(value):

@@ -103,11 +103,12 @@ def test_the_ganged_throttle_drives_every_engine(aircraft):
 def test_an_engine_that_does_not_settle_is_named(monkeypatch):
     plant = _plant("c310", GEAR_UP)
     monkeypatch.setattr(engines, "_QUASI_STEADY_TOLERANCE", -1.0)     # nothing is ever calm
+    monkeypatch.setattr(engines, "_MARCH_TOLERANCE", -1.0)
     monkeypatch.setattr(engines, "_QUASI_STEADY_FAST_STEPS", 2)
     monkeypatch.setattr(engines, "_QUASI_STEADY_STEPS", 2)
     x = np.zeros(len(plant.state_names))
     x[6], x[11] = 60.0, -1000.0
-    with pytest.raises(PlantError, match=r"engine [01] \(piston_engine\): no steady state within 4 "
+    with pytest.raises(PlantError, match=r"engine [01] \(piston_engine\): no steady state within \d+ "
                                          r"frozen-airframe steps .*trim at another"):
         plant.evaluate(x, plant.input_vector({"throttle": 0.5}))
 
@@ -163,3 +164,131 @@ def test_f450_cannot_trim_on_too_little_throttle():
     with pytest.raises(TrimError, match="no trim of F450 for 5 m/s"):
         ut.trim(plant, {"V_s": 5.0, "h": 100.0, "throttle": 0.2})
     assert time.perf_counter() - started < 10.0
+
+
+# --- engines evaluated as they fly -----------------------------------------------------------------
+
+@pytest.mark.parametrize("aircraft, target", [("pc7", {"V_s": 80.0, "h": 2000.0}),
+                                              ("DHC6", {"V_s": 75.0, "h": 3000.0})])
+def test_a_turboprop_trim_balances_the_propeller_torque_and_holds(aircraft, target):
+    """JSBSim runs FGTurboProp in its trim phase when the step is 0 (run_ic), where the propeller
+    gets no power and so no reaction torque; the evaluation runs it as it flies. The roll moment
+    of the torque is then in the balance: the aileron trims it (measured: pc7 0.0506, against
+    0.00137 when the torque was missing and the pc7 rolled to -0.7 rad in 10 s), and free flight
+    from the trim holds."""
+    plant = ut.open_plant(aircraft, "jsbsim", "wgs84")     # the stock benchmark's planet
+    result = ut.trim(plant, target)
+    assert result.converged
+    engine_power_hp = plant.fdm[engines.engine_property(0, "power-hp")]
+    assert engine_power_hp > 100.0             # the run phase's power, not the trim phase's 0
+    assert abs(result.inputs["aileron"]) > 0.01
+    _assert_holds_in_free_flight(result, plant)
+
+
+def test_a_jet_in_afterburner_is_evaluated_with_its_flight_thrust():
+    """The T38's throttle channel has a gain of 2, so its cruise at 220 m/s and 8 km is in
+    afterburner, where FGTurbine's trim phase takes 3 % bleed off that its run phase does not
+    (24.6 lbf an engine); the evaluation's thrust is the one JSBSim flies with: one real step from
+    the trim leaves every engine's thrust where the evaluation had it, and free flight holds
+    (JSBSim's own trim, which evaluates in the trim phase, loses 0.43 m/s in 10 s)."""
+    plant = _plant("T38")
+    result = ut.trim(plant, {"V_s": 220.0, "h": 8000.0})
+    assert result.converged
+    plant.evaluate(result.x, result.u)
+    evaluated = [plant.fdm[engines.engine_property(i, "thrust-lbs")] for i in range(2)]
+    assert plant.fdm["fcs/throttle-pos-norm"] > 1.0          # afterburner
+    _assert_holds_in_free_flight(result, plant)
+    plant.evaluate(result.x, result.u)
+    with plant.free_flight():
+        plant.fdm.run()
+        flown = [plant.fdm[engines.engine_property(i, "thrust-lbs")] for i in range(2)]
+    assert flown == pytest.approx(evaluated, rel=1e-6)
+
+
+def test_an_evaluation_does_not_depend_on_the_one_before():
+    """The c172x's aerodynamics read JSBSim's alphadot, which JSBSim takes from the accelerations of
+    its previous pass: the plant passes until they repeat, so the same state and inputs give the
+    same derivatives after any other evaluation (they were 2.2e-5 m/s^2 apart)."""
+    plant = _plant("c172x")
+    assert plant.rates_from_last_run
+    x = np.zeros(len(plant.state_names))
+    x[1], x[6], x[8], x[11] = 0.05, 50.0, 2.5, -1000.0
+    u = plant.input_vector({"throttle": 0.5})
+    other_x = x.copy()
+    other_x[8], other_x[4] = -3.0, 0.2
+    plant.reset()
+    first, _ = plant.evaluate(x, u)
+    plant.evaluate(other_x, plant.input_vector({"throttle": 0.9}))
+    again, _ = plant.evaluate(x, u)
+    assert np.max(np.abs(again - first)) <= 1e-12 * np.max(np.abs(first))
+
+
+def test_no_fuel_burns_while_the_engines_settle_for_flight():
+    """Settling the engines in their run phase before free flight marches them, airframe frozen,
+    for minutes of engine time; JSBSim's fuel is frozen meanwhile (it burned 13.9 lb of the pc7's
+    fuel, and the trimmed state was no longer the one flown)."""
+    plant = ut.open_plant("pc7", "jsbsim", "wgs84")
+    result = ut.trim(plant, {"V_s": 80.0, "h": 2000.0})
+    plant.evaluate(result.x, result.u)
+    fuel_before_lbs = plant.fdm["propulsion/total-fuel-lbs"]
+    with plant.free_flight():
+        assert plant.fdm["propulsion/total-fuel-lbs"] == fuel_before_lbs
+        assert plant.fdm["propulsion/fuel_freeze"] == 0.0      # and it burns in flight
+
+
+# --- per-engine throttles: engine-out trims ----------------------------------------------------------
+
+def test_a_multi_engine_aircraft_has_a_ganged_and_a_per_engine_throttle():
+    """Engine i's command is the ganged throttle plus its own throttle[i] (held at 0 by default,
+    so a default trim is the ganged one of before); the UMN TrimCondition spreads the ganged
+    throttle onto the engines, under MATLAB field names."""
+    plant = _plant("c310", GEAR_UP)
+    assert plant.input_names[:3] == ("throttle", "throttle[0]", "throttle[1]")
+    x = np.zeros(len(plant.state_names))
+    x[6], x[11] = 60.0, -1000.0
+    plant.evaluate(x, plant.input_vector({"throttle": 0.25, "throttle[1]": 0.5}))
+    assert plant.fdm["fcs/throttle-cmd-norm"] == 0.25 and plant.fdm["fcs/throttle-cmd-norm[1]"] == 0.75
+    result = ut.trim(plant, {"V_s": 70.0, "h": 1500.0})
+    assert result.inputs["throttle[0]"] == result.inputs["throttle[1]"] == 0.0
+    inputs = result.to_trim_condition()["Inputs"]
+    assert inputs["throttle"] == 0.0
+    assert inputs["throttle_0"] == inputs["throttle_1"] == result.inputs["throttle"]
+
+
+def test_c310_engine_out_trim_balances_the_live_engine_with_the_rudder_and_holds():
+    """Engine 1 (right) at idle, engine 0 at full throttle, the flight path free (a drift-down at
+    60 m/s, 1500 m). The UMN rule holds the ganged throttle at 0. The yaw moment of the two
+    thrusts about the CG is the engines' lateral arm (70 in, the c310's thruster locations) times
+    their thrust difference, and the aerodynamics (rudder, bank) cancel it; free flight holds."""
+    plant = _plant("c310", GEAR_UP)
+    result = ut.trim(plant, {"V_s": 60.0, "h": 1500.0, "throttle[0]": 1.0, "throttle[1]": 0.0,
+                             "gamma": None})
+    assert result.converged
+    assert result.inputs["throttle"] == 0.0
+    assert result.state["gamma"] < 0.0                     # one engine cannot hold the height
+    plant.evaluate(result.x, result.u)
+    f = plant.fdm
+    assert f["fcs/throttle-cmd-norm"] == 1.0 and f["fcs/throttle-cmd-norm[1]"] == 0.0
+    left_lbf, right_lbf = f["propulsion/engine/thrust-lbs"], f["propulsion/engine[1]/thrust-lbs"]
+    arm_ft = 70.0 / 12.0
+    assert f["moments/n-prop-lbsft"] == pytest.approx(arm_ft * (left_lbf - right_lbf), rel=1e-3)
+    assert f["moments/n-aero-lbsft"] == pytest.approx(-f["moments/n-prop-lbsft"], rel=1e-9)
+    assert abs(result.inputs["rudder"]) > 0.1 and result.state["phi"] != 0.0
+    _assert_holds_in_free_flight(result, plant)
+    models = ut.linearize(result)
+    assert {"throttle", "throttle[0]", "throttle[1]"} <= set(models.full.input_labels)
+
+
+@pytest.mark.parametrize("option, message", [
+    ("5=0", "--engine-throttle: no engine 5: I is an engine of c310: 0..1"),
+    ("one=0", "--engine-throttle: must be I=X"),
+    ("1=2", "throttle[1]: input throttle[1] held at 2"),
+])
+def test_the_cli_engine_throttle_is_checked_in_one_line(option, message):
+    import subprocess
+    import sys
+    run = subprocess.run([sys.executable, "-m", "uavtools", "trim", "c310", "--root", "jsbsim",
+                          "--V_s", "60", "--engine-throttle", option], capture_output=True, text=True)
+    assert run.returncode != 0
+    assert run.stderr.strip().splitlines() == [f"uavtools: error: {run.stderr.split('error: ', 1)[1].strip()}"]
+    assert message in run.stderr and "Traceback" not in run.stderr

@@ -166,6 +166,11 @@ def add_target_options(p: argparse.ArgumentParser, input_names: Sequence[str],
     for name in input_names:
         group.add_argument(f"--{name}", dest=f"{_INPUT_DEST}{name}", default=argparse.SUPPRESS, metavar="X",
                            help=f"input {name} (in its unit: rad for surfaces, 1 for a throttle)")
+    group.add_argument("--engine-throttle", action="append", default=[], metavar="I=X",
+                       help="engine I's own throttle of a multi-engine aircraft (repeatable; engine "
+                            "I's command is --throttle plus it): --engine-throttle 1=0 trims with "
+                            "engine 1 at idle, the ganged throttle held at 0 and the other engines' "
+                            "throttles free (the UMN rule for combined inputs)")
     from ..trimming.solver import DEFAULT_TIME_LIMIT_S
     p.add_argument("--time-limit", type=time_limit_type, default=DEFAULT_TIME_LIMIT_S, metavar="S",
                    help=f"give the trim up after S seconds of CPU time, its diagnosis included (default "
@@ -237,7 +242,25 @@ def target_from(args: argparse.Namespace, plant) -> dict:
             name = key[len(_INPUT_DEST):]
             unit = plant.inputs[name].unit if name in plant.inputs else "1"
             target[name] = parse_quantity(text, unit, f"--{name}", allow_free=True)
+    for item in getattr(args, "engine_throttle", []):
+        target.update([engine_throttle_target(item, plant)])
     return target
+
+
+def engine_throttle_target(item: str, plant) -> tuple[str, Optional[float]]:
+    """``--engine-throttle I=X`` as the target field ``throttle[I]`` and its value."""
+    from ..fdm.input_properties import engine_throttle
+    index, sep, text = item.partition("=")
+    own = [n for n in plant.input_names if n.startswith("throttle[")]
+    allowed = (f"I is an engine of {plant.aircraft}: 0..{len(own) - 1}" if own else
+               f"{plant.aircraft} has {'one engine: use --throttle' if 'throttle' in plant.inputs else 'no engine'}")
+    if not sep or not index.strip().isdigit():
+        raise InputError(f"must be I=X (an engine number and its throttle), got {item!r}; {allowed}",
+                         field="--engine-throttle")
+    name = engine_throttle(int(index))
+    if name not in plant.inputs:
+        raise InputError(f"no engine {int(index)}: {allowed}", field="--engine-throttle")
+    return name, parse_quantity(text, "1", f"--engine-throttle {index.strip()}", allow_free=True)
 
 
 class NoTrim(Exception):

@@ -94,15 +94,23 @@ class ControlRegistry:
         In the aircraft's order (the order of trim results and linear models).
     surfaces : sequence of str
         The actuators with servo dynamics (the others, e.g. the throttle, only saturate).
+    commands : sequence of str
+        Commands without servo dynamics that several inputs add into, as inputs add into a
+        surface: the throttle command of each engine of a multi-engine aircraft, which the
+        ganged ``throttle`` and the engine's own ``throttle[i]`` drive together (so the UMN rule
+        for combined inputs applies to them: a targeted engine throttle holds the ganged one at
+        0 and frees the other engines').
     """
 
     inputs: Sequence[InputSpec]
     surfaces: Sequence[str] = ()
+    commands: Sequence[str] = ()
     _by_name: dict = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self):
         object.__setattr__(self, "inputs", tuple(self.inputs))
         object.__setattr__(self, "surfaces", tuple(self.surfaces))
+        object.__setattr__(self, "commands", tuple(self.commands))
         object.__setattr__(self, "_by_name", {spec.name: spec for spec in self.inputs})
 
     # --- lookup -------------------------------------------------------------------------------------
@@ -131,10 +139,11 @@ class ControlRegistry:
         return next((spec.name for spec in self.inputs if dict(spec.drives) == {surface: 1.0}), None)
 
     def combined(self) -> dict[str, tuple[str, ...]]:
-        """Inputs that drive several surfaces, with the own inputs of those surfaces (components)."""
+        """Inputs that drive several surfaces (or :attr:`commands`), with the own inputs of those
+        surfaces (components)."""
         out = {}
         for spec in self.inputs:
-            surfaces = [s for s in spec.drives if s in self.surfaces]
+            surfaces = [s for s in spec.drives if s in self.surfaces or s in self.commands]
             if len(surfaces) > 1:
                 out[spec.name] = tuple(c for c in (self.own_input(s) for s in surfaces) if c)
         return out
@@ -191,8 +200,12 @@ class ControlRegistry:
 
     # --- the interface file ---------------------------------------------------------------------------
     def to_dict(self) -> dict:
-        return {"inputs": [spec.to_dict() for spec in self.inputs], "surfaces": list(self.surfaces)}
+        out = {"inputs": [spec.to_dict() for spec in self.inputs], "surfaces": list(self.surfaces)}
+        if self.commands:
+            out["commands"] = list(self.commands)
+        return out
 
     @classmethod
     def from_dict(cls, d: Mapping) -> "ControlRegistry":
-        return cls([InputSpec.from_dict(x) for x in d["inputs"]], d.get("surfaces", ()))
+        return cls([InputSpec.from_dict(x) for x in d["inputs"]], d.get("surfaces", ()),
+                   d.get("commands", ()))

@@ -25,10 +25,12 @@ its FGEngine class ties, :data:`ENGINE_KINDS`).
   the 737's turbofans, the F450's four brushless motors, several electric engines, a mix):
   :class:`QuasiSteadyEngine`. Such engines hold further lagged states that cannot be set (FGPiston's
   manifold pressure, 1 s lag; FGTurbine's spools) and do not respond
-  to a negative step, so every evaluation marches all engines together, airframe frozen, to their
-  equilibrium at the evaluated state and inputs, and the state vector has no engine speed: the
+  to a negative step, so every evaluation brings all engines together, airframe frozen, to their
+  equilibrium at the evaluated state and inputs (JSBSim's own ``GetSteadyState`` where it settles,
+  else frozen steps of the whole aircraft), and the state vector has no engine speed: the
   frozen-airframe spin-up of the JSBSim notes, run to convergence. An engine that does not settle
-  is named in the error with its kind.
+  is named in the error with its kind. Turbines and turboprops are evaluated in the phase they fly
+  in (``RUN_PHASE_KINDS``).
 """
 
 from __future__ import annotations
@@ -54,8 +56,16 @@ _PLACEMENT_STEPS = 12
 #: power per step, held for a few steps in a row), within a step budget
 QUASI_STEADY_STEP_S = 0.5
 _QUASI_STEADY_FAST_STEPS = 400
-_QUASI_STEADY_TOLERANCE = 1e-14
 _QUASI_STEADY_STEPS = 20000
+#: calm (the march): a relative change per step of at most this, three steps in a row
+_MARCH_TOLERANCE = 1e-14
+#: an overshooting step (see ``_march``): this many sign flips in a row of the largest change,
+#: each above ``_OVERSHOOT_CHANGE`` (not rounding), end the long steps early
+_OVERSHOOT_FLIPS = 6
+_OVERSHOOT_CHANGE = 1e-9
+#: settled by JSBSim's march: what it leaves moves by at most this (relative) when it runs again. A
+#: turbine's thrust at its fixed point still moves by rounding (the T37: +-1.1e-13 relative)
+_QUASI_STEADY_TOLERANCE = 1e-12
 #: mixture command held for piston engines (full rich, as the stock c172x scripts and JSBSim's
 #: ``set-running`` leave it)
 PISTON_MIXTURE = 1.0
@@ -88,6 +98,24 @@ SETTLING_QUANTITIES = {
 QUASI_STEADY_STEP_BY_KIND_S = {"brushless_dc_motor": 0.05}
 #: kinds whose JSBSim class keeps a running flag (``propulsion/engine[i]/set-running``), which the
 #: march restarts when it drops; FGBrushLessDCMotor never sets it (it reads 0 while the motor turns)
+#: kinds whose JSBSim class runs another model when the step is 0 (``run_ic``): FGTurbine and
+#: FGTurboProp choose their trim phase by ``in.TotalDeltaT == 0``, not by the trim status. The trim
+#: phase gives a turboprop's propeller no power (so no reaction torque: the pc7 rolls at -0.6
+#: rad/s^2 in flight from a trim that balanced without it) and takes a jet's bleed off before its
+#: afterburner share (the T38 has 24.6 lbf less thrust per engine than in flight). For these the
+#: evaluation's last pass is a frozen step of ``RUN_PHASE_STEP_S``, which runs them as they fly
+RUN_PHASE_KINDS = frozenset({"turbine_engine", "turboprop_engine"})
+RUN_PHASE_STEP_S = 1e-6
+#: JSBSim's own engine march (``FGPropulsion::GetSteadyState``) is asked at most this many times per
+#: evaluation before the frozen-airframe march takes over
+_JSBSIM_MARCHES = 2
+#: the probe for systems in the engines' loop: frozen steps, and the relative change that counts
+_CONTROL_PROBE_STEPS = 4
+_CONTROL_PROBE_CHANGE = 1e-9
+#: engine starts in one march before an engine that keeps stopping is reported
+_RESTARTS = 3
+#: a propeller at its steady state absorbs its engine's power to this (relative)
+_POWER_BALANCE = 1e-9
 RUNNING_KINDS = frozenset({"piston_engine", "turbine_engine", "turboprop_engine", "rocket_engine"})
 _ALL_SETTLING_QUANTITIES = ("propeller-rpm", "n1", "n2", "power-hp", "blade-angle", "thrust-lbs")
 
@@ -338,6 +366,28 @@ class QuasiSteadyEngine(NoEngine):
         #: the march's step: the shortest any of the engines needs
         self.step_s = min([QUASI_STEADY_STEP_S] + [QUASI_STEADY_STEP_BY_KIND_S[k] for k in self.kinds
                                                    if k in QUASI_STEADY_STEP_BY_KIND_S])
+        #: JSBSim's own engine march (FGPropulsion::GetSteadyState: each engine alone, 0.5 s steps,
+        #: no other model run), used where the march's step is that one and no engine is a
+        #: turboprop (whose governor it does not settle)
+        self._steady_state = (plant.fdm.get_propulsion().get_steady_state
+                              if self.step_s == QUASI_STEADY_STEP_S
+                              and "turboprop_engine" not in self.kinds else None)
+        #: whether the evaluation's last pass must be a step (dt > 0): see RUN_PHASE_KINDS
+        self.needs_run_phase = any(k in RUN_PHASE_KINDS for k in self.kinds)
+        #: whether the aircraft's systems are part of its engines' equilibrium
+        #: (:meth:`_controls_move_engines`; None until probed)
+        self.controls_in_engine_loop = None
+        #: evaluations settled by JSBSim's engine march alone, and those that needed frozen steps
+        #: (diagnostics)
+        self.settled_by_jsbsim = self.settled_by_steps = 0
+        #: per propeller engine that reports its power in the trim status (not FGTurboProp, whose
+        #: trim phase reports none): the engine's power and the propeller's, ft lbf/s
+        self._power_balance = [
+            (pm.get_node(engine_property(i, "power-hp")).get_double_value,
+             pm.get_node(engine_property(i, "propeller-power-ftlbps")).get_double_value)
+            for i, kind in enumerate(self.kinds) if kind != "turboprop_engine"
+            and all(pm.hasNode(engine_property(i, name))
+                    for name in ("power-hp", "propeller-power-ftlbps"))]
         self.start()
 
     def restart(self, u) -> None:
@@ -350,53 +400,145 @@ class QuasiSteadyEngine(NoEngine):
         ``QUASI_STEADY_STEP_S`` (or shorter where an engine's kind needs it:
         ``QUASI_STEADY_STEP_BY_KIND_S``), the 0.5 s of JSBSim's own ``GetSteadyState``, which is stable for
         propellers of the stock aircraft's size (the c172x: about 20 steps from a neighbouring
-        evaluation, against 114 at 0.1 s); where it does not settle within
-        ``_QUASI_STEADY_FAST_STEPS`` the march goes on at a fifth of it.
+        evaluation, against 114 at 0.1 s), and shortened where it overshoots (:meth:`_march`).
+
+        Where that step is JSBSim's own, ``FGPropulsion::GetSteadyState`` goes first: it runs each
+        engine's ``Calculate`` alone (0.2 us a step against 11 us for a whole frozen JSBSim step),
+        so nothing else moves, while a frozen JSBSim step also runs the flight controls with its
+        length, and their integrators (the f16's PIDs) integrate it. It stops at a thrust change
+        of 1e-4 lbf held for 120 steps, so it is asked again until it moves nothing (the
+        settling test's tolerance); where it still moves after ``_JSBSIM_MARCHES`` (an engine
+        that overshoots at 0.5 s, as the c172x near full throttle), the frozen-airframe march
+        finishes it.
         """
-        self.plant.run_ic()
-        self._march(trim_status=True)
+        plant = self.plant
+        plant.run_ic()
+        if self._steady_state is not None and self.controls_in_engine_loop is not True:
+            getters = self._getters
+            with plant.jsbsim_errors():
+                for _ in range(_JSBSIM_MARCHES):
+                    before = [g() for g in getters]
+                    self._steady_state()
+                    if (_largest_change([g() for g in getters], before) <= _QUASI_STEADY_TOLERANCE
+                            and self._propellers_balanced()):
+                        self.settled_by_jsbsim += 1
+                        return
+        self.settled_by_steps += 1
+        self._march(trim_status=True, shortened=self._steady_state is not None)
+
+    def probe(self) -> None:
+        """Whether the aircraft's systems move its engines away from JSBSim's own steady state
+        (:attr:`controls_in_engine_loop`).
+
+        JSBSim's march runs the engines alone. An aircraft whose systems close a loop around an
+        engine (the Short_S23's boost control integrates the manifold-pressure error into the
+        throttle position) has its engine equilibrium only with those systems running: probed
+        once (:meth:`Plant._probe`), at the plant's state with half throttle, by frozen steps of
+        the whole aircraft after JSBSim's march; where they move the engines, every evaluation
+        marches the whole aircraft."""
+        if self._steady_state is None:
+            self.controls_in_engine_loop = True
+            return
+        plant = self.plant
+        plant.write_inputs(plant.input_vector({plant.registry.by_role("thrust"): 0.5}))
+        plant.run_ic()
+        getters = self._getters
+        with plant.jsbsim_errors():
+            for _ in range(_JSBSIM_MARCHES):
+                self._steady_state()
+        before = [g() for g in getters]
+        with plant.frozen() as step:
+            for _ in range(_CONTROL_PROBE_STEPS):
+                step(self.step_s)
+        self.controls_in_engine_loop = _largest_change([g() for g in getters], before) > _CONTROL_PROBE_CHANGE
+
+    def _propellers_balanced(self) -> bool:
+        """Whether every propeller absorbs the power its engine gives (``_POWER_BALANCE`` relative).
+
+        JSBSim's march runs an even number of steps when it does not settle, so an engine caught
+        in a two-step cycle (a step too long for it) shows the same values after each march; its
+        propeller then speeds up and slows down in turn, out of balance by percent."""
+        for engine_hp, propeller_ftlbps in self._power_balance:
+            given = engine_hp() * _FTLBF_PER_HP_S
+            if abs(given - propeller_ftlbps()) > _POWER_BALANCE * max(abs(given), 1.0):
+                return False
+        return True
 
     def settle_for_flight(self) -> None:
         """The same march with the trim status off, from the evaluated state, before free flight.
 
-        JSBSim runs some engines as another model while its trim status is set: FGTurboProp is in
-        its trim phase, which balances the spool and the propeller governor but reports no power
-        and leaves the run phase's own states behind, so free flight from the trim would start
-        with a transient (the stock pc7 at 80 m/s: the blade angle from 18 to -2.8 deg, 2.7 m/s of
-        airspeed lost in 10 s). Marching the engines in their run phase, airframe still frozen,
-        lands them on the run phase's equilibrium at the trimmed state (the pc7's thrust moves by
-        0.1 %); for a piston engine, which has one model, nothing moves.
+        The evaluation left the engines at their equilibrium in the phase they fly in (see
+        ``RUN_PHASE_KINDS``: FGTurbine and FGTurboProp choose their trim model by a step of 0, not
+        by the trim status); this march, with the systems as they run in flight (actuators no
+        longer passed through), checks that they stay there and finishes what moves: at a
+        converged trim nothing does. The fuel is frozen meanwhile (:meth:`Plant.frozen`).
         """
         self._march(trim_status=False)
 
-    def _march(self, trim_status: bool) -> None:
+    def _march(self, trim_status: bool, shortened: bool = False) -> None:
+        """Frozen steps until the watched quantities are calm (see :meth:`impose`).
+
+        A step too long for an engine at this state makes the march overshoot: the largest change
+        flips sign from step to step without dying out (the c172x near full throttle swings 5 lbf
+        of thrust between two values for ever at 0.5 s). At the end of its budget the march goes
+        on at a fifth of the step. ``shortened`` (after JSBSim's own march, which overshot at
+        0.5 s) starts at 0.6 of the step, then 0.36, and moves on after ``_OVERSHOOT_FLIPS``
+        such flips in a row (the c172x's swing settles in 89 steps at 0.3 s, 280 at 0.1 s); a
+        turboprop's governor swings on its way to settling, so its march keeps the long step.
+        """
         plant = self.plant
         getters, running = self._getters, self._running
         previous = [g() for g in getters]
         last = previous
-        calm, steps = 0, 0
+        calm, steps, restarts = 0, 0, 0
         deadline = plant.deadline
         with plant.frozen(trim_status) as step:
-            for dt, budget in ((self.step_s, _QUASI_STEADY_FAST_STEPS),
-                               (self.step_s / 5, _QUASI_STEADY_STEPS)):
+            first = self.step_s
+            levels = ((first, _QUASI_STEADY_FAST_STEPS), (first / 5, _QUASI_STEADY_STEPS))
+            if shortened:
+                levels = ((0.6 * first, _QUASI_STEADY_FAST_STEPS),
+                          (0.36 * first, _QUASI_STEADY_FAST_STEPS)) + levels[1:]
+            for dt, budget in levels:
+                flips, dominant = 0, (0, 0.0)
                 for _ in range(budget):
                     step(dt)
                     steps += 1
                     if not all(r() for r in running):
+                        restarts += 1
+                        if restarts > _RESTARTS:
+                            raise PlantError(self._stopped_message())
                         self.start()
+                        plant.rewrite_inputs()       # the start set every throttle to 1
                     now = [g() for g in getters]
-                    change = max((abs(a - b) / max(abs(a), 1.0) for a, b in zip(now, previous)),
-                                 default=0.0)
+                    change, k = max(((abs(a - b) / max(abs(a), 1.0), j)
+                                     for j, (a, b) in enumerate(zip(now, previous))),
+                                    default=(0.0, 0))
+                    signed = now[k] - previous[k] if now else 0.0
                     last = previous
                     previous = now
-                    calm = calm + 1 if change <= _QUASI_STEADY_TOLERANCE else 0
+                    calm = calm + 1 if change <= _MARCH_TOLERANCE else 0
                     if calm >= 3:
                         return
-                    if steps % 50 == 0 and time.process_time() > deadline:
+                    flipped = (change > _OVERSHOOT_CHANGE and dominant[0] == k
+                               and signed * dominant[1] < 0.0)
+                    flips = flips + 1 if flipped else 0
+                    dominant = (k, signed)
+                    if time.process_time() > deadline:
                         raise PlantError(self._unsettled_message(steps, last, previous)
                                          + " (stopped at the trim's time limit)")
+                    if shortened and flips >= _OVERSHOOT_FLIPS and budget != _QUASI_STEADY_STEPS:
+                        break
                 calm = 0
         raise PlantError(self._unsettled_message(steps, last, previous))
+
+    def _stopped_message(self) -> str:
+        """Which engines stop again after JSBSim started them, and what to do."""
+        stopped = [i for i, kind in enumerate(self.kinds)
+                   if (kind in RUNNING_KINDS or kind == "unknown")
+                   and not self.plant.fdm[engine_property(i, "set-running")]]
+        names = ", ".join(f"engine {i} ({self.kinds[i]})" for i in stopped) or "an engine"
+        return (f"{names}: stops at this state and these inputs each time JSBSim starts it "
+                f"({_RESTARTS} starts); trim at another airspeed, height or throttle")
 
     def _unsettled_message(self, steps: int, before: list, after: list) -> str:
         """Which engine did not settle, what still moved, and what to do."""
@@ -416,6 +558,11 @@ class QuasiSteadyEngine(NoEngine):
     def start(self) -> None:
         """Mixture rich and every engine running."""
         start_engines(self.plant.fdm)
+
+
+def _largest_change(now: list, before: list) -> float:
+    """The largest relative change from ``before`` to ``now`` (relative to 1 for values below 1)."""
+    return max((abs(a - b) / max(abs(a), 1.0) for a, b in zip(now, before)), default=0.0)
 
 
 def start_engines(fdm) -> None:

@@ -18,6 +18,7 @@ from typing import Sequence
 import numpy as np
 
 from . import properties as P
+from .input_properties import PropertyWriter
 from .units import KGM3_PER_SLUGFT3, M_PER_FT, PA_PER_PSF
 
 __all__ = ["FrameReader", "FrameSignal", "AirWriter", "InputWriter", "STATE_SIGNALS", "SPECIFIC_FORCE"]
@@ -273,13 +274,11 @@ class InputWriter:
                   if not c.spec.drives or not set(c.spec.drives) <= surface_set]
         #: the inputs that drive no surface (the throttle): their column in the input order and range
         self.direct_columns = [(i, c.minimum, c.maximum) for i, c in direct]
-        #: per direct input, the setters of its properties
-        self.direct_setters = [[pm.get_node(p).set_double_value for p in c.properties] for _, c in direct]
+        #: writes the direct inputs, in direct_columns order (summed where they share a property)
+        self.direct_writer = PropertyWriter(pm, [c for _, c in direct])
         self.step = fdm.run
 
     def write_direct(self, values) -> None:
         """Write the inputs that drive no surface, one value each in :attr:`direct_columns` order
         (already saturated to their range)."""
-        for setters, value in zip(self.direct_setters, values):
-            for setter in setters:
-                setter(value)
+        self.direct_writer.write(values)

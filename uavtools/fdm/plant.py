@@ -27,10 +27,11 @@ import numpy as np
 from ..errors import InputError
 from ..state import OUTPUT_NAMES, STATE_NAMES
 from . import properties as P
-from .engines import engine_model
+from .engines import RUN_PHASE_STEP_S, engine_model
 from .errors import MissingPropertyError, PlantError, missing_property
 from .initial import canonical_ic_file, initial_condition_of
-from .input_properties import control_inputs
+from .input_properties import PropertyWriter, control_inputs
+from .passes import history_matters, settle_passes, solve_alphadot
 from .session import DEFAULT_DT_S, DEFAULT_INTEGRATORS, Session, missing_after, open_fdm
 from .units import KG_PER_SLUG, KGM2_PER_SLUGFT2, M_PER_FT
 
@@ -167,6 +168,8 @@ class Plant:
         self.engine = engine_model(self)
         self._has_propeller_speed = self.fdm.get_property_manager().hasNode(P.PROPELLER_RPM)
         self.state_names = STATE_NAMES if self.engine.has_speed_state else STATE_NAMES[:-1]
+        self._rates_probed = None            # passes.history_matters, probed once (_probe)
+        self._run_phase = getattr(self.engine, "needs_run_phase", False)
 
     def __getstate__(self):
         raise TypeError("a Plant holds a live JSBSim FDM and cannot be pickled: send plant.spec and "
@@ -307,51 +310,44 @@ class Plant:
         """:meth:`evaluate` with the derivatives and outputs as lists of floats (for a solver that
         works on plain lists: no numpy call per evaluation)."""
         self.session.activate()
+        if self._rates_probed is None:
+            self._probe()
         self.evaluations += 1
         self._write_airframe(x)
         self.write_inputs(u)
         self.engine.impose(x, u)
-        if self._set_alphadot is None:
-            self.run_ic()
+        one_pass = self._run_phase_pass if self._run_phase else self.run_ic
+        if self._set_alphadot is not None:
+            solve_alphadot(self)
+        elif self._rates_probed:
+            settle_passes(self, one_pass)
         else:
-            self._solve_alphadot()
+            one_pass()
         return self._derivatives(), self._outputs()
 
-    def _solve_alphadot(self) -> None:
-        """run_ic with the alphadot the state derivatives give: the root of
-        ``g(a) = alphadot(xdot(a)) - a`` (the alphadot terms make the equations implicit), by
-        secant steps from a = 0, so that the result does not depend on what ran before.
+    def _run_phase_pass(self) -> None:
+        """A frozen step of ``RUN_PHASE_STEP_S`` (trim status set): the engines in the phase they
+        fly in (:data:`~uavtools.fdm.engines.RUN_PHASE_KINDS`), nothing else moved."""
+        with self.frozen() as step:
+            step(RUN_PHASE_STEP_S)
 
-        ``alphadot(xdot) = (u_a wdot - w_a udot) / (u_a^2 + w_a^2)`` with the air-relative body
-        velocities and the body accelerations: JSBSim's own definition of aero/alphadot-rad_sec.
-        """
-        set_alphadot, (u_air, w_air), (udot, wdot) = (self._set_alphadot, self._aero_uw,
-                                                      self._accel_uw)
+    @property
+    def rates_from_last_run(self) -> bool:
+        """Whether the aircraft's forces depend on the accelerations of JSBSim's previous pass
+        (:func:`~uavtools.fdm.passes.history_matters`; probed once)."""
+        if self._rates_probed is None:
+            self.session.activate()
+            self._probe()
+        return self._rates_probed
 
-        def alphadot_from_run(a: float) -> float:
-            set_alphadot(a)
-            self.run_ic()
-            ua, wa = u_air(), w_air()
-            uw2 = ua * ua + wa * wa
-            # no air velocity in the plane of symmetry: alpha and its rate are undefined; JSBSim's
-            # own alphadot is 0 there, and so is this one
-            return (ua * wdot() - wa * udot()) / uw2 if uw2 > _ALPHADOT_MIN_UW2_FPS2 else 0.0
-
-        a0, g0 = 0.0, alphadot_from_run(0.0)
-        if g0 == 0.0:
-            return
-        a1 = g0
-        g1 = alphadot_from_run(a1) - a1
-        for _ in range(_ALPHADOT_STEPS):
-            if abs(g1) <= _ALPHADOT_TOLERANCE * max(1.0, abs(a1)):
-                return
-            if g1 == g0:                  # no change left: a root to rounding, or none at all
-                if abs(g1) <= _ALPHADOT_ROUNDING * max(1.0, abs(a1)):
-                    return
-                break
-            a0, a1, g0 = a1, a1 - g1 * (a1 - a0) / (g1 - g0), g1
-            g1 = alphadot_from_run(a1) - a1
-        raise PlantError(f"alphadot: no solution of the implicit alphadot equation (residual {g1!r} rad/s)")
+    def _probe(self) -> None:
+        """What this aircraft's evaluations need, found once (:func:`~uavtools.fdm.passes.history_matters`, the
+        engines' own probe): at the first :meth:`reset` (which then clears what the probes ran)
+        or, without one, at the first evaluation."""
+        self._rates_probed = history_matters(self)
+        probe = getattr(self.engine, "probe", None)
+        if probe is not None:
+            probe()
 
     # --- aircraft configuration: fuel, alphadot ----------------------------------------------------
     def _bind_evaluation_switches(self) -> None:
@@ -460,6 +456,8 @@ class Plant:
         """
         f = self.fdm
         self.session.activate()
+        if self._rates_probed is None:
+            self._probe()
         fuel_kg = f[P.FUEL_INITIAL_KG] if self.has_fuel else None     # as set, not as burned
         parameters = self.aero_parameters()
         f.reset_to_initial_conditions(_RESET_WITHOUT_RUN_IC)
@@ -522,9 +520,9 @@ class Plant:
             return pm.get_node(prop, True)
 
         self._ic_setters = [node(P.IC[k]).set_double_value for k in _IC_AIRFRAME_KEYS]
-        self._input_setters = [[node(prop).set_double_value for prop in control.properties]
-                               for control in self.inputs.values()]
+        self._input_writer = PropertyWriter(pm, list(self.inputs.values()))
         self._integrator_nodes = [node(n) for n in P.INTEGRATORS]
+        self._fuel_freeze_node = pm.get_node(P.FUEL_FREEZE) if pm.hasNode(P.FUEL_FREEZE) else None
         self._derivative_getters = ([node(n).get_double_value for n in P.EULER_RATES_RAD_S + P.ANGULAR_ACCEL_RAD_S2],
                                     [node(n).get_double_value for n in P.BODY_ACCEL_FPS2 + P.VELOCITY_NED_FPS])
         self._output_getters = [node(n).get_double_value for n in
@@ -532,17 +530,18 @@ class Plant:
                                  *P.BODY_RATES_RAD_S, P.GAMMA_RAD, *P.TOTAL_FORCE_LBS, P.MASS_SLUGS)]
 
     def write_inputs(self, u) -> None:
-        """Write inputs (``input_names`` order) to their properties."""
-        for setters, value in zip(self._input_setters, u):
-            value = float(value)
-            for setter in setters:
-                setter(value)
+        """Write inputs (``input_names`` order) to their properties (summed where several write
+        one: :class:`~uavtools.fdm.input_properties.PropertyWriter`)."""
+        self._input_writer.write(u.tolist() if isinstance(u, np.ndarray) else u)
+
+    def rewrite_inputs(self) -> None:
+        """Write the last written inputs again: JSBSim's engine start (``set-running``) sets
+        every throttle command to 1."""
+        self._input_writer.rewrite()
 
     def write_input(self, k: int, value: float) -> None:
         """Write input number ``k`` (``input_names`` order) to its properties."""
-        value = float(value)
-        for setter in self._input_setters[k]:
-            setter(value)
+        self._input_writer.write_one(k, value)
 
     def run_ic(self) -> None:
         """``run_ic()`` with the trim status set (actuators pass-through, nothing integrated)."""
@@ -587,6 +586,12 @@ class Plant:
         dt_saved = f.get_delta_t()
         for n in nodes:
             n.set_double_value(0.0)
+        # no fuel burns while only the engines move (a stock aircraft's march before free flight,
+        # with the trim status off, burned 14 lb of the pc7's fuel)
+        freeze = self._fuel_freeze_node
+        frozen_fuel = freeze.get_double_value() if freeze is not None else None
+        if freeze is not None:
+            freeze.set_double_value(1.0)
         f.set_trim_status(trim_status)
         set_dt, run = f.set_dt, f.run
 
@@ -601,6 +606,8 @@ class Plant:
             f.set_dt(dt_saved)
             for n, value in zip(nodes, saved):
                 n.set_double_value(value)
+            if freeze is not None:
+                freeze.set_double_value(frozen_fuel)
 
     def frozen_step(self, dt_s: float) -> None:
         """One JSBSim step of ``dt_s`` with the airframe frozen: only the engine moves."""
@@ -650,11 +657,6 @@ class Plant:
                 fx * scale, fy * scale, fz * scale]
 
 
-#: the implicit alphadot equation: secant steps and relative tolerance (a few units in the last place)
-_ALPHADOT_STEPS = 8
-_ALPHADOT_TOLERANCE = 1e-15
-_ALPHADOT_ROUNDING = 1e-12
-_ALPHADOT_MIN_UW2_FPS2 = 1e-6            # (ft/s)^2: below, alpha is undefined
 #: the initial-condition properties an evaluation writes, in :meth:`Plant._write_airframe` order
 #: ``reset_to_initial_conditions`` mode: bit 2, leave the ``RunIC`` to the caller
 _RESET_WITHOUT_RUN_IC = 2

@@ -211,6 +211,7 @@ STATIC_TEMPERATURE_R = "atmosphere/T-R"
 
 # fuel (mass_properties.fuel: Systems/fuel.xml)
 FUEL_INITIAL_KG = "propulsion/fuel/initial-kg"             # fuel on board at the start
+FUEL_FREEZE = "propulsion/fuel_freeze"                    # JSBSim's own: 1 burns no fuel
 FUEL_HOLD = "propulsion/fuel/hold"                         # 1: the fuel mass stays at initial-kg
 FUEL_FLOW_KG_S = "propulsion/fuel/flow-kg_sec"
 FUEL_BURNED_KG = "propulsion/fuel/burned-kg"

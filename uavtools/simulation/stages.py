@@ -235,7 +235,7 @@ class ActuatorStage:
 
     def __init__(self, writer, surfaces, actuators, steps: int, dt_s: float, first_targets):
         self.writer = writer
-        self.direct_setters = writer.direct_setters
+        self.write_direct = writer.write_direct
         self.steps, self.dt = steps, dt_s
         self.actuators = actuators
         self.servo_args = ([(actuators.servos[s].omega_rad_s, actuators.servos[s].rate_limit_rad_s,
@@ -254,9 +254,7 @@ class ActuatorStage:
     def frame(self, targets, direct_values) -> None:
         """Write the propulsion (and other direct) inputs, move the servos and step JSBSim."""
         if direct_values != self._direct_written:        # written when they change
-            for direct_setters, value in zip(self.direct_setters, direct_values):
-                for setter in direct_setters:
-                    setter(value)
+            self.write_direct(direct_values)
             self._direct_written = direct_values
         y, setters, step, dt = self.y, self.writer.surface_setters, self.writer.step, self.dt
         if y == targets:                                  # every surface at its command: steps only

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional, Union
@@ -20,6 +21,12 @@ __all__ = ["TrimResult", "TrimError", "TrimTimeError", "LimitFinding"]
 
 #: the state fields a trim can solve for (what a result hands the next trim as its guess)
 GUESS_KEYS = ("phi", "theta", "p", "q", "r", "V_s", "alpha", "beta", "engine_speed")
+
+
+def mat_field(name: str) -> str:
+    """``name`` as a MATLAB struct field: every character that cannot be in one becomes ``_``
+    (``throttle[1]`` -> ``throttle_1``)."""
+    return re.sub(r"\W+", "_", name).strip("_") or "_"
 
 
 @dataclass(eq=False)
@@ -198,7 +205,9 @@ class TrimResult:
 
         ``*Ini`` vectors as trim_UAV fills them, ``WindAxesIni = [V_s, alpha, beta]``, ``LLIni`` in
         degrees; ``Inputs`` as in 2011: every combined input spread onto its components with its
-        gains (UMN: ``l_aileron - aileron``, ``r_aileron + aileron``, flaps ``+ flap``) and then 0.
+        gains (UMN: ``l_aileron - aileron``, ``r_aileron + aileron``, flaps ``+ flap``; a
+        multi-engine aircraft's ganged throttle onto each engine's ``throttle[i]``) and then 0.
+        Field names are MATLAB identifiers (:func:`mat_field`: ``throttle[1]`` is ``throttle_1``).
         """
         s = self.state
         i = self.registry.spread_combined(self.inputs) if self.registry else dict(self.inputs)
@@ -212,8 +221,8 @@ class TrimResult:
             "AccelsIni": np.array([o["ax"], o["ay"], o["az"]]),
             "WindAxesIni": np.array([s["V_s"], s["alpha"], s["beta"]]),
             "LLIni": np.array([math.degrees(s["latitude"]), math.degrees(s["longitude"])]),
-            "Inputs": {k: float(v) for k, v in i.items()},
-            "target": {k: float(v) for k, v in self.target.items()},
+            "Inputs": {mat_field(k): float(v) for k, v in i.items()},
+            "target": {mat_field(k): float(v) for k, v in self.target.items()},
             "converged": float(self.converged),
             "residuals": {k: float(v) for k, v in self.residuals.items()},
         }

@@ -26,7 +26,7 @@ from ..fdm.plant import Plant, PlantError, plant_for
 from ..fdm.session import Session
 from ..state import DERIVATIVE_NAMES, ENGINE_SPEED, OUTPUT_INDEX, velocity_body
 from ..validate import real_number, whole_number
-from .dense import broyden_rows, inverse, matvec_rows, weighted_norm
+from .newton import NEWTON_ITERATIONS, Solution, forward_jacobian, newton
 from .result import LimitFinding, TrimError, TrimResult, TrimTimeError
 from .target import DYNAMIC_EQUATIONS, TrimProblem, TrimTargetError, resolve_target
 
@@ -40,12 +40,8 @@ _G = 9.80665
 _ENGINE_SPEED_SEARCH_START = 500.0     # rad/s
 _SECANT_STEPS = 8
 _ANGLE_LIMIT = 0.5 * math.pi - 1e-6
-#: Newton-Broyden: iterations, step halvings, the residual it aims at (a fraction of the
-#: tolerance, so that a trim is as tight as Powell's method leaves it), forward-difference step
-_NEWTON_ITERATIONS = 30
-_NEWTON_HALVINGS = 8
-_NEWTON_MARGIN = 1e-2
-_JACOBIAN_STEP = 1e-7
+#: the weighted residual given to least squares at a point whose evaluation fails
+_UNEVALUABLE_RESIDUAL = 1e6
 _BOUNDS = {"phi": (-_ANGLE_LIMIT, _ANGLE_LIMIT), "theta": (-_ANGLE_LIMIT, _ANGLE_LIMIT),
            "alpha": (-_ANGLE_LIMIT, _ANGLE_LIMIT), "beta": (-_ANGLE_LIMIT, _ANGLE_LIMIT),
            "V_s": (0.1, math.inf), "p": (-math.inf, math.inf), "q": (-math.inf, math.inf),
@@ -214,7 +210,7 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
     if out_of_time is not None:
         if system.best_seen[1] is None:
             raise TrimTimeError(plant.aircraft, out_of_time) from None
-        best = system.clipped(_Solution(system.best_seen[1], [system.best_seen[0]], iterations))
+        best = system.clipped(Solution(system.best_seen[1], [system.best_seen[0]], iterations))
     result = system.result(best.x, converged=out_of_time is None and system.converged(best, tolerance)
                            and system.inside(best.x), iterations=iterations,
                            evaluations=plant.evaluations - evaluations_before,
@@ -404,9 +400,13 @@ class _System:
         start = {"V_s": V, "alpha": a, "beta": v.get("beta", guess.get("beta", 0.0)), "phi": phi,
                  "theta": theta, "p": rates[0], "q": rates[1], "r": rates[2]}
         start.update({k: guess[k] for k in ("p", "q", "r") if k in guess})
-        thrust = self.plant.registry.by_role("thrust")
+        registry = self.plant.registry
+        # the thrust input and each engine's own throttle start at the throttle guess
+        throttles = {registry.by_role("thrust")} | {
+            spec.name for spec in registry
+            if spec.drives and set(spec.drives) <= set(registry.commands)}
         for name in p.free_inputs:
-            start[name] = guess.get(name, throttle if name == thrust else 0.0)
+            start[name] = guess.get(name, throttle if name in throttles else 0.0)
         start.update(p.fixed_inputs)
         if p.engine:
             start["engine_speed"] = 0.0
@@ -470,96 +470,15 @@ class _System:
 
     # --- solving -----------------------------------------------------------------------------------
     def newton(self, z0, jacobian: Optional[np.ndarray], tolerance: float,
-               max_iterations: int = _NEWTON_ITERATIONS):
-        """Newton's method with Broyden's updates, inside the bounds.
-
-        The Jacobian is ``jacobian`` (a neighbouring trim's) or forward differences at ``z0``; it
-        is inverted once, and Broyden's ("good") update is applied to the inverse
-        (Sherman-Morrison), so a step costs one evaluation and a matrix-vector product. Each step
-        is halved until the weighted residual norm falls (at most ``_NEWTON_HALVINGS`` times; a
-        Jacobian that is not this point's forward differences gets two, then is replaced by
-        them). Iterates until the largest residual is below ``_NEWTON_MARGIN * tolerance`` or
-        stops falling; (solution, the last forward-difference Jacobian) when the largest residual
-        is then at most ``tolerance``, else None (the caller falls back to Powell's hybrid method).
-        """
-        # plain lists of floats in the loop: a numpy call on ten numbers costs more than the
-        # arithmetic (the same operations in the same order: the same bits)
-        z = np.asarray(z0, dtype=float).tolist()
-        if not self.inside(z):
-            return None
-        weights = self._weights().tolist()
-        try:
-            F = self.residual(z).tolist()
-            differences = (np.array(jacobian, dtype=float) if jacobian is not None
-                           else self.forward_jacobian(np.array(z), np.array(F)))
-        except PlantError:
-            return None
-        H = inverse(differences)
-        if H is None:
-            return None
-        H = H.tolist()
-        norm = weighted_norm(F, weights)
-        fresh = jacobian is None              # H inverts the forward differences at z
-        isfinite = math.isfinite
-        iteration = 0
-        for iteration in range(max_iterations):
-            worst = max(map(abs, F))
-            if worst <= _NEWTON_MARGIN * tolerance:
-                break
-            dz = [-a for a in matvec_rows(H, F)]
-            if not all(map(isfinite, dz)):
-                return None
-            step, accepted = 1.0, None
-            for _ in range(_NEWTON_HALVINGS if fresh else 2):
-                z_new = [a + step * d for a, d in zip(z, dz)]
-                if self.inside(z_new):
-                    try:
-                        F_new = self.residual(z_new).tolist()
-                    except PlantError:
-                        F_new = None
-                    if F_new is not None and all(map(isfinite, F_new)):
-                        norm_new = weighted_norm(F_new, weights)
-                        if norm_new < norm:
-                            accepted = z_new, F_new, norm_new
-                            break
-                step *= 0.5
-            if accepted is None:
-                if fresh or worst <= tolerance:
-                    break                 # no descent: done if already within the tolerance
-                try:                      # an updated or borrowed Jacobian misled: differences here
-                    differences = self.forward_jacobian(np.array(z), np.array(F))
-                except PlantError:
-                    return None
-                H, fresh = inverse(differences), True
-                if H is None:
-                    return None
-                H = H.tolist()
-                continue
-            fresh = False
-            z_new, F_new, norm = accepted
-            H = broyden_rows(H, [a - b for a, b in zip(z_new, z)], [a - b for a, b in zip(F_new, F)])
-            if H is None:
-                return None
-            z, F = z_new, F_new
-        if not max(map(abs, F)) <= tolerance:
-            return None
-        z, F = np.array(z), np.array(F)
-        # the differences, not the Broyden-updated inverse: updates correct it only along the
-        # steps taken, and a neighbour's first step goes elsewhere
-        return _Solution(z, F, iteration + 1), differences
+               max_iterations: int = NEWTON_ITERATIONS):
+        """:func:`uavtools.trimming.newton.newton` on this system."""
+        return newton(self, z0, jacobian, tolerance, max_iterations)
 
     def forward_jacobian(self, z, F) -> np.ndarray:
-        """Forward differences of the residual at ``z`` (steps 1e-7 of each unknown's size, into
-        the bounds)."""
-        J = np.empty((len(F), len(z)))
-        for i in range(len(z)):
-            h = _JACOBIAN_STEP * max(1.0, abs(float(z[i])))
-            zz = z.copy()
-            zz[i] = z[i] + h if z[i] + h <= self.high[i] else z[i] - h
-            J[:, i] = (self.residual(zz) - F) / (zz[i] - z[i])
-        return J
+        """:func:`uavtools.trimming.newton.forward_jacobian` on this system."""
+        return forward_jacobian(self, z, F)
 
-    def hybrid(self, z0, max_evaluations, surfaces_limited: bool = True) -> "_Solution":
+    def hybrid(self, z0, max_evaluations, surfaces_limited: bool = True) -> "Solution":
         """Powell's hybrid method (MINPACK ``hybrd``) on the residual continued outside the bounds.
 
         With ``surfaces_limited=False`` the control surfaces may go past their stops (JSBSim's
@@ -574,26 +493,38 @@ class _System:
                     low[i], high[i] = -math.inf, math.inf
         found = root(self._extended_residual, np.asarray(z0, dtype=float), args=(low, high),
                      method="hybr", options={"xtol": 1e-14, "maxfev": max_evaluations})
-        return _Solution(found.x, found.fun, found.nfev)
+        return Solution(found.x, found.fun, found.nfev)
 
-    def clipped(self, solution) -> "_Solution":
+    def clipped(self, solution) -> "Solution":
         """The solution moved inside the bounds, with its residual there."""
         if not np.all(np.isfinite(solution.x)):
-            return _Solution(solution.x, np.full(len(self.equations), np.inf), solution.iterations)
+            return Solution(solution.x, np.full(len(self.equations), np.inf), solution.iterations)
         z = self.clip(solution.x)
         try:
-            return _Solution(z, self.residual(z), solution.iterations)
+            return Solution(z, self.residual(z), solution.iterations)
         except PlantError:
-            return _Solution(z, np.full(len(self.equations), np.inf), solution.iterations)
+            return Solution(z, np.full(len(self.equations), np.inf), solution.iterations)
 
-    def bounded_least_squares(self, z0, budget: int) -> "_Solution":
+    def bounded_least_squares(self, z0, budget: int) -> "Solution":
         """Least squares inside the bounds (``dogbox``), residuals weighted to comparable sizes:
         the best point of an infeasible target and the limits it runs into."""
         weights = self._weights()
-        found = least_squares(lambda z: self.residual(z) * weights, self.clip(z0),
-                              bounds=(self.low, self.high), method="dogbox", x_scale="jac",
-                              ftol=1e-15, xtol=1e-15, gtol=1e-15, max_nfev=budget)
-        return _Solution(found.x, found.fun / weights, found.njev or 0)
+        z0 = self.clip(z0)
+        try:
+            start = self.residual(z0) * weights
+        except PlantError:
+            return Solution(z0, np.full(len(self.equations), np.inf), 0)
+
+        def weighted(z):
+            if np.array_equal(z, z0):
+                return start
+            try:
+                return self.residual(z) * weights
+            except PlantError:          # a point JSBSim cannot evaluate: as far as can be
+                return np.full(len(weights), _UNEVALUABLE_RESIDUAL)
+        found = least_squares(weighted, z0, bounds=(self.low, self.high), method="dogbox",
+                              x_scale="jac", ftol=1e-15, xtol=1e-15, gtol=1e-15, max_nfev=budget)
+        return Solution(found.x, found.fun / weights, found.njev or 0)
 
     def _weights(self) -> np.ndarray:
         scale = {"udot": 1 / _G, "vdot": 1 / _G, "wdot": 1 / _G, "engine_speed_dot": 1e-3}
@@ -676,13 +607,6 @@ class _System:
 
 class _OutOfTime(Exception):
     """A trim's time limit has passed (raised by the next evaluation, caught by :func:`trim_plant`)."""
-
-
-class _Solution:
-    """Solver outcome: the unknowns, the residuals there, and the iterations it took."""
-
-    def __init__(self, x, fun, iterations):
-        self.x, self.fun, self.iterations = np.asarray(x, dtype=float), np.asarray(fun), int(iterations)
 
 
 def _body_rates(phi: float, theta: float, rates: Mapping[str, float]) -> tuple[float, float, float]:
