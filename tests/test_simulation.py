@@ -369,3 +369,44 @@ def test_doublet_in_a_turn_compares_with_the_trim_s_steady_motion():
     for output, error in response.errors["full"].items():
         assert error < 0.03, (output, error)
     assert response.trim.state["q"] > 0.1
+
+
+# --- the open-loop path ------------------------------------------------------------------------------
+
+def _both_paths(monkeypatch, **run):
+    """The same run by the open-loop path and by the per-frame loop."""
+    from uavtools.simulation import runner
+    fast = simulate(**run)
+    monkeypatch.setattr(runner, "OPEN_LOOP_FAST_PATH", False)
+    per_frame = simulate(**run)
+    return fast, per_frame
+
+
+def _assert_same_log(fast, per_frame):
+    assert fast.metadata["path"] == "open loop" and per_frame.metadata["path"] == "per frame"
+    assert (fast.status, fast.message, len(fast)) == (per_frame.status, per_frame.message, len(per_frame))
+    assert fast.names == per_frame.names
+    for name in per_frame.names:
+        assert np.array_equal(fast[name], per_frame[name], equal_nan=True), name
+
+
+def test_the_open_loop_path_gives_the_per_frame_log_bit_for_bit(monkeypatch, level):
+    """Everything on (turbulence, a gust, steady wind, sensors, servos, a doublet): every logged
+    signal of the open-loop path equals the per-frame loop's, bit for bit."""
+    from uavtools.environment import DiscreteGust, Environment, SteadyWind, Turbulence
+    env = Environment(wind=SteadyWind(3.0, math.radians(30)), turbulence=Turbulence(2.0),
+                      gust=DiscreteGust(1.0, (10.0, 10.0, 10.0), (0.5, 0.5, 1.0)))
+    fast, per_frame = _both_paths(monkeypatch, trim=level, inputs=Doublet("elevator", 0.5, 0.5, 2 * DEG),
+                                  env=env, duration=4.0, seed=7)
+    assert fast.status == "completed"
+    _assert_same_log(fast, per_frame)
+
+
+def test_the_open_loop_path_stops_at_the_same_frame_with_the_same_reason(monkeypatch, level):
+    """A run into the ground: the open-loop path checks at the ends of its blocks of frames, and
+    cuts its log at the frame the per-frame loop stops at, with the same message."""
+    fast, per_frame = _both_paths(monkeypatch, trim=level, inputs=Step("elevator", 0.5, 5 * DEG),
+                                  duration=30.0, sensors=None)
+    assert fast.status == "diverged" and "ground" in fast.message
+    assert len(fast) % 50 != 0                     # inside a block, not at its end
+    _assert_same_log(fast, per_frame)

@@ -79,6 +79,11 @@ _DERIVED = (
     ("mag_d", "nT", "magnetic field down"),
 )
 _APPLIED = ("gust_u", "gust_v", "gust_w", "turb_p", "turb_q", "turb_r")
+#: runs without a controller or a pace take the open-loop path (:meth:`_Run._fly_open_loop`),
+#: which gives the per-frame loop's log bit for bit; it checks for a divergence at the end of each
+#: block of this many frames
+OPEN_LOOP_FAST_PATH = True
+OPEN_LOOP_BLOCK_FRAMES = 50
 #: the sensor channels a controller sees: the UMN SIL vector first, then the others
 CONTROLLER_SENSORS = SIL_SENSORS + tuple(n for n in CHANNELS if n not in SIL_SENSORS)
 #: what simulate() takes besides the run settings (RunSettings fields)
@@ -291,6 +296,17 @@ def _divergence(reader, row, t: float) -> str:
     return ""
 
 
+def _block_is_sound(reader, rows, start: int, width: int) -> bool:
+    """Whether no row of the log from frame ``start`` on can stop the run (:func:`_divergence`:
+    a state that is not finite, airspeed <= 0, height below ground), vectorised over the block."""
+    block = np.frombuffer(rows, dtype=float)[start * width:].reshape(-1, width)
+    first, last = reader.state_slice
+    airspeed = block[:, reader.index["V_s"]] * reader.scale("V_s")
+    height = block[:, reader.index["h"]] * reader.scale("h")
+    return bool(np.all(airspeed > 0.0) and np.all(height >= 0.0)
+                and np.all(np.isfinite(block[:, first:last])))
+
+
 class _Run:
     """One run: sets up the stages, flies the frames, assembles the log."""
 
@@ -328,6 +344,8 @@ class _Run:
         self.field_ned = tuple(self.env.magnetic_field.ned_nT)
         self.air_writer = AirWriter(plant)
         self._free_flight = contextlib.ExitStack()
+        #: how the frames were flown: "per frame", or "open loop" (no controller, no pace)
+        self.path = "per frame"
 
     def fly(self) -> SimulationLog:
         plant = self.plant
@@ -398,7 +416,10 @@ class _Run:
         log_row, log_applied, isnan = rows.extend, applied.extend, math.isnan
         wall_start = time.perf_counter()
         row = read()
-        for k in range(self.frames):
+        if OPEN_LOOP_FAST_PATH and not controlled and pace is None:    # open loop: the fast path
+            status, message = self._fly_open_loop(reader, air, commands, actuator, rows, applied, row)
+            self.path = "open loop"
+        for k in (range(self.frames) if self.path == "per frame" else ()):
             if pace is not None:                           # paced to the wall clock
                 lag = times[k] / pace - (time.perf_counter() - wall_start)
                 if lag > 0:
@@ -431,7 +452,9 @@ class _Run:
             actuate(targets, direct)                       # servos and JSBSim steps
             row = read()                                   # frame read
         actuator.finish()
-        done = len(applied) // len(_APPLIED)
+        done = len(rows) // len(reader.signals)
+        if len(applied) < done * len(_APPLIED):          # the open loop in still air logs none
+            applied.extend([0.0] * (done * len(_APPLIED) - len(applied)))
         measured = None
         if seen_names:
             table = np.frombuffer(seen_values, dtype=float).reshape(done, len(seen_names))
@@ -439,6 +462,47 @@ class _Run:
         return self._log(reader, np.frombuffer(rows, dtype=float).reshape(done, len(reader.signals)),
                          np.frombuffer(applied, dtype=float).reshape(done, len(_APPLIED)), noise,
                          status, message, measured)
+
+    def _fly_open_loop(self, reader, air, commands, actuator, rows, applied, row):
+        """The frames of a run without a controller or a pace: the same stages in the same order
+        as the per-frame loop, without its per-frame branches; the divergence checks run over each
+        block of ``OPEN_LOOP_BLOCK_FRAMES`` frames at its end, and a divergence cuts the log at the
+        same frame with the same message. (status, message); the log rows are in ``rows`` and
+        ``applied`` (none in still air)."""
+        surface_rows, direct_rows = commands.open_loop_rows
+        read, air_step, actuate = reader.read, air.step, actuator.frame
+        log_row, log_applied = rows.extend, applied.extend
+        times, windy = self.times.tolist(), air.windy
+        i_phi, i_theta, i_psi = (reader.index[n] for n in ("phi", "theta", "psi"))
+        i_V, s_V = reader.index["V_s"], reader.scale("V_s")
+        width = len(reader.signals)
+        for start in range(0, self.frames, OPEN_LOOP_BLOCK_FRAMES):
+            end = min(start + OPEN_LOOP_BLOCK_FRAMES, self.frames)
+            failure = None
+            try:
+                for k in range(start, end):
+                    log_row(row)
+                    if windy:
+                        log_applied(air.in_effect)
+                        air_step(k, times[k], row[i_phi], row[i_theta], row[i_psi], row[i_V] * s_V)
+                    actuate(surface_rows[k], direct_rows[k])
+                    row = read()
+            except Exception as exc:      # JSBSim after a divergence in this block: see below
+                failure = exc
+            if failure is not None or not _block_is_sound(reader, rows, start, width):
+                # the exact per-frame test, row by row, finds the frame and says why
+                block_rows = np.frombuffer(rows, dtype=float)[start * width:].reshape(-1, width).tolist()
+                for j, frame_row in enumerate(block_rows):
+                    message = _divergence(reader, frame_row, times[start + j])
+                    if message:
+                        done = start + j + 1           # the diverged row is logged, as per frame
+                        del rows[done * width:]
+                        if windy:
+                            del applied[done * len(_APPLIED):]
+                        return "diverged", message
+                if failure is not None:
+                    raise failure
+        return "completed", ""
 
     def _frame_sensors(self, reader, row, applied, measure, k) -> dict:
         """The sensor outputs of frame ``k`` (``measure`` from SensorSuite.frame_measurer; None:
@@ -490,6 +554,7 @@ class _Run:
         meta = {"aircraft": self.trim.aircraft, "seed": self.seed, "frame_rate_hz": self.frame_rate,
                 "jsbsim_rate_hz": self.frame_rate * self.steps, "environment": repr(self.env),
                 "actuators": self.actuators is not None, "sensors": self.sensors is not None,
+                "path": self.path,
                 "controller": (getattr(self.controller, "name", None) or type(self.controller).__name__)
                 if self.controller is not None else None}
         return SimulationLog(self.times[:n], signals, units, descriptions, status, message, meta)

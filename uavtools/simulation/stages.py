@@ -172,6 +172,13 @@ class CommandStage:
         self._open_loop_rows = ((self.surface_targets.tolist(), self.direct_values.tolist())
                                 if controller is None else None)
 
+    @property
+    def open_loop_rows(self) -> tuple[list, list]:
+        """Without a controller: (surface targets, direct input values) of every frame, as lists."""
+        if self._open_loop_rows is None:
+            raise AttributeError("a run with a controller has no open-loop rows")
+        return self._open_loop_rows
+
     def frame(self, k: int, t: float, sensors: Optional[dict]):
         """(surface targets, direct input values) of frame ``k``, as lists; at a controller
         sample (every ``every`` frames) the controller is called with ``sensors``, and its
