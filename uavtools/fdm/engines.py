@@ -375,7 +375,7 @@ class QuasiSteadyEngine(NoEngine):
         #: whether the evaluation's last pass must be a step (dt > 0): see RUN_PHASE_KINDS
         self.needs_run_phase = any(k in RUN_PHASE_KINDS for k in self.kinds)
         #: whether the aircraft's systems are part of its engines' equilibrium
-        #: (:meth:`_controls_move_engines`; None until probed)
+        #: (:meth:`probe`; None until probed)
         self.controls_in_engine_loop = None
         #: evaluations settled by JSBSim's engine march alone, and those that needed frozen steps
         #: (diagnostics)
