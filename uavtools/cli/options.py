@@ -251,8 +251,8 @@ def engine_throttle_target(item: str, plant) -> tuple[str, Optional[float]]:
     """``--engine-throttle I=X`` as the target field ``throttle[I]`` and its value."""
     from ..fdm.input_properties import engine_throttle
     index, sep, text = item.partition("=")
-    own = [n for n in plant.input_names if n.startswith("throttle[")]
-    allowed = (f"I is an engine of {plant.aircraft}: 0..{len(own) - 1}" if own else
+    engines = len(plant.registry.commands)       # each engine's throttle command (input_properties)
+    allowed = (f"I is an engine of {plant.aircraft}: 0..{engines - 1}" if engines else
                f"{plant.aircraft} has {'one engine: use --throttle' if 'throttle' in plant.inputs else 'no engine'}")
     if not sep or not index.strip().isdigit():
         raise InputError(f"must be I=X (an engine number and its throttle), got {item!r}; {allowed}",

@@ -98,6 +98,7 @@ SETTLING_QUANTITIES = {
 QUASI_STEADY_STEP_BY_KIND_S = {"brushless_dc_motor": 0.05}
 #: kinds whose JSBSim class keeps a running flag (``propulsion/engine[i]/set-running``), which the
 #: march restarts when it drops; FGBrushLessDCMotor never sets it (it reads 0 while the motor turns)
+RUNNING_KINDS = frozenset({"piston_engine", "turbine_engine", "turboprop_engine", "rocket_engine"})
 #: kinds whose JSBSim class runs another model when the step is 0 (``run_ic``): FGTurbine and
 #: FGTurboProp choose their trim phase by ``in.TotalDeltaT == 0``, not by the trim status. The trim
 #: phase gives a turboprop's propeller no power (so no reaction torque: the pc7 rolls at -0.6
@@ -116,7 +117,6 @@ _CONTROL_PROBE_CHANGE = 1e-9
 _RESTARTS = 3
 #: a propeller at its steady state absorbs its engine's power to this (relative)
 _POWER_BALANCE = 1e-9
-RUNNING_KINDS = frozenset({"piston_engine", "turbine_engine", "turboprop_engine", "rocket_engine"})
 _ALL_SETTLING_QUANTITIES = ("propeller-rpm", "n1", "n2", "power-hp", "blade-angle", "thrust-lbs")
 
 
@@ -361,8 +361,11 @@ class QuasiSteadyEngine(NoEngine):
             self._watched.append((names, [pm.get_node(engine_property(i, name)).get_double_value
                                           for name in names]))
         self._getters = [g for _, getters in self._watched for g in getters]
+        #: the engines with a running flag, and its getters
+        self._running_engines = [i for i, kind in enumerate(self.kinds)
+                                 if kind in RUNNING_KINDS or kind == "unknown"]
         self._running = [pm.get_node(engine_property(i, "set-running"), True).get_double_value
-                         for i, kind in enumerate(self.kinds) if kind in RUNNING_KINDS or kind == "unknown"]
+                         for i in self._running_engines]
         #: the march's step: the shortest any of the engines needs
         self.step_s = min([QUASI_STEADY_STEP_S] + [QUASI_STEADY_STEP_BY_KIND_S[k] for k in self.kinds
                                                    if k in QUASI_STEADY_STEP_BY_KIND_S])
@@ -481,8 +484,9 @@ class QuasiSteadyEngine(NoEngine):
         A step too long for an engine at this state makes the march overshoot: the largest change
         flips sign from step to step without dying out (the c172x near full throttle swings 5 lbf
         of thrust between two values for ever at 0.5 s). At the end of its budget the march goes
-        on at a fifth of the step. ``shortened`` (after JSBSim's own march, which overshot at
-        0.5 s) starts at 0.6 of the step, then 0.36, and moves on after ``_OVERSHOOT_FLIPS``
+        on at a fifth of the step. ``shortened`` (where JSBSim's own march serves the aircraft: after
+        it overshot at 0.5 s, or for an aircraft whose systems take part in the engines' loop,
+        :meth:`probe`) starts at 0.6 of the step, then 0.36, and moves on after ``_OVERSHOOT_FLIPS``
         such flips in a row (the c172x's swing settles in 89 steps at 0.3 s, 280 at 0.1 s); a
         turboprop's governor swings on its way to settling, so its march keeps the long step.
         """
@@ -533,9 +537,7 @@ class QuasiSteadyEngine(NoEngine):
 
     def _stopped_message(self) -> str:
         """Which engines stop again after JSBSim started them, and what to do."""
-        stopped = [i for i, kind in enumerate(self.kinds)
-                   if (kind in RUNNING_KINDS or kind == "unknown")
-                   and not self.plant.fdm[engine_property(i, "set-running")]]
+        stopped = [i for i, running in zip(self._running_engines, self._running) if not running()]
         names = ", ".join(f"engine {i} ({self.kinds[i]})" for i in stopped) or "an engine"
         return (f"{names}: stops at this state and these inputs each time JSBSim starts it "
                 f"({_RESTARTS} starts); trim at another airspeed, height or throttle")

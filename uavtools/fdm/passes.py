@@ -42,9 +42,8 @@ def history_matters(plant) -> bool:
     nothing reads the previous pass."""
     if plant._set_alphadot is not None:
         return False
-    one_pass = plant._run_phase_pass if plant._run_phase else plant.run_ic
+    one_pass = plant._final_pass
     neutral = plant.input_vector({})
-    derivatives = []
     for u_fps, w_fps, q_rad_s in ((40.0, -2.0, 0.1), (30.0, 3.0, 0.0)):
         x = [0.0] * len(plant.state_names)
         x[4], x[6], x[8], x[11] = q_rad_s, u_fps, w_fps, -1000.0     # alpha 0.1 rad at 1 km
@@ -52,9 +51,9 @@ def history_matters(plant) -> bool:
         plant.write_inputs(neutral)
         plant.run_ic()
         one_pass()
-    derivatives.append(plant._derivatives())
+    first = plant._derivatives()
     one_pass()
-    return plant._derivatives() != derivatives[0]
+    return plant._derivatives() != first
 
 
 def settle_passes(plant, one_pass) -> None:

@@ -168,8 +168,11 @@ class Plant:
         self.engine = engine_model(self)
         self._has_propeller_speed = self.fdm.get_property_manager().hasNode(P.PROPELLER_RPM)
         self.state_names = STATE_NAMES if self.engine.has_speed_state else STATE_NAMES[:-1]
-        self._rates_probed = None            # passes.history_matters, probed once (_probe)
-        self._run_phase = getattr(self.engine, "needs_run_phase", False)
+        self._history_matters = None         # passes.history_matters, probed once (_probe)
+        #: the pass through JSBSim's models that ends an evaluation (:mod:`uavtools.fdm.passes`):
+        #: a frozen step for engines that run another model at a step of 0, else run_ic
+        self._final_pass = (self._run_phase_pass if getattr(self.engine, "needs_run_phase", False)
+                            else self.run_ic)
 
     def __getstate__(self):
         raise TypeError("a Plant holds a live JSBSim FDM and cannot be pickled: send plant.spec and "
@@ -310,19 +313,18 @@ class Plant:
         """:meth:`evaluate` with the derivatives and outputs as lists of floats (for a solver that
         works on plain lists: no numpy call per evaluation)."""
         self.session.activate()
-        if self._rates_probed is None:
+        if self._history_matters is None:
             self._probe()
         self.evaluations += 1
         self._write_airframe(x)
         self.write_inputs(u)
         self.engine.impose(x, u)
-        one_pass = self._run_phase_pass if self._run_phase else self.run_ic
         if self._set_alphadot is not None:
             solve_alphadot(self)
-        elif self._rates_probed:
-            settle_passes(self, one_pass)
+        elif self._history_matters:
+            settle_passes(self, self._final_pass)
         else:
-            one_pass()
+            self._final_pass()
         return self._derivatives(), self._outputs()
 
     def _run_phase_pass(self) -> None:
@@ -335,16 +337,16 @@ class Plant:
     def rates_from_last_run(self) -> bool:
         """Whether the aircraft's forces depend on the accelerations of JSBSim's previous pass
         (:func:`~uavtools.fdm.passes.history_matters`; probed once)."""
-        if self._rates_probed is None:
+        if self._history_matters is None:
             self.session.activate()
             self._probe()
-        return self._rates_probed
+        return self._history_matters
 
     def _probe(self) -> None:
         """What this aircraft's evaluations need, found once (:func:`~uavtools.fdm.passes.history_matters`, the
         engines' own probe): at the first :meth:`reset` (which then clears what the probes ran)
         or, without one, at the first evaluation."""
-        self._rates_probed = history_matters(self)
+        self._history_matters = history_matters(self)
         probe = getattr(self.engine, "probe", None)
         if probe is not None:
             probe()
@@ -456,7 +458,7 @@ class Plant:
         """
         f = self.fdm
         self.session.activate()
-        if self._rates_probed is None:
+        if self._history_matters is None:
             self._probe()
         fuel_kg = f[P.FUEL_INITIAL_KG] if self.has_fuel else None     # as set, not as burned
         parameters = self.aero_parameters()
@@ -657,9 +659,9 @@ class Plant:
                 fx * scale, fy * scale, fz * scale]
 
 
-#: the initial-condition properties an evaluation writes, in :meth:`Plant._write_airframe` order
 #: ``reset_to_initial_conditions`` mode: bit 2, leave the ``RunIC`` to the caller
 _RESET_WITHOUT_RUN_IC = 2
+#: the initial-condition properties an evaluation writes, in :meth:`Plant._write_airframe` order
 _IC_AIRFRAME_KEYS = ("latitude_rad", "longitude_rad", "height_agl_ft", "phi_rad", "theta_rad", "psi_rad",
                      "u_fps", "v_fps", "w_fps", "p_rad_s", "q_rad_s", "r_rad_s")
 

@@ -419,38 +419,39 @@ class _Run:
         if OPEN_LOOP_FAST_PATH and not controlled and pace is None:    # open loop: the fast path
             status, message = self._fly_open_loop(reader, air, commands, actuator, rows, applied, row)
             self.path = "open loop"
-        for k in (range(self.frames) if self.path == "per frame" else ()):
-            if pace is not None:                           # paced to the wall clock
-                lag = times[k] / pace - (time.perf_counter() - wall_start)
-                if lag > 0:
-                    time.sleep(lag)
-            log_row(row)                                   # log
-            in_effect = air.in_effect if windy else zero   # the gust this row's air data saw
-            log_applied(in_effect)
-            seen = None
-            if controlled:                                 # sensors, through the delay line
-                measured = self._frame_sensors(reader, row, in_effect, measure, k)
-                if seen_names is None:
-                    seen_names = list(measured)
-                seen_values.extend([measured[n] for n in seen_names])
-                if delay is None:
-                    delay = SensorDelay(self.delay, self._frame_sensors(reader, row, in_effect, None, k))
-                if k % self.every == 0:                    # a controller sample
-                    seen = delay.push(measured)
-            V = row[i_V] * s_V
-            if not (V > 0.0 and row[i_h] * s_h >= 0.0) or isnan(sum(row[first:last])):
-                status, message = "diverged", _divergence(reader, row, times[k])
-                break
-            t = times[k]
-            if windy:                                      # environment
-                air_step(k, t, row[i_phi], row[i_theta], row[i_psi], V)
-            try:                                           # controller
-                targets, direct = command_frame(k, t, seen)
-            except ControllerError as exc:
-                status, message = "controller error", str(exc)
-                break
-            actuate(targets, direct)                       # servos and JSBSim steps
-            row = read()                                   # frame read
+        else:
+            for k in range(self.frames):
+                if pace is not None:                           # paced to the wall clock
+                    lag = times[k] / pace - (time.perf_counter() - wall_start)
+                    if lag > 0:
+                        time.sleep(lag)
+                log_row(row)                                   # log
+                in_effect = air.in_effect if windy else zero   # the gust this row's air data saw
+                log_applied(in_effect)
+                seen = None
+                if controlled:                                 # sensors, through the delay line
+                    measured = self._frame_sensors(reader, row, in_effect, measure, k)
+                    if seen_names is None:
+                        seen_names = list(measured)
+                    seen_values.extend([measured[n] for n in seen_names])
+                    if delay is None:
+                        delay = SensorDelay(self.delay, self._frame_sensors(reader, row, in_effect, None, k))
+                    if k % self.every == 0:                    # a controller sample
+                        seen = delay.push(measured)
+                V = row[i_V] * s_V
+                if not (V > 0.0 and row[i_h] * s_h >= 0.0) or isnan(sum(row[first:last])):
+                    status, message = "diverged", _divergence(reader, row, times[k])
+                    break
+                t = times[k]
+                if windy:                                      # environment
+                    air_step(k, t, row[i_phi], row[i_theta], row[i_psi], V)
+                try:                                           # controller
+                    targets, direct = command_frame(k, t, seen)
+                except ControllerError as exc:
+                    status, message = "controller error", str(exc)
+                    break
+                actuate(targets, direct)                       # servos and JSBSim steps
+                row = read()                                   # frame read
         actuator.finish()
         done = len(rows) // len(reader.signals)
         if len(applied) < done * len(_APPLIED):          # the open loop in still air logs none
