@@ -1,6 +1,7 @@
 """SIL benchmark: real-time factor of a 60 s Ultra Stick run with a controller in the loop.
 
-Runs, all from the same trim with the same sensors, servos, UMN phi-step references and logging:
+Runs, all from the same trim with the same sensors, servos, UMN phi-step references and logging,
+beside JSBSim's steps alone (bare JSBSim, the baseline of ``simulate_benchmark.py``):
 
 * open loop: no controller (sensors evaluated once for the whole run, the baseline);
 * null controller: a Python controller that returns no command (the cost of the closed loop
@@ -27,6 +28,7 @@ import uavtools as ut
 from uavtools.control import Baseline, FlightCode
 from uavtools.control.references import umn_phi_steps
 from uavtools.simulation import simulate
+from uavtools.simulation.runner import DEFAULT_JSBSIM_RATE_HZ
 
 DURATION_S = 60.0
 
@@ -86,10 +88,21 @@ def main(argv=None) -> int:
         assert log.status == "completed", log.message
         return elapsed, (controller.step_s if controller else 0.0)
 
+    def bare():
+        """JSBSim's steps alone from the same trim at the same rate (the baseline)."""
+        plant.apply(result.x, result.u)
+        plant.set_integration(1.0 / DEFAULT_JSBSIM_RATE_HZ)
+        fdm = plant.fdm
+        started = time.perf_counter()
+        for _ in range(int(round(DURATION_S * DEFAULT_JSBSIM_RATE_HZ))):
+            fdm.run()
+        return time.perf_counter() - started
+
     run(controllers["c_baseline"])                     # builds the C library, warms up
-    times = {k: [] for k in controllers}
+    times = {k: [] for k in ("bare_jsbsim", *controllers)}
     steps = {k: [] for k in controllers}
     for _ in range(args.repeat):
+        times["bare_jsbsim"].append(bare())
         for name, make in controllers.items():
             elapsed, step_s = run(make)
             times[name].append(elapsed)
@@ -99,6 +112,7 @@ def main(argv=None) -> int:
     report = {"duration_s": DURATION_S, "frame_rate_hz": 50.0, "median_wall_s": median,
               "real_time_factor": {k: DURATION_S / v for k, v in median.items()},
               "ratio_to_open_loop": {k: v / median["open_loop"] for k, v in median.items()},
+              "ratio_to_bare_jsbsim": {k: v / median["bare_jsbsim"] for k, v in median.items()},
               "controller_share_of_run": share,
               "per_frame_us": {k: v / (DURATION_S * 50.0) * 1e6 for k, v in median.items()}}
     if args.json:
@@ -107,6 +121,7 @@ def main(argv=None) -> int:
     print(f"60 s Ultra Stick SIL run, 50 Hz, UMN phi steps (medians of {args.repeat}):")
     for k, v in median.items():
         print(f"  {k:<16} {v * 1e3:8.1f} ms  real-time factor {DURATION_S / v:6.0f}  "
+              f"x{report['ratio_to_bare_jsbsim'][k]:.2f} of bare JSBSim  "
               f"x{report['ratio_to_open_loop'][k]:.2f} of open loop  {report['per_frame_us'][k]:6.1f} us/frame")
     for k, v in share.items():
         print(f"  {k}: its step calls take {100 * v:.1f} % of its run")

@@ -21,6 +21,7 @@ import math
 import statistics
 import sys
 import time
+from array import array
 
 import uavtools as ut
 from uavtools.environment import DiscreteGust, Environment, SteadyWind, Turbulence
@@ -36,7 +37,8 @@ def main(argv=None) -> int:
     parser.add_argument("--jsbsim-rate", type=float, default=None,
                         help="JSBSim steps per second (default: the project default)")
     parser.add_argument("--breakdown", action="store_true",
-                        help="the per-frame cost of each stage of the everything-on run instead")
+                        help="where the time of the everything-on run goes instead (as fractions of "
+                             "the bare steps)")
     args = parser.parse_args(argv)
     from uavtools.simulation.runner import DEFAULT_JSBSIM_RATE_HZ
     rate = args.jsbsim_rate or DEFAULT_JSBSIM_RATE_HZ
@@ -65,13 +67,14 @@ def main(argv=None) -> int:
         return elapsed
 
     if args.breakdown:
-        breakdown = per_frame_breakdown(lambda: run(True), int(round(DURATION_S * 50.0)))
+        breakdown = run_breakdown(lambda: run(True), bare, int(round(DURATION_S * 50.0)), args.repeat)
         if args.json:
-            print(json.dumps({"per_frame_us": breakdown}))
+            print(json.dumps(breakdown))
         else:
-            print("everything on, per frame (us; stage timers cost about 0.1 us each, subtracted):")
-            for k, v in breakdown.items():
-                print(f"  {k:<28} {v:7.2f}")
+            print(f"everything on, where the time of a 60 s run goes (medians of {args.repeat} runs, "
+                  "each beside a bare JSBSim run):")
+            for k, v in breakdown["parts"].items():
+                print(f"  {k:<44} {v['us_per_frame']:7.2f} us/frame  {v['of_bare']:6.3f} x bare")
         return 0
     times = {"bare_jsbsim": [], "everything_off": [], "everything_on": []}
     for _ in range(args.repeat):
@@ -97,57 +100,66 @@ def main(argv=None) -> int:
     return 0
 
 
-def per_frame_breakdown(run, frames: int) -> dict:
-    """Wall time per frame of each stage of the per-frame loop, from timers around the stage
-    methods (JSBSim's steps timed inside the actuator stage), the timers' own cost subtracted."""
-    from uavtools.fdm import frame as frame_module
-    from uavtools.simulation import stages
-    totals, calls = {}, {}
+def run_breakdown(run, bare, frames: int, repeat: int) -> dict:
+    """Where the everything-on run's time goes, from timers around the run's parts (set-up before
+    the frames, the frames, the log after them) and JSBSim's own steps timed alone (``bare``) in
+    the same process, medians of ``repeat`` runs; each part per frame and as a fraction of the
+    bare steps. The frames' Python work is the frames less the bare steps; its two per-frame
+    pieces, the frame read and the environment step, are timed alone on the run's own objects."""
+    from uavtools.simulation import runner
 
-    def timed(name, function):
-        def wrapper(*a, **k):
-            started = time.perf_counter()
-            try:
-                return function(*a, **k)
-            finally:
-                totals[name] = totals.get(name, 0.0) + time.perf_counter() - started
-                calls[name] = calls.get(name, 0) + 1
-        return wrapper
+    parts = {k: [] for k in ("jsbsim_steps", "frames_python", "frame_read", "environment", "setup", "log", "total")}
+    loop, log_time, probes = {}, {}, {}
+    fly, make_log = runner._Run._fly_open_loop, runner._Run._log
 
-    overhead_calls = 200000
-    noop = timed("noop", lambda: None)
-    started = time.perf_counter()
-    for _ in range(overhead_calls):
-        noop()
-    timer_s = (time.perf_counter() - started) / overhead_calls    # a timed call of nothing
-    patched = [(stages.AirStage, "step"), (stages.CommandStage, "frame"), (stages.ActuatorStage, "frame"),
-               (frame_module.FrameReader, "read")]
-    originals = [(cls, name, getattr(cls, name)) for cls, name in patched]
-    init = frame_module.InputWriter.__init__
+    def timed_fly(self, reader, air, commands, actuator, rows, applied, row):
+        probes.update(reader=reader, air=air, row=row)
+        started = time.perf_counter()
+        try:
+            return fly(self, reader, air, commands, actuator, rows, applied, row)
+        finally:
+            loop["s"] = time.perf_counter() - started
 
-    def writer_init(self, *a, **k):
-        init(self, *a, **k)
-        self.step = timed("jsbsim steps", self.step)
+    def timed_log(self, *a, **k):
+        started = time.perf_counter()
+        try:
+            return make_log(self, *a, **k)
+        finally:
+            log_time["s"] = time.perf_counter() - started
+
     run()                                                        # warm-up
+    runner._Run._fly_open_loop, runner._Run._log = timed_fly, timed_log
     try:
-        for cls, name, function in originals:
-            setattr(cls, name, timed(f"{cls.__name__}.{name}", function))
-        frame_module.InputWriter.__init__ = writer_init
-        totals.clear()
-        calls.clear()
-        wall = run()
+        for _ in range(repeat):
+            steps = bare()
+            total = run()
+            parts["jsbsim_steps"].append(steps)
+            parts["frames_python"].append(loop["s"] - steps)
+            parts["log"].append(log_time["s"])
+            parts["setup"].append(total - loop["s"] - log_time["s"])
+            parts["total"].append(total)
+            reader, air, row = probes["reader"], probes["air"], probes["row"]
+            rows = array("d")
+            started = time.perf_counter()
+            for _ in range(frames):
+                rows.fromlist(reader.read())
+            parts["frame_read"].append(time.perf_counter() - started)
+            started = time.perf_counter()
+            for k in range(frames):
+                air.step(k, 0.0, row[0], row[1], row[2], 17.0)
+            parts["environment"].append(time.perf_counter() - started)
     finally:
-        for cls, name, function in originals:
-            setattr(cls, name, function)
-        frame_module.InputWriter.__init__ = init
-    per_frame = {name: (totals[name] - calls[name] * timer_s) / frames * 1e6 for name in totals}
-    steps = per_frame.get("jsbsim steps", 0.0)
-    per_frame["ActuatorStage.frame"] -= steps + calls.get("jsbsim steps", 0) / frames * timer_s * 1e6
-    rest = wall / frames * 1e6 - sum(per_frame.values()) - sum(calls.values()) / frames * timer_s * 1e6
-    per_frame["loop, log, checks, set-up"] = rest
-    per_frame["total"] = wall / frames * 1e6
-    return {("servos (ActuatorStage.frame without the steps)" if k == "ActuatorStage.frame" else k): v
-            for k, v in per_frame.items()}
+        runner._Run._fly_open_loop, runner._Run._log = fly, make_log
+    median = {k: statistics.median(v) for k, v in parts.items()}
+    labels = {"jsbsim_steps": "JSBSim's steps (bare, the baseline)",
+              "frames_python": "the frames' Python work (frames - steps)",
+              "frame_read": "  of it: the frame read and log (alone)",
+              "environment": "  of it: the environment step (alone)",
+              "setup": "set-up (environment series, noise, stages)",
+              "log": "the log (SI, sensors, derived)", "total": "total"}
+    return {"frames": frames, "parts": {labels[k]: {"us_per_frame": v / frames * 1e6,
+                                                    "of_bare": v / median["jsbsim_steps"]}
+                                        for k, v in median.items()}}
 
 
 if __name__ == "__main__":

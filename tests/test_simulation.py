@@ -408,5 +408,56 @@ def test_the_open_loop_path_stops_at_the_same_frame_with_the_same_reason(monkeyp
     fast, per_frame = _both_paths(monkeypatch, trim=level, inputs=Step("elevator", 0.5, 5 * DEG),
                                   duration=30.0, sensors=None)
     assert fast.status == "diverged" and "ground" in fast.message
-    assert len(fast) % 50 != 0                     # inside a block, not at its end
+    from uavtools.simulation import runner
+    assert len(fast) % runner.OPEN_LOOP_BLOCK_FRAMES != 0          # inside a block, not at its end
     _assert_same_log(fast, per_frame)
+
+
+def test_the_open_loop_path_of_other_aircraft_knows_their_surface_positions(monkeypatch):
+    """The Beaver (its own surface names, one aileron) and the Aerosonde, with servos and a doublet
+    on each surface: the positions the open loop derives from what it writes equal the ones the
+    per-frame loop reads from JSBSim's FCS, bit for bit, as does every other signal."""
+    for aircraft, inputs in (("Beaver", Doublet("deltae", 0.2, 0.4, 1 * DEG) + Doublet("deltaa", 0.3, 0.4, 1 * DEG)),
+                             ("Aerosonde", Doublet("aileron", 0.2, 0.4, 1 * DEG) + Step("rudder", 0.5, 1 * DEG))):
+        trim = ut.trim(aircraft)
+        fast, per_frame = _both_paths(monkeypatch, trim=trim, inputs=inputs, duration=1.0, seed=3)
+        monkeypatch.undo()
+        assert any(name.endswith("_pos") for name in fast.names)
+        _assert_same_log(fast, per_frame)
+
+
+def test_a_frame_s_sensor_vector_is_the_dictionary_pipeline_s_numbers(level):
+    """The closed loop's per-frame sensors (FrameReader.si_vector, sensors.frame_truth,
+    SensorSuite.frame_measurer) give the numbers of si_row, sensor_truth and measure, bit for bit,
+    with noise, bias and scale factor on and with a gust in the air data."""
+    from uavtools.fdm.frame import FrameReader
+    from uavtools.sensors import FRAME_SIGNALS, sensor_truth
+    plant = level.plant
+    plant.apply(level.x, level.u)
+    reader = FrameReader(plant)
+    row = reader.read()
+    suite = SensorSuite.from_description(load_builtin("UltraStick25e"))
+    suite = SensorSuite({n: SensorChannel(n, c.noise_psd, 0.01, 1.02, c.unit) for n, c in suite.channels.items()})
+    noise = suite.draw_noise(5, 0.02, np.random.default_rng(3))
+    field = ut.Environment().magnetic_field.ned_nT
+    gust = (0.3, -0.2, 0.1, 0.01, -0.02, 0.03)
+    signals = reader.si_vector(FRAME_SIGNALS)(row)
+    by_name = reader.si_row(row)
+    assert signals == [by_name[n] for n in FRAME_SIGNALS]
+    by_name.update(zip(("gust_u", "gust_v", "gust_w", "turb_p", "turb_q", "turb_r"), gust))
+    truth = sensor_truth(by_name, field)
+    for k in range(5):
+        expected = suite.measure(truth, {n: (v[k] if isinstance(v, np.ndarray) else v) for n, v in noise.items()})
+        assert suite.frame_measurer(noise, field)(signals, gust, k) == [expected[n] for n in CHANNELS]
+
+
+def test_the_specific_force_is_every_force_but_gravity(level):
+    """The accelerometers' force is JSBSim's total (aerodynamic + propulsive + ground + external):
+    in flight it is the aerodynamic plus the propulsive force, to the last bit."""
+    from uavtools.fdm import properties as P
+    plant = level.plant
+    plant.apply(level.x, level.u)
+    fdm = plant.fdm
+    for total, aero, prop in zip(P.TOTAL_FORCE_LBS, P.AERO_FORCE_LBS, P.PROP_FORCE_LBS):
+        assert fdm[total] == fdm[aero] + fdm[prop]
+    assert fdm[P.TOTAL_FORCE_LBS[2]] != 0.0

@@ -15,10 +15,10 @@ import math
 from dataclasses import dataclass
 from typing import Mapping
 
-__all__ = ["Servo", "ServoBank", "servo_step"]
+__all__ = ["Servo", "ServoBank", "servo_step", "servo_constants", "SETTLED_RAD"]
 
 #: a servo this close to its command (rad) is at it
-_SETTLED_RAD = 1e-12
+SETTLED_RAD = 1e-12
 
 
 def servo_step(y: float, u: float, omega: float, rate_limit: float, low: float, high: float,
@@ -39,9 +39,19 @@ def servo_step(y: float, u: float, omega: float, rate_limit: float, low: float, 
         h -= t1
         e = sign * knee
     remaining = e * math.exp(-omega * h)
-    if abs(remaining) < _SETTLED_RAD:
+    if abs(remaining) < SETTLED_RAD:
         remaining = 0.0                        # settled: snap, so that idle servos cost nothing
     return min(max(u - remaining, low), high)
+
+
+def servo_constants(omega: float, rate_limit: float, low: float, high: float,
+                    h: float) -> tuple[float, float, float, float]:
+    """What :func:`servo_step` computes from the servo alone for a step of ``h`` seconds: the
+    error below which the lag is not rate limited (``rate_limit / omega``), the lag's decay over
+    the step (``exp(-omega h)``) and the position limits; a loop that moves servos every step
+    computes them once (``y = clip(u - (u - y) decay)`` while ``|u - y| <= knee``, with
+    servo_step's own rounding)."""
+    return rate_limit / omega, math.exp(-omega * h), low, high
 
 
 @dataclass(frozen=True)

@@ -33,8 +33,8 @@ from typing import Mapping, Optional
 
 import numpy as np
 
-__all__ = ["SensorChannel", "SensorSuite", "sensor_truth", "body_to_ned", "ned_to_body", "CHANNELS", "CHANNEL_UNITS",
-           "SIL_SENSORS"]
+__all__ = ["SensorChannel", "SensorSuite", "sensor_truth", "frame_truth", "body_to_ned", "ned_to_body", "CHANNELS",
+           "CHANNEL_UNITS", "SIL_SENSORS", "FRAME_SIGNALS"]
 
 CHANNEL_UNITS = {"p": "rad/s", "q": "rad/s", "r": "rad/s", "ax": "m/s^2", "ay": "m/s^2",
                  "az": "m/s^2", "hx": "nT", "hy": "nT", "hz": "nT", "ias": "m/s", "h": "m",
@@ -113,25 +113,38 @@ class SensorSuite:
             noise[name] = rng.standard_normal((frames,)) * c.sigma(frame_period_s) if c.noise_psd else 0.0
         return noise
 
-    def frame_measurer(self, noise: Mapping[str, object]):
-        """A fast ``measure`` for one frame of a closed-loop run: ``f(truth, k)`` -> outputs of
-        frame ``k``, with the same arithmetic as :meth:`measure` (``noise`` from
-        :meth:`draw_noise`)."""
+    def frame_measurer(self, noise: Mapping[str, object], field_ned):
+        """The sensors of one frame of a closed-loop run, as a list: ``f(signals, gust, k)`` ->
+        the outputs of frame ``k`` in :data:`CHANNELS` order, with the arithmetic of
+        :func:`sensor_truth` and :meth:`measure` (the same numbers, without a dictionary a frame).
+
+        Parameters
+        ----------
+        noise : mapping
+            From :meth:`draw_noise`.
+        field_ned : sequence of float
+            The magnetic field, NED, nT.
+
+        Returns
+        -------
+        callable
+            ``f(signals, gust, k)``: ``signals`` the frame's SI values in
+            :data:`FRAME_SIGNALS` order, ``gust`` the body gust and turbulence rates in its air
+            data (u v w p q r), ``k`` the frame.
+        """
+        truth = frame_truth(field_ned)
         if not self.noise_on:
-            return lambda truth, k: {n: truth[n] for n in CHANNELS if n in truth}
+            return lambda signals, gust, k: truth(signals, gust)
         plan = []
         for name in CHANNELS:
             c = self.channels.get(name, SensorChannel(name))
             n = noise.get(name, 0.0)
-            plan.append((name, c.scale_factor, c.bias, n.tolist() if isinstance(n, np.ndarray) else None,
+            plan.append((c.scale_factor, c.bias, n.tolist() if isinstance(n, np.ndarray) else None,
                          n if not isinstance(n, np.ndarray) else 0.0))
 
-        def measure(truth, k):
-            out = {}
-            for name, scale, bias, series, constant in plan:
-                if name in truth:
-                    out[name] = scale * truth[name] + bias + (series[k] if series is not None else constant)
-            return out
+        def measure(signals, gust, k):
+            return [scale * x + bias + (series[k] if series is not None else constant)
+                    for x, (scale, bias, series, constant) in zip(truth(signals, gust), plan)]
         return measure
 
     def measure(self, truth: Mapping[str, object], noise: Mapping[str, object]) -> dict:
@@ -188,6 +201,31 @@ def ned_to_body(phi: float, theta: float, psi: float, ned) -> tuple[float, float
     R = body_to_ned(phi, theta, psi)
     n, e, d = (float(a) for a in ned)
     return tuple(R[0][i] * n + R[1][i] * e + R[2][i] * d for i in range(3))
+
+
+#: the SI signals of a frame that :func:`frame_truth` takes, in its order
+FRAME_SIGNALS = ("p", "q", "r", "ax", "ay", "az", "phi", "theta", "psi", "V_s", "h", "alpha", "beta",
+                 "qbar", "p_static", "lat", "lon", "vn", "ve", "vd")
+
+
+def frame_truth(field_ned):
+    """:func:`sensor_truth` for one frame of numbers, as a list: ``f(signals, gust)`` -> the true
+    value of every channel in :data:`CHANNELS` order, the same arithmetic (``signals`` in
+    :data:`FRAME_SIGNALS` order, ``gust`` the body gust u v w and the turbulence rates p q r)."""
+    fn, fe, fd = (float(v) for v in field_ned)
+    cos, sin = math.cos, math.sin
+
+    def truth(signals, gust):
+        p, q, r, ax, ay, az, phi, theta, psi, V, h, alpha, beta, qbar, ps, lat, lon, vn, ve, vd = signals
+        cf, sf, ct, st, cp, sp = cos(phi), sin(phi), cos(theta), sin(theta), cos(psi), sin(psi)
+        # body_to_ned's rows, its columns taken here: R^T field
+        r00, r01, r02 = ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp
+        r10, r11, r12 = ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp
+        r20, r21, r22 = -st, sf * ct, cf * ct
+        return [p + gust[3], q + gust[4], r + gust[5], ax, ay, az,
+                r00 * fn + r10 * fe + r20 * fd, r01 * fn + r11 * fe + r21 * fd, r02 * fn + r12 * fe + r22 * fd,
+                V, h, alpha, beta, qbar / 1000.0, ps / 1000.0, lat, lon, h, vn, ve, vd, phi, theta, psi]
+    return truth
 
 
 def sensor_truth(s: Mapping[str, object], field_ned, cos=math.cos, sin=math.sin) -> dict:

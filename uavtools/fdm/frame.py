@@ -17,11 +17,12 @@ from typing import Sequence
 
 import numpy as np
 
+from ..errors import InputError
 from . import properties as P
 from .input_properties import PropertyWriter
 from .units import KGM3_PER_SLUGFT3, M_PER_FT, PA_PER_PSF
 
-__all__ = ["FrameReader", "FrameSignal", "AirWriter", "InputWriter", "STATE_SIGNALS", "SPECIFIC_FORCE"]
+__all__ = ["FrameReader", "FrameSignal", "written_surface_signals", "AirWriter", "InputWriter", "STATE_SIGNALS", "SPECIFIC_FORCE"]
 
 
 @dataclass(frozen=True)
@@ -58,12 +59,9 @@ _AIR_DATA = (
     FrameSignal("vn", P.VELOCITY_NED_FPS[0], M_PER_FT, "m/s", "north velocity over ground"),
     FrameSignal("ve", P.VELOCITY_NED_FPS[1], M_PER_FT, "m/s", "east velocity over ground"),
     FrameSignal("vd", P.VELOCITY_NED_FPS[2], M_PER_FT, "m/s", "down velocity over ground"),
-    FrameSignal("fx_aero", P.AERO_FORCE_LBS[0], 1.0, "lbf", "aerodynamic x force"),
-    FrameSignal("fy_aero", P.AERO_FORCE_LBS[1], 1.0, "lbf", "aerodynamic y force"),
-    FrameSignal("fz_aero", P.AERO_FORCE_LBS[2], 1.0, "lbf", "aerodynamic z force"),
-    FrameSignal("fx_prop", P.PROP_FORCE_LBS[0], 1.0, "lbf", "propeller x force"),
-    FrameSignal("fy_prop", P.PROP_FORCE_LBS[1], 1.0, "lbf", "propeller y force"),
-    FrameSignal("fz_prop", P.PROP_FORCE_LBS[2], 1.0, "lbf", "propeller z force"),
+    FrameSignal("fx_total", P.TOTAL_FORCE_LBS[0], 1.0, "lbf", "x force but gravity"),
+    FrameSignal("fy_total", P.TOTAL_FORCE_LBS[1], 1.0, "lbf", "y force but gravity"),
+    FrameSignal("fz_total", P.TOTAL_FORCE_LBS[2], 1.0, "lbf", "z force but gravity"),
     FrameSignal("mass", P.MASS_SLUGS, 1.0, "slug", "mass"),
     FrameSignal("qbar", P.QBAR_PSF, PA_PER_PSF, "Pa", "dynamic pressure"),
     FrameSignal("p_static", P.STATIC_PRESSURE_PSF, PA_PER_PSF, "Pa", "static pressure"),
@@ -72,10 +70,12 @@ _AIR_DATA = (
 #: the signals whose NaN ends a run (the airframe state and the engine speed)
 STATE_SIGNALS = tuple(s.name for s in _AIRFRAME) + ("engine_speed",)
 #: read to form the specific force, not logged themselves
-_INTERNAL = ("fx_aero", "fy_aero", "fz_aero", "fx_prop", "fy_prop", "fz_prop", "mass")
-#: the specific force (aerodynamic + propulsive force / mass, what an accelerometer at the CG
-#: reads), formed in JSBSim's own units and converted once: ft/s^2 -> m/s^2
-SPECIFIC_FORCE = (("ax", "m/s^2", "specific force x (aero + propulsion) / mass"),
+_INTERNAL = ("fx_total", "fy_total", "fz_total", "mass")
+#: the specific force (every force but gravity / mass: aerodynamic, propulsive and, on the ground,
+#: the ground reactions; what an accelerometer at the CG reads), formed in JSBSim's own units and
+#: converted once: ft/s^2 -> m/s^2. JSBSim's total adds the aerodynamic force first and the
+#: propulsive force second, so in flight it is the same number as their sum
+SPECIFIC_FORCE = (("ax", "m/s^2", "specific force x (every force but gravity) / mass"),
                   ("ay", "m/s^2", "specific force y"), ("az", "m/s^2", "specific force z"))
 
 
@@ -101,6 +101,18 @@ def _signals(plant) -> list[FrameSignal]:
     return signals
 
 
+def written_surface_signals(plant) -> tuple[str, ...]:
+    """The frame signals (``<surface>_pos``) that a run knows without reading them: on a uavtools
+    aircraft the generated FCS makes each servo-driven surface's position the sum of the servo on
+    the normalised command path (idle in a uavtools run: its command is 0), the surface's own
+    direct input and the combined inputs' direct inputs (held at 0 in a run), so after JSBSim's
+    first step the position is the value the run wrote, plus 0.0. Empty for other aircraft, whose
+    own FCS moves their surfaces."""
+    if plant.session.link is None:
+        return ()
+    return tuple(f"{name}_pos" for name in plant.registry.surfaces)
+
+
 class FrameReader:
     """Reads the frame signals of a plant, one row (JSBSim units) per call.
 
@@ -108,48 +120,90 @@ class FrameReader:
     ----------
     plant : Plant
         The aircraft.
+    unread : sequence of str, optional
+        Logged signals the caller knows without reading them (:func:`written_surface_signals`);
+        :meth:`to_si` leaves them out, and the caller adds them.
 
     Attributes
     ----------
     signals : list of FrameSignal
         Every signal read (forces and mass among them: they form the specific force).
     logged : list of FrameSignal
-        The signals :meth:`to_si` returns (without the forces and the mass; ``ax ay az`` instead).
+        The signals of the log, in its order (without the forces and the mass; ``ax ay az``
+        instead), the unread ones among them.
+    unread : list of FrameSignal
+        The logged signals not read.
     index : dict of str to int
         Column of each signal in a row.
     """
 
-    def __init__(self, plant):
-        self.signals = _signals(plant)
+    def __init__(self, plant, unread: Sequence[str] = ()):
+        every = _signals(plant)
+        known = {s.name for s in every}
+        for name in unread:
+            if name not in known or name in _INTERNAL or name in STATE_SIGNALS:
+                raise InputError(f"{name!r} is not a logged signal that can go unread", field="unread")
+        self.signals = [s for s in every if s.name not in unread]
+        self.unread = [s for s in every if s.name in unread]
         self.index = {s.name: i for i, s in enumerate(self.signals)}
         pm = plant.fdm.get_property_manager()
         self._getters = [pm.get_node(s.prop, False).get_double_value for s in self.signals]
+        self._unread_getters = [pm.get_node(s.prop, False).get_double_value for s in self.unread]
         columns = [self.index[n] for n in STATE_SIGNALS if n in self.index]
         if columns != list(range(columns[0], columns[-1] + 1)):
             raise AssertionError("the state signals must be read first, in one block")
         #: the columns of the state signals, ``row[first:last]`` (NaN there ends a run)
         self.state_slice = (columns[0], columns[-1] + 1)
-        self.logged = [s for s in self.signals if s.name not in _INTERNAL]
-        self._force_columns = [[self.index[f"f{axis}_{part}"] for part in ("aero", "prop")
-                                if f"f{axis}_{part}" in self.index] for axis in "xyz"]
-        self._logged_columns = [(s.name, self.index[s.name], s.scale) for s in self.logged]
+        self.logged = [s for s in every if s.name not in _INTERNAL]
+        self._force_columns = [self.index[f"f{axis}_total"] for axis in "xyz"]
+        self._logged_columns = [(s.name, self.index[s.name], s.scale) for s in self.logged
+                                if s.name in self.index]
         self._mass_column = self.index["mass"]
 
     def read(self) -> list[float]:
         """One row of raw JSBSim values, in :attr:`signals` order."""
         return list(map(operator.call, self._getters))
 
+    def read_unread(self) -> list[float]:
+        """The raw values of the :attr:`unread` signals now (read once, where the caller cannot
+        know them: before JSBSim's first step)."""
+        return [get() for get in self._unread_getters]
+
     def si_row(self, row) -> dict:
         """One raw row as SI numbers by name, with ``ax ay az`` (the per-frame form of
         :meth:`to_si`, without numpy: a closed-loop run calls it every frame)."""
         out = {name: row[i] * scale for name, i, scale in self._logged_columns}
         mass = row[self._mass_column]
-        for (name, _, _), columns in zip(SPECIFIC_FORCE, self._force_columns):
-            force = row[columns[0]]
-            for column in columns[1:]:
-                force = force + row[column]
-            out[name] = force / mass * M_PER_FT
+        for (name, _, _), column in zip(SPECIFIC_FORCE, self._force_columns):
+            out[name] = row[column] / mass * M_PER_FT
         return out
+
+    def si_vector(self, names: Sequence[str]):
+        """``f(row)`` -> the SI values of ``names`` (read signals and ``ax ay az``) from one raw
+        row, as a list, with :meth:`si_row`'s arithmetic (a closed-loop run calls it every
+        frame)."""
+        columns, scaled, forces = [], [], []
+        for j, name in enumerate(names):
+            if name in ("ax", "ay", "az"):
+                forces.append((j, self._force_columns["xyz".index(name[1])]))
+                columns.append(self._mass_column)
+            else:
+                columns.append(self.index[name])
+                scale = self.signals[self.index[name]].scale
+                if scale != 1.0:                 # x * 1.0 is x: si_row's numbers either way
+                    scaled.append((j, scale))
+        pick, mass_column = operator.itemgetter(*columns), self._mass_column
+
+        def values(row):
+            out = list(pick(row))
+            for j, scale in scaled:
+                out[j] = out[j] * scale
+            if forces:
+                mass = row[mass_column]
+                for j, column in forces:
+                    out[j] = row[column] / mass * M_PER_FT
+            return out
+        return values
 
     def scale(self, name: str) -> float:
         """Factor from the raw value of signal ``name`` to SI."""
@@ -166,19 +220,16 @@ class FrameReader:
         rows = rows.reshape(-1, len(self.signals))
         if in_place and not one:
             out = {}
-            for s in self.logged:
-                column = rows[:, self.index[s.name]]
-                if s.scale != 1.0:
-                    column *= s.scale
-                out[s.name] = column
+            for name, i, scale in self._logged_columns:
+                column = rows[:, i]
+                if scale != 1.0:
+                    column *= scale
+                out[name] = column
         else:
-            out = {s.name: rows[:, self.index[s.name]] * s.scale for s in self.logged}
+            out = {name: rows[:, i] * scale for name, i, scale in self._logged_columns}
         mass = rows[:, self.index["mass"]]
-        for (name, _, _), columns in zip(SPECIFIC_FORCE, self._force_columns):
-            force = rows[:, columns[0]]
-            for column in columns[1:]:
-                force = force + rows[:, column]
-            out[name] = force / mass * M_PER_FT
+        for (name, _, _), column in zip(SPECIFIC_FORCE, self._force_columns):
+            out[name] = rows[:, column] / mass * M_PER_FT
         return {k: float(v[0]) for k, v in out.items()} if one else out
 
 
@@ -219,6 +270,14 @@ class AirWriter:
         self._p(p)
         self._q(q)
         self._r(r)
+
+    def setters(self) -> tuple:
+        """The property setters a per-frame loop calls: gust north, east and down, the
+        turbulence rates p, q, r (rad/s; None without them), and the factor from m/s to what the
+        gust setters take (JSBSim's ft/s: ``set_gust_ned`` is ``north(north_mps * factor)``, up to
+        the rounding of the division)."""
+        rates = (self._p, self._q, self._r) if self.has_turbulence_rates else (None, None, None)
+        return (self._north, self._east, self._down) + rates + (1.0 / M_PER_FT,)
 
     def calm(self) -> None:
         """No gust and no turbulence rates (the steady wind is left as it is)."""

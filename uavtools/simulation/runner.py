@@ -18,6 +18,14 @@ The per-frame loop (``frame_rate``, default 50 Hz = the UMN 0.02 s; JSBSim integ
    same numbers);
 6. log.
 
+A run without a controller or a pace takes the open-loop path (:meth:`_Run._fly_open_loop`), with
+the same log bit for bit: the servo writes of every frame are worked out before it flies
+(:meth:`~uavtools.simulation.stages.ActuatorStage.open_loop_plan`), the surface positions it
+writes are not read back (:func:`~uavtools.fdm.frame.written_surface_signals`), the divergence
+checks run over blocks of frames, and Python's garbage collector pauses. A run with a controller
+makes its sensors of a frame as lists (:meth:`~uavtools.fdm.frame.FrameReader.si_vector`,
+:meth:`~uavtools.sensors.SensorSuite.frame_measurer`), with the numbers of the whole-run form.
+
 The steady wind is JSBSim's own NED wind; the run starts with the ground velocity of the trimmed air
 velocity plus the wind, so the air-relative motion is the trim's. Default JSBSim rate 100 Hz with
 Adams-Bashforth 2 integrators (``uavtools.fdm.session``; within 2.2 % of a 4 kHz solution on a
@@ -27,6 +35,7 @@ doublet, stable for the fastest mode, roll subsidence at |lambda| dt = 0.16).
 from __future__ import annotations
 
 import contextlib
+import gc
 import math
 import os
 import time
@@ -37,9 +46,18 @@ from typing import Any, Mapping, Optional, Union
 import numpy as np
 
 from ..actuators import ServoBank
-from ..fdm.frame import SPECIFIC_FORCE, AirWriter, FrameReader, InputWriter
+from ..fdm.frame import SPECIFIC_FORCE, AirWriter, FrameReader, InputWriter, written_surface_signals
 from ..fdm.plant import plant_for
-from ..sensors import CHANNEL_UNITS, CHANNELS, SIL_SENSORS, SensorSuite, ned_to_body, sensor_truth
+from ..sensors import (
+    CHANNEL_UNITS,
+    CHANNELS,
+    FRAME_SIGNALS,
+    SIL_SENSORS,
+    SensorSuite,
+    frame_truth,
+    ned_to_body,
+    sensor_truth,
+)
 from ..state import BODY_VELOCITY, EULER_ANGLES
 from ..trimming.result import TrimResult
 from ..trimming.solver import trim_plant
@@ -83,7 +101,7 @@ _APPLIED = ("gust_u", "gust_v", "gust_w", "turb_p", "turb_q", "turb_r")
 #: which gives the per-frame loop's log bit for bit; it checks for a divergence at the end of each
 #: block of this many frames
 OPEN_LOOP_FAST_PATH = True
-OPEN_LOOP_BLOCK_FRAMES = 50
+OPEN_LOOP_BLOCK_FRAMES = 250
 #: the sensor channels a controller sees: the UMN SIL vector first, then the others
 CONTROLLER_SENSORS = SIL_SENSORS + tuple(n for n in CHANNELS if n not in SIL_SENSORS)
 #: what simulate() takes besides the run settings (RunSettings fields)
@@ -296,6 +314,21 @@ def _divergence(reader, row, t: float) -> str:
     return ""
 
 
+@contextlib.contextmanager
+def _collector_paused():
+    """Python's cyclic garbage collector off while an open-loop run sets up and flies: its stages
+    and frames make thousands of lists and no reference cycle, and the collections of the whole
+    heap that those lists trigger cost milliseconds (no user code runs there: a controller's run
+    keeps the collector)."""
+    was_on = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_on:
+            gc.enable()
+
+
 def _block_is_sound(reader, rows, start: int, width: int) -> bool:
     """Whether no row of the log from frame ``start`` on can stop the run (:func:`_divergence`:
     a state that is not finite, airspeed <= 0, height below ground), vectorised over the block."""
@@ -346,12 +379,13 @@ class _Run:
         self._free_flight = contextlib.ExitStack()
         #: how the frames were flown: "per frame", or "open loop" (no controller, no pace)
         self.path = "per frame"
+        self.open_loop = OPEN_LOOP_FAST_PATH and controller is None and self.pace is None
 
     def fly(self) -> SimulationLog:
         plant = self.plant
         plant.session.activate()
         try:
-            with plant.jsbsim_errors():
+            with plant.jsbsim_errors(), (_collector_paused() if self.open_loop else contextlib.nullcontext()):
                 return self._fly()
         finally:
             self.air_writer.still_air()
@@ -383,17 +417,20 @@ class _Run:
         air = AirStage(self.env, self.air_writer, self.trim, plant.span_m, self.frames, dt_frame,
                        self.rng)
         noise = self.sensors.draw_noise(self.frames, dt_frame, self.rng) if self.sensors else {}
-        reader = FrameReader(plant)
+        # the open loop knows the surface positions it writes; the per-frame loop reads them
+        reader = FrameReader(plant, written_surface_signals(plant) if self.open_loop else ())
         config = measure = None
         if self.controller is not None:
-            trim_sensors = self._frame_sensors(reader, reader.read(), (0.0,) * len(_APPLIED), None, 0)
+            trim_sensors = self._frame_sensors(reader, reader.read(), (0.0,) * len(_APPLIED))
             config = ControllerConfig(
                 plant.aircraft, dt_frame * self.every, tuple(self.input_names), CONTROLLER_SENSORS,
                 dict(self.trim.inputs), dict(self.trim.state), self.delay,
                 command_names(plant.registry), SIL_REFERENCES,
                 {n: trim_sensors[n] for n in CONTROLLER_SENSORS},
                 {n: (c.spec.minimum, c.spec.maximum) for n, c in plant.inputs.items()}, dt_frame)
-            measure = self.sensors.frame_measurer(noise)
+            measure = self.sensors.frame_measurer(noise, self.field_ned)
+            truth = frame_truth(self.field_ned)
+            frame_signals = reader.si_vector(FRAME_SIGNALS)
         writer = InputWriter(plant, plant.registry.surfaces)
         commands = CommandStage(plant, self.commands, writer, self.controller, config, self.references,
                                 self.every)
@@ -413,11 +450,13 @@ class _Run:
         pace = self.pace
         # the stages' per-frame methods bound once (the loop below runs every frame)
         read, air_step, command_frame, actuate = reader.read, air.step, commands.frame, actuator.frame
-        log_row, log_applied, isnan = rows.extend, applied.extend, math.isnan
+        log_row, log_applied, isnan = rows.fromlist, applied.extend, math.isnan
+        flown = None                   # the per-frame loop's servos hold their own positions
         wall_start = time.perf_counter()
         row = read()
-        if OPEN_LOOP_FAST_PATH and not controlled and pace is None:    # open loop: the fast path
-            status, message = self._fly_open_loop(reader, air, commands, actuator, rows, applied, row)
+        first_unread = reader.read_unread()
+        if self.open_loop:                                     # open loop: the fast path
+            status, message, flown = self._fly_open_loop(reader, air, commands, actuator, rows, applied, row)
             self.path = "open loop"
         else:
             for k in range(self.frames):
@@ -430,12 +469,12 @@ class _Run:
                 log_applied(in_effect)
                 seen = None
                 if controlled:                                 # sensors, through the delay line
-                    measured = self._frame_sensors(reader, row, in_effect, measure, k)
-                    if seen_names is None:
-                        seen_names = list(measured)
-                    seen_values.extend([measured[n] for n in seen_names])
+                    signals = frame_signals(row)
+                    measured = measure(signals, in_effect, k)
+                    seen_values.fromlist(measured)
                     if delay is None:
-                        delay = SensorDelay(self.delay, self._frame_sensors(reader, row, in_effect, None, k))
+                        seen_names = CHANNELS
+                        delay = SensorDelay(self.delay, truth(signals, in_effect))
                     if k % self.every == 0:                    # a controller sample
                         seen = delay.push(measured)
                 V = row[i_V] * s_V
@@ -452,7 +491,8 @@ class _Run:
                     break
                 actuate(targets, direct)                       # servos and JSBSim steps
                 row = read()                                   # frame read
-        actuator.finish()
+        actuator.finish(flown)
+        commands.finish()
         done = len(rows) // len(reader.signals)
         if len(applied) < done * len(_APPLIED):          # the open loop in still air logs none
             applied.extend([0.0] * (done * len(_APPLIED) - len(applied)))
@@ -460,33 +500,56 @@ class _Run:
         if seen_names:
             table = np.frombuffer(seen_values, dtype=float).reshape(done, len(seen_names))
             measured = {n: table[:, i].copy() for i, n in enumerate(seen_names)}
+        unread = {}
+        if reader.unread:
+            positions = actuator.planned_rows(done, first_unread)
+            index = {f"{name}_pos": i for i, name in enumerate(commands.surfaces)}
+            unread = {s.name: positions[:, index[s.name]] for s in reader.unread}
         return self._log(reader, np.frombuffer(rows, dtype=float).reshape(done, len(reader.signals)),
                          np.frombuffer(applied, dtype=float).reshape(done, len(_APPLIED)), noise,
-                         status, message, measured)
+                         status, message, measured, unread)
 
     def _fly_open_loop(self, reader, air, commands, actuator, rows, applied, row):
         """The frames of a run without a controller or a pace: the same stages in the same order
-        as the per-frame loop, without its per-frame branches; the divergence checks run over each
-        block of ``OPEN_LOOP_BLOCK_FRAMES`` frames at its end, and a divergence cuts the log at the
-        same frame with the same message. (status, message); the log rows are in ``rows`` and
-        ``applied`` (none in still air)."""
-        surface_rows, direct_rows = commands.open_loop_rows
-        read, air_step, actuate = reader.read, air.step, actuator.frame
-        log_row, log_applied = rows.extend, applied.extend
+        as the per-frame loop, with the servo writes of every frame made before the run
+        (:meth:`ActuatorStage.open_loop_plan`, the same numbers), so that most frames are the
+        frame read, the environment and JSBSim's steps; the divergence checks run over each block
+        of ``OPEN_LOOP_BLOCK_FRAMES`` frames at its end, and a divergence cuts the log at the
+        same frame with the same message. (status, message, frames flown); the log rows are in
+        ``rows`` and ``applied`` (none in still air)."""
+        plan = actuator.open_loop_plan(commands.surface_targets, commands.direct_values)
+        read, air_step, step = reader.read, air.step, actuator.writer.step
+        log_row, log_applied = rows.fromlist, applied.extend
         times, windy = self.times.tolist(), air.windy
         i_phi, i_theta, i_psi = (reader.index[n] for n in ("phi", "theta", "psi"))
         i_V, s_V = reader.index["V_s"], reader.scale("V_s")
         width = len(reader.signals)
+        two = self.steps == 2                   # the default: 50 Hz frames, 100 Hz JSBSim
+        steps = range(self.steps)
+        in_effect = air.in_effect
         for start in range(0, self.frames, OPEN_LOOP_BLOCK_FRAMES):
             end = min(start + OPEN_LOOP_BLOCK_FRAMES, self.frames)
             failure = None
             try:
                 for k in range(start, end):
                     log_row(row)
-                    if windy:
-                        log_applied(air.in_effect)
-                        air_step(k, times[k], row[i_phi], row[i_theta], row[i_psi], row[i_V] * s_V)
-                    actuate(surface_rows[k], direct_rows[k])
+                    if windy:                  # the gust in this row's air data, then this frame's
+                        log_applied(in_effect)
+                        in_effect = air_step(k, times[k], row[i_phi], row[i_theta], row[i_psi],
+                                             row[i_V] * s_V)
+                    writes = plan[k]
+                    if writes is None:
+                        if two:
+                            step()
+                            step()
+                        else:
+                            for _ in steps:
+                                step()
+                    else:
+                        for step_writes in writes:
+                            for setter, value in step_writes:
+                                setter(value)
+                            step()
                     row = read()
             except Exception as exc:      # JSBSim after a divergence in this block: see below
                 failure = exc
@@ -500,27 +563,28 @@ class _Run:
                         del rows[done * width:]
                         if windy:
                             del applied[done * len(_APPLIED):]
-                        return "diverged", message
+                        return "diverged", message, done - 1
                 if failure is not None:
                     raise failure
-        return "completed", ""
+        return "completed", "", self.frames
 
-    def _frame_sensors(self, reader, row, applied, measure, k) -> dict:
-        """The sensor outputs of frame ``k`` (``measure`` from SensorSuite.frame_measurer; None:
-        the true values)."""
-        s = reader.si_row(row)
-        s.update(zip(_APPLIED, applied))
-        truth = sensor_truth(s, self.field_ned)
-        if measure is None:
-            return truth
-        return measure(truth, k)
+    def _frame_sensors(self, reader, row, applied) -> dict:
+        """The true sensor values of a frame read ``row`` with the gust ``applied``, by channel."""
+        return dict(zip(CHANNELS, frame_truth(self.field_ned)(reader.si_vector(FRAME_SIGNALS)(row), applied)))
 
     # --- the log ---------------------------------------------------------------------------------------
-    def _log(self, reader, raw, applied, noise, status, message, measured=None) -> SimulationLog:
+    def _log(self, reader, raw, applied, noise, status, message, measured=None,
+             unread=None) -> SimulationLog:
         """The log; ``measured``: the sensor outputs the controller saw, frame by frame (else the
-        sensors are evaluated here for the whole run, with the same noise)."""
+        sensors are evaluated here for the whole run, with the same noise); ``unread``: the
+        values of the reader's unread signals (raw, by name)."""
         plant = self.plant
-        signals = reader.to_si(raw, in_place=True)
+        read = reader.to_si(raw, in_place=True)
+        unread = unread or {}
+        specific_force = {name: read.pop(name) for name, _, _ in SPECIFIC_FORCE}
+        signals = {s.name: (read[s.name] if s.name in read else unread[s.name] * s.scale)
+                   for s in reader.logged}
+        signals.update(specific_force)
         units = {"time": "s", **{s.name: s.unit for s in reader.logged}}
         descriptions = {"time": "frame time", **{s.name: s.description for s in reader.logged}}
         north, east = plant.local_position(signals["lat"], signals["lon"], signals["h"])
