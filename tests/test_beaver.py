@@ -257,3 +257,142 @@ def test_fdc_gravity_planet():
     assert planet.surface_gravity_m_s2() == pytest.approx(9.80665, rel=1e-15)
     assert planet.gm_m3_s2 / (planet.equatorial_radius_m + 2000.0) ** 2 == pytest.approx(
         9.80665 * (6371020.0 / 6373020.0) ** 2, rel=1e-15)
+
+
+# --- FDC's own check case, at sea level (no ground on the fdc planet) ---------------------------------
+#: FDC 1.2 manual figs. 10.18-10.19, the ACTRIM check case as printed (5 significant digits; state,
+#: inputs and state derivative), transcribed in bantno/moby-dock test/test_beaver_dynamics.cpp
+#: (commit 45bd8659); n and pz held, gamma found. It is at H = 0 with the sea-level atmosphere.
+FDC_CHECK_STATE = dict(V=35.0, alpha=2.1131e-1, beta=-2.0667e-2, p=0.0, q=0.0, r=0.0, psi=0.0,
+                       theta=1.9190e-1, phi=0.0, xe=0.0, ye=0.0, H=0.0)
+FDC_CHECK_INPUTS = dict(deltae=-9.3083e-2, deltaa=9.6242e-3, deltar=-4.9506e-2, deltaf=0.0, n=1800.0, pz=20.0)
+FDC_CHECK_XDOT = dict(Vdot=-1.8871e-4, alphadot=-1.2348e-5, betadot=4.6356e-4, pdot=-2.5027e-5,
+                      qdot=-2.0660e-5, rdot=-5.2604e-5, yedot=-7.2330e-1, Hdot=-6.7909e-1)
+
+
+def _half_digit(value: float, digits: int = 5) -> float:
+    """Half a unit in the last of ``digits`` significant digits of a printed number (0 is exact)."""
+    return 0.0 if value == 0.0 else 0.5 * 10.0 ** (math.floor(math.log10(abs(value))) - digits + 1)
+
+
+def _fdc_xdot(beaver, state, inputs):
+    return ut.derivatives(beaver, state, inputs, state_set="fdc")["derivatives"]
+
+
+#: the sideslip rate an independent implementation of the same published model gets at the printed
+#: point (bantno/moby-dock documentation/beaver_validation.md, 4 digits): 3.3e-6 rad/s off FDC's,
+#: 16 times the printout's precision, as ours; the reference lists an unexplained "check-case
+#: rudder" discrepancy (../shared/reference/beaver.json)
+INDEPENDENT_CHECK_BETADOT = 4.669e-4
+
+
+def test_xdot_reproduces_fdc_s_sea_level_check_case_to_its_print_precision(beaver):
+    """At FDC's printed state and inputs (H = 0: the fdc planet has no ground, so the gear does not
+    touch the sea) every printed derivative but the sideslip rate is reproduced within what the
+    printout's 5 digits leave open: half a unit of each printed input's last digit carried through
+    the derivatives' sensitivities (finite differences), plus half a unit of the printed
+    derivative's own. The sideslip rate is 3.3e-6 rad/s off FDC's (16 times that precision) and
+    equals an independent implementation's to its 4 digits."""
+    ours = _fdc_xdot(beaver, FDC_CHECK_STATE, FDC_CHECK_INPUTS)
+    slack = _print_slack(beaver, FDC_CHECK_STATE, FDC_CHECK_INPUTS, ours)
+    for name, printed in FDC_CHECK_XDOT.items():
+        if name == "betadot":
+            assert abs(ours[name] - INDEPENDENT_CHECK_BETADOT) <= _half_digit(INDEPENDENT_CHECK_BETADOT, 4)
+            assert 10 * slack[name] < abs(ours[name] - printed) < 20 * slack[name]
+            continue
+        assert abs(ours[name] - printed) <= slack[name], (name, ours[name], printed, slack[name])
+    assert ours["qdot"] == pytest.approx(FDC_CHECK_XDOT["qdot"], abs=5e-6)     # not trivially loose
+    assert ours["xedot"] == pytest.approx(35.0 * math.cos(FDC_CHECK_STATE["beta"]) * math.cos(
+        FDC_CHECK_STATE["theta"] - FDC_CHECK_STATE["alpha"]), rel=1e-3)
+
+
+def test_cli_xdot_at_fdc_s_check_case_at_h_0(capsys):
+    """``uavtools xdot Beaver --planet fdc --state H=0 ...``: no ground, so pitch acceleration is
+    FDC's (before, the gear stood on JSBSim's runway: qdot -21 rad/s^2)."""
+    argv = ["xdot", "Beaver", "--planet", "fdc", "--json"]
+    argv += [a for k, v in FDC_CHECK_STATE.items() for a in ("--state", f"{k}={v!r}")]
+    argv += [a for k, v in FDC_CHECK_INPUTS.items() for a in ("--inputs", f"{k}={v!r}")]
+    assert cli.main(argv) == 0
+    out = json.loads(capsys.readouterr().out)["derivatives"]
+    assert abs(out["qdot"] - FDC_CHECK_XDOT["qdot"]) < 5e-6 and abs(out["Vdot"] - FDC_CHECK_XDOT["Vdot"]) < 5e-6
+
+
+def _print_slack(beaver, state, inputs, ours):
+    """Per printed derivative: half a unit of each printed state's and input's last digit carried
+    through the derivatives (finite differences), plus half a unit of its own last digit."""
+    slack = {name: _half_digit(value) for name, value in FDC_CHECK_XDOT.items()}
+    for values, given in ((state, "state"), (inputs, "inputs")):
+        for key, value in values.items():
+            half = _half_digit(value)
+            if half == 0.0:
+                continue
+            moved = dict(values, **{key: value + half})
+            shifted = _fdc_xdot(beaver, moved if given == "state" else state,
+                                moved if given == "inputs" else inputs)
+            for name in slack:
+                slack[name] += abs(shifted[name] - ours[name])
+    return slack
+
+
+def test_trim_at_h_0_recovers_fdc_s_check_case(beaver, capsys):
+    """``uavtools trim Beaver --planet fdc --V_s 35 --h 0 --n 1800 --pz 20`` (FDC's ACTRIM: n and pz
+    held, gamma found) lands where FDC's own model has its equilibrium near the printed point.
+    FDC's trim stopped at derivatives up to 4.6e-4 rad/s (its printout): solving, with this model,
+    for the point where its derivatives have moved by minus FDC's printed ones gives that
+    equilibrium (FDC's model being this one plus what the check case leaves between them); the trim
+    is within the printout's precision, and the measured sideslip-rate difference, carried through
+    the inverse Jacobian. The issue's command (gamma given, pz free) finds pz = 20."""
+    argv = ["trim", "Beaver", "--planet", "fdc", "--V_s", "35", "--h", "0", "--n", "1800", "--pz", "20", "--json"]
+    assert cli.main(argv) == 0
+    trim = json.loads(capsys.readouterr().out)
+    unknowns = ("alpha", "beta", "theta", "deltae", "deltaa", "deltar")
+    rows = ("Vdot", "alphadot", "betadot", "pdot", "qdot", "rdot")
+
+    def residual(x):
+        values = dict(zip(unknowns, x))
+        state = dict(FDC_CHECK_STATE, **{k: values[k] for k in ("alpha", "beta", "theta")})
+        inputs = dict(FDC_CHECK_INPUTS, **{k: values[k] for k in ("deltae", "deltaa", "deltar")})
+        xdot = _fdc_xdot(beaver, state, inputs)
+        return np.array([xdot[r] for r in rows])
+
+    def jacobian(x):
+        base = residual(x)
+        return np.column_stack([(residual(x + 1e-7 * np.eye(6)[i]) - base) / 1e-7 for i in range(6)])
+
+    printed = np.array([{**FDC_CHECK_STATE, **FDC_CHECK_INPUTS}[k] for k in unknowns])
+    ours_at_printed = residual(printed)
+    goal = ours_at_printed - np.array([FDC_CHECK_XDOT[r] for r in rows])   # FDC's equilibrium, here
+    x = printed.copy()
+    for _ in range(8):                                                     # Newton, to convergence
+        x = x - np.linalg.solve(jacobian(x), residual(x) - goal)
+    assert np.max(np.abs(residual(x) - goal)) < 1e-10
+    slack = _print_slack(beaver, FDC_CHECK_STATE, FDC_CHECK_INPUTS,
+                         _fdc_xdot(beaver, FDC_CHECK_STATE, FDC_CHECK_INPUTS))
+    slack["betadot"] = abs(ours_at_printed[2] - FDC_CHECK_XDOT["betadot"])   # measured, not print
+    bound = np.abs(np.linalg.inv(jacobian(x))) @ np.array([slack[r] for r in rows])
+    found = np.array([trim["state"][k] if k in trim["state"] else trim["inputs"][k] for k in unknowns])
+    assert np.all(np.abs(found - x) <= bound), (found - x, bound)
+    # FDC's printed point itself is not converged: it lies outside the bound in alpha, beta and the
+    # lateral surfaces (the trim's agreement is with FDC's equilibrium, not with its printout)
+    assert np.all((np.abs(found - printed) > bound)[[0, 1, 4, 5]])
+    assert trim["state"]["h"] == pytest.approx(0.0, abs=1e-6)
+    gamma = trim["state"]["gamma"]
+    assert cli.main(["trim", "Beaver", "--planet", "fdc", "--V_s", "35", "--h", "0", "--n", "1800",
+                     "--gamma", repr(gamma), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["inputs"]["pz"] == pytest.approx(20.0, abs=1e-6)
+
+
+def test_the_fdc_planet_has_no_ground_to_stop_a_run():
+    """From the check case's trim at H = 0 (descending at 1.1 deg) the Beaver flies on below sea
+    level as in FDC: no gear reaction, no ground stop; h is the height above sea level. On the
+    flat planet the check case's state a metre up has the gear in the ground (JSBSim's derivatives
+    there are not numbers: one clear error), and a trim there finds none, in one clear error."""
+    trim = ut.trim("Beaver", {"V_s": 35.0, "h": 0.0, "n": 1800.0, "pz": 20.0}, planet="fdc")
+    log = ut.simulate(trim=trim, duration=3.0, sensors=None, actuators=None)
+    assert log.status == "completed" and log["h"][-1] < -1.5
+    assert log["h"][-1] == pytest.approx(3.0 * 35.0 * math.sin(trim.state["gamma"]), rel=0.05)
+    assert "sea level" in log.descriptions["h"]
+    with pytest.raises(ut.InputError, match="at h = 1 m the gear is in the ground"):
+        ut.derivatives("Beaver", dict(FDC_CHECK_STATE, H=1.0), FDC_CHECK_INPUTS, state_set="fdc")
+    with pytest.raises(ut.TrimError, match="no trim of Beaver"):
+        ut.trim("Beaver", {"V_s": 35.0, "h": 1.0, "n": 1800.0, "pz": 20.0})

@@ -88,6 +88,8 @@ def test_adding_a_dispersion_does_not_move_the_others_draws():
     ({"case": {"kind": "trim"}, "dispersions": {"wind_speed_mps": {"grid": [1.0]}}}, "does not fly"),
     ({"campaign": {"chunk_size": 0}}, "campaign.chunk_size"),
     ({"campaign": {"colour": 1}}, "campaign.colour: unknown key"),
+    ({"campaign": {"planet": "fdc", "terrain_elevation_m": 300.0}}, "campaign.terrain_elevation_m: the fdc planet has no ground"),
+    ({"campaign": {"terrain_elevation_m": 20000.0}}, "campaign.terrain_elevation_m"),
 ])
 def test_a_wrong_spec_names_its_field(raw, field):
     with pytest.raises(InputError, match=field.replace("(", r"\(").replace("[", r"\[")):
@@ -395,3 +397,18 @@ def test_a_campaign_flies_the_frame_rates_simulate_flies():
                    actuators=None)
     assert len(log) == record["metrics"]["frames"] == 30 and log.metadata["jsbsim_rate_hz"] == 120.0
     assert record["metrics"]["max_abs_q"] == float(np.max(np.abs(log["q"])))
+
+
+def test_a_campaign_over_terrain_and_one_on_the_fdc_planet_at_sea_level(tmp_path):
+    """campaign.terrain_elevation_m puts every case's ground there (a height refused over it is
+    refused before the first case); on the fdc planet, without ground, h = 0 trims."""
+    over = campaign({"campaign": {"terrain_elevation_m": 1500.0}, "case": {"kind": "trim", "target": {"h": 100.0}}},
+                    tmp_path / "terrain", workers=1)
+    assert over.records[0]["status"] == "ok"
+    with pytest.raises(InputError, match="over terrain at 1500 m"):
+        campaign({"campaign": {"terrain_elevation_m": 1500.0}, "case": {"kind": "trim", "target": {"h": 85000.0}}},
+                 tmp_path / "high", workers=1)
+    sea = campaign({"campaign": {"aircraft": "Beaver", "planet": "fdc"},
+                    "case": {"kind": "trim", "target": {"V_s": 35.0, "h": 0.0}}},
+                   tmp_path / "fdc", workers=1)
+    assert sea.records[0]["status"] == "ok"

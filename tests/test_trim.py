@@ -14,6 +14,7 @@ import pytest
 from scipy.io import loadmat
 
 import uavtools as ut
+from uavtools import cli
 from uavtools.fdm import open_plant
 from uavtools.fdm.jsbsim_trim import JSBSIM_TRIM_TOLERANCE, jsbsim_trim
 from uavtools.fdm.session import DEFAULT_DT_S, open_fdm
@@ -487,3 +488,46 @@ def test_the_balanced_engine_speed_is_the_root_of_the_engine_acceleration(plant)
     exact = brentq(omega_dot, 0.5 * z[k], 2.0 * z[k], xtol=1e-9)
     assert abs(z[k] - exact) <= 1e-3 * exact
     assert omega_dot(0.5 * z[k]) > 0 > omega_dot(2.0 * z[k])
+
+
+# --- terrain ---------------------------------------------------------------------------------------
+
+def test_a_trim_over_terrain_flies_at_the_terrain_s_height_plus_h(capsys, tmp_path):
+    """``--terrain-elevation 1500m``: h stays the height above ground and the air is the US76 air of
+    1500 m + h (the static pressure from the standard atmosphere's formula), the gear touches at
+    the terrain, and a height that would leave the atmosphere's top over it is refused."""
+    from test_simulation import us76_pressure_pa
+
+    from uavtools.fdm import properties as P
+    plant = ut.open_plant("UltraStick25e", terrain_elevation_m=1500.0)
+    result = ut.trim(plant, ut.straight_and_level(17.0, h=100.0))
+    assert result.converged and result.state["h"] == pytest.approx(100.0, abs=1e-6)
+    plant.apply(result.x, result.u)
+    assert plant.fdm[P.STATIC_PRESSURE_PSF] * 4.4482216152605 / 0.3048 ** 2 == pytest.approx(
+        us76_pressure_pa(1600.0), rel=2e-6)
+    assert plant.fdm[P.H_SL_FT] * 0.3048 == pytest.approx(1600.0, abs=1e-6)
+    assert plant.spec.terrain_elevation_m == 1500.0 and plant.spec.open().session.terrain_elevation_m == 1500.0
+    with pytest.raises(ut.TrimTargetError, match="over terrain at 1500 m"):
+        ut.trim(plant, ut.straight_and_level(17.0, h=85000.0))
+    assert cli.main(["trim", "UltraStick25e", "--terrain-elevation", "1500m", "--h", "100", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["state"]["h"] == pytest.approx(100.0, abs=1e-6)
+    # its JSBSim initial condition carries the terrain: the jsbsim program starts over the same ground
+    path = tmp_path / "over_terrain.xml"
+    result.write_initial_condition(path)
+    fresh = open_fdm("UltraStick25e").fdm
+    assert fresh.load_ic(str(path), False) and fresh.run_ic()
+    assert fresh[P.H_SL_FT] * 0.3048 == pytest.approx(1600.0, abs=1e-6)
+    assert fresh[P.H_AGL_FT] * 0.3048 == pytest.approx(100.0, abs=1e-6)
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["trim", "Beaver", "--planet", "fdc", "--terrain-elevation", "100"], ["--terrain-elevation", "no ground"]),
+    (["trim", "UltraStick25e", "--terrain-elevation", "12km"], ["--terrain-elevation", "9000"]),
+    (["trim", "Beaver", "--planet", "fdc", "--h", "-5"], ["--h", "above sea level", "[0, "]),
+])
+def test_bad_terrain_and_heights_get_one_line(argv, words, capsys):
+    assert cli.main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+    for word in words:
+        assert word in err, (word, err)

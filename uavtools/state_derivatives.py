@@ -10,6 +10,7 @@ in inHg).
 
 from __future__ import annotations
 
+import math
 from typing import Mapping, Optional
 
 from .errors import InputError
@@ -104,6 +105,11 @@ def derivatives(aircraft, state: Mapping[str, float], inputs: Optional[Mapping[s
     plant.reset()                      # the derivatives do not depend on what ran on the plant before
     xdot, _ = plant.evaluate(x_vector, [u[n] for n in plant.input_names])
     xdot_umn = {f"{n}dot": float(v) for n, v in zip(plant.state_names, xdot)}
+    if not all(math.isfinite(v) for v in xdot_umn.values()):
+        height_m = -x_umn["Ze"]
+        why = (f"at h = {height_m:g} m the gear is in the ground; give a state clear of it"
+               if plant.session.has_ground and height_m < 10.0 else "JSBSim cannot evaluate this state")
+        raise InputError(f"the state derivatives there are not numbers: {why}", field="state")
     if state_set == "fdc":
         result = fdc_derivatives(x_umn, xdot_umn)
         result.update({f"{n}dot": xdot_umn[f"{n}dot"] for n in names if n not in FDC_STATES})

@@ -112,13 +112,14 @@ def _check_before_the_start(spec, cases) -> None:
     """What can be checked before the first case, so that a campaign that can never work fails at
     once: every case's trim target within its physical ranges, and what the case kind checks
     (:attr:`~uavtools.campaigns.kinds.CaseKind.preflight`: a sil campaign's controller)."""
-    from ..trimming.target import TrimTargetError, check_target_ranges
+    from ..trimming.target import Heights, TrimTargetError, check_target_ranges
+    heights = Heights(None if spec.planet == "fdc" else spec.terrain_elevation_m)
     base = dict(spec.case.get("target", {}))
     for case in cases:
         target = dict(base)
         target.update({k[len("target."):]: v for k, v in case.parameters.items() if k.startswith("target.")})
         try:
-            check_target_ranges({k: v for k, v in target.items() if isinstance(v, (int, float))})
+            check_target_ranges({k: v for k, v in target.items() if isinstance(v, (int, float))}, heights)
         except TrimTargetError as exc:
             if exc.field is None:
                 raise InputError(f"target.{exc} (case {case.case_id})") from None

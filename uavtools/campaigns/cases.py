@@ -120,7 +120,8 @@ class _Plants:
         if key in self.plants:
             return self.plants[key]
         if not airframe:
-            plant = open_plant(aircraft, self.spec.root, self.spec.planet)
+            plant = open_plant(aircraft, self.spec.root, self.spec.planet,
+                               terrain_elevation_m=self.spec.terrain_elevation_m)
         else:
             plant = self._dispersed(aircraft, airframe)
         if len(self.plants) >= 4:      # a grid of airframes: keep a few, not all
@@ -146,7 +147,8 @@ class _Plants:
                 path = folder / relative
                 path.parent.mkdir(parents=True, exist_ok=True)
                 path.write_bytes(content)
-            plant = open_plant(aircraft, folder, self.spec.planet)
+            plant = open_plant(aircraft, folder, self.spec.planet,
+                               terrain_elevation_m=self.spec.terrain_elevation_m)
         except BaseException:
             shutil.rmtree(folder, ignore_errors=True)
             raise

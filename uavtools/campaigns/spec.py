@@ -58,7 +58,7 @@ __all__ = ["CampaignSpec", "Case", "Dispersion", "load_spec", "spec_from_dict",
 MAX_CASES = 1_000_000
 MAX_SPEC_BYTES = 1 << 20
 _DISTRIBUTIONS = {"normal": ("mean", "sigma"), "uniform": ("low", "high")}
-_CAMPAIGN_KEYS = {"name", "aircraft", "samples", "seed", "chunk_size", "root", "planet"}
+_CAMPAIGN_KEYS = {"name", "aircraft", "samples", "seed", "chunk_size", "root", "planet", "terrain_elevation_m"}
 
 
 @dataclass(frozen=True)
@@ -131,6 +131,8 @@ class CampaignSpec:
     root : str or None
         JSBSim root (default: the built-in aircraft, :func:`uavtools.layout.default_root`).
     planet : str
+    terrain_elevation_m : float
+        The ground's height above sea level, m (0 on the ``fdc`` planet, which has none).
     text : str
         The specification as JSON (what the results folder keeps, and what ``--resume`` compares).
     """
@@ -146,6 +148,7 @@ class CampaignSpec:
     root: Optional[str] = None
     planet: str = "flat"
     text: str = field(default="", compare=False)
+    terrain_elevation_m: float = 0.0
     #: whether the case's controller may load code (a library or a module): the consent of the
     #: command line (``--allow-code``) or the API (``allow_code=True``), never of the file; not part
     #: of the specification's text or digest
@@ -299,6 +302,13 @@ def spec_from_dict(raw: Mapping, source: str = "<spec>") -> CampaignSpec:
     planet = top.get("planet", "flat")
     if planet not in ("flat", "wgs84", "fdc"):
         raise InputError(f"one of flat, wgs84, fdc, not {planet!r}", field="campaign.planet")
+    from ..fdm.session import TERRAIN_ELEVATION_RANGE_M
+    from ..validate import real_number
+    terrain = real_number("campaign.terrain_elevation_m", top.get("terrain_elevation_m", 0.0),
+                          low=TERRAIN_ELEVATION_RANGE_M[0], high=TERRAIN_ELEVATION_RANGE_M[1], unit="m")
+    if planet == "fdc" and terrain != 0.0:
+        raise InputError("the fdc planet has no ground, so it takes no terrain elevation",
+                         field="campaign.terrain_elevation_m")
     case_raw = _table(raw.get("case", {}), "case")
     kind_entry = case_kind(case_raw.get("kind", "trim"))
     kind = kind_entry.name
@@ -314,19 +324,20 @@ def spec_from_dict(raw: Mapping, source: str = "<spec>") -> CampaignSpec:
                              f"parameters change nothing; disperse them in {users} cases", field=f"dispersions.{key}")
         dispersions.append(d)
     spec = CampaignSpec(name, aircraft, kind, samples, seed, chunk_size, case, tuple(dispersions),
-                        root, planet)
+                        root, planet, terrain_elevation_m=terrain)
     if spec.case_count > MAX_CASES:
         raise InputError(f"the campaign expands into {spec.case_count} cases; at most "
                          f"{MAX_CASES}", field="dispersions")
     text = json.dumps({"campaign": {"name": name, "aircraft": aircraft, "samples": samples, "seed": seed,
-                                    "chunk_size": chunk_size, "root": root, "planet": planet},
+                                    "chunk_size": chunk_size, "root": root, "planet": planet,
+                                    **({"terrain_elevation_m": terrain} if terrain else {})},
                        "case": case,
                        # a list: the order of the grids decides which case is which point
                        "dispersions": [{"name": d.name, **({"grid": list(d.grid)} if d.grid is not None else
                                                            {"distribution": d.distribution, **dict(d.arguments)})}
                                        for d in dispersions]}, sort_keys=True)
     return CampaignSpec(name, aircraft, kind, samples, seed, chunk_size, case, tuple(dispersions), root,
-                        planet, text)
+                        planet, text, terrain)
 
 
 def load_spec(path_or_spec: Union[str, Path, Mapping, CampaignSpec]) -> CampaignSpec:

@@ -14,6 +14,7 @@ from .options import (
     add_json_option,
     add_plant_options,
     add_target_options,
+    add_terrain_option,
     name_values,
     plant_from,
     print_json,
@@ -69,7 +70,9 @@ def _add_xdot_arguments(p: argparse.ArgumentParser, input_names: Sequence[str]) 
                    help="an input value in its unit (repeatable; omitted ones take their trim default)")
     p.add_argument("--state-set", choices=STATE_SET_CHOICES, default=None, help=STATE_SET_HELP)
     p.add_argument("--root", default=None, help="JSBSim root (default: the built-in aircraft)")
-    p.add_argument("--planet", choices=PLANETS, default="flat")
+    p.add_argument("--planet", choices=PLANETS, default="flat",
+                   help="flat, wgs84, or fdc (FDC's Earth, no ground: H from sea level)")
+    add_terrain_option(p)
     add_json_option(p)
 
 
@@ -78,7 +81,7 @@ def _cmd_xdot(args) -> int:
     from ..state import UNITS
     from ..state_derivatives import derivatives
     from ..state_sets import AEROSIM_UNITS, FDC_UNITS
-    plant = open_plant(args.aircraft, args.root, args.planet)
+    plant = open_plant(args.aircraft, args.root, args.planet, terrain_elevation_m=args.terrain_elevation)
     state = name_values(args.state, "--state", {**UNITS, **FDC_UNITS, **AEROSIM_UNITS})
     inputs = name_values(args.inputs, "--inputs", {n: c.unit for n, c in plant.inputs.items()})
     result = derivatives(plant, state, inputs, state_set=args.state_set)

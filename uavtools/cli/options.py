@@ -184,15 +184,28 @@ def time_limit_type(text: str) -> Optional[float]:
     return positive_time_type("--time-limit", 86400.0)(text)
 
 
+#: the option of each plant field an error may name, for every command with the plant options
+PLANT_FIELD_OPTIONS = {"terrain_elevation_m": "--terrain-elevation"}
+
+
+def target_field_options() -> dict:
+    """The option of each trim target's flight field (``--h`` for ``h``), for every command that
+    takes a target."""
+    from ..trimming.target import FLIGHT_FIELDS
+    return {name: f"--{name}" for name in FLIGHT_FIELDS}
+
+
 def add_plant_options(p: argparse.ArgumentParser) -> None:
-    """``--root``, ``--planet``, ``--aero-parameter``, ``--fuel`` and ``--define``: the plant a command
-    flies."""
+    """``--root``, ``--planet``, ``--terrain-elevation``, ``--aero-parameter``, ``--fuel`` and
+    ``--define``: the plant a command flies."""
     p.add_argument("--root", default=None,
                    help="JSBSim root (default: the built-in aircraft; 'jsbsim' = the data in the jsbsim wheel)")
     p.add_argument("--planet", choices=PLANETS, default="flat",
                    help="flat: non-rotating sphere, WGS84 normal gravity of the origin along the "
                         "vertical (UMN flat Earth, default); wgs84: rotating Earth; fdc: Delft FDC's "
-                        "non-rotating Earth, g = 9.80665 (Re/(Re+H))^2")
+                        "non-rotating Earth, g = 9.80665 (Re/(Re+H))^2, with no ground (h is the "
+                        "height above sea level, FDC's H)")
+    add_terrain_option(p)
     p.add_argument("--aero-parameter", action="append", default=[], metavar="NAME=VALUE",
                    help="set a runtime parameter of the aerodynamic model first (repeatable; "
                         "FASER: AsymmetryOn, J_input, J_from_propeller)")
@@ -204,11 +217,23 @@ def add_plant_options(p: argparse.ArgumentParser) -> None:
                         "FlightGear sets, e.g. /controls/flight/wing-fold=0) a value (repeatable)")
 
 
+def add_terrain_option(p: argparse.ArgumentParser) -> None:
+    """``--terrain-elevation M``: the ground's height above sea level."""
+    from ..fdm.session import TERRAIN_ELEVATION_RANGE_M
+    p.add_argument("--terrain-elevation", type=quantity_type("--terrain-elevation", "m", False,
+                                                             *TERRAIN_ELEVATION_RANGE_M),
+                   default=0.0, metavar="HEIGHT",
+                   help="the ground's height above sea level, m or with a unit (e.g. 300m, 1000ft; "
+                        "-500 m to 9000 m, default 0); h is the height above it. Not on the fdc "
+                        "planet, which has no ground")
+
+
 def plant_from(args: argparse.Namespace):
     """The open plant of the command (aircraft, ``--root``, ``--planet``) with its ``--fuel`` and
     ``--aero-parameter`` settings applied."""
     from ..fdm import open_plant
-    plant = open_plant(args.aircraft, args.root, args.planet, define=definitions_from(args))
+    plant = open_plant(args.aircraft, args.root, args.planet, define=definitions_from(args),
+                       terrain_elevation_m=getattr(args, "terrain_elevation", 0.0))
     if getattr(args, "fuel", None) is not None:
         plant.set_fuel_mass_kg(args.fuel)
     for item in getattr(args, "aero_parameter", []):

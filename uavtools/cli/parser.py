@@ -56,6 +56,9 @@ def error_message(command: Optional[Command], exc: UavtoolsError) -> str:
     """
     message = str(exc)
     field = getattr(exc, "field", None)
-    option = command.field_options.get(field) if command is not None and field is not None else None
+    from .options import PLANT_FIELD_OPTIONS, target_field_options
+    options = ({**PLANT_FIELD_OPTIONS, **target_field_options(), **command.field_options}
+               if command is not None else {})
+    option = options.get(field) if field is not None else None
     prefix = f"{field}: "
     return f"{option}: {message[len(prefix):]}" if option and message.startswith(prefix) else message

@@ -50,6 +50,7 @@ _AIRFRAME = (
     FrameSignal("lon", P.LONGITUDE_RAD, 1.0, "rad", "longitude"),
     FrameSignal("h", P.H_AGL_FT, M_PER_FT, "m", "height above ground"),
 )
+_HEIGHT = _AIRFRAME[-1]
 _ENGINE_SPEED = FrameSignal("engine_speed", P.PROPELLER_RPM, math.pi / 30, "rad/s", "propeller speed")
 _AIR_DATA = (
     FrameSignal("V_s", P.AIRSPEED_FPS, M_PER_FT, "m/s", "true airspeed"),
@@ -84,6 +85,9 @@ def _signals(plant) -> list[FrameSignal]:
     forces, the position of every surface and the throttle after its saturation."""
     pm = plant.fdm.get_property_manager()
     signals = list(_AIRFRAME)
+    if not plant.session.has_ground:             # the fdc planet: h above sea level (FDC's H)
+        signals[signals.index(_HEIGHT)] = FrameSignal("h", plant.session.height_property, M_PER_FT, "m",
+                                                      "height above sea level (a planet without ground)")
     if pm.hasNode(P.PROPELLER_RPM):
         signals.append(_ENGINE_SPEED)
     signals += [s for s in _AIR_DATA if pm.hasNode(s.prop)]   # no propulsion forces without engines
@@ -143,6 +147,9 @@ class FrameReader:
         for name in unread:
             if name not in known or name in _INTERNAL or name in STATE_SIGNALS:
                 raise InputError(f"{name!r} is not a logged signal that can go unread", field="unread")
+        #: the height below which a run has met the ground (``h`` is above it), m: -inf on a
+        #: planet without ground
+        self.ground_height_m = 0.0 if plant.session.has_ground else -math.inf
         self.signals = [s for s in every if s.name not in unread]
         self.unread = [s for s in every if s.name in unread]
         self.index = {s.name: i for i, s in enumerate(self.signals)}

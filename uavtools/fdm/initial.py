@@ -36,7 +36,7 @@ def initial_condition_of(session) -> dict:
         session.activate()
         if f.load_ic(SCRIPT_START_IC, True):
             values = {"latitude": f[P.IC["latitude_rad"]], "longitude": f[P.IC["longitude_rad"]],
-                      "h": f[P.IC["height_agl_ft"]] * M_PER_FT, "psi": f[P.IC["psi_rad"]],
+                      "h": f[P.IC[session.height_ic_key]] * M_PER_FT, "psi": f[P.IC["psi_rad"]],
                       "V_s": f[P.IC["airspeed_fps"]] * M_PER_FT}
     session.initial = values
     return values

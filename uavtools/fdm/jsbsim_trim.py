@@ -90,7 +90,7 @@ def jsbsim_trim(session: Session, target: Mapping[str, float], *, latitude: floa
     f.reset_to_initial_conditions(2)
     f[P.IC["latitude_rad"]] = latitude
     f[P.IC["longitude_rad"]] = longitude
-    f[P.IC["height_agl_ft"]] = float(target.get("h", 100.0)) / M_PER_FT
+    f[P.IC[session.height_ic_key]] = float(target.get("h", 100.0)) / M_PER_FT
     f[P.IC["psi_rad"]] = float(target.get("psi", 0.0))
     f[P.IC["phi_rad"]] = math.atan(psidot * V / _G) if psidot else 0.0
     f[P.IC["airspeed_fps"]] = V / M_PER_FT

@@ -60,6 +60,8 @@ class PlantSpec:
     define : tuple of (str, float)
         Properties the aircraft reads and nobody defines, with their values (see
         :func:`open_plant`).
+    terrain_elevation_m : float
+        The ground's height above sea level (0 on the ``fdc`` planet, which has no ground).
     """
 
     aircraft: str
@@ -69,19 +71,21 @@ class PlantSpec:
     dt_s: float = DEFAULT_DT_S
     fuel_kg: Optional[float] = None
     define: tuple = ()
+    terrain_elevation_m: float = 0.0
 
     def open(self) -> "Plant":
         """Open a new plant."""
         return open_plant(self.aircraft, self.root, self.planet, dt_s=self.dt_s,
                           aero_parameters=dict(self.aero_parameters), fuel_kg=self.fuel_kg,
-                          define=dict(self.define) or None)
+                          define=dict(self.define) or None, terrain_elevation_m=self.terrain_elevation_m)
 
 
 def open_plant(aircraft: str, root: Union[str, Path, None] = None, planet: str = "flat", *,
                dt_s: float = DEFAULT_DT_S,
                aero_parameters: Optional[Mapping[str, float]] = None,
                fuel_kg: Optional[float] = None,
-               define: Optional[Mapping[str, float]] = None) -> "Plant":
+               define: Optional[Mapping[str, float]] = None,
+               terrain_elevation_m: float = 0.0) -> "Plant":
     """Load an aircraft into JSBSim and wrap it as a :class:`Plant`.
 
     Parameters
@@ -101,6 +105,9 @@ def open_plant(aircraft: str, root: Union[str, Path, None] = None, planet: str =
     define : mapping of str to float, optional
         Values of properties the aircraft reads and neither it nor JSBSim defines (FlightGear's,
         e.g. ``{"/controls/flight/wing-fold": 0.0}``): see :func:`uavtools.fdm.session.open_fdm`.
+    terrain_elevation_m : float
+        The ground's height above sea level, m; the state ``h`` is the height above it. The
+        ``fdc`` planet has no ground (its ``h`` is FDC's H, above sea level) and takes none.
 
     Returns
     -------
@@ -109,7 +116,8 @@ def open_plant(aircraft: str, root: Union[str, Path, None] = None, planet: str =
     """
     from ..validate import real_number
     dt_s = real_number("dt_s", dt_s, low=0.0, low_open=True, high=MAX_DT_S, unit="s")
-    plant = Plant(open_fdm(aircraft, root=root, planet=planet, dt_s=dt_s, define=define))
+    plant = Plant(open_fdm(aircraft, root=root, planet=planet, dt_s=dt_s, define=define,
+                           terrain_elevation_m=terrain_elevation_m))
     for name, value in (aero_parameters or {}).items():
         plant.set_aero_parameter(name, value)
     if fuel_kg is not None:
@@ -198,7 +206,8 @@ class Plant:
         """The recipe to open this plant again (with its current runtime aero parameters)."""
         return PlantSpec(self.aircraft, str(self.session.root), self.planet,
                          tuple(self.aero_parameters().items()), self.fdm.get_delta_t(),
-                         self.fuel_mass_kg if self.has_fuel else None, self.session.defined)
+                         self.fuel_mass_kg if self.has_fuel else None, self.session.defined,
+                         self.session.terrain_elevation_m or 0.0)
 
     @property
     def mass_kg(self) -> float:
@@ -521,14 +530,16 @@ class Plant:
         def node(prop):
             return pm.get_node(prop, True)
 
-        self._ic_setters = [node(P.IC[k]).set_double_value for k in _IC_AIRFRAME_KEYS]
+        height = self.session.height_ic_key                 # above the ground, or sea level
+        self._ic_setters = [node(P.IC[height if k == "height_agl_ft" else k]).set_double_value
+                            for k in _IC_AIRFRAME_KEYS]
         self._input_writer = PropertyWriter(pm, list(self.inputs.values()))
         self._integrator_nodes = [node(n) for n in P.INTEGRATORS]
         self._fuel_freeze_node = pm.get_node(P.FUEL_FREEZE) if pm.hasNode(P.FUEL_FREEZE) else None
         self._derivative_getters = ([node(n).get_double_value for n in P.EULER_RATES_RAD_S + P.ANGULAR_ACCEL_RAD_S2],
                                     [node(n).get_double_value for n in P.BODY_ACCEL_FPS2 + P.VELOCITY_NED_FPS])
         self._output_getters = [node(n).get_double_value for n in
-                                (P.AIRSPEED_FPS, P.BETA_RAD, P.ALPHA_RAD, P.H_AGL_FT, *P.ATTITUDE_RAD,
+                                (P.AIRSPEED_FPS, P.BETA_RAD, P.ALPHA_RAD, self.session.height_property, *P.ATTITUDE_RAD,
                                  *P.BODY_RATES_RAD_S, P.GAMMA_RAD, *P.TOTAL_FORCE_LBS, P.MASS_SLUGS)]
 
     def write_inputs(self, u) -> None:

@@ -145,6 +145,8 @@ IC = {
     "latitude_rad": "ic/lat-geod-rad",
     "longitude_rad": "ic/long-gc-rad",
     "height_agl_ft": "ic/h-agl-ft",
+    "height_sl_ft": "ic/h-sl-ft",
+    "terrain_elevation_ft": "ic/terrain-elevation-ft",
     "phi_rad": "ic/phi-rad",
     "theta_rad": "ic/theta-rad",
     "psi_rad": "ic/psi-true-rad",
@@ -187,6 +189,7 @@ BODY_ACCEL_FPS2 = ("accelerations/udot-ft_sec2", "accelerations/vdot-ft_sec2",
 VELOCITY_NED_FPS = ("velocities/v-north-fps", "velocities/v-east-fps", "velocities/v-down-fps")
 GAMMA_RAD = "flight-path/gamma-rad"
 H_AGL_FT = "position/h-agl-ft"
+H_SL_FT = "position/h-sl-ft"
 LATITUDE_RAD = "position/lat-geod-rad"
 LONGITUDE_RAD = "position/long-gc-rad"
 MASS_SLUGS = "inertia/mass-slugs"

@@ -16,10 +16,12 @@ import jsbsim
 from ..earth import Planet
 from ..errors import InputError
 from ..layout import aircraft_folder, default_root
+from . import properties as P
 from .aircraft_link import AircraftLink, read_link
 from .errors import LoadError
 from .messages import MessageLog, activate
 from .planets import load_planet, planet_for
+from .units import M_PER_FT
 
 __all__ = ["MessageLog", "Session", "open_fdm", "missing_after", "resolve_root", "DEFAULT_DT_S",
            "DEFAULT_INTEGRATORS"]
@@ -86,15 +88,40 @@ class Session:
     defined: tuple = ()
     #: the aircraft's ``script_start`` initial condition once read (see uavtools.fdm.initial)
     initial: Optional[dict] = field(default=None, repr=False)
+    #: the ground's height above sea level, m (the ``fdc`` planet has no ground: None)
+    terrain_elevation_m: Optional[float] = 0.0
 
     def activate(self) -> None:
         """Collect this thread's JSBSim messages in this session's log."""
         activate(self.log)
 
+    @property
+    def has_ground(self) -> bool:
+        """Whether the planet has a ground the aircraft can touch (``fdc``: none, as in FDC)."""
+        return self.terrain_elevation_m is not None
+
+    @property
+    def height_property(self) -> str:
+        """The JSBSim property of the state ``h``: the height above the ground, or, on a planet
+        without ground, above sea level (FDC's H)."""
+        return P.H_AGL_FT if self.has_ground else P.H_SL_FT
+
+    @property
+    def height_ic_key(self) -> str:
+        """The :data:`~uavtools.fdm.properties.IC` key that sets the state ``h``."""
+        return "height_agl_ft" if self.has_ground else "height_sl_ft"
+
+    def place_ground(self) -> None:
+        """Put JSBSim's ground at :attr:`terrain_elevation_m` (on a planet without ground, far
+        below anything an aircraft flies: :data:`NO_GROUND_ELEVATION_M`)."""
+        elevation_m = self.terrain_elevation_m if self.has_ground else NO_GROUND_ELEVATION_M
+        self.fdm[P.IC["terrain_elevation_ft"]] = elevation_m / M_PER_FT
+
 
 def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "flat",
              dt_s: float = DEFAULT_DT_S, log: Optional[MessageLog] = None,
-             define: Optional[Mapping[str, float]] = None) -> Session:
+             define: Optional[Mapping[str, float]] = None,
+             terrain_elevation_m: float = 0.0) -> Session:
     """Load ``aircraft`` into a new FGFDMExec.
 
     Parameters
@@ -116,6 +143,10 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
         ``/sim/...`` and ``/controls/...``, or systems the file leaves out), set after loading. A
         property the aircraft defines itself is refused (set it through the plant's inputs or
         aero parameters instead).
+    terrain_elevation_m : float
+        The ground's height above sea level, m (:data:`TERRAIN_ELEVATION_RANGE_M`); the state
+        ``h`` is the height above it. The ``fdc`` planet has no ground (FDC's Earth): its ``h`` is
+        the height above sea level, and a terrain elevation other than 0 is refused there.
 
     Returns
     -------
@@ -127,6 +158,7 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
     LoadError
         If the root, planet or aircraft cannot be loaded.
     """
+    terrain = _terrain_elevation(planet, terrain_elevation_m)
     root_path = resolve_root(root)
     if not isinstance(aircraft, str) or not aircraft or "/" in aircraft or aircraft.startswith("."):
         raise LoadError(f"aircraft: must be the name of a folder in {root_path / 'aircraft'}, "
@@ -165,7 +197,30 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
     for name, value in DEFAULT_INTEGRATORS.items():
         fdm[name] = value
     defined = _define(fdm, aircraft, define)
-    return Session(fdm, log, aircraft, root_path, planet, model, link, defined)
+    session = Session(fdm, log, aircraft, root_path, planet, model, link, defined, terrain_elevation_m=terrain)
+    session.place_ground()
+    return session
+
+
+#: the terrain elevations a plant accepts, m (the Dead Sea shore is at -430 m, Everest at 8849 m)
+TERRAIN_ELEVATION_RANGE_M = (-500.0, 9000.0)
+#: where a planet without ground puts JSBSim's ground, m above sea level: 100 km down, below
+#: anything an aircraft flies, so that no gear ever touches it
+NO_GROUND_ELEVATION_M = -100_000.0
+
+
+def _terrain_elevation(planet: str, terrain_elevation_m) -> Optional[float]:
+    """The session's terrain elevation: checked against its range, None on the ``fdc`` planet."""
+    from ..validate import real_number
+    low, high = TERRAIN_ELEVATION_RANGE_M
+    value = real_number("terrain_elevation_m", terrain_elevation_m, low=low, high=high, unit="m")
+    if planet != "fdc":
+        return value
+    if value != 0.0:
+        raise InputError("the fdc planet has no ground (FDC's Earth: h is the height above sea "
+                         f"level), so it takes no terrain elevation, not {value:g} m; use the flat or the "
+                         "wgs84 planet for flight over terrain", field="terrain_elevation_m")
+    return None
 
 
 #: a JSBSim property path: names of letters, digits, ``_ - .`` and an index ``[n]``, separated by ``/``
@@ -219,7 +274,8 @@ def missing_after(session: Session, first: str, most: int = 20) -> tuple:
     found: list = []
     try:
         while len(found) < most:
-            probe = open_fdm(session.aircraft, session.root, session.planet, define=defined)
+            probe = open_fdm(session.aircraft, session.root, session.planet, define=defined,
+                             terrain_elevation_m=session.terrain_elevation_m or 0.0)
             try:
                 probe.fdm.run_ic()
                 break

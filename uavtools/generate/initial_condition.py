@@ -21,7 +21,8 @@ __all__ = ["initial_condition_xml", "IC_FIELDS"]
 #: field -> (JSBSim tag, unit written, SI unit): the order of the file
 IC_FIELDS = {"u": ("ubody", "FT/SEC", "m/s"), "v": ("vbody", "FT/SEC", "m/s"),
              "w": ("wbody", "FT/SEC", "m/s"), "latitude": ("latitude", "RAD", "rad"),
-             "longitude": ("longitude", "RAD", "rad"), "altitude": ("altitude", "FT", "m"),
+             "longitude": ("longitude", "RAD", "rad"), "elevation": ("elevation", "FT", "m"),
+             "altitude": ("altitude", "FT", "m"), "altitude_msl": ("altitudeMSL", "FT", "m"),
              "phi": ("phi", "RAD", "rad"), "theta": ("theta", "RAD", "rad"),
              "psi": ("psi", "RAD", "rad"), "p": ("p", "RAD/SEC", "rad/s"),
              "q": ("q", "RAD/SEC", "rad/s"), "r": ("r", "RAD/SEC", "rad/s")}
@@ -37,7 +38,8 @@ def initial_condition_xml(name: str, values: Mapping[str, float], comments: Sequ
         The ``name`` attribute.
     values : mapping
         Any of :data:`IC_FIELDS` in SI units and rad (``altitude``: height above the terrain, m;
-        ``latitude`` geodetic).
+        ``altitude_msl``: above sea level, instead, on a planet without ground; ``elevation``: the
+        terrain's height above sea level; ``latitude`` geodetic).
     comments : sequence of str
         Comments at the top of the file.
     sources : mapping, optional

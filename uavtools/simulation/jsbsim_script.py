@@ -210,6 +210,8 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
     values = {k: float(state[k]) for k in ("u", "v", "w", "latitude", "longitude", "phi", "theta",
                                             "psi", "p", "q", "r")}
     values["altitude"] = float(state["h"])
+    if plant.session.terrain_elevation_m:            # the jsbsim program flies over the same ground
+        values["elevation"] = float(plant.session.terrain_elevation_m)
     comments = [f"{_IC_MARK}{result.aircraft} on the rotating WGS84 Earth: V_s {state['V_s']:.6g} m/s, "
                 f"gamma {state['gamma']:.6g} rad, h {state['h']:.6g} m, max residual "
                 f"{result.max_residual:.1e}" + (f"; plus a steady wind of {wind_speed_mps:g} m/s" if wind_speed_mps else "")]

@@ -309,7 +309,7 @@ def _divergence(reader, row, t: float) -> str:
     if not V > 0.0:
         return f"stopped at t = {t:.3f} s: airspeed {V:.3g} m/s <= 0"
     h = row[reader.index["h"]] * reader.scale("h")
-    if not h >= 0.0:
+    if not h >= reader.ground_height_m:
         return f"stopped at t = {t:.3f} s: height above ground {h:.3g} m < 0 (ground contact)"
     return ""
 
@@ -336,7 +336,7 @@ def _block_is_sound(reader, rows, start: int, width: int) -> bool:
     first, last = reader.state_slice
     airspeed = block[:, reader.index["V_s"]] * reader.scale("V_s")
     height = block[:, reader.index["h"]] * reader.scale("h")
-    return bool(np.all(airspeed > 0.0) and np.all(height >= 0.0)
+    return bool(np.all(airspeed > 0.0) and np.all(height >= reader.ground_height_m)
                 and np.all(np.isfinite(block[:, first:last])))
 
 
@@ -443,6 +443,7 @@ class _Run:
         i_phi, i_theta, i_psi = (reader.index[n] for n in ("phi", "theta", "psi"))
         i_V, s_V = reader.index["V_s"], reader.scale("V_s")
         i_h, s_h = reader.index["h"], reader.scale("h")
+        ground = reader.ground_height_m
         first, last = reader.state_slice
         delay, seen_names = None, None
         status, message = "completed", ""
@@ -478,7 +479,7 @@ class _Run:
                     if k % self.every == 0:                    # a controller sample
                         seen = delay.push(measured)
                 V = row[i_V] * s_V
-                if not (V > 0.0 and row[i_h] * s_h >= 0.0) or isnan(sum(row[first:last])):
+                if not (V > 0.0 and row[i_h] * s_h >= ground) or isnan(sum(row[first:last])):
                     status, message = "diverged", _divergence(reader, row, times[k])
                     break
                 t = times[k]

@@ -258,7 +258,13 @@ class TrimResult:
         s = self.state
         values = {key: s[key] for key in ("u", "v", "w", "latitude", "longitude", "phi", "theta",
                                           "psi", "p", "q", "r")}
-        values["altitude"] = s["h"]
+        spec = self.plant_spec
+        if spec is not None and spec.planet == "fdc":    # no ground: h is above sea level
+            values["altitude_msl"] = s["h"]
+        else:
+            values["altitude"] = s["h"]
+            if spec is not None and spec.terrain_elevation_m:
+                values["elevation"] = spec.terrain_elevation_m
         comments = [
             f"uavtools trim of {self.aircraft}: V_s {s['V_s']:.6g} m/s, gamma {s['gamma']:.6g} rad, "
             f"h {s['h']:.6g} m; converged {self.converged}, max residual {self.max_residual:.2e}",

@@ -28,7 +28,7 @@ from ..state import DERIVATIVE_NAMES, ENGINE_SPEED, OUTPUT_INDEX, velocity_body
 from ..validate import real_number, whole_number
 from .newton import NEWTON_ITERATIONS, Solution, forward_jacobian, newton
 from .result import LimitFinding, TrimError, TrimResult, TrimTimeError
-from .target import DYNAMIC_EQUATIONS, TrimProblem, TrimTargetError, resolve_target
+from .target import DYNAMIC_EQUATIONS, Heights, TrimProblem, TrimTargetError, resolve_target
 
 __all__ = ["trim", "DEFAULT_TOLERANCE", "DEFAULT_TIME_LIMIT_S", "trim_plant"]
 
@@ -161,7 +161,8 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
     problem = resolve_target(target, plant.registry, psi=guess.pop("psi", ic["psi"]),
                              h=guess.pop("h", ic["h"]), engine=plant.engine.has_speed_state,
                              aircraft=plant.aircraft,
-                             defaults=interface.trim_defaults if interface is not None else None)
+                             defaults=interface.trim_defaults if interface is not None else None,
+                             heights=Heights(plant.session.terrain_elevation_m))
     system = _System(plant, problem)
     cpu_started = time.process_time()
     system.deadline = deadline if deadline is not None else (
@@ -514,14 +515,17 @@ class _System:
             start = self.residual(z0) * weights
         except PlantError:
             return Solution(z0, np.full(len(self.equations), np.inf), 0)
+        if not np.all(np.isfinite(start)):      # e.g. the gear in the ground: nothing to descend
+            return Solution(z0, np.full(len(self.equations), np.inf), 0)
 
         def weighted(z):
             if np.array_equal(z, z0):
                 return start
             try:
-                return self.residual(z) * weights
+                residual = self.residual(z) * weights
             except PlantError:          # a point JSBSim cannot evaluate: as far as can be
                 return np.full(len(weights), _UNEVALUABLE_RESIDUAL)
+            return residual if np.all(np.isfinite(residual)) else np.full(len(weights), _UNEVALUABLE_RESIDUAL)
         found = least_squares(weighted, z0, bounds=(self.low, self.high), method="dogbox",
                               x_scale="jac", ftol=1e-15, xtol=1e-15, gtol=1e-15, max_nfev=budget)
         return Solution(found.x, found.fun / weights, found.njev or 0)

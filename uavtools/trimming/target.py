@@ -42,7 +42,7 @@ from ..describe.input_registry import ControlRegistry
 from ..errors import InputError
 from ..state import TRIM_FLIGHT_FIELDS
 
-__all__ = ["TrimTargetError", "TrimProblem", "resolve_target", "target_fields", "FLIGHT_FIELDS",
+__all__ = ["TrimTargetError", "TrimProblem", "Heights", "resolve_target", "target_fields", "FLIGHT_FIELDS",
            "DEFAULTS", "FLIGHT_VARIABLES", "DYNAMIC_EQUATIONS", "RATE_EQUATIONS"]
 
 FLIGHT_FIELDS = TRIM_FLIGHT_FIELDS
@@ -125,9 +125,45 @@ class TrimProblem:
     unknowns: tuple = field(default=())
 
 
+@dataclass(frozen=True)
+class Heights:
+    """The heights a trim may hold, m: above the ground (over 0, up to the standard atmosphere's
+    top less the terrain's elevation) or, on a planet without ground, above sea level (from 0).
+
+    Attributes
+    ----------
+    terrain_elevation_m : float or None
+        The ground's height above sea level; None on a planet without ground (``fdc``).
+    """
+
+    terrain_elevation_m: Optional[float] = 0.0
+
+    @property
+    def highest_m(self) -> float:
+        return MAX_HEIGHT_M - (self.terrain_elevation_m or 0.0)
+
+    @property
+    def sea_level_m(self) -> float:
+        """The height of sea level in this planet's ``h`` (minus the terrain's elevation)."""
+        return -(self.terrain_elevation_m or 0.0)
+
+    def check(self, height_m: float) -> None:
+        """TrimTargetError if ``height_m`` is not a height this planet can trim at."""
+        if self.terrain_elevation_m is None:
+            if not 0.0 <= height_m <= MAX_HEIGHT_M:
+                raise TrimTargetError(["h"], f"height above sea level must be in [0, {MAX_HEIGHT_M:g}] m "
+                                             f"(the fdc planet has no ground), not {height_m:g}")
+            return
+        if not 0.0 < height_m <= self.highest_m:
+            over = f" over terrain at {self.terrain_elevation_m:g} m" if self.terrain_elevation_m else ""
+            raise TrimTargetError(["h"], f"height above ground must be in (0, {self.highest_m:g}] m{over}, "
+                                         f"not {height_m:g}")
+
+
 def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegistry, *, psi: float,
                    h: float, engine: bool = True, aircraft: str = "aircraft",
-                   defaults: Optional[Mapping[str, Optional[float]]] = None) -> TrimProblem:
+                   defaults: Optional[Mapping[str, Optional[float]]] = None,
+                   heights: Heights = Heights()) -> TrimProblem:
     """Apply the UMN rules to ``target`` and check that it determines a trim.
 
     Parameters
@@ -144,6 +180,8 @@ def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegis
         Name used in messages.
     defaults : mapping, optional
         The aircraft's own flight-field defaults (None: free), over :data:`DEFAULTS`.
+    heights : Heights
+        The heights the plant's planet and terrain allow.
 
     Returns
     -------
@@ -177,7 +215,7 @@ def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegis
         if not math.isfinite(number):
             raise TrimTargetError([name], f"must be a finite number, not {number}")
         explicit[name] = number
-    check_target_ranges(explicit)
+    check_target_ranges(explicit, heights)
     for name, number in explicit.items():
         if name in inputs:
             spec = registry[name]
@@ -246,33 +284,32 @@ def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegis
                           psi=explicit.get("psi", psi), h=explicit.get("h", h), engine=engine,
                           equations=equations, unknowns=unknowns)
     _check_count(problem, explicit, glider=registry.by_role("thrust") is None)
-    _check_mach(resolved.get("V_s"), problem.h)
+    _check_mach(resolved.get("V_s"), problem.h - heights.sea_level_m)
     return problem
 
 
-def _check_mach(airspeed_mps: Optional[float], height_m: float) -> None:
-    """The airspeed target within :data:`MAX_MACH` at the target's height (the height above ground
-    taken as above sea level, the standard atmosphere's)."""
-    if airspeed_mps is None or not 0.0 < height_m <= MAX_HEIGHT_M:
+def _check_mach(airspeed_mps: Optional[float], altitude_m: float) -> None:
+    """The airspeed target within :data:`MAX_MACH` at the target's altitude above sea level (the
+    standard atmosphere's)."""
+    if airspeed_mps is None or not 0.0 <= altitude_m <= MAX_HEIGHT_M:
         return
-    sound_mps = speed_of_sound_mps(height_m)
+    sound_mps = speed_of_sound_mps(altitude_m)
     if airspeed_mps > MAX_MACH * sound_mps:
         raise TrimTargetError(["V_s"], f"{airspeed_mps:g} m/s is Mach {airspeed_mps / sound_mps:.3g} at "
-                                       f"{height_m:g} m; uavtools trims up to Mach {MAX_MACH:g}, "
+                                       f"{altitude_m:g} m; uavtools trims up to Mach {MAX_MACH:g}, "
                                        f"{MAX_MACH * sound_mps:.5g} m/s there")
 
 
-def check_target_ranges(explicit: Mapping[str, float]) -> None:
-    """The physical ranges of the target fields given (airspeed, height, rates, angles);
-    TrimTargetError naming the field outside its range."""
+def check_target_ranges(explicit: Mapping[str, float], heights: Heights = Heights()) -> None:
+    """The physical ranges of the target fields given (airspeed, height for ``heights``, rates,
+    angles); TrimTargetError naming the field outside its range."""
     if "V_s" in explicit and explicit["V_s"] <= 0.0:
         raise TrimTargetError(["V_s"], f"airspeed must be > 0 m/s, not {explicit['V_s']}")
     if "V_s" in explicit and explicit["V_s"] > MAX_AIRSPEED_MPS:
         raise TrimTargetError(["V_s"], f"airspeed must be at most {MAX_AIRSPEED_MPS:.5g} m/s (Mach "
                                        f"{MAX_MACH:g} at sea level), not {explicit['V_s']:g}")
-    if "h" in explicit and not 0.0 < explicit["h"] <= MAX_HEIGHT_M:
-        raise TrimTargetError(["h"], f"height above ground must be in (0, {MAX_HEIGHT_M:g}] m, not "
-                                     f"{explicit['h']:g}")
+    if "h" in explicit:
+        heights.check(explicit["h"])
     for name in ("p", "q", "r", "phidot", "thetadot", "psidot"):
         if name in explicit and abs(explicit[name]) > MAX_RATE_RAD_S:
             raise TrimTargetError([name], f"a steady rate must be within +-{MAX_RATE_RAD_S:g} rad/s "
