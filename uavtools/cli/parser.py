@@ -7,7 +7,7 @@ from typing import Mapping, Optional, Sequence
 
 from .. import __version__
 from ..errors import UavtoolsError
-from . import aircraft, campaign, external, importing, in_the_loop, linearize, simulate, trim
+from . import aircraft, campaign, external, importing, in_the_loop, linearize, navigation, simulate, trim
 from .options import STANDARD_INPUTS, Parser
 from .table import Command
 
@@ -15,10 +15,10 @@ __all__ = ["command_table", "build_parser", "error_message", "ORDER", "GROUPS"]
 
 DESCRIPTION = "The ``uavtools`` command line: sub-commands over the describe -> generate -> run pipeline."
 #: the command group modules, each with a ``commands()`` function
-GROUPS = (aircraft, importing, trim, linearize, simulate, in_the_loop, external, campaign)
+GROUPS = (aircraft, importing, trim, linearize, simulate, in_the_loop, external, campaign, navigation)
 #: the commands in the order ``uavtools --help`` lists them (a command not named here comes last)
 ORDER = ("build", "import", "check", "inputs", "trim", "linearize", "doublet", "sweep", "simulate", "sil",
-         "checkcases", "xdot", "script", "fgfs", "campaign", "pil", "flightcode", "icd")
+         "checkcases", "xdot", "script", "fgfs", "campaign", "pil", "flightcode", "icd", "navaids")
 
 
 def command_table() -> dict[str, Command]:

@@ -1,0 +1,125 @@
+"""ILS, VOR and DME signals against hand geometry: positions are placed at chosen offsets in the
+station's own frame (straight lines, as radio beams), and the signals must be the angles of those
+offsets and the ICAO sensitivities applied to them."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+
+from uavtools import cli
+from uavtools.errors import InputError
+from uavtools.navigation import Dme, Runway, Vor, dme_range_m, glide_slope, localizer, offset_position, vor_signal
+
+DEG = math.pi / 180
+RUNWAY = Runway(52.0 * DEG, 4.4 * DEG, 60.0 * DEG, 10.0)
+THETA = RUNWAY.glide_path_rad
+
+
+def at(along_m, right_m, up_m, runway=RUNWAY):
+    """The position ``along_m`` past the threshold in the landing direction, ``right_m`` right of
+    the centreline and ``up_m`` above the threshold, on straight lines from it."""
+    c, s = math.cos(runway.heading_rad), math.sin(runway.heading_rad)
+    return offset_position(runway.threshold, along_m * c - right_m * s, along_m * s + right_m * c, -up_m)
+
+
+def test_on_the_centreline_and_the_path_every_deviation_is_zero():
+    position = at(-5000.0, 0.0, (5000.0 + RUNWAY.glide_path_distance_m) * math.tan(THETA))
+    loc, gs = localizer(RUNWAY, position), glide_slope(RUNWAY, position)
+    assert abs(loc.angle_rad) < 1e-9 and abs(loc.ddm) < 1e-8 and loc.valid
+    assert abs(gs.deviation_rad) < 1e-9 and abs(gs.vertical_m) < 1e-6 and gs.valid
+    assert gs.angle_rad == pytest.approx(THETA, abs=1e-9)
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_at_the_course_width_edge_the_localizer_reads_ddm_0155_full_scale(side):
+    """At the threshold, 106.9 m (0.155 / 0.00145) off the centreline: the angle seen from the
+    antenna 3300 m beyond, DDM 0.155, 150 uA, 2 dots; positive right of the centreline."""
+    half_width = 0.155 / 0.00145
+    loc = localizer(RUNWAY, at(0.0, side * half_width, 20.0))
+    assert loc.angle_rad == pytest.approx(side * math.atan2(half_width, 3300.0), abs=1e-9)
+    assert loc.ddm == pytest.approx(side * 0.155, abs=1e-9)
+    assert loc.current_uA == pytest.approx(side * 150.0, abs=1e-6) and loc.dots == pytest.approx(side * 2.0, abs=1e-8)
+    assert loc.lateral_m == pytest.approx(side * half_width, abs=1e-6) and loc.valid
+
+
+@pytest.mark.parametrize("sign", [1.0, -1.0])
+def test_above_and_below_the_path_the_glide_slope_reads_its_sensitivity(sign):
+    """0.12 theta above (below) the path: DDM +0.0875 (-0.0875), one dot; the angle is the
+    elevation seen from the reference point 300 m past the threshold."""
+    distance = 3000.0 + 300.0
+    angle = THETA + sign * 0.12 * THETA
+    gs = glide_slope(RUNWAY, at(-3000.0, 0.0, distance * math.tan(angle)))
+    assert gs.angle_rad == pytest.approx(angle, abs=1e-9)
+    assert gs.deviation_rad == pytest.approx(sign * 0.12 * THETA, abs=1e-9)
+    assert gs.ddm == pytest.approx(sign * 0.0875, abs=1e-8) and gs.dots == pytest.approx(sign * 1.0, abs=1e-7)
+    assert gs.vertical_m == pytest.approx(distance * (math.tan(angle) - math.tan(THETA)), abs=1e-6)
+
+
+def test_no_localizer_behind_its_antenna_and_no_glide_slope_outside_its_sector():
+    behind = at(RUNWAY.localizer_distance_m + 500.0, 0.0, 100.0)
+    assert not localizer(RUNWAY, behind).valid and not glide_slope(RUNWAY, behind).valid
+    wide = at(-8000.0, 8000.0 * math.tan(20 * DEG), 600.0)       # 20 deg off: localizer yes, glide slope no
+    assert localizer(RUNWAY, wide).valid and not glide_slope(RUNWAY, wide).valid
+    low = at(-4000.0, 0.0, 4300.0 * math.tan(0.4 * THETA))       # below 0.45 theta
+    assert not glide_slope(RUNWAY, low).valid and localizer(RUNWAY, low).valid
+    far = at(-40000.0, 0.0, 2000.0)                              # beyond 18.5 km: localizer only
+    assert localizer(RUNWAY, far).valid and not glide_slope(RUNWAY, far).valid
+    beyond = at(-50000.0, 0.0, 2500.0)
+    assert not localizer(RUNWAY, beyond).valid
+    # past the linear sector the localizer's DDM is held at 0.180, not folded back
+    assert localizer(RUNWAY, at(-5000.0, 3000.0, 300.0)).ddm == pytest.approx(0.180)
+
+
+def test_vor_radials_senses_deviation_and_its_cone_of_silence():
+    station = Vor(52.2 * DEG, 4.6 * DEG, 5.0)
+    east = offset_position(station.position, 0.0, 10000.0, -1000.0)
+    signal = vor_signal(station, east, course_rad=90 * DEG)
+    assert signal.radial_rad == pytest.approx(90 * DEG, abs=1e-9) and signal.to_from == "FROM"
+    assert signal.bearing_to_rad == pytest.approx(270 * DEG, abs=1e-9) and abs(signal.deviation_rad) < 1e-9
+    inbound = vor_signal(station, east, course_rad=270 * DEG)
+    assert inbound.to_from == "TO" and abs(inbound.deviation_rad) < 1e-9
+    north_east = offset_position(station.position, 7000.0, 7000.0, -1000.0)
+    off = vor_signal(station, north_east, course_rad=0.0)
+    assert off.deviation_rad == pytest.approx(45 * DEG, abs=1e-9) and off.dots == pytest.approx(22.5, abs=1e-7)
+    assert signal.elevation_rad == pytest.approx(math.atan2(1000.0, 10000.0), abs=1e-9) and signal.valid
+    overhead = offset_position(station.position, 500.0, 500.0, -3000.0)
+    assert not vor_signal(station, overhead).valid
+
+
+def test_dme_reads_the_slant_range():
+    station = Dme(52.2 * DEG, 4.6 * DEG, 5.0)
+    position = offset_position(station.position, -3000.0, 4000.0, -1200.0)
+    assert dme_range_m(station, position) == pytest.approx(math.sqrt(3000 ** 2 + 4000 ** 2 + 1200 ** 2), rel=1e-12)
+
+
+@pytest.mark.parametrize("make, field", [
+    (lambda: Runway(52 * DEG, 4.4 * DEG, 0.0, glide_path_rad=0.0), "runway glide path"),
+    (lambda: Runway(52 * DEG, 4.4 * DEG, 0.0, glide_path_rad=12 * DEG), "runway glide path"),
+    (lambda: localizer(RUNWAY, (-52 * DEG, (4.4 - 180) * DEG, 300.0)), "position"),
+    (lambda: glide_slope(RUNWAY, (52 * DEG, 4.4 * DEG, -3000.0)), "position height"),
+    (lambda: Vor(95 * DEG, 0.0), "vor latitude"),
+])
+def test_bad_station_geometry_is_refused_naming_the_field(make, field):
+    with pytest.raises(InputError) as error:
+        make()
+    assert error.value.field == field and "\n" not in str(error.value)
+
+
+def test_cli_navaids_json_and_one_line_errors(capsys):
+    lat, lon, h = at(-5000.0, 0.0, 5300.0 * math.tan(THETA))
+    argv = ["navaids", "--runway", "52deg,4.4deg,60deg,10", "--position", f"{lat!r},{lon!r},{h!r}",
+            "--vor", "52.2deg,4.6deg,5", "--json"]
+    assert cli.main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert abs(out["localizer"]["angle_rad"]) < 1e-9 and abs(out["glide_slope"]["deviation_rad"]) < 1e-9
+    assert out["localizer"]["valid"] and out["glide_slope"]["valid"] and "radial_rad" in out["vor"]
+    assert out["threshold_distance_m"] == pytest.approx(5000.0, abs=1e-4)
+    for bad, word in ((["--glide-path", "0"], "--glide-path"), (["--glide-path", "11deg"], "--glide-path")):
+        assert cli.main(["navaids", "--runway", "52deg,4.4deg,60deg,10", "--position", "0.9,0.07,300", *bad]) == 2
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and word in err, err
+    assert cli.main(["navaids", "--runway", "52deg,4.4deg", "--position", "0.9,0.07,300"]) == 2
+    assert "--runway" in capsys.readouterr().err

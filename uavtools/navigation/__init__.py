@@ -1,0 +1,19 @@
+"""Radio navigation: ILS (localizer, glide slope), VOR and DME signals at an aircraft position, for
+stations the user places (:mod:`.stations`, :mod:`.signals`, :mod:`.geodesy`)."""
+
+from .geodesy import ecef_to_geodetic, geodetic_to_ecef, ned_offset, offset_position
+from .signals import (
+    GlideSlopeSignal,
+    LocalizerSignal,
+    VorSignal,
+    dme_range_m,
+    glide_slope,
+    localizer,
+    navaid_signals,
+    vor_signal,
+)
+from .stations import Dme, Runway, Vor
+
+__all__ = ["Runway", "Vor", "Dme", "localizer", "glide_slope", "vor_signal", "dme_range_m", "navaid_signals",
+           "LocalizerSignal", "GlideSlopeSignal", "VorSignal", "geodetic_to_ecef", "ecef_to_geodetic",
+           "ned_offset", "offset_position"]

@@ -1,0 +1,207 @@
+"""The signals of ILS, VOR and DME stations at an aircraft position (ICAO Annex 10 Volume I, CAT I;
+the stations' standards are in :mod:`uavtools.navigation.stations`).
+
+Geometry: straight lines from each antenna (radio beams), in the local north-east-down frame of the
+runway threshold or the station (:mod:`uavtools.navigation.geodesy`).
+
+* **Localizer**: the angle at the antenna between the course line (pointing to the approach) and
+  the aircraft, positive when the aircraft is right of the centreline seen in the landing
+  direction (the side where the 150 Hz tone predominates: the needle says fly left).
+  ``DDM = 0.155 angle / half sector``, linear up to 0.180 and held there out to the coverage edge
+  (ICAO asks for at least 0.155 beyond the linear sector); no signal behind the antenna (its back
+  course) or outside coverage.
+* **Glide slope**: the elevation angle above the horizontal at the glide path's reference point;
+  the deviation from the path angle theta is positive above the path (90 Hz predominating: fly
+  down); ``DDM = 0.0875 deviation / (0.12 theta)``, linear up to 0.22 and held; no signal outside
+  its sector.
+* **Cockpit indicator** (ICAO Annex 10 Attachment C 2.7: a standard deflection of 150 uA at DDM
+  0.155 for the localizer and 0.175 for the glide path): the current ``150 DDM / 0.155`` (or
+  ``/ 0.175``) uA, and dots at 75 uA a dot (two dots full scale, the usual flight display).
+* **VOR**: the radial (bearing of the aircraft from the station, true), the bearing to it, the
+  TO/FROM sense and the course deviation for a selected course (positive with the aircraft right of
+  the course line in its direction of flight), 2 deg a dot (10 deg full scale, 5 dots); no bearing
+  inside the cone of silence.
+* **DME**: the slant range.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+from typing import Optional, Sequence
+
+from ..errors import InputError
+from ..validate import real_number
+from .geodesy import ned_offset, offset_position
+from .stations import HIGHEST_HEIGHT_M, LOWEST_HEIGHT_M, Dme, Runway, Vor
+
+__all__ = ["LocalizerSignal", "GlideSlopeSignal", "VorSignal", "localizer", "glide_slope", "vor_signal",
+           "dme_range_m", "navaid_signals", "LOCALIZER_DDM_FULL", "GLIDE_SLOPE_DDM_FULL", "MAX_STATION_DISTANCE_M"]
+
+#: ICAO: the localizer's DDM at its half course sector, and the glide path's at 0.12 theta
+LOCALIZER_DDM_HALF_SECTOR, GLIDE_SLOPE_DDM_AT_012 = 0.155, 0.0875
+#: the DDM of a standard (full-scale) deflection, 150 uA
+LOCALIZER_DDM_FULL, GLIDE_SLOPE_DDM_FULL = 0.155, 0.175
+FULL_SCALE_UA, UA_PER_DOT = 150.0, 75.0
+#: the DDM at which each signal's linear part ends (held beyond)
+LOCALIZER_DDM_HELD, GLIDE_SLOPE_DDM_HELD = 0.180, 0.22
+#: coverage: localizer +-10 deg to 46.3 km and +-35 deg to 31.5 km, up to 7 deg above the horizontal;
+#: glide path +-8 deg to 18.5 km between 0.45 and 1.75 theta
+LOCALIZER_COVERAGE = ((math.radians(10.0), 46300.0), (math.radians(35.0), 31500.0))
+LOCALIZER_TOP_RAD = math.radians(7.0)
+GLIDE_SLOPE_AZIMUTH_RAD, GLIDE_SLOPE_RANGE_M = math.radians(8.0), 18500.0
+GLIDE_SLOPE_LOW, GLIDE_SLOPE_HIGH = 0.45, 1.75
+#: the VOR's course deviation a dot
+VOR_RAD_PER_DOT = math.radians(2.0)
+#: farther than this from a station the question makes no sense (an antipode): refused, m
+MAX_STATION_DISTANCE_M = 1.0e6
+
+
+class _Signal:
+    """What every signal record does: give itself as a plain dictionary (JSON, SI, rad)."""
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class LocalizerSignal(_Signal):
+    """Angle (rad, positive right of the centreline), DDM, indicator current (uA), dots, distance
+    right of the centreline (m), and whether the signal is there."""
+
+    angle_rad: float
+    ddm: float
+    current_uA: float
+    dots: float
+    lateral_m: float
+    valid: bool
+
+
+@dataclass(frozen=True)
+class GlideSlopeSignal(_Signal):
+    """Deviation above the path (rad), elevation angle at the reference point (rad), DDM, current
+    (uA), dots, height above the path (m) and whether the signal is there."""
+
+    deviation_rad: float
+    angle_rad: float
+    ddm: float
+    current_uA: float
+    dots: float
+    vertical_m: float
+    valid: bool
+
+
+@dataclass(frozen=True)
+class VorSignal(_Signal):
+    """Radial and bearing to the station (rad, true, 0..2 pi), ``"TO"`` or ``"FROM"``, the course
+    deviation (rad) and dots for the selected course, the elevation angle above the station (rad),
+    and whether a bearing is there (outside the cone of silence)."""
+
+    radial_rad: float
+    bearing_to_rad: float
+    to_from: str
+    deviation_rad: float
+    dots: float
+    elevation_rad: float
+    valid: bool
+
+
+def _aircraft(position: Sequence[float]) -> tuple[float, float, float]:
+    if len(position) != 3:
+        raise InputError("must be latitude, longitude (rad) and height (m)", field="position")
+    lat = real_number("position latitude", position[0], low=-math.pi / 2, high=math.pi / 2, unit="rad")
+    lon = real_number("position longitude", position[1], low=-2 * math.pi, high=2 * math.pi, unit="rad")
+    h = real_number("position height", position[2], low=LOWEST_HEIGHT_M, high=HIGHEST_HEIGHT_M, unit="m")
+    return lat, lon, h
+
+
+def _offset(station: Sequence[float], position: Sequence[float], what: str) -> tuple[float, float, float]:
+    d = ned_offset(station, _aircraft(position))
+    distance = math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
+    if distance > MAX_STATION_DISTANCE_M:
+        raise InputError(f"is {distance / 1000:.0f} km from the {what}; its signals are defined within "
+                         f"{MAX_STATION_DISTANCE_M / 1000:.0f} km (the other side of the Earth has none)",
+                         field="position")
+    return d
+
+
+def _runway_axes(runway: Runway, d):
+    """(along the landing direction, right of it, up) components of a threshold-frame offset."""
+    c, s = math.cos(runway.heading_rad), math.sin(runway.heading_rad)
+    return d[0] * c + d[1] * s, -d[0] * s + d[1] * c, -d[2]
+
+
+def _held(x: float, limit: float) -> float:
+    return max(-limit, min(limit, x))
+
+
+def localizer(runway: Runway, position: Sequence[float]) -> LocalizerSignal:
+    """The localizer's signal at ``position`` (latitude, longitude rad, height m)."""
+    along, right, up = _runway_axes(runway, _offset(runway.threshold, position, "runway threshold"))
+    ahead = runway.localizer_distance_m - along          # in front of the antenna, towards the approach
+    angle = math.atan2(right, ahead)
+    horizontal = math.hypot(ahead, right)
+    ddm = _held(LOCALIZER_DDM_HALF_SECTOR * angle / runway.localizer_half_sector_rad, LOCALIZER_DDM_HELD)
+    slant = math.hypot(horizontal, up)
+    covered = ahead > 0.0 and any(abs(angle) <= width and slant <= reach for width, reach in LOCALIZER_COVERAGE)
+    valid = covered and math.atan2(up, horizontal) <= LOCALIZER_TOP_RAD
+    current = FULL_SCALE_UA * ddm / LOCALIZER_DDM_FULL
+    return LocalizerSignal(angle, ddm, current, current / UA_PER_DOT, right, bool(valid))
+
+
+def glide_slope(runway: Runway, position: Sequence[float]) -> GlideSlopeSignal:
+    """The glide slope's signal at ``position`` (latitude, longitude rad, height m)."""
+    along, right, up = _runway_axes(runway, _offset(runway.threshold, position, "runway threshold"))
+    ahead = runway.glide_path_distance_m - along         # from the reference point towards the approach
+    horizontal = math.hypot(ahead, right)
+    angle = math.atan2(up, horizontal)
+    theta = runway.glide_path_rad
+    deviation = angle - theta
+    ddm = _held(GLIDE_SLOPE_DDM_AT_012 * deviation / (0.12 * theta), GLIDE_SLOPE_DDM_HELD)
+    valid = (ahead > 0.0 and abs(math.atan2(right, ahead)) <= GLIDE_SLOPE_AZIMUTH_RAD
+             and horizontal <= GLIDE_SLOPE_RANGE_M and GLIDE_SLOPE_LOW * theta <= angle <= GLIDE_SLOPE_HIGH * theta)
+    current = FULL_SCALE_UA * ddm / GLIDE_SLOPE_DDM_FULL
+    return GlideSlopeSignal(deviation, angle, ddm, current, current / UA_PER_DOT,
+                            up - horizontal * math.tan(theta), bool(valid))
+
+
+def _wrap(angle: float) -> float:
+    """An angle in (-pi, pi]."""
+    wrapped = math.fmod(angle + math.pi, 2.0 * math.pi)
+    return (wrapped + 2.0 * math.pi if wrapped <= 0.0 else wrapped) - math.pi
+
+
+def vor_signal(station: Vor, position: Sequence[float], course_rad: float = 0.0) -> VorSignal:
+    """The VOR's signal at ``position`` for the selected course ``course_rad`` (true)."""
+    course = real_number("course", course_rad, low=-2 * math.pi, high=2 * math.pi, unit="rad")
+    north, east, down = _offset(station.position, position, "VOR")
+    radial = math.atan2(east, north) % (2.0 * math.pi)
+    elevation = math.atan2(-down, math.hypot(north, east))
+    from_side = abs(_wrap(radial - course)) <= math.pi / 2
+    deviation = _wrap(radial - course) if from_side else _wrap(course + math.pi - radial)
+    valid = elevation < math.pi / 2 - station.cone_half_angle_rad and math.hypot(north, east) > 0.0
+    return VorSignal(radial, (radial + math.pi) % (2.0 * math.pi), "FROM" if from_side else "TO",
+                     deviation, deviation / VOR_RAD_PER_DOT, elevation, bool(valid))
+
+
+def dme_range_m(station: Dme, position: Sequence[float]) -> float:
+    """The slant range from the DME to ``position``, m."""
+    d = _offset(station.position, position, "DME")
+    return math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
+
+
+def navaid_signals(runway: Runway, position: Sequence[float], vor: Optional[Vor] = None,
+                   course_rad: float = 0.0) -> dict:
+    """Every signal at ``position``: the localizer, the glide slope, the DME at the localizer (a
+    DME paired with the ILS), and the VOR with a DME if one is given; SI units and rad."""
+    out = {"localizer": localizer(runway, position).to_dict(),
+           "glide_slope": glide_slope(runway, position).to_dict()}
+    c, s = math.cos(runway.heading_rad), math.sin(runway.heading_rad)
+    antenna = offset_position(runway.threshold, runway.localizer_distance_m * c, runway.localizer_distance_m * s, 0.0)
+    out["ils_dme_m"] = dme_range_m(Dme(*antenna), position)
+    out["threshold_distance_m"] = math.hypot(*_runway_axes(runway, _offset(runway.threshold, position,
+                                                                         "runway threshold"))[:2])
+    if vor is not None:
+        out["vor"] = vor_signal(vor, position, course_rad).to_dict()
+        out["vor_dme_m"] = dme_range_m(Dme(*vor.position), position)
+    return out
