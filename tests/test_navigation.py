@@ -123,3 +123,35 @@ def test_cli_navaids_json_and_one_line_errors(capsys):
         assert len(err.splitlines()) == 1 and word in err, err
     assert cli.main(["navaids", "--runway", "52deg,4.4deg", "--position", "0.9,0.07,300"]) == 2
     assert "--runway" in capsys.readouterr().err
+
+
+def test_signals_along_a_log_use_its_planet_and_its_terrain():
+    """A log's latitudes are its planet's (the flat planet is a sphere): points placed at chosen
+    offsets from a threshold on that sphere, over terrain at 500 m, read their hand angles along
+    the log, and read them wrongly if taken as WGS84 positions."""
+    import numpy as np
+
+    from uavtools.earth import planet_named
+    from uavtools.navigation import signals_along
+    from uavtools.simulation.log import SimulationLog
+    planet = planet_named("flat", 45 * DEG)
+    runway = Runway(45 * DEG, 7 * DEG, 30 * DEG, 500.0)
+    c, s = math.cos(runway.heading_rad), math.sin(runway.heading_rad)
+    offsets = [(-4000.0, 0.0), (-2500.0, 60.0), (-1000.0, -20.0)]
+    ups = [(-along + 300.0) * math.tan(THETA + 0.1 * THETA * k) for k, (along, _) in enumerate(offsets)]
+    points = [offset_position(runway.threshold, a * c - r * s, a * s + r * c, -u, planet)
+              for (a, r), u in zip(offsets, ups)]
+    lat, lon, height = (np.array(column) for column in zip(*points))
+    log = SimulationLog(np.arange(3) * 0.02, {"lat": lat, "lon": lon, "h": height - 500.0},
+                        {"lat": "rad", "lon": "rad", "h": "m"}, {}, "completed", "",
+                        {"planet": "flat", "terrain_elevation_m": 500.0})
+    along = signals_along(log, runway)
+    for k, ((a, r), u) in enumerate(zip(offsets, ups)):
+        assert along["localizer_angle_rad"][k] == pytest.approx(math.atan2(r, 3300.0 - a), abs=1e-9)
+        assert along["glide_slope_angle_rad"][k] == pytest.approx(math.atan2(u, math.hypot(300.0 - a, r)), abs=1e-9)
+        assert along["glide_slope_deviation_rad"][k] == pytest.approx(along["glide_slope_angle_rad"][k] - THETA, abs=1e-15)
+    assert along["glide_slope_valid"].all() and along["ils_dme_m"].shape == (3,)
+    # the same numbers read as WGS84 positions land 4e-5 rad off (0.18 m at 4 km), 1e4 times the
+    # precision above: the planet matters
+    wgs84 = glide_slope(runway, points[0])
+    assert abs(wgs84.angle_rad - along["glide_slope_angle_rad"][0]) > 1e-5

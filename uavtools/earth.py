@@ -138,3 +138,16 @@ def flat_planet(origin_latitude_rad: float) -> Planet:
                   f"gravity at latitude {math.degrees(origin_latitude_rad):.7f} deg ({gravity:.9f} "
                   "m/s^2) x a^2: gravity along the local vertical, no Earth-rate terms; the closest "
                   "JSBSim gets to the UMN flat, non-rotating Earth")
+
+
+def planet_named(name: str, origin_latitude_rad: float) -> Planet:
+    """The planet called ``name`` (:data:`PLANET_NAMES`) for an aircraft starting at
+    ``origin_latitude_rad`` (the flat planet's gravity is that latitude's)."""
+    if name == "flat":
+        return flat_planet(origin_latitude_rad)
+    if name == "wgs84":
+        return WGS84
+    if name == "fdc":
+        return fdc_planet()
+    from .errors import InputError
+    raise InputError(f"{name!r} is not known; allowed: {', '.join(PLANET_NAMES)}", field="planet")

@@ -14,8 +14,7 @@ from typing import Optional
 
 from lxml import etree
 
-from ..earth import PLANET_NAMES, WGS84, Planet, fdc_planet, flat_planet
-from ..errors import InputError
+from ..earth import Planet, planet_named
 from ..files import remove_stale_temporaries, temporary_name
 from .units import M_PER_FT
 
@@ -23,14 +22,9 @@ __all__ = ["planet_for", "planet_xml", "load_planet"]
 
 
 def planet_for(name: str, origin_latitude_rad: float) -> Planet:
-    """The planet called ``name`` for an aircraft starting at ``origin_latitude_rad``."""
-    if name == "flat":
-        return flat_planet(origin_latitude_rad)
-    if name == "wgs84":
-        return WGS84
-    if name == "fdc":
-        return fdc_planet()
-    raise InputError(f"{name!r} is not known; allowed: {', '.join(PLANET_NAMES)}", field="planet")
+    """The planet called ``name`` for an aircraft starting at ``origin_latitude_rad``
+    (:func:`uavtools.earth.planet_named`)."""
+    return planet_named(name, origin_latitude_rad)
 
 
 def _sub(parent, tag, text, **attributes):

@@ -10,10 +10,11 @@ from .signals import (
     glide_slope,
     localizer,
     navaid_signals,
+    signals_along,
     vor_signal,
 )
 from .stations import Dme, Runway, Vor
 
-__all__ = ["Runway", "Vor", "Dme", "localizer", "glide_slope", "vor_signal", "dme_range_m", "navaid_signals",
+__all__ = ["Runway", "Vor", "Dme", "localizer", "glide_slope", "vor_signal", "dme_range_m", "navaid_signals", "signals_along",
            "LocalizerSignal", "GlideSlopeSignal", "VorSignal", "geodetic_to_ecef", "ecef_to_geodetic",
            "ned_offset", "offset_position"]

@@ -1,5 +1,6 @@
-"""WGS84 geodetic positions, Earth-centred Earth-fixed vectors and local north-east-down frames: the
-straight-line geometry radio beams follow.
+"""Geodetic positions, Earth-centred Earth-fixed vectors and local north-east-down frames on a
+planet's ellipsoid (WGS84 by default; the ``flat`` and ``fdc`` planets are spheres, so a simulation's
+own latitudes are placed on its own planet): the straight-line geometry radio beams follow.
 
 * ``geodetic_to_ecef``: the closed form (NIMA TR8350.2 eq. 4-14): ``N = a / sqrt(1 - e^2 sin^2
   lat)``, ``x = (N + h) cos lat cos lon``, ``y = (N + h) cos lat sin lon``, ``z = (N (1 - e^2) + h)
@@ -14,33 +15,36 @@ from __future__ import annotations
 import math
 from typing import Sequence
 
-from ..earth import WGS84_A_M, WGS84_E2
+from ..earth import WGS84, Planet
 
 __all__ = ["geodetic_to_ecef", "ecef_to_geodetic", "ned_rotation", "ned_offset", "offset_position"]
 
 
-def geodetic_to_ecef(latitude_rad: float, longitude_rad: float, height_m: float) -> tuple[float, float, float]:
-    """The ECEF position (m) of a WGS84 geodetic position (height above the ellipsoid, m)."""
+def geodetic_to_ecef(latitude_rad: float, longitude_rad: float, height_m: float,
+                     planet: Planet = WGS84) -> tuple[float, float, float]:
+    """The ECEF position (m) of a geodetic position (height above the planet's ellipsoid, m)."""
+    a, e2 = planet.equatorial_radius_m, planet.eccentricity_squared
     s, c = math.sin(latitude_rad), math.cos(latitude_rad)
-    n = WGS84_A_M / math.sqrt(1.0 - WGS84_E2 * s * s)
+    n = a / math.sqrt(1.0 - e2 * s * s)
     return ((n + height_m) * c * math.cos(longitude_rad), (n + height_m) * c * math.sin(longitude_rad),
-            (n * (1.0 - WGS84_E2) + height_m) * s)
+            (n * (1.0 - e2) + height_m) * s)
 
 
-def ecef_to_geodetic(x: float, y: float, z: float) -> tuple[float, float, float]:
-    """Latitude, longitude (rad) and height above the ellipsoid (m) of an ECEF position."""
+def ecef_to_geodetic(x: float, y: float, z: float, planet: Planet = WGS84) -> tuple[float, float, float]:
+    """Latitude, longitude (rad) and height above the planet's ellipsoid (m) of an ECEF position."""
+    a, e2 = planet.equatorial_radius_m, planet.eccentricity_squared
     p = math.hypot(x, y)
     longitude = math.atan2(y, x)
-    latitude = math.atan2(z, p * (1.0 - WGS84_E2))
+    latitude = math.atan2(z, p * (1.0 - e2))
     for _ in range(20):
         s = math.sin(latitude)
-        n = WGS84_A_M / math.sqrt(1.0 - WGS84_E2 * s * s)
-        previous, latitude = latitude, math.atan2(z + WGS84_E2 * n * s, p)
+        n = a / math.sqrt(1.0 - e2 * s * s)
+        previous, latitude = latitude, math.atan2(z + e2 * n * s, p)
         if abs(latitude - previous) < 1e-15:
             break
     s, c = math.sin(latitude), math.cos(latitude)
-    n = WGS84_A_M / math.sqrt(1.0 - WGS84_E2 * s * s)
-    height = p / c - n if abs(c) > 1e-3 else z / s - n * (1.0 - WGS84_E2)
+    n = a / math.sqrt(1.0 - e2 * s * s)
+    height = p / c - n if abs(c) > 1e-3 else z / s - n * (1.0 - e2)
     return latitude, longitude, height
 
 
@@ -51,19 +55,21 @@ def ned_rotation(latitude_rad: float, longitude_rad: float) -> tuple:
     return ((-sl * co, -sl * so, cl), (-so, co, 0.0), (-cl * co, -cl * so, -sl))
 
 
-def ned_offset(origin: Sequence[float], position: Sequence[float]) -> tuple[float, float, float]:
+def ned_offset(origin: Sequence[float], position: Sequence[float],
+               planet: Planet = WGS84) -> tuple[float, float, float]:
     """The straight-line vector from ``origin`` to ``position`` (each latitude, longitude in rad,
     height m) in the north-east-down frame at ``origin``, m."""
-    o, q = geodetic_to_ecef(*origin), geodetic_to_ecef(*position)
+    o, q = geodetic_to_ecef(*origin, planet=planet), geodetic_to_ecef(*position, planet=planet)
     d = (q[0] - o[0], q[1] - o[1], q[2] - o[2])
     return tuple(r[0] * d[0] + r[1] * d[1] + r[2] * d[2] for r in ned_rotation(origin[0], origin[1]))
 
 
-def offset_position(origin: Sequence[float], north_m: float, east_m: float, down_m: float) -> tuple[float, float, float]:
+def offset_position(origin: Sequence[float], north_m: float, east_m: float, down_m: float,
+                    planet: Planet = WGS84) -> tuple[float, float, float]:
     """The geodetic position at a straight-line NED offset from ``origin`` (the inverse of
     :func:`ned_offset`)."""
-    o = geodetic_to_ecef(*origin)
+    o = geodetic_to_ecef(*origin, planet=planet)
     rows = ned_rotation(origin[0], origin[1])
     offset = (north_m, east_m, down_m)
     d = tuple(sum(rows[i][j] * offset[i] for i in range(3)) for j in range(3))
-    return ecef_to_geodetic(o[0] + d[0], o[1] + d[1], o[2] + d[2])
+    return ecef_to_geodetic(o[0] + d[0], o[1] + d[1], o[2] + d[2], planet)

@@ -30,13 +30,14 @@ import math
 from dataclasses import asdict, dataclass
 from typing import Optional, Sequence
 
+from ..earth import WGS84, Planet, planet_named
 from ..errors import InputError
 from ..validate import real_number
 from .geodesy import ned_offset, offset_position
 from .stations import HIGHEST_HEIGHT_M, LOWEST_HEIGHT_M, Dme, Runway, Vor
 
 __all__ = ["LocalizerSignal", "GlideSlopeSignal", "VorSignal", "localizer", "glide_slope", "vor_signal",
-           "dme_range_m", "navaid_signals", "LOCALIZER_DDM_FULL", "GLIDE_SLOPE_DDM_FULL", "MAX_STATION_DISTANCE_M"]
+           "dme_range_m", "navaid_signals", "signals_along", "LOCALIZER_DDM_FULL", "GLIDE_SLOPE_DDM_FULL", "MAX_STATION_DISTANCE_M"]
 
 #: ICAO: the localizer's DDM at its half course sector, and the glide path's at 0.12 theta
 LOCALIZER_DDM_HALF_SECTOR, GLIDE_SLOPE_DDM_AT_012 = 0.155, 0.0875
@@ -115,8 +116,9 @@ def _aircraft(position: Sequence[float]) -> tuple[float, float, float]:
     return lat, lon, h
 
 
-def _offset(station: Sequence[float], position: Sequence[float], what: str) -> tuple[float, float, float]:
-    d = ned_offset(station, _aircraft(position))
+def _offset(station: Sequence[float], position: Sequence[float], what: str,
+            planet: Planet = WGS84) -> tuple[float, float, float]:
+    d = ned_offset(station, _aircraft(position), planet)
     distance = math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
     if distance > MAX_STATION_DISTANCE_M:
         raise InputError(f"is {distance / 1000:.0f} km from the {what}; its signals are defined within "
@@ -135,9 +137,9 @@ def _held(x: float, limit: float) -> float:
     return max(-limit, min(limit, x))
 
 
-def localizer(runway: Runway, position: Sequence[float]) -> LocalizerSignal:
-    """The localizer's signal at ``position`` (latitude, longitude rad, height m)."""
-    along, right, up = _runway_axes(runway, _offset(runway.threshold, position, "runway threshold"))
+def localizer(runway: Runway, position: Sequence[float], planet: Planet = WGS84) -> LocalizerSignal:
+    """The localizer's signal at ``position`` (latitude, longitude rad, height m on ``planet``)."""
+    along, right, up = _runway_axes(runway, _offset(runway.threshold, position, "runway threshold", planet))
     ahead = runway.localizer_distance_m - along          # in front of the antenna, towards the approach
     angle = math.atan2(right, ahead)
     horizontal = math.hypot(ahead, right)
@@ -149,9 +151,9 @@ def localizer(runway: Runway, position: Sequence[float]) -> LocalizerSignal:
     return LocalizerSignal(angle, ddm, current, current / UA_PER_DOT, right, bool(valid))
 
 
-def glide_slope(runway: Runway, position: Sequence[float]) -> GlideSlopeSignal:
-    """The glide slope's signal at ``position`` (latitude, longitude rad, height m)."""
-    along, right, up = _runway_axes(runway, _offset(runway.threshold, position, "runway threshold"))
+def glide_slope(runway: Runway, position: Sequence[float], planet: Planet = WGS84) -> GlideSlopeSignal:
+    """The glide slope's signal at ``position`` (latitude, longitude rad, height m on ``planet``)."""
+    along, right, up = _runway_axes(runway, _offset(runway.threshold, position, "runway threshold", planet))
     ahead = runway.glide_path_distance_m - along         # from the reference point towards the approach
     horizontal = math.hypot(ahead, right)
     angle = math.atan2(up, horizontal)
@@ -171,10 +173,11 @@ def _wrap(angle: float) -> float:
     return (wrapped + 2.0 * math.pi if wrapped <= 0.0 else wrapped) - math.pi
 
 
-def vor_signal(station: Vor, position: Sequence[float], course_rad: float = 0.0) -> VorSignal:
+def vor_signal(station: Vor, position: Sequence[float], course_rad: float = 0.0,
+               planet: Planet = WGS84) -> VorSignal:
     """The VOR's signal at ``position`` for the selected course ``course_rad`` (true)."""
     course = real_number("course", course_rad, low=-2 * math.pi, high=2 * math.pi, unit="rad")
-    north, east, down = _offset(station.position, position, "VOR")
+    north, east, down = _offset(station.position, position, "VOR", planet)
     radial = math.atan2(east, north) % (2.0 * math.pi)
     elevation = math.atan2(-down, math.hypot(north, east))
     from_side = abs(_wrap(radial - course)) <= math.pi / 2
@@ -184,24 +187,57 @@ def vor_signal(station: Vor, position: Sequence[float], course_rad: float = 0.0)
                      deviation, deviation / VOR_RAD_PER_DOT, elevation, bool(valid))
 
 
-def dme_range_m(station: Dme, position: Sequence[float]) -> float:
+def dme_range_m(station: Dme, position: Sequence[float], planet: Planet = WGS84) -> float:
     """The slant range from the DME to ``position``, m."""
-    d = _offset(station.position, position, "DME")
+    d = _offset(station.position, position, "DME", planet)
     return math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
 
 
 def navaid_signals(runway: Runway, position: Sequence[float], vor: Optional[Vor] = None,
-                   course_rad: float = 0.0) -> dict:
+                   course_rad: float = 0.0, planet: Planet = WGS84) -> dict:
     """Every signal at ``position``: the localizer, the glide slope, the DME at the localizer (a
     DME paired with the ILS), and the VOR with a DME if one is given; SI units and rad."""
-    out = {"localizer": localizer(runway, position).to_dict(),
-           "glide_slope": glide_slope(runway, position).to_dict()}
+    out = {"localizer": localizer(runway, position, planet).to_dict(),
+           "glide_slope": glide_slope(runway, position, planet).to_dict()}
     c, s = math.cos(runway.heading_rad), math.sin(runway.heading_rad)
-    antenna = offset_position(runway.threshold, runway.localizer_distance_m * c, runway.localizer_distance_m * s, 0.0)
-    out["ils_dme_m"] = dme_range_m(Dme(*antenna), position)
+    antenna = offset_position(runway.threshold, runway.localizer_distance_m * c,
+                              runway.localizer_distance_m * s, 0.0, planet)
+    out["ils_dme_m"] = dme_range_m(Dme(*antenna), position, planet)
     out["threshold_distance_m"] = math.hypot(*_runway_axes(runway, _offset(runway.threshold, position,
-                                                                         "runway threshold"))[:2])
+                                                                         "runway threshold", planet))[:2])
     if vor is not None:
-        out["vor"] = vor_signal(vor, position, course_rad).to_dict()
-        out["vor_dme_m"] = dme_range_m(Dme(*vor.position), position)
+        out["vor"] = vor_signal(vor, position, course_rad, planet).to_dict()
+        out["vor_dme_m"] = dme_range_m(Dme(*vor.position), position, planet)
     return out
+
+
+def signals_along(log, runway: Runway, vor: Optional[Vor] = None, course_rad: float = 0.0) -> dict:
+    """The signals at every row of a simulation log, as arrays by name (``localizer_ddm``,
+    ``glide_slope_deviation_rad``, ``ils_dme_m``, ...), on the log's own planet (its latitudes are
+    that planet's) with the log's heights over its terrain; the stations are placed on that planet
+    too.
+
+    Parameters
+    ----------
+    log : SimulationLog
+    runway : Runway
+    vor : Vor, optional
+    course_rad : float
+        The VOR course selected (true).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+    """
+    import numpy as np
+    latitudes, longitudes, heights = (np.asarray(log[name], dtype=float) for name in ("lat", "lon", "h"))
+    planet = planet_named(log.metadata.get("planet", "flat"), float(latitudes[0]))
+    heights = heights + (log.metadata.get("terrain_elevation_m") or 0.0)
+    columns: dict = {}
+    for position in zip(latitudes.tolist(), longitudes.tolist(), heights.tolist()):
+        for group, values in navaid_signals(runway, position, vor, course_rad, planet).items():
+            items = values.items() if isinstance(values, dict) else ((None, values),)
+            for key, value in items:
+                name = group if key is None else f"{group}_{key}"
+                columns.setdefault(name, []).append(value)
+    return {name: np.asarray(values) for name, values in columns.items()}

@@ -620,7 +620,8 @@ class _Run:
         meta = {"aircraft": self.trim.aircraft, "seed": self.seed, "frame_rate_hz": self.frame_rate,
                 "jsbsim_rate_hz": self.frame_rate * self.steps, "environment": repr(self.env),
                 "actuators": self.actuators is not None, "sensors": self.sensors is not None,
-                "path": self.path,
+                "path": self.path, "planet": plant.planet,
+                "terrain_elevation_m": plant.session.terrain_elevation_m,
                 "controller": (getattr(self.controller, "name", None) or type(self.controller).__name__)
                 if self.controller is not None else None}
         return SimulationLog(self.times[:n], signals, units, descriptions, status, message, meta)
