@@ -213,15 +213,11 @@ def frame_truth(field_ned):
     value of every channel in :data:`CHANNELS` order, the same arithmetic (``signals`` in
     :data:`FRAME_SIGNALS` order, ``gust`` the body gust u v w and the turbulence rates p q r)."""
     fn, fe, fd = (float(v) for v in field_ned)
-    cos, sin = math.cos, math.sin
 
     def truth(signals, gust):
         p, q, r, ax, ay, az, phi, theta, psi, V, h, alpha, beta, qbar, ps, lat, lon, vn, ve, vd = signals
-        cf, sf, ct, st, cp, sp = cos(phi), sin(phi), cos(theta), sin(theta), cos(psi), sin(psi)
         # body_to_ned's rows, its columns taken here: R^T field
-        r00, r01, r02 = ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp
-        r10, r11, r12 = ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp
-        r20, r21, r22 = -st, sf * ct, cf * ct
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = body_to_ned(phi, theta, psi)
         return [p + gust[3], q + gust[4], r + gust[5], ax, ay, az,
                 r00 * fn + r10 * fe + r20 * fd, r01 * fn + r11 * fe + r21 * fd, r02 * fn + r12 * fe + r22 * fd,
                 V, h, alpha, beta, qbar / 1000.0, ps / 1000.0, lat, lon, h, vn, ve, vd, phi, theta, psi]

@@ -112,8 +112,9 @@ def _check_before_the_start(spec, cases) -> None:
     """What can be checked before the first case, so that a campaign that can never work fails at
     once: every case's trim target within its physical ranges, and what the case kind checks
     (:attr:`~uavtools.campaigns.kinds.CaseKind.preflight`: a sil campaign's controller)."""
+    from ..fdm.session import ground_elevation
     from ..trimming.target import Heights, TrimTargetError, check_target_ranges
-    heights = Heights(None if spec.planet == "fdc" else spec.terrain_elevation_m)
+    heights = Heights(ground_elevation(spec.planet, spec.terrain_elevation_m))
     base = dict(spec.case.get("target", {}))
     for case in cases:
         target = dict(base)

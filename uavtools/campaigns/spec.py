@@ -302,13 +302,9 @@ def spec_from_dict(raw: Mapping, source: str = "<spec>") -> CampaignSpec:
     planet = top.get("planet", "flat")
     if planet not in ("flat", "wgs84", "fdc"):
         raise InputError(f"one of flat, wgs84, fdc, not {planet!r}", field="campaign.planet")
-    from ..fdm.session import TERRAIN_ELEVATION_RANGE_M
-    from ..validate import real_number
-    terrain = real_number("campaign.terrain_elevation_m", top.get("terrain_elevation_m", 0.0),
-                          low=TERRAIN_ELEVATION_RANGE_M[0], high=TERRAIN_ELEVATION_RANGE_M[1], unit="m")
-    if planet == "fdc" and terrain != 0.0:
-        raise InputError("the fdc planet has no ground, so it takes no terrain elevation",
-                         field="campaign.terrain_elevation_m")
+    from ..fdm.session import ground_elevation
+    # the ground's elevation, 0 on the fdc planet (which has none and takes no other value)
+    terrain = ground_elevation(planet, top.get("terrain_elevation_m", 0.0), "campaign.terrain_elevation_m") or 0.0
     case_raw = _table(raw.get("case", {}), "case")
     kind_entry = case_kind(case_raw.get("kind", "trim"))
     kind = kind_entry.name

@@ -158,7 +158,7 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
     LoadError
         If the root, planet or aircraft cannot be loaded.
     """
-    terrain = _terrain_elevation(planet, terrain_elevation_m)
+    terrain = ground_elevation(planet, terrain_elevation_m)
     root_path = resolve_root(root)
     if not isinstance(aircraft, str) or not aircraft or "/" in aircraft or aircraft.startswith("."):
         raise LoadError(f"aircraft: must be the name of a folder in {root_path / 'aircraft'}, "
@@ -209,17 +209,19 @@ TERRAIN_ELEVATION_RANGE_M = (-500.0, 9000.0)
 NO_GROUND_ELEVATION_M = -100_000.0
 
 
-def _terrain_elevation(planet: str, terrain_elevation_m) -> Optional[float]:
-    """The session's terrain elevation: checked against its range, None on the ``fdc`` planet."""
+def ground_elevation(planet: str, terrain_elevation_m, field: str = "terrain_elevation_m") -> Optional[float]:
+    """The height of ``planet``'s ground above sea level: ``terrain_elevation_m`` checked against
+    :data:`TERRAIN_ELEVATION_RANGE_M`, or None on the ``fdc`` planet, which has no ground (only 0
+    is accepted there); errors name ``field``."""
     from ..validate import real_number
     low, high = TERRAIN_ELEVATION_RANGE_M
-    value = real_number("terrain_elevation_m", terrain_elevation_m, low=low, high=high, unit="m")
+    value = real_number(field, terrain_elevation_m, low=low, high=high, unit="m")
     if planet != "fdc":
         return value
     if value != 0.0:
         raise InputError("the fdc planet has no ground (FDC's Earth: h is the height above sea "
                          f"level), so it takes no terrain elevation, not {value:g} m; use the flat or the "
-                         "wgs84 planet for flight over terrain", field="terrain_elevation_m")
+                         "wgs84 planet for flight over terrain", field=field)
     return None
 
 

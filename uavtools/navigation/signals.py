@@ -34,7 +34,7 @@ from ..earth import WGS84, Planet, planet_named
 from ..errors import InputError
 from ..validate import real_number
 from .geodesy import ned_offset, offset_position
-from .stations import HIGHEST_HEIGHT_M, LOWEST_HEIGHT_M, Dme, Runway, Vor
+from .stations import Dme, Runway, Vor, checked_position
 
 __all__ = ["LocalizerSignal", "GlideSlopeSignal", "VorSignal", "localizer", "glide_slope", "vor_signal",
            "dme_range_m", "navaid_signals", "signals_along", "LOCALIZER_DDM_FULL", "GLIDE_SLOPE_DDM_FULL", "MAX_STATION_DISTANCE_M"]
@@ -110,10 +110,7 @@ class VorSignal(_Signal):
 def _aircraft(position: Sequence[float]) -> tuple[float, float, float]:
     if len(position) != 3:
         raise InputError("must be latitude, longitude (rad) and height (m)", field="position")
-    lat = real_number("position latitude", position[0], low=-math.pi / 2, high=math.pi / 2, unit="rad")
-    lon = real_number("position longitude", position[1], low=-2 * math.pi, high=2 * math.pi, unit="rad")
-    h = real_number("position height", position[2], low=LOWEST_HEIGHT_M, high=HIGHEST_HEIGHT_M, unit="m")
-    return lat, lon, h
+    return checked_position("position", *position)
 
 
 def _offset(station: Sequence[float], position: Sequence[float], what: str,

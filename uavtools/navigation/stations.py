@@ -37,7 +37,9 @@ MAX_GLIDE_PATH_RAD = math.radians(10.0)
 LOWEST_HEIGHT_M, HIGHEST_HEIGHT_M = -500.0, 30000.0
 
 
-def _position(field: str, latitude_rad, longitude_rad, height_m) -> tuple[float, float, float]:
+def checked_position(field: str, latitude_rad, longitude_rad, height_m) -> tuple[float, float, float]:
+    """A geodetic position (rad, rad, m) checked: latitude within +-90 deg, longitude within +-360
+    deg, height from :data:`LOWEST_HEIGHT_M` to :data:`HIGHEST_HEIGHT_M`; errors name ``field``."""
     lat = real_number(f"{field} latitude", latitude_rad, low=-math.pi / 2, high=math.pi / 2, unit="rad")
     lon = real_number(f"{field} longitude", longitude_rad, low=-2 * math.pi, high=2 * math.pi, unit="rad")
     h = real_number(f"{field} height", height_m, low=LOWEST_HEIGHT_M, high=HIGHEST_HEIGHT_M, unit="m")
@@ -78,7 +80,7 @@ class Runway:
     localizer_half_width_m: float = 0.155 / 0.00145
 
     def __post_init__(self):
-        _position("runway", self.latitude_rad, self.longitude_rad, self.elevation_m)
+        checked_position("runway", self.latitude_rad, self.longitude_rad, self.elevation_m)
         real_number("runway heading", self.heading_rad, low=-2 * math.pi, high=2 * math.pi, unit="rad")
         gp = real_number("runway glide path", self.glide_path_rad, unit="rad")
         if not 0.0 < gp <= MAX_GLIDE_PATH_RAD:
@@ -110,7 +112,7 @@ class Vor:
     cone_half_angle_rad: float = math.radians(50.0)
 
     def __post_init__(self):
-        _position("vor", self.latitude_rad, self.longitude_rad, self.elevation_m)
+        checked_position("vor", self.latitude_rad, self.longitude_rad, self.elevation_m)
         real_number("vor cone half angle", self.cone_half_angle_rad, low=0.0, high=math.pi / 2, unit="rad")
 
     @property
@@ -127,7 +129,7 @@ class Dme:
     elevation_m: float = 0.0
 
     def __post_init__(self):
-        _position("dme", self.latitude_rad, self.longitude_rad, self.elevation_m)
+        checked_position("dme", self.latitude_rad, self.longitude_rad, self.elevation_m)
 
     @property
     def position(self) -> tuple[float, float, float]:

@@ -421,7 +421,9 @@ class _Run:
         reader = FrameReader(plant, written_surface_signals(plant) if self.open_loop else ())
         config = measure = None
         if self.controller is not None:
-            trim_sensors = self._frame_sensors(reader, reader.read(), (0.0,) * len(_APPLIED))
+            truth = frame_truth(self.field_ned)
+            frame_signals = reader.si_vector(FRAME_SIGNALS)
+            trim_sensors = dict(zip(CHANNELS, truth(frame_signals(reader.read()), (0.0,) * len(_APPLIED))))
             config = ControllerConfig(
                 plant.aircraft, dt_frame * self.every, tuple(self.input_names), CONTROLLER_SENSORS,
                 dict(self.trim.inputs), dict(self.trim.state), self.delay,
@@ -429,8 +431,6 @@ class _Run:
                 {n: trim_sensors[n] for n in CONTROLLER_SENSORS},
                 {n: (c.spec.minimum, c.spec.maximum) for n, c in plant.inputs.items()}, dt_frame)
             measure = self.sensors.frame_measurer(noise, self.field_ned)
-            truth = frame_truth(self.field_ned)
-            frame_signals = reader.si_vector(FRAME_SIGNALS)
         writer = InputWriter(plant, plant.registry.surfaces)
         commands = CommandStage(plant, self.commands, writer, self.controller, config, self.references,
                                 self.every)
@@ -568,10 +568,6 @@ class _Run:
                 if failure is not None:
                     raise failure
         return "completed", "", self.frames
-
-    def _frame_sensors(self, reader, row, applied) -> dict:
-        """The true sensor values of a frame read ``row`` with the gust ``applied``, by channel."""
-        return dict(zip(CHANNELS, frame_truth(self.field_ned)(reader.si_vector(FRAME_SIGNALS)(row), applied)))
 
     # --- the log ---------------------------------------------------------------------------------------
     def _log(self, reader, raw, applied, noise, status, message, measured=None,

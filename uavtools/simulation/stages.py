@@ -259,7 +259,6 @@ class CommandStage:
             surfaces.append(0.0 if command is None else command)
         return surfaces, [min(max(row[i], low), high) for i, low, high in self.direct_columns]
 
-
     def finish(self) -> None:
         """Write the commands of a controller's run, with its perturbations, back into the
         ``commands`` array (the log's ``cmd_`` signals)."""
