@@ -155,3 +155,69 @@ def test_signals_along_a_log_use_its_planet_and_its_terrain():
     # precision above: the planet matters
     wgs84 = glide_slope(runway, points[0])
     assert abs(wgs84.angle_rad - along["glide_slope_angle_rad"][0]) > 1e-5
+
+
+# ------------------------------------------------------------------------------------------------
+# beam noise: the ICAO CAT I bends
+def test_bend_amplitudes_are_icao_cat_one_along_the_approach():
+    from uavtools.navigation.noise import POINT_A_M, POINT_B_M, glide_path_bend_ddm_95, localizer_bend_ddm_95
+    assert localizer_bend_ddm_95(20000.0) == 0.031 and localizer_bend_ddm_95(POINT_A_M) == 0.031
+    assert localizer_bend_ddm_95(POINT_B_M) == 0.015 and localizer_bend_ddm_95(500.0) == 0.015
+    assert localizer_bend_ddm_95(0.5 * (POINT_A_M + POINT_B_M)) == pytest.approx(0.023, abs=1e-15)
+    # point C: the path 30 m above the threshold, 300 m from the glide path antenna
+    at_c = 30.0 / math.tan(THETA) - 300.0
+    assert glide_path_bend_ddm_95(at_c + 1.0, THETA, 300.0) == 0.035
+    assert glide_path_bend_ddm_95(at_c - 1.0, THETA, 300.0) == 0.0
+
+
+def test_bends_reach_their_amplitude_with_95_percent_probability_over_seeds():
+    """4000 seeds: the bend at a point is within its ICAO amplitude in 95 % of them (binomial
+    standard deviation 0.34 %, the bound three of them), beyond point A and between A and B."""
+    import numpy as np
+
+    from uavtools.navigation import BeamNoise
+    from uavtools.navigation.noise import localizer_bend_ddm_95
+    noises = [BeamNoise(seed) for seed in range(4000)]
+    for distance in (10000.0, 3000.0):
+        bends = np.array([n.localizer_ddm(distance) for n in noises])
+        assert np.mean(np.abs(bends) <= localizer_bend_ddm_95(distance)) == pytest.approx(0.95, abs=0.0104)
+        assert abs(np.mean(bends)) < 3 * localizer_bend_ddm_95(distance) / 1.96 / math.sqrt(4000)
+    gs = np.array([n.glide_path_ddm(8000.0, THETA, 300.0) for n in noises])
+    assert np.mean(np.abs(gs) <= 0.035) == pytest.approx(0.95, abs=0.0104)
+    # one correlation length apart, the bends correlate by e^-1 (standard error 1/sqrt(4000))
+    near, far = (np.array([n.localizer_ddm(d) for n in noises]) for d in (12000.0, 12500.0))
+    assert np.corrcoef(near, far)[0, 1] == pytest.approx(math.exp(-1.0), abs=0.05)
+
+
+def test_bends_are_the_seeds_and_scale_zero_has_none():
+    from uavtools.navigation import BeamNoise
+    assert BeamNoise(7).localizer_ddm(5432.1) == BeamNoise(7).localizer_ddm(5432.1)
+    assert BeamNoise(7).localizer_ddm(5432.1) != BeamNoise(8).localizer_ddm(5432.1)
+    assert BeamNoise(7, scale=0.0).glide_path_ddm(6000.0, THETA, 300.0) == 0.0
+    for kwargs, field in (({"seed": -1}, "seed"), ({"correlation_length_m": 0.0}, "correlation length"),
+                          ({"scale": math.nan}, "scale")):
+        with pytest.raises(InputError, match=field):
+            BeamNoise(**kwargs)
+
+
+def test_a_receiver_with_bends_shifts_the_beams_consistently():
+    """The receiver adds the bend to the DDM and moves the angle, the dots and the metres with it:
+    the localizer's metres stay the antenna distance times the tangent of its angle."""
+    from uavtools.navigation import BeamNoise, NavigationReceiver, runway_coordinates
+    from uavtools.simulation.controller import ControllerConfig
+    runway = Runway(45 * DEG, 7 * DEG, 30 * DEG, 0.0)
+    config = ControllerConfig("X", 0.02, (), (), trim_sensors={"lat": 45 * DEG}, planet="wgs84")
+    c, s = math.cos(runway.heading_rad), math.sin(runway.heading_rad)
+    lat, lon, h = offset_position(runway.threshold, -5000.0 * c - 40.0 * s, -5000.0 * s + 40.0 * c, -300.0)
+    sensors = {"lat": lat, "lon": lon, "alt": h}
+    clean = NavigationReceiver(config, runway)
+    noise = BeamNoise(11)
+    bent = NavigationReceiver(config, runway, beam_noise=noise)
+    along, _, _ = runway_coordinates(runway, (lat, lon, h))
+    loc0, loc = clean.localizer(0.0, sensors), bent.localizer(0.0, sensors)
+    assert loc.ddm - loc0.ddm == pytest.approx(noise.localizer_ddm(-along), abs=1e-15)
+    assert loc.lateral_m == pytest.approx((3300.0 - along) * math.tan(loc.angle_rad), rel=1e-12)
+    assert loc.dots == pytest.approx(loc.ddm / 0.155 * 2.0, rel=1e-12)
+    gs0, gs = clean.glide_slope(0.0, sensors), bent.glide_slope(0.0, sensors)
+    assert gs.ddm - gs0.ddm == pytest.approx(noise.glide_path_ddm(-along, THETA, 300.0), abs=1e-15)
+    assert gs.deviation_rad - gs0.deviation_rad == pytest.approx((gs.ddm - gs0.ddm) * 0.12 * THETA / 0.0875, rel=1e-9)

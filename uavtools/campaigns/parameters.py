@@ -103,6 +103,8 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
 )}
 
 _INERTIA = ("Ixx", "Iyy", "Izz", "Ixz")
+#: the start fields of an approach case that can be dispersed, with their units
+APPROACH_START_UNITS = {"start_distance_m": "m", "start_height_m": "m", "start_offset_m": "m", "intercept_rad": "rad"}
 #: the families: prefix -> (stage, unit, low, high, description, the members allowed or None)
 FAMILIES: dict[str, tuple] = {
     "target": ("target", None, -math.inf, math.inf, "trim target field", TRIM_FLIGHT_FIELDS),
@@ -115,6 +117,9 @@ FAMILIES: dict[str, tuple] = {
                      tuple(CHANNEL_UNITS)),
     "servo_bandwidth_scale": ("servos", "1", 0.05, 20.0, "this surface's servo bandwidth multiplied by the value",
                               None),
+    "approach": ("approach", None, -30000.0, 30000.0,
+                 "the start of an approach case (approach.start_offset_m: m right of the centreline; "
+                 "start_distance_m, start_height_m m; intercept_rad)", APPROACH_START_UNITS),
 }
 
 
@@ -147,6 +152,8 @@ def parameter(name: str, field: Optional[str] = None) -> Parameter:
         unit = UNITS.get(member, "m/s" if member == "V_s" else "m")
     elif family == "sensor_bias":
         unit = CHANNEL_UNITS[member]
+    elif family == "approach":
+        unit = APPROACH_START_UNITS[member]
     return Parameter(name, stage, unit, low, high, description)
 
 

@@ -30,7 +30,8 @@ from .table import Command
 
 __all__ = ["commands"]
 
-_CONTROLLER_HELP = ("baseline, heading, lqr (Python), baseline-c, heading-c, lqr-c (C), a registered "
+_CONTROLLER_HELP = ("baseline, heading, lqr (Python), baseline-c, heading-c, lqr-c (C), autopilot (heading, "
+                    "altitude and airspeed hold at the trim; psi, h and ias references select), a registered "
                     "controller, or with --allow-code a .so path or package.module:Class (default baseline)")
 
 

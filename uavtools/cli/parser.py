@@ -18,7 +18,7 @@ DESCRIPTION = "The ``uavtools`` command line: sub-commands over the describe -> 
 GROUPS = (aircraft, importing, trim, linearize, simulate, in_the_loop, external, campaign, navigation)
 #: the commands in the order ``uavtools --help`` lists them (a command not named here comes last)
 ORDER = ("build", "import", "check", "inputs", "trim", "linearize", "doublet", "sweep", "simulate", "sil",
-         "checkcases", "xdot", "script", "fgfs", "campaign", "pil", "flightcode", "icd", "navaids")
+         "checkcases", "xdot", "script", "fgfs", "campaign", "pil", "flightcode", "icd", "navaids", "approach")
 
 
 def command_table() -> dict[str, Command]:

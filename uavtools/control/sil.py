@@ -40,8 +40,9 @@ from .references import umn_phi_steps
 __all__ = ["controller_from", "run_sil", "SilResult", "CONTROLLER_NAMES", "CONTROLLER_ENTRY_POINTS",
            "registered_controllers", "loads_code", "controller_form", "CONTROLLER_FORMS", "SIL_SETTINGS"]
 
-#: the controllers named on the command line
-CONTROLLER_NAMES = tuple(LAWS) + tuple(f"{law}-c" for law in LAWS_C)
+#: the controllers named on the command line: the UMN laws, in Python and in C, and the autopilot
+#: (:mod:`uavtools.control.autopilot`: heading and altitude hold at the trim, the airspeed held)
+CONTROLLER_NAMES = tuple(LAWS) + tuple(f"{law}-c" for law in LAWS_C) + ("autopilot",)
 #: the entry-point group under which a package registers controllers: ``name = "pkg.module:Class"``
 CONTROLLER_ENTRY_POINTS = "uavtools.controllers"
 
@@ -62,7 +63,7 @@ def controller_form(spec) -> str:
     which load code of their own, or ``unknown``."""
     if not isinstance(spec, str):
         return "unknown"
-    if spec in LAWS:
+    if spec in LAWS or spec == "autopilot":
         return "law"
     if spec.endswith("-c") and spec[:-2] in LAWS_C:
         return "c-law"
@@ -125,6 +126,9 @@ def controller_from(spec, gains: Optional[Mapping[str, object]] = None, *, allow
         raise InputError(f"needs reset(config) and step(t, sensors, references), not "
                          f"{type(spec).__name__}", field="controller")
     form = controller_form(spec)
+    if form == "law" and spec == "autopilot":
+        from .autopilot import Autopilot
+        return Autopilot(gains=gains)
     if form == "law":
         return LAWS[spec](gains)
     if form == "c-law":

@@ -36,7 +36,7 @@ from ..validate import real_number
 from .geodesy import ned_offset, offset_position
 from .stations import Dme, Runway, Vor, checked_position
 
-__all__ = ["LocalizerSignal", "GlideSlopeSignal", "VorSignal", "localizer", "glide_slope", "vor_signal",
+__all__ = ["LocalizerSignal", "GlideSlopeSignal", "VorSignal", "localizer", "glide_slope", "vor_signal", "runway_coordinates",
            "dme_range_m", "navaid_signals", "signals_along", "LOCALIZER_DDM_FULL", "GLIDE_SLOPE_DDM_FULL", "MAX_STATION_DISTANCE_M"]
 
 #: ICAO: the localizer's DDM at its half course sector, and the glide path's at 0.12 theta
@@ -130,6 +130,12 @@ def _runway_axes(runway: Runway, d):
     return d[0] * c + d[1] * s, -d[0] * s + d[1] * c, -d[2]
 
 
+def runway_coordinates(runway: Runway, position: Sequence[float], planet: Planet = WGS84) -> tuple[float, float, float]:
+    """``position`` in the runway's axes from its threshold: (m along the landing direction, m right
+    of the centreline, m up); an aircraft on the approach is at a negative distance along."""
+    return _runway_axes(runway, _offset(runway.threshold, position, "runway threshold", planet))
+
+
 def _held(x: float, limit: float) -> float:
     return max(-limit, min(limit, x))
 
@@ -193,22 +199,26 @@ def dme_range_m(station: Dme, position: Sequence[float], planet: Planet = WGS84)
 def navaid_signals(runway: Runway, position: Sequence[float], vor: Optional[Vor] = None,
                    course_rad: float = 0.0, planet: Planet = WGS84) -> dict:
     """Every signal at ``position``: the localizer, the glide slope, the DME at the localizer (a
-    DME paired with the ILS), and the VOR with a DME if one is given; SI units and rad."""
+    DME paired with the ILS), the horizontal distance to the threshold and the position in the
+    runway's axes (:func:`runway_coordinates`), and the VOR with a DME if one is given; SI units
+    and rad."""
     out = {"localizer": localizer(runway, position, planet).to_dict(),
            "glide_slope": glide_slope(runway, position, planet).to_dict()}
     c, s = math.cos(runway.heading_rad), math.sin(runway.heading_rad)
     antenna = offset_position(runway.threshold, runway.localizer_distance_m * c,
                               runway.localizer_distance_m * s, 0.0, planet)
     out["ils_dme_m"] = dme_range_m(Dme(*antenna), position, planet)
-    out["threshold_distance_m"] = math.hypot(*_runway_axes(runway, _offset(runway.threshold, position,
-                                                                         "runway threshold", planet))[:2])
+    along, right, _ = runway_coordinates(runway, position, planet)
+    out["threshold_distance_m"] = math.hypot(along, right)
+    out["runway_along_m"], out["runway_right_m"] = along, right
     if vor is not None:
         out["vor"] = vor_signal(vor, position, course_rad, planet).to_dict()
         out["vor_dme_m"] = dme_range_m(Dme(*vor.position), position, planet)
     return out
 
 
-def signals_along(log, runway: Runway, vor: Optional[Vor] = None, course_rad: float = 0.0) -> dict:
+def signals_along(log, runway: Runway, vor: Optional[Vor] = None, course_rad: float = 0.0,
+                  rows: Optional[int] = None) -> dict:
     """The signals at every row of a simulation log, as arrays by name (``localizer_ddm``,
     ``glide_slope_deviation_rad``, ``ils_dme_m``, ...), on the log's own planet (its latitudes are
     that planet's) with the log's heights over its terrain; the stations are placed on that planet
@@ -221,20 +231,32 @@ def signals_along(log, runway: Runway, vor: Optional[Vor] = None, course_rad: fl
     vor : Vor, optional
     course_rad : float
         The VOR course selected (true).
+    rows : int, optional
+        Only the first ``rows`` rows (default all).
 
     Returns
     -------
     dict of str to numpy.ndarray
     """
     import numpy as np
-    latitudes, longitudes, heights = (np.asarray(log[name], dtype=float) for name in ("lat", "lon", "h"))
+    latitudes, longitudes, heights = (np.asarray(log[name], dtype=float)[:rows] for name in ("lat", "lon", "h"))
     planet = planet_named(log.metadata.get("planet", "flat"), float(latitudes[0]))
     heights = heights + (log.metadata.get("terrain_elevation_m") or 0.0)
     columns: dict = {}
-    for position in zip(latitudes.tolist(), longitudes.tolist(), heights.tolist()):
+    finite = np.isfinite(latitudes) & np.isfinite(longitudes) & np.isfinite(heights)
+    rows = np.nonzero(finite)[0]
+    for position in zip(latitudes[rows].tolist(), longitudes[rows].tolist(), heights[rows].tolist()):
         for group, values in navaid_signals(runway, position, vor, course_rad, planet).items():
             items = values.items() if isinstance(values, dict) else ((None, values),)
             for key, value in items:
                 name = group if key is None else f"{group}_{key}"
                 columns.setdefault(name, []).append(value)
-    return {name: np.asarray(values) for name, values in columns.items()}
+    out = {}
+    for name, values in columns.items():
+        # a row without a position (the last of a diverged run) has no signal: NaN, or not valid
+        kind = bool if isinstance(values[0], bool) else (object if isinstance(values[0], str) else float)
+        column = np.full(len(latitudes), False if kind is bool else (None if kind is object else math.nan),
+                         dtype=kind)
+        column[rows] = values
+        out[name] = column
+    return out

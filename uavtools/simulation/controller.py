@@ -80,6 +80,13 @@ class ControllerConfig:
         Each input's range (absolute; a command is a perturbation of the trim within it).
     plant_frame_period_s : float
         The plant's frame period, s.
+    planet : str
+        The plant's planet (``flat``, ``wgs84``, ``fdc``): what the GPS latitudes and longitudes are
+        on (:func:`uavtools.earth.planet_named`).
+    terrain_elevation_m : float
+        The ground's height above sea level, m: the ``alt`` and ``h`` channels are above it.
+    roles : mapping of str to str
+        Role (``pitch``, ``roll``, ``yaw``, ``thrust``, ``flap``) -> the aircraft's input that has it.
     """
 
     aircraft: str
@@ -94,6 +101,9 @@ class ControllerConfig:
     trim_sensors: Mapping[str, float] = field(default_factory=dict)
     input_ranges: Mapping[str, tuple] = field(default_factory=dict)
     plant_frame_period_s: float = 0.0
+    planet: str = "flat"
+    terrain_elevation_m: float = 0.0
+    roles: Mapping[str, str] = field(default_factory=dict)
 
 
 @runtime_checkable

@@ -429,7 +429,9 @@ class _Run:
                 dict(self.trim.inputs), dict(self.trim.state), self.delay,
                 command_names(plant.registry), SIL_REFERENCES,
                 {n: trim_sensors[n] for n in CONTROLLER_SENSORS},
-                {n: (c.spec.minimum, c.spec.maximum) for n, c in plant.inputs.items()}, dt_frame)
+                {n: (c.spec.minimum, c.spec.maximum) for n, c in plant.inputs.items()}, dt_frame,
+                plant.planet, plant.session.terrain_elevation_m or 0.0,
+                {spec.role: spec.name for spec in plant.registry if spec.role})
             measure = self.sensors.frame_measurer(noise, self.field_ned)
         writer = InputWriter(plant, plant.registry.surfaces)
         commands = CommandStage(plant, self.commands, writer, self.controller, config, self.references,

@@ -32,12 +32,15 @@ if TYPE_CHECKING:
     from ..spec import CampaignSpec, Case
 
 __all__ = ["CaseKind", "CaseRun", "CaseOutcome", "case_kind", "case_kinds", "case_kind_names",
-           "loaded_case_kinds", "register_case_kind", "CASE_KIND_ENTRY_POINTS", "ALL_STAGES", "GROUND_STAGES"]
+           "loaded_case_kinds", "register_case_kind", "CASE_KIND_ENTRY_POINTS", "ALL_STAGES", "GROUND_STAGES",
+           "KNOWN_STAGES"]
 
 #: the entry-point group under which a package registers case kinds: ``name = "pkg.module:KIND"``
 CASE_KIND_ENTRY_POINTS = "uavtools.case_kinds"
-#: every dispersion stage (:mod:`~uavtools.campaigns.parameters`)
+#: every dispersion stage of a flight (:mod:`~uavtools.campaigns.parameters`)
 ALL_STAGES = frozenset({"aircraft", "airframe", "target", "environment", "sensors", "servos", "seed"})
+#: the stages a kind may use: a flight's and the start of an approach (``approach.<field>``)
+KNOWN_STAGES = ALL_STAGES | {"approach"}
 #: the stages a kind that does not fly uses: what changes its aircraft and its trim
 GROUND_STAGES = frozenset({"aircraft", "airframe", "target"})
 #: the statuses a kind's run may give (``no_trim``, ``failed`` and ``error`` come from run_case)
@@ -161,9 +164,9 @@ class CaseKind:
         taken = {"kind", "target"} & set(self.fields)
         if taken:
             raise InputError(f"fields: {sorted(taken)[0]!r} is common to every kind", field=where)
-        unknown = set(self.stages) - ALL_STAGES
+        unknown = set(self.stages) - KNOWN_STAGES
         if unknown or not GROUND_STAGES <= set(self.stages):
-            raise InputError(f"stages: {', '.join(sorted(ALL_STAGES))} (at least "
+            raise InputError(f"stages: {', '.join(sorted(KNOWN_STAGES))} (at least "
                              f"{', '.join(sorted(GROUND_STAGES))}), not {sorted(self.stages)}", field=where)
         if any(not (isinstance(u, tuple) and len(u) == 2 and all(isinstance(s, str) for s in u))
                for u in self.units):
