@@ -38,9 +38,17 @@ Installs nothing itself. Needs ``fgfs`` (Debian 12: ``apt-get install flightgear
 ``import``. FlightGear runs under Xvfb with Mesa's softpipe renderer (llvmpipe freezes it after an
 in-air start), in its own session, and is stopped with its children.
 
+With ``--autopilot-turn DEG`` and/or ``--autopilot-climb M`` it checks the generated autopilot
+instead (:mod:`uavtools.generate.autopilot`): two simulated seconds after the start it sets, over
+telnet, the heading bug to the heading plus the turn, the target altitude to the height plus the
+climb and the trim the loops hold about (that row's pitch, sideslip and thrust input), engages heading,
+altitude and airspeed hold (the row's airspeed), and reports how far heading, height and airspeed are
+from the selection over the last 10 s (:data:`HOLD_BOUNDS`).
+
 Run:  python scripts/flightgear_check.py [AIRCRAFT] [--seconds 60] [--out DIR] [--json]
-Exit: 0 flew and agrees with the prediction, 1 it did not, 77 no FlightGear here (what a skipped test
-reports).
+          [--autopilot-turn DEG] [--autopilot-climb M]
+Exit: 0 flew and agrees with the prediction (or held the autopilot's selection), 1 it did not, 77 no
+FlightGear here (what a skipped test reports).
 """
 
 from __future__ import annotations
@@ -84,7 +92,18 @@ AIR = ("atmosphere/delta-T", "atmosphere/P-sl-psf", "atmosphere/dew-point-R")
 LOGGED = STATE + PILOT + INTEGRATORS + AIR + (
     "velocities/vt-fps", "propulsion/engine/propeller-rpm", "simulation/dt", "atmosphere/T-R",
     "atmosphere/P-psf", "atmosphere/rho-slugs_ft3", "atmosphere/wind-north-fps", "atmosphere/wind-east-fps",
-    "atmosphere/wind-down-fps")
+    "atmosphere/wind-down-fps", "aero/beta-rad")
+#: the generated autopilot (uavtools.generate.autopilot), engaged over telnet with --autopilot-turn
+#: and --autopilot-climb this many simulated seconds after FlightGear's trimmed start
+ENGAGE_AFTER_S = 2.0
+AUTOPILOT = {"heading_bug_deg": "/autopilot/settings/heading-bug-deg",
+             "target_altitude_ft": "/autopilot/settings/target-altitude-ft",
+             "trim_theta_rad": "/autopilot/uavtools/trim-theta-rad", "trim_beta_rad": "/autopilot/uavtools/trim-beta-rad",
+             "heading_hold": "/autopilot/uavtools/heading-hold", "altitude_hold": "/autopilot/uavtools/altitude-hold",
+             "trim_thrust": "/autopilot/uavtools/trim-thrust", "target_speed_kt": "/autopilot/settings/target-speed-kt",
+             "speed_hold": "/autopilot/uavtools/speed-hold"}
+#: what a hold is: within these of the selection over the last 10 s of the flight
+HOLD_BOUNDS = {"heading_deg": 2.0, "altitude_m": 3.0, "airspeed_mps": 0.5}
 def air_changes(flown: list[dict], t0: float) -> list[tuple[float, dict]]:
     """(time from the start, row) of every row of FlightGear's log whose air differs from the row
     before: FlightGear changes its air in steps (about once a second while its weather settles)."""
@@ -145,18 +164,72 @@ def start_xvfb(display=None, timeout_s: float = 60.0):
             os.close(write_end)
 
 
-def read_properties(port: int, paths, deadline_s: float = 20.0) -> dict:
-    """One telnet connection: ``data`` mode, one ``get`` per path (one line each), ``quit``."""
-    values = {}
+def _telnet(port: int, commands, deadline_s: float = 20.0) -> list:
+    """One telnet connection in ``data`` mode: each command sent, one line read back for each
+    ``get``; then ``quit``."""
+    replies = []
     with socket.create_connection(("127.0.0.1", port), timeout=deadline_s) as s:
         s.settimeout(deadline_s)
         stream = s.makefile("rwb", buffering=0)
         stream.write(b"data\r\n")
-        for name, path in paths.items():
-            stream.write(f"get {path}\r\n".encode())
-            values[name] = stream.readline().decode(errors="replace").strip()
+        for command in commands:
+            stream.write(f"{command}\r\n".encode())
+            if command.startswith("get "):
+                replies.append(stream.readline().decode(errors="replace").strip())
         stream.write(b"quit\r\n")
-    return values
+    return replies
+
+
+def read_properties(port: int, paths, deadline_s: float = 20.0) -> dict:
+    """One ``get`` per path (one line each)."""
+    return dict(zip(paths, _telnet(port, [f"get {path}" for path in paths.values()], deadline_s)))
+
+
+def set_properties(port: int, values: dict, deadline_s: float = 20.0) -> None:
+    """One ``set`` per path."""
+    _telnet(port, [f"set {path} {value!r}" for path, value in values.items()], deadline_s)
+
+
+def thrust_property(aircraft: str):
+    """The JSBSim property of the aircraft's thrust input, if FlightGear's log has it."""
+    from uavtools.describe import load_builtin
+    from uavtools.generate.interface_file import input_properties
+    d = load_builtin(aircraft)
+    name = d.inputs.by_role("thrust")
+    prop = input_properties(d)[name][0] if name else None
+    return prop if prop in LOGGED else None
+
+
+def engage_autopilot(port: int, row: dict, turn_deg: float, climb_m: float, thrust=None) -> dict:
+    """Engage the generated autopilot from the log row ``row`` (the trim it holds about: that row's
+    pitch, sideslip and thrust input): heading the row's plus ``turn_deg``, height plus ``climb_m``,
+    the row's airspeed held where the thrust input's property ``thrust`` is known."""
+    settings = {"heading_bug_deg": math.degrees(row["attitude/psi-rad"]) + turn_deg,
+                "target_altitude_ft": row["position/h-sl-ft"] + climb_m / FT,
+                "trim_theta_rad": row["attitude/theta-rad"], "trim_beta_rad": row["aero/beta-rad"],
+                "heading_hold": 1.0, "altitude_hold": 1.0}
+    if thrust is not None:
+        settings.update(trim_thrust=row[thrust], target_speed_kt=row["velocities/vt-fps"] * FT / KT,
+                        speed_hold=1.0)
+    set_properties(port, {AUTOPILOT[k]: float(v) for k, v in settings.items()})
+    return settings
+
+
+def autopilot_report(flown: list[dict], settings: dict, seconds: float) -> dict:
+    """How the hold went: the largest heading and height errors over the last 10 s, the largest bank."""
+    t_end = flown[-1]["Time"]
+    last = [r for r in flown if r["Time"] >= t_end - 10.0]
+    heading = max(abs(math.remainder(math.degrees(r["attitude/psi-rad"]) - settings["heading_bug_deg"], 360.0))
+                  for r in last)
+    height = max(abs(r["position/h-sl-ft"] - settings["target_altitude_ft"]) * FT for r in last)
+    bank = max(abs(math.degrees(r["attitude/phi-rad"])) for r in flown)
+    out = {"settings": settings, "heading_error_deg": heading, "altitude_error_m": height, "max_bank_deg": bank,
+           "ok": heading <= HOLD_BOUNDS["heading_deg"] and height <= HOLD_BOUNDS["altitude_m"]}
+    if "target_speed_kt" in settings:
+        out["airspeed_error_mps"] = max(abs(r["velocities/vt-fps"] * FT - settings["target_speed_kt"] * KT)
+                                        for r in last)
+        out["ok"] = out["ok"] and out["airspeed_error_mps"] <= HOLD_BOUNDS["airspeed_mps"]
+    return out
 
 
 # --- the package FlightGear flies, with a log by simulated time -------------------------------------------
@@ -378,6 +451,9 @@ def run_flightgear(args, log: Path, out: Path) -> tuple[str, list]:
                f"--telnet=socket,bi,10,127.0.0.1,{args.port},tcp"]
     (out / "fgfs_command.txt").write_text(" ".join(command) + "\n")
     progress, status = [], "did not start"
+    engage = ((args.autopilot_turn or 0.0, args.autopilot_climb or 0.0)
+              if args.autopilot_turn is not None or args.autopilot_climb is not None else None)
+    engaged = None
     with open(out / "fgfs.log", "w") as fgfs_log:
         fgfs = subprocess.Popen(command, env=env, stdout=fgfs_log, stderr=subprocess.STDOUT,
                                 start_new_session=True, cwd=out)
@@ -391,6 +467,10 @@ def run_flightgear(args, log: Path, out: Path) -> tuple[str, list]:
                 t = _last_time(log)
                 if t >= 0.0 and (not progress or t > progress[-1]["sim_s"]):
                     progress.append({"wall_s": round(time.time() - started, 1), "sim_s": t})
+                if engage is not None and engaged is None and t >= ENGAGE_AFTER_S:
+                    row = read_log(log)[-1]
+                    engaged = engage_autopilot(args.port, row, *engage, thrust_property(args.aircraft)) \
+                        | {"at_s": row["Time"]}
                 if t >= args.seconds + 1.0:
                     status = "flew"
                     break
@@ -406,6 +486,7 @@ def run_flightgear(args, log: Path, out: Path) -> tuple[str, list]:
                 except ProcessLookupError:
                     pass
             shutil.rmtree(fg_home, ignore_errors=True)
+    args.engaged = engaged
     return status, progress
 
 
@@ -420,6 +501,11 @@ def main(argv=None) -> int:
     parser.add_argument("--load-timeout", type=float, default=2400.0,
                         help="wall-clock s for loading and the flight (FlightGear under Xvfb with a "
                              "software renderer flies at about a fifth of real time, slower under load)")
+    parser.add_argument("--autopilot-turn", type=float, default=None, metavar="DEG",
+                        help="engage the generated autopilot after the start: a heading change (deg); the "
+                             "check is then the hold, not the hands-off prediction")
+    parser.add_argument("--autopilot-climb", type=float, default=None, metavar="M",
+                        help="with the autopilot: a height change (m)")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     path = os.environ.get("PATH", "") + os.pathsep + "/usr/games"      # Debian installs fgfs there
@@ -437,7 +523,15 @@ def main(argv=None) -> int:
     report = {"aircraft": args.aircraft, "aero": aero, "status": status, "ok": False, "bounds": BOUNDS,
               "progress": progress, "screenshot": str(out / "screenshot.png"), "log": str(out / "fgfs.log"),
               "flightgear_log": str(log)}
-    if status == "flew":
+    if status == "flew" and getattr(args, "engaged", None) is not None:
+        rows = read_log(log)
+        flown = [r for r in rows if r["Time"] >= args.engaged["at_s"]]
+        report["autopilot"] = autopilot_report(flown, args.engaged, args.seconds)
+        report["ok"] = report["autopilot"]["ok"]
+        report["flown_s"] = flown[-1]["Time"] - args.engaged["at_s"]
+    elif status == "flew" and (args.autopilot_turn is not None or args.autopilot_climb is not None):
+        report["status"] = "the autopilot was not engaged"
+    elif status == "flew":
         rows = read_log(log)
         start = start_row(rows)
         t0 = start["Time"]
@@ -482,6 +576,13 @@ def main(argv=None) -> int:
         print(json.dumps(report))
     else:
         print(f"{args.aircraft} in FlightGear: {report['status']}; {'OK' if report['ok'] else 'NOT OK'}")
+        if "autopilot" in report:
+            a = report["autopilot"]
+            print(f"  autopilot: heading bug {a['settings']['heading_bug_deg']:.2f} deg, target "
+                  f"{a['settings']['target_altitude_ft'] * FT:.1f} m; over the last 10 s within "
+                  f"{a['heading_error_deg']:.3f} deg and {a['altitude_error_m']:.3f} m"
+                  + (f", airspeed {a['airspeed_error_mps']:.3f} m/s" if "airspeed_error_mps" in a else "")
+                  + f"; largest bank {a['max_bank_deg']:.2f} deg")
         for key in ("flightgear_vs_wheel", "flightgear_vs_jsbsim2020", "jsbsim2020_vs_wheel"):
             if key in report:
                 print(f"  largest |{key.replace('_vs_', ' - ')}|: " + ", ".join(

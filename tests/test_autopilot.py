@@ -83,7 +83,8 @@ def _step_size(mode, spec, gains):
     if mode == "roll":
         return min(math.radians(4.0), 0.5 * limits["surface_rad"] / abs(gains["roll"]["k"]))
     if mode == "altitude":
-        return 0.5 * limits["vertical_speed_mps"] / gains["altitude"]["k"]
+        # the filtered vertical-speed command's first rate, k_h a dh, at half its limit
+        return 0.5 * limits["vertical_acceleration_mps2"] / (gains["altitude"]["k"] * gains["altitude"]["a"])
     if mode == "heading":
         return math.radians(2.0)
     return 1.0
@@ -132,6 +133,9 @@ def test_heading_and_altitude_select_turn_and_climb_within_the_limits():
     assert np.max(np.abs(log["phi"])) <= spec.limits["bank_rad"] * 1.15
     assert np.max(-np.asarray(log["vd"])) <= spec.limits["vertical_speed_mps"] * 1.1
     assert abs(log["V_s"][-1] - 45.0) < 0.5
+    # the select is a filtered, rate-limited climb command: the elevator never reaches its stop
+    elevator = np.asarray(log["elevator_pos"]) - result.trim.surfaces["elevator"]
+    assert np.max(np.abs(elevator)) < 0.5 * spec.limits["surface_rad"]
 
 
 def test_the_autopilot_is_a_controller_name():
@@ -192,13 +196,17 @@ def test_a_still_air_approach_stays_within_a_tenth_of_full_scale_below_1000_ft(a
     assert localizer <= 0.2 and glide <= 0.2
 
 
-def test_the_localizer_is_intercepted_before_the_glide_slope():
-    result = fly_approach("Beaver", start_distance_m=12000.0, start_offset_m=-1500.0)
-    events = [e for _, e in result.events]
-    assert events == ["localizer captured", "glide slope captured"]
+@pytest.mark.parametrize("aircraft, distance, offset", [("Beaver", 12000.0, -1500.0), ("UltraStick25e", 6000.0, 300.0)])
+def test_an_intercept_settles_on_the_localizer_without_overshoot(aircraft, distance, offset):
+    """From a start off the centreline with a 30 deg intercept: the localizer captured after the
+    intercept heading, then the glide slope; below 1000 ft within a tenth of full scale on both
+    beams (the track's integral starts only on the course, so the turn-in does not overshoot)."""
+    result = fly_approach(aircraft, start_distance_m=distance, start_offset_m=offset)
+    assert [e for _, e in result.events] == ["localizer captured", "glide slope captured"]
     captured = dict((e, t) for t, e in result.events)
     assert captured["localizer captured"] > 10.0          # it flew the intercept heading first
-    assert result.in_window
+    localizer, glide = _worst_below(result, 1000.0)
+    assert localizer <= 0.2 and glide <= 0.2
 
 
 def test_moderate_turbulence_approaches_end_in_the_window_for_twenty_seeds():
@@ -230,7 +238,9 @@ def test_the_approach_command_prints_json_and_refuses_bad_input(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["approach_deviations.png", "approach_horizontal.png",
                                                           "approach_vertical.png"]
     for args, text in ((["--start-distance", "50km"], "--start-distance"), (["--glide-path", "0"], "--glide-path"),
-                       (["Aerosonde"], "aircraft")):
+                       (["Aerosonde"], "aircraft"), (["Nonexistent"], "aircraft"),
+                       (["--turbulence", "15.4"], "--start-height"), (["--start-height", "700"], "--start-height"),
+                       (["--intercept", "20deg"], "--intercept"), (["--runway", "52deg,4deg,0,10000"], "--runway ELEV")):
         bad = subprocess.run([sys.executable, "-m", "uavtools", "approach", *args], capture_output=True, text=True)
         assert bad.returncode == 2
         assert text in bad.stderr and "Traceback" not in bad.stderr and len(bad.stderr.strip().splitlines()) == 1
@@ -265,3 +275,7 @@ def test_an_approach_campaign_disperses_the_start_and_records_the_gates():
         load_spec({"case": {"kind": "sil"}, "dispersions": {"approach.start_offset_m": {"grid": [0.0]}}})
     with pytest.raises(InputError, match="case.start.start_speed"):
         load_spec({"case": {"kind": "approach", "start": {"start_speed": 3.0}}})
+    # each start field with the range the approach takes, checked when the spec loads
+    for name, value in (("intercept_rad", 3.0), ("start_height_m", -5000.0), ("start_distance_m", 100.0)):
+        with pytest.raises(InputError, match=name):
+            load_spec({"case": {"kind": "approach"}, "dispersions": {f"approach.{name}": {"grid": [value]}}})

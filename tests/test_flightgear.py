@@ -238,6 +238,32 @@ def test_flightgear_flies_the_package_hands_off_as_the_wheel_predicts(aircraft, 
     assert run.returncode == 0
 
 
+@pytest.mark.flightgear
+@pytest.mark.skipif(not _flightgear_here(), reason="FlightGear, Xvfb or dbus-run-session not installed "
+                    "(apt-get install flightgear xvfb dbus-x11): the real-client check cannot run here")
+def test_flightgear_holds_heading_and_altitude_with_the_generated_autopilot(tmp_path):
+    """The aircraft's own autopilot system in FlightGear 2020.3: engaged over telnet two seconds after
+    FlightGear's trimmed start with a 30 deg turn and a 20 m climb at the start's airspeed, it holds the
+    new heading within 2 deg, the new height within 3 m and the airspeed within 0.5 m/s over the last
+    10 s of 60 s."""
+    import json
+    import subprocess
+    import sys
+
+    from conftest import PROJECT
+    run = subprocess.run([sys.executable, str(PROJECT / "scripts" / "flightgear_check.py"), "UltraStick25e",
+                          "--seconds", "60", "--autopilot-turn", "30", "--autopilot-climb", "20", "--port", "5511",
+                          "--out", str(tmp_path), "--json"], capture_output=True, text=True, timeout=3000)
+    report = json.loads(run.stdout)
+    assert report["status"] == "flew", report["status"]
+    autopilot = report["autopilot"]
+    assert report["flown_s"] >= 50.0
+    assert autopilot["heading_error_deg"] <= 2.0 and autopilot["altitude_error_m"] <= 3.0, autopilot
+    assert autopilot["airspeed_error_mps"] <= 0.5, autopilot
+    assert autopilot["max_bank_deg"] <= 30.0 * 1.15          # the Ultra Stick's bank limit, its roll overshoot
+    assert run.returncode == 0
+
+
 # --- FlightGear 2020.3's JSBSim: the NAME-jsb2020 variant -------------------------------------------------
 
 from uavtools.generate.jsbsim2020 import JSBSIM_2020_PROPELLER_IXX_FLOOR  # noqa: E402

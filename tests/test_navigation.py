@@ -221,3 +221,10 @@ def test_a_receiver_with_bends_shifts_the_beams_consistently():
     gs0, gs = clean.glide_slope(0.0, sensors), bent.glide_slope(0.0, sensors)
     assert gs.ddm - gs0.ddm == pytest.approx(noise.glide_path_ddm(-along, THETA, 300.0), abs=1e-15)
     assert gs.deviation_rad - gs0.deviation_rad == pytest.approx((gs.ddm - gs0.ddm) * 0.12 * THETA / 0.0875, rel=1e-9)
+    horizontal = math.hypot(300.0 - along, 40.0)
+    assert gs.vertical_m - gs0.vertical_m == pytest.approx(horizontal * math.tan(gs.deviation_rad - gs0.deviation_rad),
+                                                           rel=1e-6)
+    assert gs.dots == pytest.approx(gs.ddm / 0.175 * 2.0, rel=1e-12)
+    # far off the beam the bent DDM is held where the beam's is
+    far = offset_position(runway.threshold, -5000.0 * c - 2000.0 * s, -5000.0 * s + 2000.0 * c, -300.0)
+    assert abs(bent.localizer(0.0, {"lat": far[0], "lon": far[1], "alt": far[2]}).ddm) <= 0.180

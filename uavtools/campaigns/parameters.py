@@ -105,6 +105,9 @@ PARAMETERS: dict[str, Parameter] = {p.name: p for p in (
 _INERTIA = ("Ixx", "Iyy", "Izz", "Ixz")
 #: the start fields of an approach case that can be dispersed, with their units
 APPROACH_START_UNITS = {"start_distance_m": "m", "start_height_m": "m", "start_offset_m": "m", "intercept_rad": "rad"}
+#: their ranges (uavtools.control.approach.fly_approach's)
+APPROACH_START_RANGES = {"start_distance_m": (1000.0, 30000.0), "start_height_m": (121.92, 3000.0),
+                         "start_offset_m": (-5000.0, 5000.0), "intercept_rad": (0.0, math.pi / 2)}
 #: the families: prefix -> (stage, unit, low, high, description, the members allowed or None)
 FAMILIES: dict[str, tuple] = {
     "target": ("target", None, -math.inf, math.inf, "trim target field", TRIM_FLIGHT_FIELDS),
@@ -154,6 +157,7 @@ def parameter(name: str, field: Optional[str] = None) -> Parameter:
         unit = CHANNEL_UNITS[member]
     elif family == "approach":
         unit = APPROACH_START_UNITS[member]
+        low, high = APPROACH_START_RANGES[member]
     return Parameter(name, stage, unit, low, high, description)
 
 

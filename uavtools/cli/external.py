@@ -67,10 +67,31 @@ def _add_script_arguments(p: argparse.ArgumentParser, input_names: Sequence[str]
                    default=50.0, help="CSV rows per second (default 50)")
     p.add_argument("--release", type=positive_time_type("--release", 60.0), default=4.0,
                    help="propeller spin-up with the airframe frozen before the release, s (default 4)")
+    p.add_argument("--autopilot", default=None, metavar="heading=H,altitude=A,airspeed=V",
+                   help="engage the aircraft's generated autopilot at the release: heading (true; rad, "
+                        "or e.g. 270deg), altitude above the ground (m, or e.g. 400ft) and true airspeed "
+                        "(m/s, or e.g. 90kt); each default the trim's (Beaver, UltraStick25e)")
     p.add_argument("--catalog", action="store_true",
                    help="write the project's committed scripts (scripts/) instead")
     p.add_argument("--out-folder", type=Path, default=None, help="with --catalog: the folder (default: the project's scripts/)")
     add_json_option(p)
+
+
+def _autopilot_settings(text):
+    """``heading=270deg,altitude=120,airspeed=40`` -> {"heading": rad, "altitude": m, "airspeed": m/s};
+    None for no option."""
+    if text is None:
+        return None
+    from ..quantities import parse_quantity
+    units = {"heading": "rad", "altitude": "m", "airspeed": "m/s"}
+    out = {}
+    for item in filter(None, (part.strip() for part in str(text).split(","))):
+        name, sep, value = item.partition("=")
+        if not sep or name.strip() not in units:
+            raise InputError(f"{item!r}: give heading=H, altitude=A and/or airspeed=V, separated by commas",
+                             field="--autopilot")
+        out[name.strip()] = parse_quantity(value.strip(), units[name.strip()], f"--autopilot {name.strip()}")
+    return out
 
 
 def _cmd_script(args) -> int:
@@ -97,7 +118,7 @@ def _cmd_script(args) -> int:
                         wind_speed_mps=args.wind_speed, wind_from_rad=args.wind_from,
                         turbulence_w20_mps=args.turbulence or None, end_s=args.end, rate_hz=args.rate,
                         csv_rate_hz=args.csv_rate, release_s=args.release, root=args.root,
-                        force=args.force)
+                        force=args.force, autopilot=_autopilot_settings(args.autopilot))
     if args.json:
         print_json({"script": str(files.script), "initial_condition": str(files.initial_condition),
                     "trim": files.trim.to_dict(), "release_s": files.case.release_s,

@@ -91,7 +91,8 @@ def _add_approach_arguments(p: argparse.ArgumentParser, input_names: Sequence[st
     p.add_argument("--start-height", default=None, metavar="M",
                    help="start height above the threshold (default 80%% of the glide path's there)")
     p.add_argument("--start-offset", default="0", metavar="M",
-                   help="start right of the extended centreline, m (negative: left; default 0)")
+                   help="start right of the extended centreline, m (negative: left, written "
+                        "--start-offset=-1km; default 0)")
     p.add_argument("--intercept", default=None, metavar="ANGLE",
                    help="start heading towards the centreline (default 30deg with an offset)")
     p.add_argument("--V_s", dest="airspeed", default=None, metavar="V",
@@ -114,7 +115,9 @@ def _optional(text, unit: str, option: str):
 
 def _cmd_approach(args) -> int:
     from ..control.approach import fly_approach
+    from ..describe.autopilot import design_spec
     from .options import environment_from, trim_error_exits
+    design_spec(args.aircraft)                 # an aircraft without an autopilot: one line, exit 2
     if args.runway:
         runway = _runway_from(args)
     else:
@@ -157,7 +160,8 @@ def commands() -> tuple[Command, ...]:
                                 "height, 1 when it did not, 2 for bad input, 3 if the start cannot be trimmed.",
                     field_options={"runway glide path": "--glide-path", "start distance": "--start-distance",
                                    "start height": "--start-height", "start offset": "--start-offset",
-                                   "intercept": "--intercept", "airspeed": "--V_s", "aircraft": "aircraft"}),
+                                   "intercept": "--intercept", "airspeed": "--V_s", "aircraft": "aircraft",
+                                   "runway elevation": "--runway ELEV", "runway": "--runway"}),
             Command("navaids", "ILS localizer and glide slope, VOR and DME signals at a position",
                     _add_arguments, _cmd_navaids,
                     description="The signals of a runway's ILS (ICAO Annex 10 CAT I: angles, DDM, indicator "

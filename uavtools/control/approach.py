@@ -27,6 +27,7 @@ from typing import Mapping, Optional, Union
 
 import numpy as np
 
+from ..environment.dryden import LOW_ALTITUDE_LIMIT_M
 from ..errors import InputError
 from ..validate import real_number
 from .autopilot import Autopilot, AutopilotModes
@@ -262,29 +263,42 @@ def fly_approach(aircraft: str = "Beaver", runway=None, *, start_distance_m: flo
     -------
     ApproachResult
     """
+    from ..describe.autopilot import design_spec
     from ..earth import planet_named
     from ..fdm.initial import initial_condition_of
     from ..fdm.plant import Plant
-    from ..fdm.session import open_fdm
-    from ..navigation import BeamNoise, offset_position, signals_along
+    from ..fdm.session import ground_elevation, open_fdm
+    from ..navigation import BeamNoise, Runway, offset_position, signals_along
     from ..simulation.runner import simulate
     from ..simulation.settings import RunSettings, merged_settings
     from ..trimming import trim as trim_to
-    from .autopilot_design import design_spec
-
-    spec = design_spec(aircraft)
     if plant is not None:
         aircraft, planet = plant.aircraft, plant.planet
+    spec = design_spec(aircraft)
+    if runway is not None and not isinstance(runway, Runway):
+        raise InputError(f"a uavtools.navigation.Runway, not {type(runway).__name__}", field="runway")
     runway = runway if runway is not None else default_runway(aircraft, planet, root)
+    if planet != "fdc":
+        ground_elevation(planet, runway.elevation_m, "runway elevation")
     distance = real_number("start distance", start_distance_m, low=1000.0, high=30000.0, unit="m")
     offset = real_number("start offset", start_offset_m, low=-5000.0, high=5000.0, unit="m")
     path_height = (distance + runway.glide_path_distance_m) * math.tan(runway.glide_path_rad)
     height = (START_HEIGHT_SHARE * path_height if start_height_m is None else
               real_number("start height", start_height_m, low=DECISION_HEIGHT_M * 2, high=3000.0, unit="m"))
+    if env is not None and env.turbulence is not None and height > LOW_ALTITUDE_LIMIT_M:
+        raise InputError(f"is {height:.0f} m ({height / FT:.0f} ft) above the threshold; turbulence here is "
+                         "MIL-F-8785C's low-altitude Dryden model, which holds up to 1000 ft: start lower "
+                         f"(a start distance of {LOW_ALTITUDE_LIMIT_M / START_HEIGHT_SHARE / math.tan(runway.glide_path_rad) - runway.glide_path_distance_m:.0f} m or less, "
+                         "or a start height)", field="start height")
     V = spec.airspeed_mps if airspeed_mps is None else real_number("airspeed", airspeed_mps, low=1.0, high=200.0,
                                                                     unit="m/s")
+    if height > path_height:
+        raise InputError(f"is {height:.0f} m, above the glide path there ({path_height:.0f} m at "
+                         f"{distance:.0f} m): the autopilot captures the glide slope from below", field="start height")
     if intercept_rad is None:
         intercept = math.radians(30.0) if offset else 0.0
+    elif not offset:
+        raise InputError("needs a start offset (a start on the centreline flies the runway heading)", field="intercept")
     else:
         intercept = real_number("intercept", intercept_rad, low=0.0, high=math.radians(90.0), unit="rad")
     heading = runway.heading_rad + (-math.copysign(intercept, offset) if offset else 0.0)

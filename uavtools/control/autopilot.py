@@ -4,14 +4,15 @@ select, VOR radial tracking and the ILS approach (localizer and glide slope, eac
 captured), with the airspeed held by the thrust.
 
 The loops are those of :mod:`uavtools.control.autopilot_design`, with its gains (designed on the
-aircraft's linear model; ``control/data/autopilot_gains.toml``) and the limits of its design
+aircraft's linear model; ``describe/data/autopilot/gains.toml``) and the limits of its design
 specification. Every command is a perturbation of the trim into the aircraft's role inputs
 (``pitch``, ``roll``, ``yaw``, ``thrust``), so that it flies any aircraft whose registry names them.
 
 Longitudinal, outer to inner (``Δ`` a perturbation of the trim)::
 
-    hdot_ref   = k_h (h_ref - h)                         altitude hold and select, within +-vs_max
-               = -V_g tan(gamma_gs) - k_gs d              glide slope captured (d: m above the path)
+    hdot_ref   = a/(s + a) k_h (h_ref - h)               altitude hold and select, within +-vs_max
+               = a/(s + a) (-V_g tan(gamma_gs) - k_gs d)  glide slope captured (d: m above the path)
+                                                          (changing at most vertical_acceleration_max)
     Δtheta_ref = PI_vs (hdot_ref - hdot)                  within +-pitch_max     (hdot = -v_down, GPS)
     Δpitch     = PI_theta (theta_ref - theta) - k_q q     within +-surface_max
     Δthrust    = PI_V (V_ref - V)                         within the input's range
@@ -32,9 +33,14 @@ Lateral::
 Mode logic: a localizer or VOR mode is *armed* until the signal is valid and ``|y|`` falls within
 the capture distance ``intercept_max / k_y`` (where the track law's command stops being limited:
 the turn onto the course starts without a jump); it flies the selected heading until then. The
-glide slope is armed until the localizer is captured and the aircraft reaches the path's lower edge
-where the descent command equals level flight (``d >= -V_g tan(gamma_gs) / k_gs``); it holds the
-altitude until then. Capture events are recorded in :attr:`Autopilot.events` (time, mode).
+track's integral starts once ``|y|`` is within a fifth of that distance (:data:`TRACK_SHARE`):
+integrated through the turn-in it would overshoot the course. The glide slope is armed until the
+localizer is captured and the aircraft is within the band ``|k_gs d| <= V_g tan(gamma_gs)`` (where
+the path law's command lies between level flight and twice the path's descent), which an aircraft
+holding its altitude below the path reaches at its lower edge, where the command equals level
+flight; it holds the altitude until then. The vertical-speed command changes at most
+``vertical_acceleration_max`` and the bank command at most ``bank_rate_max`` (captures and selects
+without a jerk). Capture events are recorded in :attr:`Autopilot.events` (time, mode).
 
 The radio signals come from the GPS position channels (``lat lon alt``, on the plant's planet over
 its terrain; :class:`~uavtools.navigation.NavigationReceiver`), with the stations' beam noise if
@@ -47,11 +53,15 @@ import math
 from dataclasses import dataclass
 from typing import Mapping, Optional
 
+from ..describe.autopilot import design_spec, stored_gains
 from ..errors import InputError
-from .autopilot_design import design_spec, stored_gains
+from ..validate import real_number
 from .blocks import PILoop, Washout, clip, wrap_angle
 
-__all__ = ["Autopilot", "AutopilotModes", "LATERAL_MODES", "VERTICAL_MODES"]
+__all__ = ["Autopilot", "AutopilotModes", "LATERAL_MODES", "VERTICAL_MODES", "TRACK_SHARE"]
+
+#: the share of the capture distance within which the track's integral starts
+TRACK_SHARE = 0.2
 
 LATERAL_MODES = ("roll", "heading", "vor", "localizer")
 VERTICAL_MODES = ("pitch", "altitude", "glide_slope")
@@ -90,10 +100,14 @@ class AutopilotModes:
             raise InputError(f"{self.lateral!r}; allowed: {', '.join(LATERAL_MODES)}", field="lateral mode")
         if self.vertical not in VERTICAL_MODES:
             raise InputError(f"{self.vertical!r}; allowed: {', '.join(VERTICAL_MODES)}", field="vertical mode")
-        for name in ("heading_rad", "altitude_m", "airspeed_mps", "vor_course_rad"):
+        if not isinstance(self.airspeed_hold, bool):
+            raise InputError(f"True or False, not {self.airspeed_hold!r}", field="airspeed_hold")
+        for name, low, high, unit in (("heading_rad", -2 * math.pi, 2 * math.pi, "rad"),
+                                      ("vor_course_rad", -2 * math.pi, 2 * math.pi, "rad"),
+                                      ("altitude_m", 0.0, 30000.0, "m"), ("airspeed_mps", 0.0, 300.0, "m/s")):
             value = getattr(self, name)
-            if value is not None and not (isinstance(value, (int, float)) and math.isfinite(value)):
-                raise InputError(f"must be a finite number, not {value!r}", field=name)
+            if value is not None:
+                real_number(name, value, low=low, high=high, low_open=unit != "rad", unit=unit)
 
 
 class Autopilot:
@@ -176,7 +190,9 @@ class Autopilot:
         self.receiver = (NavigationReceiver(config, runway=self.runway, vor=self.vor, beam_noise=self.beam_noise)
                          if (self.runway is not None or self.vor is not None) else None)
         self.phi_ref = trim["phi"]
-        self.track_captured = self.glide_captured = False
+        self.hdot_ref = self.hdot_target = 0.0
+        self.lag_gain = 1.0 - math.exp(-g["altitude"].get("a", math.inf) * dt)
+        self.track_captured = self.glide_captured = self.track_integrating = False
         self.events = []
 
     # ---------------------------------------------------------------------------------------------
@@ -194,9 +210,16 @@ class Autopilot:
                 self.track_captured = True
                 self.events.append((t, f"{m.lateral} captured"))
             if self.track_captured:
-                heading = course + self.track.update(-cross_track)
+                # the track's integral starts once the aircraft is on the course (within a fifth of
+                # the capture distance): integrating the turn-in would overshoot the course
+                if not self.track_integrating and abs(self.k_track * cross_track) <= TRACK_SHARE * intercept:
+                    self.track_integrating = True
+                if self.track_integrating:
+                    heading = course + self.track.update(-cross_track)
+                else:
+                    heading = course + clip(-self.k_track * cross_track, -intercept, intercept)
                 measured = math.atan2(s["ve"], s["vn"])
-        return self.heading.update(wrap_angle(heading - measured))
+        return self.trim["phi"] + self.heading.update(wrap_angle(heading - measured))
 
     def _track_signal(self, t, s):
         """(course, m right of it, valid) of the localizer or the VOR radial."""
@@ -213,7 +236,9 @@ class Autopilot:
             gs = self.receiver.glide_slope(t, s)
             path_rate = -math.hypot(s["vn"], s["ve"]) * math.tan(self.runway.glide_path_rad)
             ready = self.track_captured or self.modes.lateral != "localizer"
-            if not self.glide_captured and ready and gs.valid and gs.vertical_m >= path_rate / self.k_glide:
+            # within the band where the path law's command lies between level flight and twice the
+            # path's descent: reached from below in level flight (the path comes down onto the aircraft)
+            if not self.glide_captured and ready and gs.valid and abs(self.k_glide * gs.vertical_m) <= -path_rate:
                 self.glide_captured = True
                 self.events.append((t, "glide slope captured"))
             if self.glide_captured:
@@ -226,7 +251,13 @@ class Autopilot:
         if self.modes.vertical == "pitch":
             theta_ref = trim["theta"] + references["theta_cmd"]
         else:
-            hdot_ref = self._vertical_speed(t, s, references)
+            # the vertical speed command through its first-order filter (the altitude and glide-slope
+            # laws' lag, zero-order hold as blocks.LowPass), changing at most vertical_acceleration_max
+            target, previous = self._vertical_speed(t, s, references), self.hdot_ref
+            step = self.limits.get("vertical_acceleration_mps2", math.inf) * self.dt
+            filtered = previous + self.lag_gain * (self.hdot_target - previous)
+            hdot_ref = self.hdot_ref = clip(filtered, previous - step, previous + step)
+            self.hdot_target = target
             theta_ref = trim["theta"] + self.vertical_speed.update(hdot_ref + s["vd"])
         commands = {self.roles["pitch"]: self.pitch.update(theta_ref - s["theta"], s["q"])}
         phi_ref = self._lateral(t, s, references)

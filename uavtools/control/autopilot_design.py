@@ -1,6 +1,6 @@
 """Autopilot gains by successive loop closure on an aircraft's linear models, with python-control.
 
-The aircraft is trimmed straight and level at its design point (``control/data/autopilot.toml``) and
+The aircraft is trimmed straight and level at its design point (``describe/data/autopilot/design.toml``) and
 linearized (:func:`uavtools.linearize`). The design plant is that model seen from its role inputs
 (``pitch``, ``thrust``, ``roll``, ``yaw``: the aircraft's registry), each behind the controller's
 delay (a first-order Pade approximation of the sensor delay plus half a sample for the zero-order
@@ -10,7 +10,9 @@ psi``, the vertical speed ``hdot = V gamma`` and the cross-track distance ``y``,
 
 Every loop commands ``u = C(s) (ref - y)`` into its target (a role input, or the reference of the
 loop around which it sits), with ``C = k`` (proportional), ``k (1 + w_i/s)`` (PI, ``w_i`` a fifth of
-the crossover by default) or ``k s/(s + a)`` (the yaw damper's washout). The loops close one at a
+the crossover by default), ``k s/(s + a)`` (the yaw damper's washout) or ``k a/(s + a)`` (the
+altitude and glide-slope laws, whose vertical-speed command passes a first-order filter of
+``command_lag_s``: a capture or a select turns into a smooth command, not a jerk of the elevator). The loops close one at a
 time, innermost first (:data:`LOOPS`): with the loops inside it closed, the loop's own open-loop
 response ``G(jw)`` from its command to its measurement sets
 
@@ -19,7 +21,7 @@ response ``G(jw)`` from its command to its measurement sets
 and the sign of ``k`` is the one whose closed loop is stable with the larger phase margin. The
 crossovers separate by at least three from loop to loop (Beard & McLain 2012, Small Unmanned
 Aircraft, sec. 6.1: bandwidth separation). The gains are stored in
-``control/data/autopilot_gains.toml``; ``python -m uavtools.control.autopilot_design --write``
+``describe/data/autopilot/gains.toml``; ``python -m uavtools.control.autopilot_design --write``
 reproduces them, and a test checks that it does.
 
 :func:`closed_loop` builds the linear closed loop of any set of designed loops (the prediction
@@ -32,7 +34,6 @@ import argparse
 import json
 import math
 import sys
-import tomllib
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -41,12 +42,12 @@ from typing import Mapping, Optional, Sequence
 import control
 import numpy as np
 
+from ..describe.autopilot import GAINS_FILE, SPEC_FILE, DesignSpec, design_spec, stored_gains
 from ..errors import InputError
 
 __all__ = ["Loop", "LOOPS", "DesignSpec", "LoopDesign", "AutopilotDesign", "design_spec", "design_plant",
            "design_autopilot", "closed_loop", "sampled_plant", "stored_gains", "MODE_LOOPS", "SPEC_FILE", "GAINS_FILE"]
 
-SPEC_FILE, GAINS_FILE = "autopilot.toml", "autopilot_gains.toml"
 
 
 @dataclass(frozen=True)
@@ -56,7 +57,7 @@ class Loop:
     name: str
     drives: str
     measures: str
-    shape: str          # "P", "PI" or "washout"
+    shape: str          # "P", "PI", "washout" or "lag" (k a/(s + a): the vertical-speed command's filter)
 
 
 #: the loops in the order they close (each with the ones before it closed, where they share a chain)
@@ -64,9 +65,9 @@ LOOPS = (
     Loop("pitch_rate", "pitch", "q", "P"),
     Loop("pitch", "pitch", "theta", "PI"),
     Loop("vertical_speed", "pitch_ref", "hdot", "PI"),
-    Loop("altitude", "vertical_speed_ref", "h", "P"),
+    Loop("altitude", "vertical_speed_ref", "h", "lag"),
     Loop("airspeed", "thrust", "V_s", "PI"),
-    Loop("glide_slope", "vertical_speed_ref", "h", "P"),
+    Loop("glide_slope", "vertical_speed_ref", "h", "lag"),
     Loop("roll_rate", "roll", "p", "P"),
     Loop("roll", "roll", "phi", "PI"),
     Loop("yaw_damper", "yaw", "r", "washout"),
@@ -88,51 +89,6 @@ INSIDE = {
     "track": ("roll_rate", "roll", "yaw_damper", "sideslip", "heading"),
 }
 ROLES = ("pitch", "thrust", "roll", "yaw")
-
-
-@dataclass(frozen=True)
-class DesignSpec:
-    """An aircraft's design point, crossovers (rad/s) and limits (``control/data/autopilot.toml``)."""
-
-    aircraft: str
-    airspeed_mps: float
-    height_m: float
-    crossover_rad_s: Mapping[str, float]
-    limits: Mapping[str, float]
-    washout_rad_s: float = 1.0
-    integral_ratio: float = 0.2
-    source: str = ""
-
-
-def _data(name: str) -> dict:
-    return tomllib.loads(resources.files("uavtools.control.data").joinpath(name).read_text(encoding="utf-8"))
-
-
-def _section(table: Mapping, aircraft: str, what: str) -> dict:
-    name = aircraft
-    while name not in table:
-        if "_" not in name:
-            raise InputError(f"no autopilot {what} for {aircraft}; aircraft with one: "
-                             f"{', '.join(sorted(table))}", field="aircraft")
-        name = name.rsplit("_", 1)[0]
-    return table[name]
-
-
-def design_spec(aircraft: str) -> DesignSpec:
-    """The design specification of ``aircraft`` (a variant ``NAME_X`` takes ``NAME``'s)."""
-    entry = _section(_data(SPEC_FILE), aircraft, "design specification")
-    return DesignSpec(aircraft, float(entry["airspeed_mps"]), float(entry["height_m"]),
-                      {k: float(v) for k, v in entry["crossover_rad_s"].items()},
-                      {k: float(v) for k, v in entry["limits"].items()},
-                      float(entry.get("washout_rad_s", 1.0)), float(entry.get("integral_ratio", 0.2)),
-                      entry.get("source", ""))
-
-
-def stored_gains(aircraft: str) -> dict:
-    """The stored autopilot gains of ``aircraft`` (``autopilot_gains.toml``): loop -> ``{k, w_i, a}``."""
-    entry = _section(_data(GAINS_FILE), aircraft, "gains")
-    return {loop: {k: float(v) for k, v in values.items()} for loop, values in entry.items()
-            if isinstance(values, Mapping)}
 
 
 # -------------------------------------------------------------------------------------------------
@@ -192,11 +148,15 @@ def _shape(loop: Loop, w_i: float, a: float, dt: Optional[float] = None) -> cont
             return control.tf([1.0, w_i * dt - 1.0], [1.0, -1.0], dt)
         if loop.shape == "washout":
             return control.tf([1.0, -1.0], [1.0, -math.exp(-a * dt)], dt)
+        if loop.shape == "lag":
+            return control.tf([1.0 - math.exp(-a * dt)], [1.0, -math.exp(-a * dt)], dt)
         return control.tf([1.0], [1.0], dt)
     if loop.shape == "PI":
         return control.tf([1.0, w_i], [1.0, 0.0])
     if loop.shape == "washout":
         return control.tf([1.0, 0.0], [1.0, a])
+    if loop.shape == "lag":
+        return control.tf([a], [1.0, a])
     return control.tf([1.0], [1.0])
 
 
@@ -273,7 +233,7 @@ class LoopDesign:
         out = {"k": self.k}
         if LOOP_BY_NAME[self.loop].shape == "PI":
             out["w_i"] = self.w_i
-        if LOOP_BY_NAME[self.loop].shape == "washout":
+        if LOOP_BY_NAME[self.loop].shape in ("washout", "lag"):
             out["a"] = self.a
         return out
 
@@ -364,7 +324,8 @@ def design_autopilot(aircraft: str = "Beaver", *, plant=None, delay_s: Optional[
         if loop.drives in ROLES and loop.drives not in model.input_labels:
             continue
         w_c = spec.crossover_rad_s[loop.name]
-        w_i, a = spec.integral_ratio * w_c, spec.washout_rad_s
+        w_i = spec.integral_ratio * w_c
+        a = 1.0 / spec.command_lag_s if loop.shape == "lag" else spec.washout_rad_s
         inside = INSIDE[loop.name]
         open_system = closed_loop(model, gains, (*inside, loop.name), open_loop=loop.name)
         G = open_system[[list(open_system.output_labels).index(loop.measures)],
@@ -399,7 +360,7 @@ def design_autopilot(aircraft: str = "Beaver", *, plant=None, delay_s: Optional[
 
 
 def gains_toml(designs: Sequence[AutopilotDesign]) -> str:
-    """The text of ``autopilot_gains.toml`` for the designs."""
+    """The text of ``describe/data/autopilot/gains.toml`` for the designs."""
     lines = ["# Autopilot gains, written by `python -m uavtools.control.autopilot_design --write` from",
              f"# {SPEC_FILE} (crossovers, limits) on each aircraft's linear model. Do not edit by hand.", ""]
     for design in designs:
@@ -416,7 +377,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m uavtools.control.autopilot_design",
                                      description="Design the autopilot gains and print them (or write them).")
     parser.add_argument("aircraft", nargs="*", default=["Beaver", "UltraStick25e"])
-    parser.add_argument("--write", action="store_true", help=f"rewrite uavtools/control/data/{GAINS_FILE}")
+    parser.add_argument("--write", action="store_true", help=f"rewrite uavtools/describe/data/{GAINS_FILE}")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     designs = [design_autopilot(a) for a in args.aircraft]
@@ -426,7 +387,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         print(gains_toml(designs))
     if args.write:
         from ..files import write_text_atomic
-        path = Path(str(resources.files("uavtools.control.data").joinpath(GAINS_FILE)))
+        path = Path(str(resources.files("uavtools.describe.data").joinpath(GAINS_FILE)))
         write_text_atomic(path, gains_toml(designs))
         print(f"wrote {path}", file=sys.stderr)
     return 0

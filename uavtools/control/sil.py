@@ -164,6 +164,17 @@ def controller_from(spec, gains: Optional[Mapping[str, object]] = None, *, allow
     return _controller_class(obj, spec)
 
 
+def _is_autopilot(law) -> bool:
+    from .autopilot import Autopilot
+    return isinstance(law, Autopilot)
+
+
+def autopilot_steps() -> Signal:
+    """The autopilot's default references: a 10 deg heading step and a 10 m height step at 5 s."""
+    from .references import combine, parse_reference
+    return combine([parse_reference("psi=step:10deg@5"), parse_reference("h=step:10@5")])
+
+
 @dataclass
 class SilResult:
     """A SIL run: the trim, the log, the references of every frame, the tracking metrics."""
@@ -268,7 +279,10 @@ def run_sil(aircraft="UltraStick25e", controller="baseline", *, target: Optional
     name = controller if isinstance(controller, str) else (getattr(law, "name", None) or type(law).__name__)
     plant = plant_for(aircraft, root, planet)
     result = trim(plant, dict(target or {}))
-    references = umn_phi_steps() if references is None else references
+    if references is None:
+        # the UMN phi steps for the UMN laws; the autopilot in heading mode ignores phi: a heading
+        # and a height step for it (its heading, altitude and airspeed selects)
+        references = umn_phi_steps() if not _is_autopilot(law) else autopilot_steps()
     log = simulate(trim=result, plant=plant, controller=law, references=references, settings=settings)
     if isinstance(references, Signal):
         table = sample(references, log.time, SIL_REFERENCES)

@@ -238,3 +238,28 @@ def pointmass_weight(index: int) -> str:
 def pointmass_location(index: int, axis: str) -> str:
     """JSBSim's structural location of point mass ``index`` along ``axis`` (X, Y, Z), inches."""
     return f"inertia/pointmass-location-{axis}-inches[{index}]"
+
+# --- the generated autopilot (uavtools.generate.autopilot) -------------------------------------------
+#: what a user (a JSBSim script, FlightGear) sets: FlightGear's usual settings, and uavtools' own
+#: numeric switches (FlightGear's /autopilot/locks/* are strings) and the trim the loops hold about
+AUTOPILOT_HEADING_BUG_DEG = "/autopilot/settings/heading-bug-deg"
+AUTOPILOT_TARGET_ALTITUDE_FT = "/autopilot/settings/target-altitude-ft"
+AUTOPILOT_HEADING_HOLD = "/autopilot/uavtools/heading-hold"
+AUTOPILOT_ALTITUDE_HOLD = "/autopilot/uavtools/altitude-hold"
+AUTOPILOT_TRIM_THETA_RAD = "/autopilot/uavtools/trim-theta-rad"
+AUTOPILOT_TRIM_BETA_RAD = "/autopilot/uavtools/trim-beta-rad"
+AUTOPILOT_TARGET_SPEED_KT = "/autopilot/settings/target-speed-kt"
+AUTOPILOT_SPEED_HOLD = "/autopilot/uavtools/speed-hold"
+AUTOPILOT_TRIM_THRUST = "/autopilot/uavtools/trim-thrust"
+H_DOT_FPS = "velocities/h-dot-fps"
+
+
+def autopilot_command_norm(command: str) -> str:
+    """The autopilot's normalised command of a pilot command (``ap/elevator-cmd-norm``), summed with
+    the pilot's in the flight controls."""
+    return f"ap/{command}-cmd-norm"
+
+
+def autopilot_signal(name: str) -> str:
+    """An intermediate signal of the generated autopilot (``ap/bank-cmd-rad``)."""
+    return f"ap/{name}"

@@ -20,6 +20,7 @@ from ..describe.model import AircraftDescription
 from ..fdm.units import KG_PER_LBM, KGM2_PER_SLUGFT2, M_PER_FT
 from ..layout import INTERFACE_FILE, SCRIPT_START_IC
 from .aerodynamics import aerodynamics_element
+from .autopilot import AUTOPILOT_SYSTEM, AUTOPILOT_THRUST_SYSTEM, autopilot_system, autopilot_thrust_system
 from .flight_controls import external_inputs, flight_controls
 from .flightgear import flightgear_files
 from .fuel import fuel_layout, fuel_system, pointmass_elements
@@ -36,6 +37,20 @@ __all__ = ["aircraft_files", "BASE_SYSTEMS"]
 BASE_SYSTEMS = ("external-inputs", "flight-controls")
 
 
+def _autopilot(d: AircraftDescription):
+    """The autopilot systems of ``d`` (name -> element: the surfaces' before the flight controls,
+    the thrust's after the propulsion), if it has autopilot gains (:mod:`uavtools.describe.autopilot`)."""
+    from ..describe.autopilot import design_spec, has_autopilot, stored_gains
+    if not has_autopilot(d.name) or any(d.inputs.by_role(r) is None for r in ("pitch", "roll")):
+        return None
+    gains = stored_gains(d.name)
+    systems = {AUTOPILOT_SYSTEM: autopilot_system(d, gains, design_spec(d.name).limits)}
+    thrust = autopilot_thrust_system(d, gains)
+    if thrust is not None:
+        systems[AUTOPILOT_THRUST_SYSTEM] = thrust
+    return systems
+
+
 def aircraft_files(d: AircraftDescription) -> dict[str, bytes]:
     """All files of aircraft ``d``, keyed by path relative to the JSBSim root."""
     base = f"aircraft/{d.name}"
@@ -48,7 +63,10 @@ def aircraft_files(d: AircraftDescription) -> dict[str, bytes]:
     files.update({f"{base}/{rel}": serialize(el) for rel, el in part.files(d).items()
                   if rel.startswith("Engines/")})
     files[f"{base}/Systems/external-inputs.xml"] = serialize(external_inputs(d))
-    files[f"{base}/Systems/flight-controls.xml"] = serialize(flight_controls(d))
+    autopilot = _autopilot(d)
+    for name, system in (autopilot or {}).items():
+        files[f"{base}/Systems/{name}.xml"] = serialize(system)
+    files[f"{base}/Systems/flight-controls.xml"] = serialize(flight_controls(d, autopilot is not None))
     files.update({f"{base}/{rel}": serialize(el) for rel, el in part.files(d).items()
                   if not rel.startswith("Engines/")})
     if d.mass_properties.fuel is not None:
@@ -133,7 +151,12 @@ def _aircraft(d: AircraftDescription) -> etree._Element:
     for element in part.aircraft_elements(d):
         root.append(element)
     fuel = ("fuel",) if m.fuel is not None else ()
-    for system in BASE_SYSTEMS + tuple(part.systems(d)) + fuel:
+    # the autopilot before the flight controls, which add its commands to the pilot's; its thrust
+    # after the propulsion systems, which declare the thrust input's property
+    autopilot = tuple(_autopilot(d) or ())
+    first = tuple(s for s in autopilot if s == AUTOPILOT_SYSTEM)
+    last = tuple(s for s in autopilot if s != AUTOPILOT_SYSTEM)
+    for system in ("external-inputs",) + first + BASE_SYSTEMS[1:] + tuple(part.systems(d)) + fuel + last:
         sub(root, "system", file=system)
     root.append(aerodynamics_element(d))
     return root

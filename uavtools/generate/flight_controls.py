@@ -59,8 +59,9 @@ def external_inputs(d: AircraftDescription) -> etree._Element:
     return root
 
 
-def flight_controls(d: AircraftDescription) -> etree._Element:
-    """``Systems/flight-controls.xml``."""
+def flight_controls(d: AircraftDescription, autopilot: bool = False) -> etree._Element:
+    """``Systems/flight-controls.xml``; with ``autopilot``, the pitch, roll and yaw commands add the
+    autopilot's (``ap/<command>-cmd-norm``, :mod:`uavtools.generate.autopilot`)."""
     root = _system(d, "flight controls")
     sub(root, "documentation",
         "Surface position = servo(normalised command x limit) + direct inputs (rad). The servo on the "
@@ -83,6 +84,8 @@ def flight_controls(d: AircraftDescription) -> etree._Element:
                 sub(s, "input", command_prop)
                 if trim_prop:
                     sub(s, "input", trim_prop)
+                if autopilot and pilot.role in ("pitch", "roll", "yaw"):
+                    sub(s, "input", P.autopilot_command_norm(command))
                 clip = sub(s, "clipto")
                 sub(clip, "min", low)
                 sub(clip, "max", high)

@@ -13,6 +13,7 @@ is JSBSim's, the release is at ``release_s``) goes to the folder given by ``--ou
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Optional, Sequence
 
@@ -66,6 +67,10 @@ class ScriptCase:
     turbulence_w20_mps: Optional[float] = None
     turbulence_severity: int = 3
     logged_extra: Sequence[tuple] = field(default_factory=tuple)   # (column, property, factor)
+    #: the generated autopilot engaged at the release: heading_rad (true), altitude_m (above sea
+    #: level), airspeed_mps (true) and the trim it holds about (theta_rad, beta_rad, thrust: the
+    #: thrust input's trim, None for no airspeed hold); None: off
+    autopilot: Optional[dict] = None
 
 
 def _event(run, name: str, time_s: float, sets: Sequence[tuple]) -> None:
@@ -94,7 +99,18 @@ def script_xml(case: ScriptCase) -> bytes:
         release_sets += [(P.TURBULENCE_TYPE, P.TURBULENCE_MILSPEC),
                          (P.TURBULENCE_W20_FPS, case.turbulence_w20_mps / M_PER_FT),
                          (P.TURBULENCE_SEVERITY, case.turbulence_severity)]
-    _event(run, "release", case.release_s, release_sets)
+    if case.autopilot is not None:
+        ap = case.autopilot
+        release_sets += [(P.AUTOPILOT_TRIM_THETA_RAD, ap["theta_rad"]), (P.AUTOPILOT_TRIM_BETA_RAD, ap["beta_rad"]),
+                         (P.AUTOPILOT_HEADING_BUG_DEG, math.degrees(ap["heading_rad"])),
+                         (P.AUTOPILOT_TARGET_ALTITUDE_FT, ap["altitude_m"] / M_PER_FT),
+                         (P.AUTOPILOT_HEADING_HOLD, 1), (P.AUTOPILOT_ALTITUDE_HOLD, 1)]
+        if ap.get("thrust") is not None:
+            release_sets += [(P.AUTOPILOT_TRIM_THRUST, ap["thrust"]),
+                             (P.AUTOPILOT_TARGET_SPEED_KT, ap["airspeed_mps"] / (1852.0 / 3600.0)),
+                             (P.AUTOPILOT_SPEED_HOLD, 1)]
+    _event(run, "release" + (", the autopilot engaged" if case.autopilot is not None else ""), case.release_s,
+           release_sets)
     for k, s in enumerate(case.signals):
         props = case.input_properties[s.input]
         trim = case.inputs[s.input]

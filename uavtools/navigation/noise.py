@@ -90,6 +90,10 @@ class BeamNoise:
         self._series = np.hstack([white[:, :1], series])
 
     def _unit(self, channel: int, distance_m: float) -> float:
+        if not math.isfinite(distance_m):
+            from ..errors import InputError
+            raise InputError(f"must be a finite distance before the threshold, not {distance_m!r}",
+                             field="beam noise distance")
         s = min(max(distance_m, 0.0), NOISE_RANGE_M) / GRID_M
         k = min(int(s), self._series.shape[1] - 2)
         f = s - k

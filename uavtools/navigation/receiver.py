@@ -15,8 +15,14 @@ from typing import Mapping
 
 from ..earth import planet_named
 from .signals import (
+    FULL_SCALE_UA,
     GLIDE_SLOPE_DDM_AT_012,
+    GLIDE_SLOPE_DDM_FULL,
+    GLIDE_SLOPE_DDM_HELD,
+    LOCALIZER_DDM_FULL,
     LOCALIZER_DDM_HALF_SECTOR,
+    LOCALIZER_DDM_HELD,
+    UA_PER_DOT,
     GlideSlopeSignal,
     LocalizerSignal,
     dme_range_m,
@@ -75,9 +81,10 @@ class NavigationReceiver:
         bend = self.beam_noise.localizer_ddm(-along)
         angle = signal.angle_rad + bend * self.runway.localizer_half_sector_rad / LOCALIZER_DDM_HALF_SECTOR
         distance = self.runway.localizer_distance_m - along
-        ratio = signal.current_uA / signal.ddm if signal.ddm else 150.0 / 0.155
-        ddm = signal.ddm + bend
-        return replace(signal, angle_rad=angle, ddm=ddm, current_uA=ratio * ddm, dots=ratio * ddm / 75.0,
+        # the bent DDM held where the beam's is (ICAO: 0.180 beyond the linear sector)
+        ddm = max(-LOCALIZER_DDM_HELD, min(LOCALIZER_DDM_HELD, signal.ddm + bend))
+        current = FULL_SCALE_UA * ddm / LOCALIZER_DDM_FULL
+        return replace(signal, angle_rad=angle, ddm=ddm, current_uA=current, dots=current / UA_PER_DOT,
                        lateral_m=distance * math.tan(angle))
 
     def glide_slope(self, t: float, sensors: Mapping[str, float]) -> GlideSlopeSignal:
@@ -91,10 +98,10 @@ class NavigationReceiver:
         bend = self.beam_noise.glide_path_ddm(-along, runway.glide_path_rad, runway.glide_path_distance_m)
         shift = bend * 0.12 * runway.glide_path_rad / GLIDE_SLOPE_DDM_AT_012
         horizontal = math.hypot(runway.glide_path_distance_m - along, right)
-        ddm = signal.ddm + bend
-        return replace(signal, deviation_rad=signal.deviation_rad + shift, ddm=ddm,
-                       current_uA=150.0 * ddm / 0.175, dots=150.0 * ddm / 0.175 / 75.0,
-                       vertical_m=signal.vertical_m + horizontal * math.tan(shift))
+        ddm = max(-GLIDE_SLOPE_DDM_HELD, min(GLIDE_SLOPE_DDM_HELD, signal.ddm + bend))
+        current = FULL_SCALE_UA * ddm / GLIDE_SLOPE_DDM_FULL
+        return replace(signal, deviation_rad=signal.deviation_rad + shift, ddm=ddm, current_uA=current,
+                       dots=current / UA_PER_DOT, vertical_m=signal.vertical_m + horizontal * math.tan(shift))
 
     def vor(self, sensors: Mapping[str, float], course_rad: float) -> VorTrack:
         """The VOR course ``course_rad`` (true) as a track."""

@@ -124,7 +124,7 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
                 end_s: float = 60.0, rate_hz: float = SCRIPT_RATE_HZ, csv_rate_hz: float = 50.0,
                 release_s: float = 4.0, root=None, description: str = "",
                 ic_folder: Union[str, Path, None] = None, project_catalogue: bool = False,
-                force: bool = False) -> ScriptFiles:
+                force: bool = False, autopilot: Optional[Mapping[str, float]] = None) -> ScriptFiles:
     """Trim on the rotating WGS84 Earth and write a JSBSim script and its initial condition.
 
     Parameters
@@ -161,6 +161,10 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
         otherwise it holds :attr:`ScriptFiles.run_command`.
     force : bool
         Replace an existing ``NAME_ic.xml`` that uavtools did not write (otherwise refused).
+    autopilot : mapping, optional
+        Engage the aircraft's generated autopilot at the release (:mod:`uavtools.generate.autopilot`):
+        ``heading`` (rad, true), ``altitude`` (m above the ground) and ``airspeed`` (m/s, true),
+        each default the trim's.
 
     Returns
     -------
@@ -184,6 +188,7 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
         if s.start_s + s.duration_s > end_s:
             raise InputError(f"the {s.kind} on {s.input} ends at {s.start_s + s.duration_s:g} s, "
                              f"after the flight (--end {end_s:g} s)", field="signal")
+    autopilot_settings = _autopilot_settings(plant, autopilot)
     result = trim(plant, dict(target or {}))
     for s in signals:           # what the script writes is trim + amplitude (and - for a doublet)
         spec = plant.inputs[s.input].spec
@@ -229,10 +234,47 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
         initialize, {k: float(v) for k, v in result.inputs.items()},
         {k: tuple(v) for k, v in link.input_properties.items()}, release_s + end_s, 1.0 / rate_hz,
         csv_rate_hz, release_s, tuple(signals), tuple(wind_ned) if wind_speed_mps else None,
-        turbulence_w20_mps, logged_extra=_extra_columns(plant))
+        turbulence_w20_mps, logged_extra=_extra_columns(plant),
+        autopilot=None if autopilot_settings is None else {
+            "heading_rad": autopilot_settings.get("heading", float(state["psi"])),
+            "altitude_m": autopilot_settings.get("altitude", float(state["h"])) + (plant.session.terrain_elevation_m or 0.0),
+            "theta_rad": float(state["theta"]), "beta_rad": float(result.state["beta"]),
+            "airspeed_mps": autopilot_settings.get("airspeed", float(result.state["V_s"])),
+            "thrust": (float(result.inputs[plant.registry.by_role("thrust")])
+                       if plant.registry.by_role("thrust") else None)})
     write_atomic(ic_path, initial_condition_xml(script.stem + "_ic", values, comments))
     write_atomic(script, script_xml(case))
     return ScriptFiles(script, ic_path, result, case, command)
+
+
+def _autopilot_settings(plant, autopilot: Optional[Mapping[str, float]]) -> Optional[dict]:
+    """The autopilot settings checked: the aircraft has the generated autopilot, the keys are
+    ``heading`` (rad) and ``altitude`` (m), finite."""
+    if autopilot is None:
+        return None
+    from ..describe.autopilot import has_autopilot
+    from ..generate.autopilot import AUTOPILOT_SYSTEM
+    from ..layout import aircraft_folder
+    from ..validate import real_number
+    system = aircraft_folder(Path(plant.session.root), plant.aircraft) / "Systems" / f"{AUTOPILOT_SYSTEM}.xml"
+    if not has_autopilot(plant.aircraft) or not system.is_file():
+        raise InputError(f"{plant.aircraft} has no generated autopilot (uavtools.generate.autopilot: the "
+                         "aircraft with autopilot gains, Beaver and UltraStick25e)", field="--autopilot")
+    unknown = sorted(set(autopilot) - {"heading", "altitude", "airspeed"})
+    if unknown:
+        raise InputError(f"{', '.join(unknown)}: the settings are heading, altitude and airspeed",
+                         field="--autopilot")
+    out = {}
+    if "heading" in autopilot:
+        out["heading"] = real_number("--autopilot heading", autopilot["heading"], low=-2 * math.pi,
+                                     high=2 * math.pi, unit="rad")
+    if "airspeed" in autopilot:
+        out["airspeed"] = real_number("--autopilot airspeed", autopilot["airspeed"], low=1.0, high=300.0,
+                                      low_open=True, unit="m/s")
+    if "altitude" in autopilot:
+        out["altitude"] = real_number("--autopilot altitude", autopilot["altitude"], low=1.0, high=30000.0,
+                                      unit="m")
+    return out
 
 
 def _extra_columns(plant) -> tuple:

@@ -108,8 +108,10 @@
     <!-- no JSBSim engine: the propulsion acts through terms of the aerodynamic coefficients (kind 'coefficient_terms', Systems/propulsion.xml and the aerodynamics); Pratt & Whitney R-985 with a constant-speed propeller as FDC models it: no thrust force; P from n, pz and density, dpt = C1 + C2 P / (rho V^3 / 2), the dpt terms in the aerodynamic coefficients -->
   </propulsion>
   <system file="external-inputs"/>
+  <system file="autopilot"/>
   <system file="flight-controls"/>
   <system file="propulsion"/>
+  <system file="autopilot-thrust"/>
   <aerodynamics>
     <documentation>FDC Aeromod (body axes) plus Engmod (the dpt terms), in one sum per coefficient (FDC FMdims dimensionalises both alike). q c/V is written 2*qhat. CYbetadot (about -0.16) is left out as FDC's Aeromod leaves it (FDC applies it in xdotcorr; no effect in trim, small on the Dutch roll).</documentation>
     <function name="aero/phat">

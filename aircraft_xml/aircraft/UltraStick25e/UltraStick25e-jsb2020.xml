@@ -126,8 +126,10 @@
   </propulsion>
   <system file="jsbsim2020-propeller"/>
   <system file="external-inputs"/>
+  <system file="autopilot"/>
   <system file="flight-controls"/>
   <system file="motor"/>
+  <system file="autopilot-thrust"/>
   <aerodynamics>
     <documentation>Force coefficients CL, CD, CY in wind axes, moment coefficients in body axes, unrotated (mdl2014 UltraStick25e_Aero_Lib.mdl). phat = p b/(2V), qhat = q c/(2V), rhat = r b/(2V). CL.alphadot (1.9724) is defined in r765 but not wired in the model, so it is left out.</documentation>
     <function name="aero/phat">

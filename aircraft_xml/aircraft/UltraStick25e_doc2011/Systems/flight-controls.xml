@@ -5,6 +5,7 @@
     <summer name="elevator-cmd-sum-norm">
       <input>fcs/elevator-cmd-norm</input>
       <input>fcs/pitch-trim-cmd-norm</input>
+      <input>ap/elevator-cmd-norm</input>
       <clipto>
         <min>-1</min>
         <max>1</max>
@@ -39,6 +40,7 @@
     <summer name="rudder-cmd-sum-norm">
       <input>fcs/rudder-cmd-norm</input>
       <input>fcs/yaw-trim-cmd-norm</input>
+      <input>ap/rudder-cmd-norm</input>
       <clipto>
         <min>-1</min>
         <max>1</max>
@@ -73,6 +75,7 @@
     <summer name="aileron-cmd-sum-norm">
       <input>fcs/aileron-cmd-norm</input>
       <input>fcs/roll-trim-cmd-norm</input>
+      <input>ap/aileron-cmd-norm</input>
       <clipto>
         <min>-1</min>
         <max>1</max>

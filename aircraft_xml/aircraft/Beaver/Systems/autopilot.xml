@@ -1,0 +1,204 @@
+<?xml version='1.0' encoding='UTF-8'?>
+<system name="Beaver autopilot">
+  <documentation>Heading and altitude hold and select of uavtools.control.autopilot (gains designed on the linear model, uavtools/describe/data/autopilot/gains.toml). Set /autopilot/settings/heading-bug-deg (true) and target-altitude-ft (above sea level), /autopilot/uavtools/trim-theta-rad and trim-beta-rad (the trim), then /autopilot/uavtools/heading-hold and altitude-hold to 1.</documentation>
+  <property value="0.0">/autopilot/settings/heading-bug-deg</property>
+  <property value="0.0">/autopilot/settings/target-altitude-ft</property>
+  <property value="0.0">/autopilot/uavtools/heading-hold</property>
+  <property value="0.0">/autopilot/uavtools/altitude-hold</property>
+  <property value="0.0">/autopilot/uavtools/trim-theta-rad</property>
+  <property value="0.0">/autopilot/uavtools/trim-beta-rad</property>
+  <property value="0.0">/autopilot/settings/target-speed-kt</property>
+  <property value="0.0">/autopilot/uavtools/speed-hold</property>
+  <property value="0.0">/autopilot/uavtools/trim-thrust</property>
+  <channel name="autopilot heading" execute="/autopilot/uavtools/heading-hold">
+    <fcs_function name="ap/heading-deviation-rad">
+      <function>
+        <atan2>
+          <sin>
+            <difference>
+              <product>
+                <property>/autopilot/settings/heading-bug-deg</property>
+                <value>0.017453292519943295</value>
+              </product>
+              <property>attitude/psi-rad</property>
+            </difference>
+          </sin>
+          <cos>
+            <difference>
+              <product>
+                <property>/autopilot/settings/heading-bug-deg</property>
+                <value>0.017453292519943295</value>
+              </product>
+              <property>attitude/psi-rad</property>
+            </difference>
+          </cos>
+        </atan2>
+      </function>
+    </fcs_function>
+    <pure_gain name="ap/bank-cmd-unlimited-rad">
+      <input>ap/heading-deviation-rad</input>
+      <gain>0.6173635274420076</gain>
+      <clipto>
+        <min>-0.4363</min>
+        <max>0.4363</max>
+      </clipto>
+    </pure_gain>
+    <summer name="ap/bank-cmd-rad-gap">
+      <input>ap/bank-cmd-unlimited-rad</input>
+      <input>-ap/bank-cmd-rad</input>
+    </summer>
+    <pure_gain name="ap/bank-cmd-rad-rate">
+      <input>ap/bank-cmd-rad-gap</input>
+      <gain>50.0</gain>
+      <clipto>
+        <min>-0.0873</min>
+        <max>0.0873</max>
+      </clipto>
+    </pure_gain>
+    <integrator name="ap/bank-cmd-rad">
+      <input>ap/bank-cmd-rad-rate</input>
+      <c1>1.0</c1>
+    </integrator>
+    <summer name="ap/bank-deviation-rad">
+      <input>ap/bank-cmd-rad</input>
+      <input>-attitude/phi-rad</input>
+    </summer>
+    <pid name="ap/roll-pi">
+      <input>ap/bank-deviation-rad</input>
+      <kp>-3.292842414799204</kp>
+      <ki>-1.3171369659196817</ki>
+      <kd>0.0</kd>
+    </pid>
+    <pure_gain name="ap/roll-rate-feedback">
+      <input>velocities/p-rad_sec</input>
+      <gain>1.0020823340653222</gain>
+    </pure_gain>
+    <summer name="ap/roll-delta-rad">
+      <input>ap/roll-pi</input>
+      <input>ap/roll-rate-feedback</input>
+      <clipto>
+        <min>-0.3</min>
+        <max>0.3</max>
+      </clipto>
+    </summer>
+    <pure_gain name="ap/roll-cmd-norm">
+      <input>ap/roll-delta-rad</input>
+      <gain>-2.857142857142857</gain>
+      <output>ap/aileron-cmd-norm</output>
+    </pure_gain>
+    <washout_filter name="ap/yaw-rate-washout">
+      <input>velocities/r-rad_sec</input>
+      <c1>1.0</c1>
+    </washout_filter>
+    <pure_gain name="ap/yaw-damper-rad">
+      <input>ap/yaw-rate-washout</input>
+      <gain>0.5905301340407203</gain>
+    </pure_gain>
+    <summer name="ap/sideslip-deviation-rad">
+      <input>/autopilot/uavtools/trim-beta-rad</input>
+      <input>-aero/beta-rad</input>
+    </summer>
+    <pid name="ap/sideslip-pi">
+      <input>ap/sideslip-deviation-rad</input>
+      <kp>0.600004474497187</kp>
+      <ki>0.09600071591954994</ki>
+      <kd>0.0</kd>
+    </pid>
+    <summer name="ap/yaw-delta-rad">
+      <input>ap/yaw-damper-rad</input>
+      <input>ap/sideslip-pi</input>
+      <clipto>
+        <min>-0.3</min>
+        <max>0.3</max>
+      </clipto>
+    </summer>
+    <pure_gain name="ap/yaw-cmd-norm">
+      <input>ap/yaw-delta-rad</input>
+      <gain>2.857142857142857</gain>
+      <output>ap/rudder-cmd-norm</output>
+    </pure_gain>
+  </channel>
+  <channel name="autopilot altitude" execute="/autopilot/uavtools/altitude-hold">
+    <summer name="ap/altitude-deviation-ft">
+      <input>/autopilot/settings/target-altitude-ft</input>
+      <input>-position/h-sl-ft</input>
+    </summer>
+    <pure_gain name="ap/climb-target-fps">
+      <input>ap/altitude-deviation-ft</input>
+      <gain>0.533100738239773</gain>
+      <clipto>
+        <min>-16.404199475065617</min>
+        <max>16.404199475065617</max>
+      </clipto>
+    </pure_gain>
+    <lag_filter name="ap/climb-filtered-fps">
+      <input>ap/climb-target-fps</input>
+      <c1>1.0</c1>
+    </lag_filter>
+    <summer name="ap/climb-cmd-fps-gap">
+      <input>ap/climb-filtered-fps</input>
+      <input>-ap/climb-cmd-fps</input>
+    </summer>
+    <pure_gain name="ap/climb-cmd-fps-rate">
+      <input>ap/climb-cmd-fps-gap</input>
+      <gain>50.0</gain>
+      <clipto>
+        <min>-6.561679790026246</min>
+        <max>6.561679790026246</max>
+      </clipto>
+    </pure_gain>
+    <integrator name="ap/climb-cmd-fps">
+      <input>ap/climb-cmd-fps-rate</input>
+      <c1>1.0</c1>
+    </integrator>
+    <summer name="ap/climb-deviation-fps">
+      <input>ap/climb-cmd-fps</input>
+      <input>-velocities/h-dot-fps</input>
+    </summer>
+    <pid name="ap/pitch-cmd-pi">
+      <input>ap/climb-deviation-fps</input>
+      <kp>0.007106676874544808</kp>
+      <ki>0.0014213353749089616</ki>
+      <kd>0.0</kd>
+    </pid>
+    <pure_gain name="ap/pitch-cmd-delta-rad">
+      <input>ap/pitch-cmd-pi</input>
+      <gain>1.0</gain>
+      <clipto>
+        <min>-0.1745</min>
+        <max>0.1745</max>
+      </clipto>
+    </pure_gain>
+    <summer name="ap/pitch-cmd-rad">
+      <input>/autopilot/uavtools/trim-theta-rad</input>
+      <input>ap/pitch-cmd-delta-rad</input>
+    </summer>
+    <summer name="ap/pitch-deviation-rad">
+      <input>ap/pitch-cmd-rad</input>
+      <input>-attitude/theta-rad</input>
+    </summer>
+    <pid name="ap/pitch-pi">
+      <input>ap/pitch-deviation-rad</input>
+      <kp>-2.5561244719799796</kp>
+      <ki>-1.533674683187988</ki>
+      <kd>0.0</kd>
+    </pid>
+    <pure_gain name="ap/pitch-rate-feedback">
+      <input>velocities/q-rad_sec</input>
+      <gain>0.5085573294068014</gain>
+    </pure_gain>
+    <summer name="ap/pitch-delta-rad">
+      <input>ap/pitch-pi</input>
+      <input>ap/pitch-rate-feedback</input>
+      <clipto>
+        <min>-0.3</min>
+        <max>0.3</max>
+      </clipto>
+    </summer>
+    <pure_gain name="ap/pitch-cmd-norm">
+      <input>ap/pitch-delta-rad</input>
+      <gain>2.857142857142857</gain>
+      <output>ap/elevator-cmd-norm</output>
+    </pure_gain>
+  </channel>
+</system>
