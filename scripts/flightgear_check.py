@@ -99,6 +99,7 @@ ENGAGE_AFTER_S = 2.0
 AUTOPILOT = {"heading_bug_deg": "/autopilot/settings/heading-bug-deg",
              "target_altitude_ft": "/autopilot/settings/target-altitude-ft",
              "trim_theta_rad": "/autopilot/uavtools/trim-theta-rad", "trim_beta_rad": "/autopilot/uavtools/trim-beta-rad",
+             "trim_phi_rad": "/autopilot/uavtools/trim-phi-rad",
              "heading_hold": "/autopilot/uavtools/heading-hold", "altitude_hold": "/autopilot/uavtools/altitude-hold",
              "trim_thrust": "/autopilot/uavtools/trim-thrust", "target_speed_kt": "/autopilot/settings/target-speed-kt",
              "speed_hold": "/autopilot/uavtools/speed-hold"}
@@ -207,6 +208,7 @@ def engage_autopilot(port: int, row: dict, turn_deg: float, climb_m: float, thru
     settings = {"heading_bug_deg": math.degrees(row["attitude/psi-rad"]) + turn_deg,
                 "target_altitude_ft": row["position/h-sl-ft"] + climb_m / FT,
                 "trim_theta_rad": row["attitude/theta-rad"], "trim_beta_rad": row["aero/beta-rad"],
+                "trim_phi_rad": row["attitude/phi-rad"],
                 "heading_hold": 1.0, "altitude_hold": 1.0}
     if thrust is not None:
         settings.update(trim_thrust=row[thrust], target_speed_kt=row["velocities/vt-fps"] * FT / KT,

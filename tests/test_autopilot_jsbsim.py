@@ -76,9 +76,59 @@ def test_the_generated_autopilot_is_idle_until_engaged(tmp_path):
 def test_script_autopilot_errors_are_one_line(tmp_path):
     for args, field in ((["Aerosonde", "--autopilot", "heading=1"], "--autopilot"),
                         (["Beaver", "--autopilot", "speed=40"], "--autopilot"),
-                        (["Beaver", "--autopilot", "altitude=-40"], "--autopilot altitude")):
+                        (["Beaver", "--autopilot", "altitude=-40"], "--autopilot altitude"),
+                        (["Beaver", "--autopilot", "heading=1,heading=2"], "--autopilot"),
+                        (["Beaver", "--planet", "fdc", "--autopilot", "heading=1"], "--planet")):
         run = subprocess.run([sys.executable, "-m", "uavtools", "script", *args, "-o", str(tmp_path / "x.xml")],
                              capture_output=True, text=True)
         assert run.returncode == 2, run.stderr
         assert field in run.stderr and "Traceback" not in run.stderr
         assert len(run.stderr.strip().splitlines()) == 1
+
+
+def test_switched_off_the_autopilot_commands_nothing(tmp_path):
+    """Engaged at the release, switched off 4 s later: its surface commands go to 0 at once (a
+    channel that stops running would hold its last ones)."""
+    import jsbsim
+    script = tmp_path / "off.xml"
+    files = make_script("Beaver", {"V_s": 45.0, "h": 450.0}, script, end_s=20.0,
+                        autopilot={"heading": math.radians(30.0)})
+    fdm = jsbsim.FGFDMExec(str(default_root()))
+    fdm.set_debug_level(0)
+    fdm.set_output_path(str(tmp_path))
+    assert fdm.load_script(str(script))
+    fdm.run_ic()
+    engaged, after = [], []
+    while fdm.run():
+        t = fdm.get_sim_time() - files.case.release_s
+        if 3.0 < t < 4.0:
+            engaged.append(fdm["ap/aileron-cmd-norm"])
+        if t >= 4.0:
+            for hold in ("heading-hold", "altitude-hold", "speed-hold"):
+                fdm[f"/autopilot/uavtools/{hold}"] = 0.0
+        if t >= 4.1:
+            after.append([fdm[f"ap/{c}-cmd-norm"] for c in ("aileron", "elevator", "rudder")])
+    assert max(abs(v) for v in engaged) > 1e-3          # it was turning the aircraft
+    assert np.all(np.array(after) == 0.0)
+
+
+def test_the_generated_autopilot_holds_its_selections_over_terrain_and_in_a_banked_trim(tmp_path):
+    """Over 500 m terrain the altitude is above the ground (the script sets the target above sea
+    level); the Ultra Stick's trim bank (-0.11 deg) is part of the bank command, so the heading
+    settles on the bug, not beside it."""
+    script = tmp_path / "terrain.xml"
+    run = subprocess.run([sys.executable, "-m", "uavtools", "script", "Beaver", "--V_s", "45", "--h", "450",
+                          "--terrain-elevation", "500", "--autopilot", "altitude=470", "--end", "80", "-o",
+                          str(script)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    flown = _fly_script(script)
+    assert abs(flown[-1, 2] - 500.0 - 470.0) < 1.0
+    from uavtools import trim
+    plant = open_plant("UltraStick25e", planet="wgs84")
+    start = trim(plant, {})
+    heading = start.state["psi"] + math.radians(10.0)
+    assert abs(start.state["phi"]) > 1e-4
+    banked = tmp_path / "banked.xml"
+    make_script(plant, {}, banked, end_s=100.0, autopilot={"heading": heading})
+    flown = _fly_script(banked)
+    assert abs(math.remainder(flown[-1, 1] - heading, 2 * math.pi)) < math.radians(0.05)

@@ -70,7 +70,7 @@ def _add_script_arguments(p: argparse.ArgumentParser, input_names: Sequence[str]
     p.add_argument("--autopilot", default=None, metavar="heading=H,altitude=A,airspeed=V",
                    help="engage the aircraft's generated autopilot at the release: heading (true; rad, "
                         "or e.g. 270deg), altitude above the ground (m, or e.g. 400ft) and true airspeed "
-                        "(m/s, or e.g. 90kt); each default the trim's (Beaver, UltraStick25e)")
+                        "(m/s, or e.g. 90kt); each default the trim's (Beaver, UltraStick25e and its variants)")
     p.add_argument("--catalog", action="store_true",
                    help="write the project's committed scripts (scripts/) instead")
     p.add_argument("--out-folder", type=Path, default=None, help="with --catalog: the folder (default: the project's scripts/)")
@@ -90,6 +90,8 @@ def _autopilot_settings(text):
         if not sep or name.strip() not in units:
             raise InputError(f"{item!r}: give heading=H, altitude=A and/or airspeed=V, separated by commas",
                              field="--autopilot")
+        if name.strip() in out:
+            raise InputError(f"{name.strip()} is given twice", field="--autopilot")
         out[name.strip()] = parse_quantity(value.strip(), units[name.strip()], f"--autopilot {name.strip()}")
     return out
 
@@ -110,7 +112,10 @@ def _cmd_script(args) -> int:
                          "description's mass_properties.fuel.initial); build a description with "
                          "another initial fuel for another", field="--fuel")
     from ..fdm import open_plant
-    plant = open_plant(args.aircraft, args.root, "wgs84")
+    if args.planet not in ("flat", "wgs84"):
+        raise InputError("a JSBSim script flies on the jsbsim program's rotating WGS84 Earth: give "
+                         "--planet wgs84 or leave it out", field="--planet")
+    plant = open_plant(args.aircraft, args.root, "wgs84", terrain_elevation_m=getattr(args, "terrain_elevation", 0.0) or 0.0)
     units = {n: c.unit for n, c in plant.inputs.items()}
     signals = [parse_signal("doublet", t, units) for t in args.doublet] + \
               [parse_signal("step", t, units) for t in args.step]

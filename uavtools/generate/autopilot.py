@@ -16,7 +16,8 @@ through the surfaces' JSBSim servos.
 
 The loops, as in Python (perturbations of the trim, ``Δ``)::
 
-    phi_ref  = k_psi atan2(sin e, cos e), e = bug - psi, within +-bank_max and at most bank_rate_max
+    phi_ref  = phi_trim + k_psi atan2(sin e, cos e), e = bug - psi, the turn within +-bank_max, at
+               most bank_rate_max
     Δroll    = PI_phi(phi_ref - phi) - k_p p                      within +-surface_max
     Δyaw     = -k_r s/(s + a) r + PI_beta(beta_trim - beta)        within +-surface_max
     hdot_ref = a/(s + a) k_h (h_target - h)  within +-vs_max, changing at most vertical_acceleration_max
@@ -27,7 +28,9 @@ The loops, as in Python (perturbations of the trim, ``Δ``)::
 
 JSBSim integrates its PI terms at its own rate with no sensor delay and without the Python law's
 conditional anti-windup; the VOR and ILS modes stay in Python (they need the receiver: the ``jsbsim``
-program has no radio).
+program has no radio). Switched off, a channel's commands go to 0 (the airspeed channel leaves the
+thrust input where it last put it, as an autothrottle does) and its integrators keep their state:
+engaging again resumes them.
 """
 
 from __future__ import annotations
@@ -117,6 +120,7 @@ def autopilot_system(d: AircraftDescription, gains: Mapping[str, Mapping[str, fl
     for prop, value in ((P.AUTOPILOT_HEADING_BUG_DEG, 0.0), (P.AUTOPILOT_TARGET_ALTITUDE_FT, 0.0),
                         (P.AUTOPILOT_HEADING_HOLD, 0.0), (P.AUTOPILOT_ALTITUDE_HOLD, 0.0),
                         (P.AUTOPILOT_TRIM_THETA_RAD, 0.0), (P.AUTOPILOT_TRIM_BETA_RAD, 0.0),
+                        (P.AUTOPILOT_TRIM_PHI_RAD, 0.0),
                         (P.AUTOPILOT_TARGET_SPEED_KT, 0.0), (P.AUTOPILOT_SPEED_HOLD, 0.0),
                         (P.AUTOPILOT_TRIM_THRUST, 0.0)):
         sub(root, "property", prop, value=repr(value))
@@ -137,14 +141,14 @@ def autopilot_system(d: AircraftDescription, gains: Mapping[str, Mapping[str, fl
         sub(diff, "property", psi)
     g = gains["heading"]
     bank = limits["bank_rad"]
-    unlimited = _gain(lateral, "bank-cmd-unlimited-rad", P.autopilot_signal("heading-deviation-rad"), g["k"], -bank, bank)
+    turn = _gain(lateral, "bank-cmd-turn-rad", P.autopilot_signal("heading-deviation-rad"), g["k"], -bank, bank)
+    unlimited = _summer(lateral, "bank-cmd-unlimited-rad", (P.AUTOPILOT_TRIM_PHI_RAD, turn))
     _slewed(lateral, "bank-cmd-rad", unlimited, limits["bank_rate_rad_s"])
     error = _summer(lateral, "bank-deviation-rad", (P.autopilot_signal("bank-cmd-rad"), f"-{phi}"))
     roll_pi = _pi(lateral, "roll-pi", error, gains["roll"]["k"], gains["roll"]["w_i"])
     damping = _gain(lateral, "roll-rate-feedback", p, -gains["roll_rate"]["k"])
     delta = _summer(lateral, "roll-delta-rad", (roll_pi, damping), -surface, surface)
-    _gain(lateral, "roll-cmd-norm", delta, 1.0 / _norm_gain(d, "roll"),
-          output=P.autopilot_command_norm(P.PILOT_COMMAND["roll"][0]))
+    _gain(lateral, "roll-cmd-raw-norm", delta, 1.0 / _norm_gain(d, "roll"))
     if d.inputs.by_role("yaw") is not None:
         w = sub(lateral, "washout_filter", name=P.autopilot_signal("yaw-rate-washout"))
         sub(w, "input", r)
@@ -153,8 +157,7 @@ def autopilot_system(d: AircraftDescription, gains: Mapping[str, Mapping[str, fl
         slip = _summer(lateral, "sideslip-deviation-rad", (P.AUTOPILOT_TRIM_BETA_RAD, f"-{P.BETA_RAD}"))
         slip_pi = _pi(lateral, "sideslip-pi", slip, gains["sideslip"]["k"], gains["sideslip"]["w_i"])
         yaw = _summer(lateral, "yaw-delta-rad", (damper, slip_pi), -surface, surface)
-        _gain(lateral, "yaw-cmd-norm", yaw, 1.0 / _norm_gain(d, "yaw"),
-              output=P.autopilot_command_norm(P.PILOT_COMMAND["yaw"][0]))
+        _gain(lateral, "yaw-cmd-raw-norm", yaw, 1.0 / _norm_gain(d, "yaw"))
     # longitudinal: altitude -> vertical speed -> pitch -> elevator (ft and ft/s in JSBSim)
     vertical = sub(root, "channel", name="autopilot altitude", execute=P.AUTOPILOT_ALTITUDE_HOLD)
     vs_fps = limits["vertical_speed_mps"] / M_PER_FT
@@ -176,8 +179,19 @@ def autopilot_system(d: AircraftDescription, gains: Mapping[str, Mapping[str, fl
     pitch_pi = _pi(vertical, "pitch-pi", pitch_error, gains["pitch"]["k"], gains["pitch"]["w_i"])
     pitch_damping = _gain(vertical, "pitch-rate-feedback", q, -gains["pitch_rate"]["k"])
     elevator = _summer(vertical, "pitch-delta-rad", (pitch_pi, pitch_damping), -surface, surface)
-    _gain(vertical, "pitch-cmd-norm", elevator, 1.0 / _norm_gain(d, "pitch"),
-          output=P.autopilot_command_norm(P.PILOT_COMMAND["pitch"][0]))
+    _gain(vertical, "pitch-cmd-raw-norm", elevator, 1.0 / _norm_gain(d, "pitch"))
+    # what the flight controls add: each command while its channel is engaged, 0 once it is not
+    # (a channel switched off stops and holds its last values)
+    outputs = sub(root, "channel", name="autopilot outputs")
+    for role, hold in (("roll", P.AUTOPILOT_HEADING_HOLD), ("yaw", P.AUTOPILOT_HEADING_HOLD),
+                       ("pitch", P.AUTOPILOT_ALTITUDE_HOLD)):
+        if d.inputs.by_role(role) is None:
+            continue
+        f = sub(outputs, "fcs_function", name=P.autopilot_signal(f"{role}-cmd-norm"))
+        prod = sub(sub(f, "function"), "product")
+        sub(prod, "property", P.autopilot_signal(f"{role}-cmd-raw-norm"))
+        sub(prod, "property", hold)
+        sub(f, "output", P.autopilot_command_norm(P.PILOT_COMMAND[role][0]))
     return root
 
 

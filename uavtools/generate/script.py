@@ -68,7 +68,7 @@ class ScriptCase:
     turbulence_severity: int = 3
     logged_extra: Sequence[tuple] = field(default_factory=tuple)   # (column, property, factor)
     #: the generated autopilot engaged at the release: heading_rad (true), altitude_m (above sea
-    #: level), airspeed_mps (true) and the trim it holds about (theta_rad, beta_rad, thrust: the
+    #: level), airspeed_mps (true) and the trim it holds about (theta_rad, beta_rad, phi_rad, thrust: the
     #: thrust input's trim, None for no airspeed hold); None: off
     autopilot: Optional[dict] = None
 
@@ -102,6 +102,7 @@ def script_xml(case: ScriptCase) -> bytes:
     if case.autopilot is not None:
         ap = case.autopilot
         release_sets += [(P.AUTOPILOT_TRIM_THETA_RAD, ap["theta_rad"]), (P.AUTOPILOT_TRIM_BETA_RAD, ap["beta_rad"]),
+                         (P.AUTOPILOT_TRIM_PHI_RAD, ap["phi_rad"]),
                          (P.AUTOPILOT_HEADING_BUG_DEG, math.degrees(ap["heading_rad"])),
                          (P.AUTOPILOT_TARGET_ALTITUDE_FT, ap["altitude_m"] / M_PER_FT),
                          (P.AUTOPILOT_HEADING_HOLD, 1), (P.AUTOPILOT_ALTITUDE_HOLD, 1)]

@@ -238,7 +238,7 @@ def make_script(aircraft="UltraStick25e", target: Optional[Mapping] = None, outp
         autopilot=None if autopilot_settings is None else {
             "heading_rad": autopilot_settings.get("heading", float(state["psi"])),
             "altitude_m": autopilot_settings.get("altitude", float(state["h"])) + (plant.session.terrain_elevation_m or 0.0),
-            "theta_rad": float(state["theta"]), "beta_rad": float(result.state["beta"]),
+            "theta_rad": float(state["theta"]), "beta_rad": float(result.state["beta"]), "phi_rad": float(state["phi"]),
             "airspeed_mps": autopilot_settings.get("airspeed", float(result.state["V_s"])),
             "thrust": (float(result.inputs[plant.registry.by_role("thrust")])
                        if plant.registry.by_role("thrust") else None)})
@@ -259,7 +259,8 @@ def _autopilot_settings(plant, autopilot: Optional[Mapping[str, float]]) -> Opti
     system = aircraft_folder(Path(plant.session.root), plant.aircraft) / "Systems" / f"{AUTOPILOT_SYSTEM}.xml"
     if not has_autopilot(plant.aircraft) or not system.is_file():
         raise InputError(f"{plant.aircraft} has no generated autopilot (uavtools.generate.autopilot: the "
-                         "aircraft with autopilot gains, Beaver and UltraStick25e)", field="--autopilot")
+                         "aircraft with autopilot gains, Beaver and UltraStick25e and their variants)",
+                         field="--autopilot")
     unknown = sorted(set(autopilot) - {"heading", "altitude", "airspeed"})
     if unknown:
         raise InputError(f"{', '.join(unknown)}: the settings are heading, altitude and airspeed",

@@ -7,6 +7,7 @@
   <property value="0.0">/autopilot/uavtools/altitude-hold</property>
   <property value="0.0">/autopilot/uavtools/trim-theta-rad</property>
   <property value="0.0">/autopilot/uavtools/trim-beta-rad</property>
+  <property value="0.0">/autopilot/uavtools/trim-phi-rad</property>
   <property value="0.0">/autopilot/settings/target-speed-kt</property>
   <property value="0.0">/autopilot/uavtools/speed-hold</property>
   <property value="0.0">/autopilot/uavtools/trim-thrust</property>
@@ -35,7 +36,7 @@
         </atan2>
       </function>
     </fcs_function>
-    <pure_gain name="ap/bank-cmd-unlimited-rad">
+    <pure_gain name="ap/bank-cmd-turn-rad">
       <input>ap/heading-deviation-rad</input>
       <gain>0.9191310125839762</gain>
       <clipto>
@@ -43,6 +44,10 @@
         <max>0.5236</max>
       </clipto>
     </pure_gain>
+    <summer name="ap/bank-cmd-unlimited-rad">
+      <input>/autopilot/uavtools/trim-phi-rad</input>
+      <input>ap/bank-cmd-turn-rad</input>
+    </summer>
     <summer name="ap/bank-cmd-rad-gap">
       <input>ap/bank-cmd-unlimited-rad</input>
       <input>-ap/bank-cmd-rad</input>
@@ -81,10 +86,9 @@
         <max>0.35</max>
       </clipto>
     </summer>
-    <pure_gain name="ap/roll-cmd-norm">
+    <pure_gain name="ap/roll-cmd-raw-norm">
       <input>ap/roll-delta-rad</input>
       <gain>-2.291831180523293</gain>
-      <output>ap/aileron-cmd-norm</output>
     </pure_gain>
     <washout_filter name="ap/yaw-rate-washout">
       <input>velocities/r-rad_sec</input>
@@ -112,10 +116,9 @@
         <max>0.35</max>
       </clipto>
     </summer>
-    <pure_gain name="ap/yaw-cmd-norm">
+    <pure_gain name="ap/yaw-cmd-raw-norm">
       <input>ap/yaw-delta-rad</input>
       <gain>2.291831180523293</gain>
-      <output>ap/rudder-cmd-norm</output>
     </pure_gain>
   </channel>
   <channel name="autopilot altitude" execute="/autopilot/uavtools/altitude-hold">
@@ -195,10 +198,38 @@
         <max>0.35</max>
       </clipto>
     </summer>
-    <pure_gain name="ap/pitch-cmd-norm">
+    <pure_gain name="ap/pitch-cmd-raw-norm">
       <input>ap/pitch-delta-rad</input>
       <gain>2.291831180523293</gain>
-      <output>ap/elevator-cmd-norm</output>
     </pure_gain>
+  </channel>
+  <channel name="autopilot outputs">
+    <fcs_function name="ap/roll-cmd-norm">
+      <function>
+        <product>
+          <property>ap/roll-cmd-raw-norm</property>
+          <property>/autopilot/uavtools/heading-hold</property>
+        </product>
+      </function>
+      <output>ap/aileron-cmd-norm</output>
+    </fcs_function>
+    <fcs_function name="ap/yaw-cmd-norm">
+      <function>
+        <product>
+          <property>ap/yaw-cmd-raw-norm</property>
+          <property>/autopilot/uavtools/heading-hold</property>
+        </product>
+      </function>
+      <output>ap/rudder-cmd-norm</output>
+    </fcs_function>
+    <fcs_function name="ap/pitch-cmd-norm">
+      <function>
+        <product>
+          <property>ap/pitch-cmd-raw-norm</property>
+          <property>/autopilot/uavtools/altitude-hold</property>
+        </product>
+      </function>
+      <output>ap/elevator-cmd-norm</output>
+    </fcs_function>
   </channel>
 </system>
