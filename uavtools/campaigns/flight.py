@@ -16,7 +16,7 @@ from ..state import UNITS
 from .fields import boolean, positive, table
 from .parameters import parameter
 
-__all__ = ["stage_values", "load_flight_fields", "FLIGHT_FIELDS", "case_environment", "case_sensors",
+__all__ = ["stage_values", "load_flight_fields", "load_environment", "FLIGHT_FIELDS", "case_environment", "case_sensors",
            "case_servos", "flight_arguments", "flight_metrics", "flight_status", "FLIGHT_METRIC_UNITS",
            "keep_log", "PEAK_SIGNALS"]
 
@@ -65,6 +65,13 @@ def load_flight_fields(raw: Mapping[str, Any]) -> dict:
     case["keep_logs"] = boolean(raw.get("keep_logs", False), "case.keep_logs")
     for switch in ("sensors", "actuators"):
         case[switch] = boolean(raw.get(switch, True), f"case.{switch}")
+    case["environment"] = load_environment(raw)
+    return case
+
+
+def load_environment(raw: Mapping[str, Any]) -> dict:
+    """The ``environment`` table of the ``[case]`` table ``raw``, checked (SI): environment
+    parameters only, each in its range."""
     environment = table(raw.get("environment", {}), "case.environment")
     for k, v in environment.items():
         p = parameter(k, f"case.environment.{k}")
@@ -72,8 +79,7 @@ def load_flight_fields(raw: Mapping[str, Any]) -> dict:
             raise InputError(f"not an environment parameter; those are "
                              f"{_ENVIRONMENT_NAMES}", field=f"case.environment.{k}")
         environment[k] = p.check(v, f"case.environment.{k}")
-    case["environment"] = environment
-    return case
+    return environment
 
 
 def case_environment(base: Mapping[str, float], values: Mapping[str, float]):

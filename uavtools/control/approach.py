@@ -23,7 +23,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Mapping, Optional, Union
+from typing import Optional, Union
 
 import numpy as np
 
@@ -356,13 +356,3 @@ def fly_approach(aircraft: str = "Beaver", runway=None, *, start_distance_m: flo
                           activity, {"distance_m": distance, "height_m": height, "offset_m": offset,
                                      "heading_rad": heading, "airspeed_mps": V})
 
-
-def approach_options(values: Mapping[str, object]) -> dict:
-    """Check the keys of an approach case (campaigns): only :func:`fly_approach`'s keywords."""
-    allowed = ("start_distance_m", "start_height_m", "start_offset_m", "intercept_rad", "airspeed_mps",
-               "beam_noise")
-    unknown = sorted(set(values) - set(allowed))
-    if unknown:
-        raise InputError(f"{', '.join(unknown)} is not an approach setting; allowed: {', '.join(allowed)}",
-                         field="approach")
-    return dict(values)

@@ -148,40 +148,37 @@ class Autopilot:
         self.limits = design_spec(config.aircraft).limits
         self.config, self.dt = config, config.frame_period_s
         self.trim = trim = config.trim_sensors
-        self.roles = roles = {}
-        for spec_role in ("pitch", "roll", "yaw", "thrust"):
-            name = _role_input(config, spec_role)
-            if name is not None:
-                roles[spec_role] = name
+        self.roles = roles = {r: config.roles[r] for r in ("pitch", "roll", "yaw", "thrust") if r in config.roles}
         for needed in ("pitch", "roll"):
             if needed not in roles:
                 raise InputError(f"{config.aircraft} has no input with the role {needed!r}: the "
                                  "autopilot commands the pitch and roll role inputs", field="controller autopilot")
         limit, dt = self.limits["surface_rad"], self.dt
         g = gains
-        self.pitch = PILoop(g["pitch"]["k"], g["pitch"]["k"] * g["pitch"]["w_i"], g["pitch_rate"]["k"],
-                            -limit, limit, dt)
-        self.roll = PILoop(g["roll"]["k"], g["roll"]["k"] * g["roll"]["w_i"], g["roll_rate"]["k"],
-                           -limit, limit, dt)
-        vs = g["vertical_speed"]
+
+        def loop(name: str, low: float, high: float, rate: str = "") -> PILoop:
+            """The PI (or P) law of design loop ``name``, with the rate damper of loop ``rate``."""
+            k = g[name]["k"]
+            return PILoop(k, k * g[name].get("w_i", 0.0), g[rate]["k"] if rate else 0.0, low, high, dt)
+
+        self.pitch = loop("pitch", -limit, limit, "pitch_rate")
+        self.roll = loop("roll", -limit, limit, "roll_rate")
         pitch_max = self.limits["pitch_rad"]
-        self.vertical_speed = PILoop(vs["k"], vs["k"] * vs["w_i"], 0.0, -pitch_max, pitch_max, dt)
+        self.vertical_speed = loop("vertical_speed", -pitch_max, pitch_max)
         self.k_altitude, self.k_glide = g["altitude"]["k"], g["glide_slope"]["k"]
         self.k_track = g["track"]["k"]
         bank = self.limits["bank_rad"]
-        self.heading = PILoop(g["heading"]["k"], 0.0, 0.0, -bank, bank, dt)
+        self.heading = loop("heading", -bank, bank)
         intercept = self.limits["intercept_rad"]
-        self.track = PILoop(g["track"]["k"], g["track"]["k"] * g["track"]["w_i"], 0.0, -intercept, intercept, dt)
+        self.track = loop("track", -intercept, intercept)
         self.yaw_damper = (Washout(-g["yaw_damper"]["k"], g["yaw_damper"]["a"], dt, trim["r"])
                            if "yaw" in roles and "yaw_damper" in g else None)
-        self.sideslip = (PILoop(g["sideslip"]["k"], g["sideslip"]["k"] * g["sideslip"]["w_i"], 0.0, -limit, limit, dt)
-                         if "yaw" in roles and "sideslip" in g else None)
+        self.sideslip = loop("sideslip", -limit, limit) if "yaw" in roles and "sideslip" in g else None
         self.speed = None
         if self.modes.airspeed_hold and "thrust" in roles and "airspeed" in g:
             low, high = config.input_ranges[roles["thrust"]]
             thrust = config.trim_inputs[roles["thrust"]]
-            self.speed = PILoop(g["airspeed"]["k"], g["airspeed"]["k"] * g["airspeed"]["w_i"], 0.0,
-                                low - thrust, high - thrust, dt)
+            self.speed = loop("airspeed", low - thrust, high - thrust)
         m = self.modes
         self.heading_rad = trim["psi"] if m.heading_rad is None else m.heading_rad
         self.altitude_m = trim["h"] if m.altitude_m is None else m.altitude_m
@@ -273,6 +270,3 @@ class Autopilot:
             commands[self.roles["thrust"]] = self.speed.update(self.airspeed_mps + references["ias_cmd"] - s["ias"])
         return commands
 
-
-def _role_input(config, role: str) -> Optional[str]:
-    return dict(getattr(config, "roles", {}) or {}).get(role)

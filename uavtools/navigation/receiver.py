@@ -15,18 +15,18 @@ from typing import Mapping
 
 from ..earth import planet_named
 from .signals import (
-    FULL_SCALE_UA,
     GLIDE_SLOPE_DDM_AT_012,
     GLIDE_SLOPE_DDM_FULL,
     GLIDE_SLOPE_DDM_HELD,
     LOCALIZER_DDM_FULL,
     LOCALIZER_DDM_HALF_SECTOR,
     LOCALIZER_DDM_HELD,
-    UA_PER_DOT,
     GlideSlopeSignal,
     LocalizerSignal,
     dme_range_m,
     glide_slope,
+    held,
+    indicator,
     localizer,
     runway_coordinates,
     vor_signal,
@@ -82,9 +82,9 @@ class NavigationReceiver:
         angle = signal.angle_rad + bend * self.runway.localizer_half_sector_rad / LOCALIZER_DDM_HALF_SECTOR
         distance = self.runway.localizer_distance_m - along
         # the bent DDM held where the beam's is (ICAO: 0.180 beyond the linear sector)
-        ddm = max(-LOCALIZER_DDM_HELD, min(LOCALIZER_DDM_HELD, signal.ddm + bend))
-        current = FULL_SCALE_UA * ddm / LOCALIZER_DDM_FULL
-        return replace(signal, angle_rad=angle, ddm=ddm, current_uA=current, dots=current / UA_PER_DOT,
+        ddm = held(signal.ddm + bend, LOCALIZER_DDM_HELD)
+        current, dots = indicator(ddm, LOCALIZER_DDM_FULL)
+        return replace(signal, angle_rad=angle, ddm=ddm, current_uA=current, dots=dots,
                        lateral_m=distance * math.tan(angle))
 
     def glide_slope(self, t: float, sensors: Mapping[str, float]) -> GlideSlopeSignal:
@@ -98,10 +98,10 @@ class NavigationReceiver:
         bend = self.beam_noise.glide_path_ddm(-along, runway.glide_path_rad, runway.glide_path_distance_m)
         shift = bend * 0.12 * runway.glide_path_rad / GLIDE_SLOPE_DDM_AT_012
         horizontal = math.hypot(runway.glide_path_distance_m - along, right)
-        ddm = max(-GLIDE_SLOPE_DDM_HELD, min(GLIDE_SLOPE_DDM_HELD, signal.ddm + bend))
-        current = FULL_SCALE_UA * ddm / GLIDE_SLOPE_DDM_FULL
+        ddm = held(signal.ddm + bend, GLIDE_SLOPE_DDM_HELD)
+        current, dots = indicator(ddm, GLIDE_SLOPE_DDM_FULL)
         return replace(signal, deviation_rad=signal.deviation_rad + shift, ddm=ddm, current_uA=current,
-                       dots=current / UA_PER_DOT, vertical_m=signal.vertical_m + horizontal * math.tan(shift))
+                       dots=dots, vertical_m=signal.vertical_m + horizontal * math.tan(shift))
 
     def vor(self, sensors: Mapping[str, float], course_rad: float) -> VorTrack:
         """The VOR course ``course_rad`` (true) as a track."""

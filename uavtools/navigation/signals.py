@@ -36,7 +36,7 @@ from ..validate import real_number
 from .geodesy import ned_offset, offset_position
 from .stations import Dme, Runway, Vor, checked_position
 
-__all__ = ["LocalizerSignal", "GlideSlopeSignal", "VorSignal", "localizer", "glide_slope", "vor_signal", "runway_coordinates",
+__all__ = ["LocalizerSignal", "GlideSlopeSignal", "VorSignal", "localizer", "glide_slope", "vor_signal", "runway_coordinates", "indicator", "held",
            "dme_range_m", "navaid_signals", "signals_along", "LOCALIZER_DDM_FULL", "GLIDE_SLOPE_DDM_FULL", "MAX_STATION_DISTANCE_M"]
 
 #: ICAO: the localizer's DDM at its half course sector, and the glide path's at 0.12 theta
@@ -136,7 +136,15 @@ def runway_coordinates(runway: Runway, position: Sequence[float], planet: Planet
     return _runway_axes(runway, _offset(runway.threshold, position, "runway threshold", planet))
 
 
-def _held(x: float, limit: float) -> float:
+def indicator(ddm: float, full_scale_ddm: float) -> tuple[float, float]:
+    """The cockpit indicator of a DDM: (current uA, dots), full scale ``full_scale_ddm`` at
+    :data:`FULL_SCALE_UA`, :data:`UA_PER_DOT` a dot."""
+    current = FULL_SCALE_UA * ddm / full_scale_ddm
+    return current, current / UA_PER_DOT
+
+
+def held(x: float, limit: float) -> float:
+    """``x`` held within +-``limit`` (a DDM beyond its linear part)."""
     return max(-limit, min(limit, x))
 
 
@@ -146,12 +154,11 @@ def localizer(runway: Runway, position: Sequence[float], planet: Planet = WGS84)
     ahead = runway.localizer_distance_m - along          # in front of the antenna, towards the approach
     angle = math.atan2(right, ahead)
     horizontal = math.hypot(ahead, right)
-    ddm = _held(LOCALIZER_DDM_HALF_SECTOR * angle / runway.localizer_half_sector_rad, LOCALIZER_DDM_HELD)
+    ddm = held(LOCALIZER_DDM_HALF_SECTOR * angle / runway.localizer_half_sector_rad, LOCALIZER_DDM_HELD)
     slant = math.hypot(horizontal, up)
     covered = ahead > 0.0 and any(abs(angle) <= width and slant <= reach for width, reach in LOCALIZER_COVERAGE)
     valid = covered and math.atan2(up, horizontal) <= LOCALIZER_TOP_RAD
-    current = FULL_SCALE_UA * ddm / LOCALIZER_DDM_FULL
-    return LocalizerSignal(angle, ddm, current, current / UA_PER_DOT, right, bool(valid))
+    return LocalizerSignal(angle, ddm, *indicator(ddm, LOCALIZER_DDM_FULL), right, bool(valid))
 
 
 def glide_slope(runway: Runway, position: Sequence[float], planet: Planet = WGS84) -> GlideSlopeSignal:
@@ -162,11 +169,10 @@ def glide_slope(runway: Runway, position: Sequence[float], planet: Planet = WGS8
     angle = math.atan2(up, horizontal)
     theta = runway.glide_path_rad
     deviation = angle - theta
-    ddm = _held(GLIDE_SLOPE_DDM_AT_012 * deviation / (0.12 * theta), GLIDE_SLOPE_DDM_HELD)
+    ddm = held(GLIDE_SLOPE_DDM_AT_012 * deviation / (0.12 * theta), GLIDE_SLOPE_DDM_HELD)
     valid = (ahead > 0.0 and abs(math.atan2(right, ahead)) <= GLIDE_SLOPE_AZIMUTH_RAD
              and horizontal <= GLIDE_SLOPE_RANGE_M and GLIDE_SLOPE_LOW * theta <= angle <= GLIDE_SLOPE_HIGH * theta)
-    current = FULL_SCALE_UA * ddm / GLIDE_SLOPE_DDM_FULL
-    return GlideSlopeSignal(deviation, angle, ddm, current, current / UA_PER_DOT,
+    return GlideSlopeSignal(deviation, angle, ddm, *indicator(ddm, GLIDE_SLOPE_DDM_FULL),
                             up - horizontal * math.tan(theta), bool(valid))
 
 

@@ -16,7 +16,7 @@ from typing import Any, Mapping
 
 from ...errors import InputError
 from ..fields import boolean, table
-from ..flight import case_environment, keep_log, stage_values
+from ..flight import case_environment, keep_log, load_environment, stage_values
 from ..parameters import APPROACH_START_UNITS, parameter
 from . import ALL_STAGES, CaseKind, CaseOutcome, CaseRun
 
@@ -32,13 +32,7 @@ _RUNWAY_FIELDS = ("latitude_rad", "longitude_rad", "heading_rad", "elevation_m",
 def _load(raw: Mapping[str, Any]) -> dict:
     case: dict[str, Any] = {"keep_logs": boolean(raw.get("keep_logs", False), "case.keep_logs"),
                             "beam_noise": boolean(raw.get("beam_noise", False), "case.beam_noise")}
-    environment = table(raw.get("environment", {}), "case.environment")
-    for k, v in environment.items():
-        p = parameter(k, f"case.environment.{k}")
-        if p.stage != "environment":
-            raise InputError("not an environment parameter", field=f"case.environment.{k}")
-        environment[k] = p.check(v, f"case.environment.{k}")
-    case["environment"] = environment
+    case["environment"] = load_environment(raw)
     start = table(raw.get("start", {}), "case.start")
     for k, v in start.items():
         if k not in APPROACH_START_UNITS:
