@@ -101,3 +101,40 @@ def test_every_argument_is_documented(function):
     missing = [name for name, parameter in inspect.signature(target).parameters.items()
                if name != "self" and name not in documented]
     assert not missing, f"{function.__qualname__}: undocumented {missing}"
+
+
+def _reference_entries() -> dict[str, set[str]]:
+    """The names each autosummary of docs/api/index.md lists, by its current module."""
+    from conftest import PROJECT
+
+    text = (PROJECT / "docs" / "api" / "index.md").read_text()
+    entries: dict[str, set[str]] = {}
+    for module, body in re.findall(r"\.\. currentmodule:: ([\w.]+)\n\n\.\. autosummary::\n(?:   :.*\n)*\n((?:   \w+\n)+)",
+                                   text):
+        entries.setdefault(module, set()).update(body.split())
+    return entries
+
+
+def test_every_public_name_of_the_package_has_a_reference_page():
+    import uavtools
+
+    listed = _reference_entries()
+    assert set(uavtools.__all__) - {"__version__"} <= listed["uavtools"]
+
+
+@pytest.mark.parametrize("module", ["uavtools.describe", "uavtools.fdm", "uavtools.trimming", "uavtools.linearization",
+                                    "uavtools.environment", "uavtools.simulation", "uavtools.control",
+                                    "uavtools.navigation", "uavtools.pil", "uavtools.campaigns"])
+def test_every_public_function_and_class_of_a_subpackage_has_a_reference_page(module):
+    import importlib
+
+    import uavtools
+
+    package = importlib.import_module(module)
+    listed = _reference_entries()
+    public = {name for name in package.__all__ if callable(getattr(package, name))}
+    missing = public - listed.get(module, set()) - set(uavtools.__all__)
+    assert not missing, f"{module}: no reference page for {sorted(missing)}"
+    undocumented = [name for name in listed.get(module, set())
+                    if not (inspect.getdoc(getattr(package, name)) or "").strip()]
+    assert not undocumented, f"{module}: no docstring: {undocumented}"

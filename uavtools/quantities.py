@@ -53,6 +53,22 @@ def parse_quantity(text: str, unit: str, field: str, allow_free: bool = False) -
     ------
     InputError
         For text that is not a finite number, or a unit of another dimension.
+
+    Examples
+    --------
+    >>> from uavtools.quantities import parse_quantity
+    >>> round(parse_quantity("5deg", "rad", "gamma"), 6)
+    0.087266
+    >>> round(parse_quantity("33kt", "m/s", "V_s"), 4)
+    16.9767
+    >>> parse_quantity("17", "m/s", "V_s")
+    17.0
+    >>> parse_quantity("none", "rad", "beta", allow_free=True) is None
+    True
+    >>> parse_quantity("3kg", "m/s", "V_s")
+    Traceback (most recent call last):
+        ...
+    uavtools.errors.InputError: V_s: '3kg' has the unit 'kg', which is not a unit of V_s [m/s]; ...
     """
     t = str(text).strip()
     accepted = UNITS_BY_SI.get(unit, {})

@@ -58,6 +58,20 @@ def derivatives(aircraft, state: Mapping[str, float], inputs: Optional[Mapping[s
     ------
     InputError
         A state or input that is missing, unknown or not a finite number.
+
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> result = ut.trim("UltraStick25e", ut.straight_and_level(17.0))
+    >>> state = {name: result.state[name] for name in result.plant.state_names}
+    >>> out = ut.derivatives("UltraStick25e", state, result.inputs)
+    >>> sorted(out)
+    ['aircraft', 'derivatives', 'inputs', 'state', 'state_set']
+    >>> out["state_set"], max(abs(out["derivatives"][n]) for n in ("udot", "wdot", "qdot")) < 1e-9
+    ('umn', True)
+    >>> nose_up = {**result.inputs, "elevator": result.inputs["elevator"] - 0.05}
+    >>> print(f"qdot {ut.derivatives('UltraStick25e', state, nose_up)['derivatives']['qdot']:.2f} rad/s^2")
+    qdot 6.68 rad/s^2
     """
     from .fdm.plant import plant_for
     plant = plant_for(aircraft, root, planet)

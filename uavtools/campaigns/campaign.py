@@ -44,6 +44,14 @@ class CampaignResult:
     wall_time_s : float
     reasons : list of str
         Why cases are missing.
+
+    Examples
+    --------
+    >>> from uavtools.campaigns import campaign
+    >>> result = campaign({"campaign": {"name": "demo"}, "case": {"kind": "trim", "target": {"V_s": 17.0}}},
+    ...                   workers=1, progress=False)
+    >>> result.folder is None, len(result.records), result.records[0]["status"]
+    (True, 1, 'ok')
     """
 
     spec: CampaignSpec
@@ -166,6 +174,20 @@ def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int]
         an unreachable Dask scheduler.
     KeyboardInterrupt
         After cancelling the cases not started: the finished ones are recorded, ``resume`` goes on.
+
+    Examples
+    --------
+    >>> from uavtools.campaigns import campaign
+    >>> result = campaign({"campaign": {"name": "demo", "aircraft": "UltraStick25e", "seed": 1},
+    ...                    "case": {"kind": "trim", "target": {"gamma": 0.0}},
+    ...                    "dispersions": {"target.V_s": {"grid": [15.0, 19.0]}}},
+    ...                   workers=1, progress=False)
+    >>> result.ran, result.missing, result.executor
+    (2, [], 'serial')
+    >>> for record in result.records:
+    ...     print(record["case_id"], record["status"], f"throttle {record['trim']['input.throttle']:.3f}")
+    c000000 ok throttle 0.465
+    c000001 ok throttle 0.687
     """
     spec = load_spec(spec)
     from ..validate import file_path

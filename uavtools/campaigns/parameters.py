@@ -162,7 +162,23 @@ def parameter(name: str, field: Optional[str] = None) -> Parameter:
 
 
 def describe_parameters() -> list[dict]:
-    """Every parameter and family, for documentation and ``--json`` output."""
+    """Every parameter and family, for documentation and ``--json`` output.
+
+    Returns
+    -------
+    list of dict
+        One per parameter (``name stage unit low high description``), then one per family
+        (``<family>.<member>``, with its ``members`` or None).
+
+    Examples
+    --------
+    >>> from uavtools.campaigns import describe_parameters
+    >>> rows = describe_parameters()
+    >>> sorted(rows[0])
+    ['description', 'high', 'low', 'name', 'stage', 'unit']
+    >>> "mass_scale" in [row["name"] for row in rows]
+    True
+    """
     rows = [{"name": p.name, "stage": p.stage, "unit": p.unit, "low": p.low, "high": p.high,
              "description": p.description} for p in PARAMETERS.values()]
     for family, (stage, unit, low, high, description, members) in FAMILIES.items():

@@ -73,6 +73,16 @@ class Dispersion:
     distribution : str or None
         ``normal`` (``mean``, ``sigma``) or ``uniform`` (``low``, ``high``).
     arguments : tuple of (str, float)
+
+    Examples
+    --------
+    >>> from uavtools.campaigns import load_spec
+    >>> spec = load_spec({"campaign": {"name": "demo", "samples": 2}, "case": {"kind": "trim"},
+    ...                   "dispersions": {"mass_scale": {"distribution": "normal", "mean": 1.0, "sigma": 0.03}}})
+    >>> spec.dispersions[0]
+    Dispersion(name='mass_scale', grid=None, distribution='normal', arguments=(('mean', 1.0), ('sigma', 0.03)))
+    >>> [round(float(v), 4) for v in spec.dispersions[0].draw(2, spec.seed)]
+    [0.9965, 0.9409]
     """
 
     name: str
@@ -102,6 +112,13 @@ class Case:
         The chunk it runs in (cases of one chunk run in order on one plant).
     parameters : dict
         Dispersed parameter -> value (SI), including ``seed``.
+
+    Examples
+    --------
+    >>> from uavtools.campaigns import load_spec
+    >>> case = load_spec({"campaign": {"name": "demo", "seed": 3}, "case": {"kind": "trim"}}).cases()[0]
+    >>> case.case_id, case.index, sorted(case.parameters)
+    ('c000000', 0, ['seed'])
     """
 
     case_id: str
@@ -135,6 +152,13 @@ class CampaignSpec:
         The ground's height above sea level, m (0 on the ``fdc`` planet, which has none).
     text : str
         The specification as JSON (what the results folder keeps, and what ``--resume`` compares).
+
+    Examples
+    --------
+    >>> from uavtools.campaigns import CampaignSpec, load_spec
+    >>> spec = load_spec({"campaign": {"name": "demo"}, "case": {"kind": "linearize"}})
+    >>> isinstance(spec, CampaignSpec), spec.aircraft, spec.planet, spec.samples
+    (True, 'UltraStick25e', 'flat', 1)
     """
 
     name: str
@@ -351,6 +375,21 @@ def load_spec(path_or_spec: Union[str, Path, Mapping, CampaignSpec]) -> Campaign
     ------
     InputError
         For a file that cannot be read or parsed (with its line), and any field that is wrong.
+
+    Examples
+    --------
+    >>> from uavtools.campaigns import load_spec
+    >>> spec = load_spec({"campaign": {"name": "demo", "aircraft": "UltraStick25e", "seed": 1},
+    ...                   "case": {"kind": "trim", "target": {"gamma": 0.0}},
+    ...                   "dispersions": {"target.V_s": {"grid": [15.0, 17.0, 19.0]}}})
+    >>> spec.name, spec.kind, spec.samples
+    ('demo', 'trim', 1)
+    >>> [(case.case_id, case.parameters["target.V_s"]) for case in spec.cases()]
+    [('c000000', 15.0), ('c000001', 17.0), ('c000002', 19.0)]
+    >>> load_spec({"campaign": {"name": "demo"}, "case": {"kind": "fly"}})
+    Traceback (most recent call last):
+        ...
+    uavtools.errors.InputError: case.kind: one of trim, linearize, simulate, sil, approach, not 'fly'
     """
     if isinstance(path_or_spec, CampaignSpec):
         return path_or_spec

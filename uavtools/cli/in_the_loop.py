@@ -202,8 +202,9 @@ def _cmd_pil(args) -> int:
     plant = plant_from(args)
     references = combine(parse_reference(text) for text in args.reference) if args.reference else None
     if not args.json:
-        print(f"waiting for the flight software on {args.link} (e.g. 'uavtools flightcode --link "
-              f"{args.link}')", file=sys.stderr)
+        peer = (f"e.g. 'uavtools flightcode --link {args.link}'" if args.wire == "umn"
+                else "a MAVLink 2 HIL flight stack: its heartbeat")
+        print(f"waiting for the flight software on {args.link} ({peer})", file=sys.stderr)
     with trim_error_exits():
         result = run_pil(plant, args.link, wire=args.wire, target=target_from(args, plant),
                          references=references, duration=args.time, env=environment_from(args), seed=args.seed,

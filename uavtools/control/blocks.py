@@ -17,12 +17,27 @@ __all__ = ["PILoop", "Washout", "LowPass", "clip", "wrap_angle"]
 
 
 def clip(value: float, low: float, high: float) -> float:
-    """``value`` limited to ``[low, high]``."""
+    """``value`` limited to ``[low, high]``.
+
+    Examples
+    --------
+    >>> from uavtools.control.blocks import clip
+    >>> clip(1.5, -1.0, 1.0), clip(-0.2, -1.0, 1.0)
+    (1.0, -0.2)
+    """
     return low if value < low else (high if value > high else value)
 
 
 def wrap_angle(angle_rad: float) -> float:
-    """``angle_rad`` wrapped to [-pi, pi] (IEEE remainder, as C's ``remainder``)."""
+    """``angle_rad`` wrapped to [-pi, pi] (IEEE remainder, as C's ``remainder``).
+
+    Examples
+    --------
+    >>> import math
+    >>> from uavtools.control.blocks import wrap_angle
+    >>> round(wrap_angle(3 * math.pi / 2), 6)
+    -1.570796
+    """
     return math.remainder(angle_rad, 2.0 * math.pi)
 
 
@@ -42,6 +57,17 @@ class PILoop:
         Sample time, s.
     integral : float
         The integrator's initial value.
+
+    Examples
+    --------
+    >>> from uavtools.control.blocks import PILoop
+    >>> loop = PILoop(kp=2.0, ki=1.0, kd=0.0, low=-0.5, high=0.5, dt_s=0.02)
+    >>> [round(loop.update(0.1), 4) for _ in range(3)]
+    [0.2, 0.202, 0.204]
+    >>> round(loop.integral, 4)
+    0.006
+    >>> loop.update(1.0), round(loop.integral, 4)
+    (0.5, 0.006)
     """
 
     kp: float
@@ -76,6 +102,13 @@ class Washout:
         Sample time, s.
     x0 : float
         The input it starts in steady state with.
+
+    Examples
+    --------
+    >>> from uavtools.control.blocks import Washout
+    >>> washout = Washout(gain=1.0, pole_rad_s=2.0, dt_s=0.02)
+    >>> [round(washout.update(1.0), 4) for _ in range(3)]
+    [1.0, 0.9608, 0.9231]
     """
 
     gain: float
@@ -106,6 +139,13 @@ class LowPass:
         Sample time, s.
     x0 : float
         The input (and output) it starts in steady state with.
+
+    Examples
+    --------
+    >>> from uavtools.control.blocks import LowPass
+    >>> low_pass = LowPass(pole_rad_s=2.0, dt_s=0.02)
+    >>> [round(low_pass.update(1.0), 4) for _ in range(3)]
+    [0.0, 0.0392, 0.0769]
     """
 
     pole_rad_s: float

@@ -41,6 +41,16 @@ def gains_for(law: str, aircraft: str) -> dict[str, Union[float, tuple]]:
     ------
     InputError
         If there are no such gains for the aircraft.
+
+    Examples
+    --------
+    >>> from uavtools.control import gains_for
+    >>> sorted(gains_for("baseline", "UltraStick25e"))
+    ['a_YD', 'k_YD', 'ki_PT', 'ki_RT', 'kp_PD', 'kp_PT', 'kp_RD', 'kp_RT', 'surface_limit']
+    >>> gains_for("baseline", "NoSuchPlane")
+    Traceback (most recent call last):
+        ...
+    uavtools.errors.InputError: controller baseline: no baseline gains for NoSuchPlane in ...
     """
     table = _table()
     name = aircraft

@@ -67,6 +67,17 @@ class Baseline(_Law):
     ----------
     gains : mapping, optional
         ``kp_PT ki_PT kp_PD kp_RT ki_RT kp_RD k_YD a_YD surface_limit``; default the aircraft's.
+
+    Examples
+    --------
+    >>> from uavtools.control import Baseline
+    >>> from uavtools.control.sil import run_sil
+    >>> law = Baseline()
+    >>> law.law, law.commands
+    ('baseline', ('elevator', 'rudder', 'l_aileron', 'r_aileron'))
+    >>> result = run_sil("UltraStick25e", law, references={"phi_cmd": 0.1}, duration=4.0)
+    >>> print(f"{result.log.status}: bank {result.log['phi'][-1] - result.trim.state['phi']:.3f} rad")
+    completed: bank 0.104 rad
     """
 
     law = "baseline"
@@ -104,6 +115,14 @@ class Heading(Baseline):
     gains : mapping, optional
         The baseline gains plus ``kp_VT ki_VT kp_AT ki_AT kp_HT phi_limit theta_limit
         filter_pole``; default the aircraft's.
+
+    Examples
+    --------
+    >>> from uavtools.control import Heading
+    >>> from uavtools.control.sil import run_sil
+    >>> result = run_sil("UltraStick25e", Heading(), references={"h_cmd": 5.0}, duration=4.0)
+    >>> result.log.status, result.controller
+    ('completed', 'heading')
     """
 
     law = "heading"
@@ -141,6 +160,13 @@ class Lqr(_Law):
     ----------
     gains : mapping, optional
         ``K_pitch`` (3), ``K_roll_aileron`` (4), ``K_roll_rudder`` (4), ``surface_limit``.
+
+    Examples
+    --------
+    >>> from uavtools.control import Lqr, gains_for
+    >>> gains = gains_for("lqr", "UltraStick25e")
+    >>> Lqr(gains).law, len(gains["K_pitch"]), len(gains["K_roll_aileron"])
+    ('lqr', 3, 4)
     """
 
     law = "lqr"

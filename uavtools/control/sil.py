@@ -117,6 +117,16 @@ def controller_from(spec, gains: Optional[Mapping[str, object]] = None, *, allow
     InputError
         For a name that is none of the forms, code without ``allow_code``, or a ``module:Class``
         that is not a controller class.
+
+    Examples
+    --------
+    >>> from uavtools.control.sil import controller_from
+    >>> type(controller_from("baseline")).__name__
+    'Baseline'
+    >>> controller_from("mylib.so")
+    Traceback (most recent call last):
+        ...
+    uavtools.errors.InputError: controller: 'mylib.so' loads code (a library); that needs --allow-code ...
     """
     if not isinstance(allow_code, bool):
         raise InputError(f"True or False, not {allow_code!r}", field="allow_code")
@@ -272,6 +282,17 @@ def run_sil(aircraft="UltraStick25e", controller="baseline", *, target: Optional
     Returns
     -------
     SilResult
+
+    Examples
+    --------
+    >>> from uavtools.control.sil import run_sil
+    >>> result = run_sil("UltraStick25e", "baseline", duration=5.0)
+    >>> result.log.status, len(result.log), result.controller
+    ('completed', 250, 'baseline')
+    >>> sorted(result.metrics["phi"])
+    ['max_error', 'rms_error', 'step']
+    >>> print(f"phi tracking rms {result.metrics['phi']['rms_error']:.4f} rad")
+    phi tracking rms 0.0154 rad
     """
     settings = merged_settings(settings, options, default=SIL_SETTINGS, caller="run_sil",
                                parameters=SIL_PARAMETERS)

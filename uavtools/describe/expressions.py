@@ -102,6 +102,18 @@ def parse_expression(text: str) -> Expr:
     ------
     ExpressionError
         If the text uses anything outside the grammar of this module.
+
+    Examples
+    --------
+    >>> from uavtools.describe import parse_expression
+    >>> from uavtools.describe.expressions import evaluate
+    >>> expr = parse_expression("(r_aileron - l_aileron)/2")
+    >>> evaluate(expr, {"r_aileron": 0.1, "l_aileron": -0.1})
+    0.1
+    >>> parse_expression("__import__('os')")
+    Traceback (most recent call last):
+        ...
+    uavtools.describe.expressions.ExpressionError: in "__import__('os')": "'os'" is not allowed; ...
     """
     if not isinstance(text, str) or not text.strip():
         raise ExpressionError("an expression must be a non-empty string")

@@ -175,6 +175,20 @@ def load_description(path: Union[str, Path], variant: Optional[str] = None) -> A
     ------
     DescriptionError
         If the file cannot be read or any field is missing, unknown or out of range.
+
+    Examples
+    --------
+    >>> from importlib import resources
+    >>> from uavtools import load_description
+    >>> path = resources.files("uavtools.describe.data").joinpath("UltraStick25e.toml")
+    >>> aircraft = load_description(path)
+    >>> aircraft.name, sorted(aircraft.actuators)[:3]
+    ('UltraStick25e', ['elevator', 'l_aileron', 'l_flap'])
+    >>> mass = aircraft.mass_properties.mass
+    >>> print(mass.value, mass.unit, "from", mass.source)
+    1.959 kg from r765 AC.Mass ('Thor')
+    >>> load_description(path, variant="doc2011").name
+    'UltraStick25e_doc2011'
     """
     if not isinstance(path, (str, Path)):
         raise DescriptionError(str(path), "(file)", f"must be a path (str or pathlib.Path), not "
@@ -193,6 +207,38 @@ def loads_description(text: str, file: str = "<string>", variant: Optional[str] 
 
     Table data files (``data = {file, key}``) are read beside ``source_file``, else in the working
     directory.
+
+    Parameters
+    ----------
+    text : str
+        The description, TOML.
+    file : str
+        What error messages call it.
+    variant : str, optional
+        Name of a ``[variants.NAME]`` table to apply; the aircraft is then called ``<name>_<variant>``.
+    source_file : pathlib.Path, optional
+        The file the text came from (its folder holds the table data files).
+
+    Returns
+    -------
+    AircraftDescription
+
+    Raises
+    ------
+    DescriptionError
+        If any field is missing, unknown or out of range (naming ``file`` and the field).
+
+    Examples
+    --------
+    >>> from importlib import resources
+    >>> from uavtools.describe import loads_description
+    >>> text = resources.files("uavtools.describe.data").joinpath("UltraStick25e.toml").read_text()
+    >>> loads_description(text, "UltraStick25e.toml").name
+    'UltraStick25e'
+    >>> loads_description(text.replace('name = "UltraStick25e"', 'name = ""', 1), "mine.toml")
+    Traceback (most recent call last):
+        ...
+    uavtools.describe.sections.DescriptionError: mine.toml: aircraft.name: must be letters, digits, '_' or '-' ...
     """
     if not isinstance(text, str):
         raise DescriptionError(file, "(file)", f"the description must be TOML text, not {type(text).__name__}")
@@ -212,7 +258,19 @@ def loads_description(text: str, file: str = "<string>", variant: Optional[str] 
 
 
 def builtin_names() -> list[str]:
-    """Names of the description files shipped with uavtools (without variants)."""
+    """Names of the description files shipped with uavtools (without variants).
+
+    Returns
+    -------
+    list of str
+        Sorted.
+
+    Examples
+    --------
+    >>> from uavtools.describe import builtin_names
+    >>> builtin_names()
+    ['Aerosonde', 'Beaver', 'FASER', 'UltraStick25e']
+    """
     data = resources.files(_DATA_PACKAGE)
     return sorted(p.name[:-5] for p in data.iterdir() if p.name.endswith(".toml"))
 
@@ -226,7 +284,32 @@ def _builtin_path(name: str) -> Path:
 
 
 def load_builtin(name: str) -> AircraftDescription:
-    """Load a built-in aircraft by name; ``"<base>_<variant>"`` selects a variant."""
+    """Load a built-in aircraft by name; ``"<base>_<variant>"`` selects a variant.
+
+    Parameters
+    ----------
+    name : str
+        A name of :func:`builtin_names`, or ``<name>_<variant>`` for one of its
+        ``[variants.NAME]`` tables.
+
+    Returns
+    -------
+    AircraftDescription
+
+    Raises
+    ------
+    DescriptionError
+        For a name that is no built-in aircraft (the message lists them).
+
+    Examples
+    --------
+    >>> from uavtools import load_builtin
+    >>> aircraft = load_builtin("UltraStick25e")
+    >>> aircraft.name, aircraft.variant
+    ('UltraStick25e', None)
+    >>> load_builtin("UltraStick25e_doc2011").variant
+    'doc2011'
+    """
     if not isinstance(name, str):
         raise InputError(f"a built-in aircraft's name (one of {', '.join(builtin_names())}), not {name!r}",
                          field="name")
@@ -240,7 +323,19 @@ def load_builtin(name: str) -> AircraftDescription:
 
 
 def builtin_descriptions() -> list[AircraftDescription]:
-    """Every built-in aircraft with each of its variants."""
+    """Every built-in aircraft with each of its variants.
+
+    Returns
+    -------
+    list of AircraftDescription
+        In :func:`builtin_names` order, each aircraft followed by its variants.
+
+    Examples
+    --------
+    >>> from uavtools import builtin_descriptions
+    >>> [d.name for d in builtin_descriptions()]
+    ['Aerosonde', 'Beaver', 'FASER', 'UltraStick25e', 'UltraStick25e_doc2011']
+    """
     result = []
     for base in builtin_names():
         path = _builtin_path(base)

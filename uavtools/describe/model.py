@@ -330,7 +330,20 @@ class InitialCondition:
 
 @dataclass(frozen=True)
 class AircraftDescription:
-    """Everything uavtools knows about one aircraft (one variant of one description file)."""
+    """Everything uavtools knows about one aircraft (one variant of one description file).
+
+    Examples
+    --------
+    >>> from uavtools import load_builtin
+    >>> aircraft = load_builtin("UltraStick25e")
+    >>> aircraft.name, aircraft.propulsion.kind
+    ('UltraStick25e', 'electric_propeller')
+    >>> span = aircraft.geometry.span
+    >>> print(f"span {span.value} {span.unit} ({span.source})")
+    span 1.27 m (r765 AC.Geometry.b)
+    >>> aircraft.inputs.names[:3]
+    ('throttle', 'elevator', 'rudder')
+    """
 
     name: str
     title: str

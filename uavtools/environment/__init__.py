@@ -28,6 +28,23 @@ class Turbulence:
     ``direction_rad`` is the direction the mean wind blows from; the low-altitude u, v, w components
     are along it, across it and vertical, and are rotated into body axes every frame. The angular
     rates are body-axis rates.
+
+    Parameters
+    ----------
+    wind20_mps : float
+        Mean wind speed at 20 ft, m/s (UMN ``TurbWindSpeed``), which sets the intensities.
+    direction_rad : float
+        The direction the mean wind blows from, rad (UMN ``TurbWindDir``).
+
+    Examples
+    --------
+    >>> from uavtools.environment import Turbulence
+    >>> Turbulence()
+    Turbulence(wind20_mps=2.0, direction_rad=0.0)
+    >>> Turbulence(wind20_mps=-1.0)
+    Traceback (most recent call last):
+        ...
+    uavtools.errors.InputError: turbulence wind20_mps: must be a number in [0, 46.3] m/s, not -1
     """
 
     wind20_mps: float = 2.0
@@ -47,9 +64,29 @@ class Environment:
     Parameters
     ----------
     wind : SteadyWind, optional
+        Steady wind (None: calm).
     gust : DiscreteGust, optional
+        A 1-cosine gust (None: none).
     turbulence : Turbulence, optional
+        Dryden turbulence (None: none).
     magnetic_field : MagneticField
+        The field the magnetometers see (default the UMN field's).
+
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> from uavtools.environment import SteadyWind, Turbulence
+    >>> env = ut.Environment(wind=SteadyWind(5.0, 0.0), turbulence=Turbulence(wind20_mps=2.0))
+    >>> env.gust is None, env.turbulence.wind20_mps
+    (True, 2.0)
+    >>> result = ut.trim("UltraStick25e", ut.straight_and_level(17.0))
+    >>> log = ut.simulate(trim=result, env=env, duration=2.0, seed=1)
+    >>> log.status, round(float(log["wind_n"][0]), 3)
+    ('completed', -5.0)
+    >>> ut.Environment(wind=5.0)
+    Traceback (most recent call last):
+        ...
+    uavtools.errors.InputError: wind: a SteadyWind or None, not 5.0
     """
 
     wind: Optional[SteadyWind] = None
@@ -69,6 +106,14 @@ class Environment:
     @classmethod
     def umn(cls, turbulence: bool = False, gust: bool = False, wind: bool = False) -> "Environment":
         """The UMN ``Env.Winds`` values (turbulence W20 2 m/s from 0 deg; gust at 0 s, 1 m, 1 m/s on
-        every axis; steady wind 0 m/s), each switched on as asked."""
+        every axis; steady wind 0 m/s), each switched on as asked.
+
+        Examples
+        --------
+        >>> from uavtools import Environment
+        >>> umn = Environment.umn(turbulence=True)
+        >>> umn.turbulence, umn.wind, umn.gust
+        (Turbulence(wind20_mps=2.0, direction_rad=0.0), None, None)
+        """
         return cls(wind=SteadyWind() if wind else None, gust=DiscreteGust() if gust else None,
                    turbulence=Turbulence() if turbulence else None)

@@ -42,7 +42,26 @@ _MIN_HEIGHT_M = 10 * FT            # MIL-F-8785C's low-altitude model starts at 
 
 
 def dryden_low_altitude(height_m: float, wind20_mps: float) -> dict:
-    """MIL-F-8785C low-altitude intensities (m/s) and scale lengths (m) at ``height_m`` AGL."""
+    """MIL-F-8785C low-altitude intensities (m/s) and scale lengths (m) at ``height_m`` AGL.
+
+    Parameters
+    ----------
+    height_m : float
+        Height above ground, m (below 10 ft: the 10 ft values).
+    wind20_mps : float
+        Wind speed at 20 ft, m/s.
+
+    Returns
+    -------
+    dict
+        ``sigma_u sigma_v sigma_w`` (m/s) and ``L_u L_v L_w`` (m).
+
+    Examples
+    --------
+    >>> from uavtools.environment import dryden_low_altitude
+    >>> {k: round(v, 2) for k, v in dryden_low_altitude(100.0, 2.0).items()}
+    {'sigma_u': 0.28, 'sigma_v': 0.28, 'sigma_w': 0.2, 'L_u': 262.79, 'L_v': 262.79, 'L_w': 100.0}
+    """
     h_ft = max(height_m, _MIN_HEIGHT_M) / FT
     factor = 0.177 + 0.000823 * h_ft
     sigma_w = 0.1 * wind20_mps
@@ -115,6 +134,18 @@ class DrydenTurbulence:
     ----------
     intensities : dict
         ``sigma_u sigma_v sigma_w`` (m/s) and ``L_u L_v L_w`` (m).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from uavtools.environment import DrydenTurbulence
+    >>> dryden = DrydenTurbulence(wind20_mps=2.0, airspeed_mps=17.0, height_m=100.0, span_m=1.27,
+    ...                           sample_time_s=0.02)
+    >>> {k: round(v, 3) for k, v in dryden.intensities.items() if k.startswith("sigma")}
+    {'sigma_u': 0.276, 'sigma_v': 0.276, 'sigma_w': 0.2}
+    >>> series = dryden.series(500, np.random.default_rng(0))
+    >>> sorted(series), series["w"].shape
+    (['p', 'q', 'r', 'u', 'v', 'w'], (500,))
     """
 
     wind20_mps: float

@@ -42,7 +42,23 @@ def _finite(name, value, low=-math.inf, high=math.inf, unit=""):
 
 @dataclass(frozen=True)
 class SteadyWind:
-    """Steady horizontal wind of ``speed_mps`` blowing from ``from_direction_rad`` (0 = from north)."""
+    """Steady horizontal wind of ``speed_mps`` blowing from ``from_direction_rad`` (0 = from north).
+
+    Parameters
+    ----------
+    speed_mps : float
+        Wind speed, m/s (>= 0).
+    from_direction_rad : float
+        The direction it blows from, rad, true (0 from north, pi/2 from east).
+
+    Examples
+    --------
+    >>> import math
+    >>> from uavtools.environment import SteadyWind
+    >>> wind = SteadyWind(speed_mps=5.0, from_direction_rad=math.radians(90.0))
+    >>> [round(v, 3) + 0.0 for v in wind.ned_mps().tolist()]
+    [0.0, -5.0, 0.0]
+    """
 
     speed_mps: float = 0.0
     from_direction_rad: float = 0.0
@@ -62,6 +78,24 @@ class DiscreteGust:
     """1-cosine gust on the body axes (UMN ``GustStartTime``, ``GustLength``, ``GustAmplitude``).
 
     ``length_m`` and ``amplitude_mps`` are per axis [x, y, z]; a zero length gives a step.
+
+    Parameters
+    ----------
+    start_time_s : float
+        When the gust starts, s.
+    length_m : sequence of 3 float
+        The distance flown over which each axis's gust builds up, m.
+    amplitude_mps : sequence of 3 float
+        Each axis's gust velocity once built up, m/s.
+
+    Examples
+    --------
+    >>> from uavtools.environment import DiscreteGust
+    >>> gust = DiscreteGust(start_time_s=1.0, length_m=(10.0, 10.0, 20.0), amplitude_mps=(0.0, 0.0, 2.0))
+    >>> [round(v, 3) for v in gust.body_mps(10.0)]
+    [0.0, 0.0, 1.0]
+    >>> gust.body_mps(-1.0), gust.body_mps(20.0)
+    ((0.0, 0.0, 0.0), (0.0, 0.0, 2.0))
     """
 
     start_time_s: float = 0.0
@@ -96,7 +130,27 @@ class DiscreteGust:
 
 
 def dipole_field_ned(latitude_rad: float, longitude_rad: float, height_m: float = 0.0) -> np.ndarray:
-    """Geomagnetic field (NED, nT) of the IGRF-2005 centred dipole, spherical Earth."""
+    """Geomagnetic field (NED, nT) of the IGRF-2005 centred dipole, spherical Earth.
+
+    Parameters
+    ----------
+    latitude_rad, longitude_rad : float
+        The position, rad (geocentric on the spherical Earth).
+    height_m : float
+        Height above the reference radius, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        North, east, down components, nT.
+
+    Examples
+    --------
+    >>> import math
+    >>> from uavtools.environment import dipole_field_ned
+    >>> [round(v) for v in dipole_field_ned(math.radians(45.0), math.radians(-93.0))]
+    [17375, 1935, 48850]
+    """
     r = _EARTH_REFERENCE_RADIUS_M + height_m
     colat = math.pi / 2 - latitude_rad
     a_r3 = (_EARTH_REFERENCE_RADIUS_M / r) ** 3
@@ -110,7 +164,22 @@ def dipole_field_ned(latitude_rad: float, longitude_rad: float, height_m: float 
 
 @dataclass(frozen=True)
 class MagneticField:
-    """A fixed magnetic field vector in NED, nT."""
+    """A fixed magnetic field vector in NED, nT.
+
+    Parameters
+    ----------
+    ned_nT : tuple of 3 float
+        North, east, down components, nT (default the IGRF-2005 dipole at the UMN field,
+        :func:`dipole_field_ned`).
+    source : str
+        Where the numbers come from.
+
+    Examples
+    --------
+    >>> from uavtools.environment import MagneticField
+    >>> [round(v) for v in MagneticField().ned_nT]
+    [17493, 1942, 48680]
+    """
 
     ned_nT: tuple = field(default_factory=lambda: tuple(dipole_field_ned(
         math.radians(44.7258357), math.radians(-93.07501316))))

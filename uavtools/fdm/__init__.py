@@ -7,6 +7,12 @@ Open an aircraft with :func:`open_plant` (a :class:`Plant`: JSBSim as ``xdot, y 
 condition), ``frame`` (what a run reads and the winds it writes), ``jsbsim_trim`` (JSBSim's own
 trim as a reference), ``mass``, ``errors``.
 
+How the plant imposes a state (see ``../shared/notes/jsbsim-1.3.3-facts.md``): the airframe state goes
+in through ``ic/*`` and ``run_ic()`` with the trim status set, which makes actuators pass-through and
+integrates nothing. What happens to the engine depends on its kind (:mod:`uavtools.fdm.engines`): an
+electric engine's propeller speed is a state the plant places exactly; other engines are marched to
+their equilibrium; an aircraft without an engine has no engine state.
+
 The names below are imported on first use, so that importing a sub-module that does not need
 JSBSim (``units``, ``properties``, ``errors``) does not load the jsbsim module.
 """

@@ -1,16 +1,7 @@
 """JSBSim as a function: (state, inputs) -> (state derivatives, outputs), in SI units.
 
-This is the one evaluation the trim, the linearization and every check share. JSBSim computes
-everything; this adapter only converts units and property names.
-
-How a state is imposed (see ``../shared/notes/jsbsim-1.3.3-facts.md``): the airframe state goes in
-through ``ic/*`` and ``run_ic()`` with the trim status set, which makes actuators pass-through and
-integrates nothing. What happens to the engine depends on its kind (:mod:`uavtools.fdm.engines`): an
-electric engine's propeller speed is a state the plant places exactly; other engines are marched to
-their equilibrium; an aircraft without an engine has no engine state.
-
-Open a plant with :func:`open_plant`; :class:`PlantSpec` (what :attr:`Plant.spec` returns) is the
-picklable recipe to open the same plant in another process.
+The one evaluation the trim, the linearization and every check share: JSBSim computes everything;
+this adapter only converts units and property names (how it imposes a state: :mod:`uavtools.fdm`).
 """
 
 from __future__ import annotations
@@ -47,21 +38,16 @@ class PlantSpec:
 
     Attributes
     ----------
-    aircraft : str
-    root : str
-        The JSBSim root (a path, or ``"jsbsim"``).
-    planet : str
-    aero_parameters : tuple of (str, float)
-        Runtime parameters of the aerodynamic model set after opening.
-    dt_s : float
-        JSBSim step.
-    fuel_kg : float, optional
-        Fuel on board (aircraft with fuel; None: the load-time fuel).
-    define : tuple of (str, float)
-        Properties the aircraft reads and nobody defines, with their values (see
-        :func:`open_plant`).
-    terrain_elevation_m : float
-        The ground's height above sea level (0 on the ``fdc`` planet, which has no ground).
+    aircraft, root, planet, dt_s, fuel_kg, terrain_elevation_m
+        The arguments of :func:`open_plant` (``root`` a path as a string, or ``"jsbsim"``).
+    aero_parameters, define : tuple of (str, float)
+        Its ``aero_parameters`` and ``define`` mappings as pairs.
+
+    Examples
+    --------
+    >>> spec = open_plant("UltraStick25e").spec
+    >>> spec.aircraft, spec.planet, spec.open().input_names[:2]
+    ('UltraStick25e', 'flat', ('throttle', 'elevator'))
     """
 
     aircraft: str
@@ -113,6 +99,11 @@ def open_plant(aircraft: str, root: Union[str, Path, None] = None, planet: str =
     -------
     Plant
         With the flat-Earth origin at the aircraft's ``script_start`` initial condition.
+
+    Examples
+    --------
+    >>> open_plant("UltraStick25e").state_names[-4:]
+    ('Xe', 'Ye', 'Ze', 'engine_speed')
     """
     from ..validate import real_number
     dt_s = real_number("dt_s", dt_s, low=0.0, low_open=True, high=MAX_DT_S, unit="s")
@@ -137,12 +128,10 @@ class Plant:
 
     Attributes
     ----------
-    state_names : tuple of str
-        ``STATE_NAMES``, without ``engine_speed`` for an aircraft with no engine-speed state.
+    state_names, output_names : tuple of str
+        ``STATE_NAMES`` (without ``engine_speed`` for an aircraft with no engine-speed state), ``OUTPUT_NAMES``.
     input_names : tuple of str
         The aircraft's inputs (its registry, :mod:`uavtools.describe.input_registry`).
-    output_names : tuple of str
-        ``OUTPUT_NAMES``.
     registry : ControlRegistry
         The aircraft's inputs, what they drive, their roles and trim defaults.
     inputs : dict of str to ControlInput
@@ -151,6 +140,13 @@ class Plant:
         How the engines are treated (:mod:`uavtools.fdm.engines`).
     evaluations : int
         Number of :meth:`evaluate` calls so far.
+
+    Examples
+    --------
+    >>> plant = open_plant("UltraStick25e")
+    >>> xdot, y = plant.evaluate([0, 0, 0, 0, 0, 0, 17, 0, 0, 0, 0, -100, 800], plant.input_vector({"throttle": 0.5}))
+    >>> plant.output_names[0], round(float(y[0]), 6), xdot.shape
+    ('V_s', 17.0, (13,))
     """
 
     def __init__(self, session: Session, origin_latitude_rad: Optional[float] = None,
@@ -197,8 +193,7 @@ class Plant:
 
     @property
     def interface(self):
-        """The aircraft's :class:`~uavtools.describe.aircraft_interface.AircraftInterface`, or None for an
-        aircraft without an interface file (JSBSim's stock aircraft)."""
+        """The aircraft's :class:`~uavtools.describe.aircraft_interface.AircraftInterface` (None: a stock aircraft)."""
         return self.session.link.interface if self.session.link is not None else None
 
     @property
@@ -228,8 +223,7 @@ class Plant:
         return inertia * KGM2_PER_SLUGFT2
 
     def engine_speed_rad_s(self) -> float:
-        """Current propeller speed of engine 0 in JSBSim, rad/s (0 without an engine or a
-        propeller)."""
+        """Current propeller speed of engine 0 in JSBSim, rad/s (0 without an engine or a propeller)."""
         if not self.fdm.get_propulsion().get_num_engines() or not self._has_propeller_speed:
             return 0.0
         return self.fdm[P.PROPELLER_RPM] * math.pi / 30.0
@@ -319,8 +313,7 @@ class Plant:
         return np.array(xdot), np.array(y)
 
     def evaluate_lists(self, x: Sequence[float], u: Sequence[float]) -> tuple[list, list]:
-        """:meth:`evaluate` with the derivatives and outputs as lists of floats (for a solver that
-        works on plain lists: no numpy call per evaluation)."""
+        """:meth:`evaluate` returning lists of floats (for a solver on plain lists: no numpy call per evaluation)."""
         self.session.activate()
         if self._history_matters is None:
             self._probe()
@@ -434,36 +427,34 @@ class Plant:
     def apply(self, x: Sequence[float], u: Sequence[float]) -> None:
         """Leave the FDM at a state with its inputs (also in ``ic/*``), ready to run from.
 
+        An electric engine's propeller is first taken to exactly 0 rpm (FGPropeller clamps there),
+        so that the same (x, u) always gives the same bits, whatever ran on this plant before.
+
         Parameters
         ----------
         x : sequence of float
             State in ``state_names`` order, SI.
         u : sequence of float
             Inputs in ``input_names`` order.
-
-        An electric engine's propeller is first taken to exactly 0 rpm (FGPropeller clamps there),
-        so that the same (x, u) always gives the same bits, whatever ran on this plant before.
         """
         self.session.activate()
         self.engine.reset(u)
         self.evaluate(x, u)
 
     def reset(self) -> None:
-        """Forget everything that ran on this plant: what is evaluated or flown next gives the same
-        bits as on a freshly opened plant.
+        """Forget everything that ran on this plant: what is evaluated or flown next gives the same bits as on a freshly
+        opened plant.
 
-        JSBSim keeps history between calls. Its initial-condition object converts each new ``ic/``
-        value from the position, attitude and velocity it holds (a latitude over the previous
-        height, an Euler angle through the previous quaternion, a body velocity through the
-        previous attitude), so the same values land some ulps apart after different predecessors;
-        its models keep filter, actuator, engine and fuel states; a run leaves its wind. This
-        restores JSBSim's models to their load-time state (``ResetToInitialConditions`` without its
-        ``RunIC``), starts the initial condition from one fixed point (a ``load`` of
-        :data:`uavtools.fdm.initial.CANONICAL_IC_XML`: position, attitude, velocity and rates),
-        zeroes wind, gust and turbulence rates, keeps the fuel as set, the runtime aero parameters
-        and this plant's evaluation switches, starts the engine and stops its propeller.
-        :func:`uavtools.trim`, :func:`uavtools.linearize` and :func:`uavtools.simulate` call it
-        before they start (about 0.1 ms).
+        JSBSim keeps history between calls. Its initial-condition object converts each new ``ic/`` value from the
+        position, attitude and velocity it holds (a latitude over the previous height, an Euler angle through the
+        previous quaternion, a body velocity through the previous attitude), so the same values land some ulps apart
+        after different predecessors; its models keep filter, actuator, engine and fuel states; a run leaves its wind.
+        This restores JSBSim's models to their load-time state (``ResetToInitialConditions`` without its ``RunIC``),
+        starts the initial condition from one fixed point (a ``load`` of :data:`uavtools.fdm.initial.CANONICAL_IC_XML`:
+        position, attitude, velocity and rates), zeroes wind, gust and turbulence rates, keeps the fuel as set, the
+        runtime aero parameters and this plant's evaluation switches, starts the engine and stops its propeller.
+        :func:`uavtools.trim`, :func:`uavtools.linearize` and :func:`uavtools.simulate` call it before they start (about
+        0.1 ms).
         """
         f = self.fdm
         self.session.activate()
@@ -494,8 +485,7 @@ class Plant:
         self.engine.restart(rest)
 
     def set_integration(self, dt_s: float) -> None:
-        """Integrate with step ``dt_s`` and the project's integrators (Adams-Bashforth 2 on all four:
-        :data:`uavtools.fdm.session.DEFAULT_INTEGRATORS`)."""
+        """Integrate at step ``dt_s`` with :data:`~uavtools.fdm.session.DEFAULT_INTEGRATORS` (Adams-Bashforth 2)."""
         f = self.fdm
         f.set_dt(dt_s)
         for name, value in DEFAULT_INTEGRATORS.items():
@@ -548,8 +538,7 @@ class Plant:
         self._input_writer.write(u.tolist() if isinstance(u, np.ndarray) else u)
 
     def rewrite_inputs(self) -> None:
-        """Write the last written inputs again: JSBSim's engine start (``set-running``) sets
-        every throttle command to 1."""
+        """Write the last inputs again: JSBSim's engine start (``set-running``) sets every throttle command to 1."""
         self._input_writer.rewrite()
 
     def write_input(self, k: int, value: float) -> None:
@@ -689,7 +678,18 @@ def _standard_surface_positions(fdm) -> dict[str, float]:
 
 
 def plant_for(aircraft: Union[str, Session, Plant], root=None, planet: str = "flat") -> Plant:
-    """``aircraft`` itself if it is a plant; a plant on an open session; else a newly opened one."""
+    """``aircraft`` itself if it is a plant; a plant on an open session; else a newly opened one.
+
+    Parameters
+    ----------
+    aircraft : str, Session or Plant
+    root, planet
+        As for :func:`open_plant`, when ``aircraft`` is a name.
+
+    Returns
+    -------
+    Plant
+    """
     if isinstance(aircraft, Plant):
         return aircraft
     if isinstance(aircraft, Session):

@@ -76,6 +76,13 @@ class Session:
         The aircraft's interface file (inputs, actuators, sensors) for a uavtools aircraft.
     defined : tuple of (str, float)
         Properties the aircraft reads and does not define, given values when it was opened.
+
+    Examples
+    --------
+    >>> from uavtools.fdm import Plant, open_fdm
+    >>> session = open_fdm("UltraStick25e", planet="wgs84")
+    >>> session.planet_model.name, Plant(session).input_names[:2]
+    ('wgs84', ('throttle', 'elevator'))
     """
 
     fdm: jsbsim.FGFDMExec
@@ -157,6 +164,19 @@ def open_fdm(aircraft: str, root: Union[str, Path, None] = None, planet: str = "
     ------
     LoadError
         If the root, planet or aircraft cannot be loaded.
+
+    Examples
+    --------
+    >>> from uavtools.fdm import open_fdm
+    >>> session = open_fdm("UltraStick25e")
+    >>> session.aircraft, session.planet, session.link is not None
+    ('UltraStick25e', 'flat', True)
+    >>> round(session.fdm.get_delta_t(), 4)
+    0.01
+    >>> open_fdm("NoSuchPlane")
+    Traceback (most recent call last):
+        ...
+    uavtools.fdm.errors.LoadError: aircraft: 'NoSuchPlane' is not in ...
     """
     terrain = ground_elevation(planet, terrain_elevation_m)
     root_path = resolve_root(root)

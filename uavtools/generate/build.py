@@ -95,6 +95,18 @@ def build(out: Union[str, Path, None] = None,
     BuildReport
         The files written (unchanged files are not rewritten) and the files of earlier builds of
         these aircraft that this build no longer writes (removed).
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from uavtools import build, load_builtin, open_plant
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     report = build(folder, [load_builtin("UltraStick25e")])
+    ...     print(report.aircraft, (pathlib.Path(folder) / "aircraft/UltraStick25e/UltraStick25e.xml").is_file())
+    ...     plant = open_plant("UltraStick25e", root=folder)
+    ('UltraStick25e',) True
+    >>> plant.input_names[:2]
+    ('throttle', 'elevator')
     """
     from ..validate import file_path
     root = file_path("out", out) if out is not None else default_build_root()

@@ -54,6 +54,15 @@ def step_sizes(state_names: Sequence[str], x0: np.ndarray, input_names: Sequence
     Returns
     -------
     state_steps, input_steps : numpy.ndarray
+
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> from uavtools.linearization import step_sizes
+    >>> result = ut.trim("UltraStick25e", ut.straight_and_level(17.0))
+    >>> state_steps, input_steps = step_sizes(result.plant.state_names, result.x, result.input_names)
+    >>> print(f"u step {state_steps[result.plant.state_names.index('u')]:.2e} m/s")
+    u step 1.70e-04 m/s
     """
     speed = float(np.linalg.norm([x0[list(state_names).index(n)] for n in ("u", "v", "w")]))
     height = max(10.0, abs(float(x0[list(state_names).index("Ze")])))
@@ -92,6 +101,18 @@ def jacobians(plant, x0: Sequence[float], u0: Sequence[float],
     -------
     A, B, C, D : numpy.ndarray
         ``B`` and ``D`` have one column per name in ``input_names``.
+
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> from uavtools.linearization import jacobians
+    >>> result = ut.trim("UltraStick25e", ut.straight_and_level(17.0))
+    >>> A, B, C, D = jacobians(result.plant, result.x, result.u)
+    >>> A.shape, B.shape, C.shape, D.shape
+    ((13, 13), (13, 9), (14, 13), (14, 9))
+    >>> q = result.plant.state_names.index("q")
+    >>> print(f"dqdot/dq {A[q, q]:.2f} 1/s")
+    dqdot/dq -15.83 1/s
     """
     x0 = np.asarray(x0, dtype=float)
     u0 = np.asarray(u0, dtype=float)

@@ -48,6 +48,17 @@ def linearize(trim: TrimResult, *, relative_step: float = DEFAULT_RELATIVE_STEP,
         ay az``) and the truncated models (UMN: ``longitudinal``, ``short_period``, ``lateral``;
         FDC: ``symmetric``, ``asymmetric``; aerosim: ``longitudinal`` ``u w q theta h Omega``
         and ``lateral`` ``v p r phi psi``), with transfer functions and mode tables.
+
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> models = ut.linearize(ut.trim("UltraStick25e", ut.straight_and_level(17.0)))
+    >>> list(models.models)
+    ['full', 'longitudinal', 'short_period', 'lateral']
+    >>> models.full.nstates, models.full.ninputs, models.full.noutputs
+    (13, 8, 14)
+    >>> list(models.short_period.state_labels), list(models.short_period.input_labels)
+    (['q', 'w'], ['elevator'])
     """
     if not isinstance(trim, TrimResult):
         raise InputError(f"must be a TrimResult (from uavtools.trim), not {type(trim).__name__}", field="trim")

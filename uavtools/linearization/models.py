@@ -113,6 +113,21 @@ class LinearModels:
         The finite-difference step used.
     wall_time_s : float
         Time the linearization took (without the trim).
+
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> models = ut.linearize(ut.trim("UltraStick25e", ut.straight_and_level(17.0)))
+    >>> for mode in models.modes():
+    ...     if mode.model == "longitudinal" and mode.name in ("phugoid", "short period"):
+    ...         print(f"{mode.name:<13} wn {mode.wn:6.3f} rad/s  zeta {mode.zeta:5.3f}")
+    phugoid       wn  0.660 rad/s  zeta 0.241
+    short period  wn 15.411 rad/s  zeta 0.759
+    >>> transfer = models.transfer_functions()
+    >>> sorted(transfer)[:4]
+    ['V_s/throttle', 'alpha/elevator', 'az/elevator', 'beta/aileron']
+    >>> sorted(round(float(abs(p)), 2) for p in transfer["q/elevator"].poles())
+    [0.0, 0.66, 0.66, 6.16, 15.41, 15.41]
     """
 
     trim: object

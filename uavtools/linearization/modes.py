@@ -77,7 +77,33 @@ class Mode:
 
 
 def eigpara(eigenvalue: complex) -> tuple[float, Optional[float], float, float]:
-    """UMN ``eigpara``: (damped frequency, period, natural frequency, damping ratio)."""
+    """UMN ``eigpara``: (damped frequency, period, natural frequency, damping ratio).
+
+    Parameters
+    ----------
+    eigenvalue : complex
+        An eigenvalue, 1/s (a real number is a real mode).
+
+    Returns
+    -------
+    wd : float
+        Damped frequency ``|imag|``, rad/s.
+    period : float or None
+        ``2 pi / wd``, s (None for a real mode).
+    wn : float
+        Natural frequency ``|eigenvalue|``, rad/s.
+    zeta : float
+        Damping ratio ``-real / wn`` (NaN for a zero eigenvalue).
+
+    Examples
+    --------
+    >>> from uavtools.linearization import eigpara
+    >>> wd, period, wn, zeta = eigpara(complex(-1.0, 2.0))
+    >>> round(wd, 3), round(period, 3), round(wn, 4), round(zeta, 4)
+    (2.0, 3.142, 2.2361, 0.4472)
+    >>> eigpara(-0.5)
+    (0.0, None, 0.5, 1.0)
+    """
     a, b = float(np.real(eigenvalue)), float(np.imag(eigenvalue))
     wd = abs(b)
     wn = math.hypot(a, b)
@@ -98,13 +124,24 @@ def identify_modes(A: np.ndarray, state_names: Sequence[str], model: str = "full
     model : str
         Name of the model, carried into each :class:`Mode`.
     imag_tolerance : float
-        Imaginary parts below this times |lambda| (plus 1e-6 rad/s, a period of 72 days: round-off
+        Imaginary parts below this times ``|λ|`` (plus 1e-6 rad/s, a period of 72 days: round-off
         in a cluster of zero eigenvalues) count as real.
 
     Returns
     -------
     list of Mode
         Sorted by natural frequency.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from uavtools.linearization import identify_modes
+    >>> A = np.array([[-0.02, 0.1, 0.0, -9.81], [-0.2, -2.0, 17.0, 0.0],
+    ...               [0.0, -3.0, -4.0, 0.0], [0.0, 0.0, 1.0, 0.0]])
+    >>> for mode in identify_modes(A, ["u", "w", "q", "theta"], model="longitudinal"):
+    ...     print(f"{mode.name:<13} wn {mode.wn:.3f} rad/s  zeta {mode.zeta:.3f}")
+    phugoid       wn 0.316 rad/s  zeta 0.018
+    short period  wn 7.679 rad/s  zeta 0.391
     """
     names = list(state_names)
     eigenvalues, vectors = np.linalg.eig(np.asarray(A, dtype=float))
@@ -171,7 +208,30 @@ def _name(share: dict, taken: set) -> str:
 
 
 def format_modes(modes: Sequence[Mode]) -> str:
-    """A table like MATLAB's ``damp``, with the mode names, period and time constant."""
+    """A table like MATLAB's ``damp``, with the mode names, period and time constant.
+
+    Parameters
+    ----------
+    modes : sequence of Mode
+        The modes (:func:`identify_modes`, :meth:`LinearModels.modes
+        <uavtools.linearization.models.LinearModels.modes>`).
+
+    Returns
+    -------
+    str
+        A header line and one line per mode.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from uavtools.linearization import format_modes, identify_modes
+    >>> A = np.array([[-0.02, 0.1, 0.0, -9.81], [-0.2, -2.0, 17.0, 0.0],
+    ...               [0.0, -3.0, -4.0, 0.0], [0.0, 0.0, 1.0, 0.0]])
+    >>> print(format_modes(identify_modes(A, ["u", "w", "q", "theta"], model="longitudinal")))
+    model         mode                               eigenvalue    damping   wn rad/s   period s        T s
+    longitudinal  phugoid              -5.5981e-03 +3.1588e-01j     0.0177     0.3159      19.89          -
+    longitudinal  short period         -3.0044e+00 +7.0673e+00j     0.3912     7.6794     0.8891          -
+    """
     lines = [f"{'model':<14}{'mode':<17}{'eigenvalue':>28}{'damping':>11}{'wn rad/s':>11}"
              f"{'period s':>11}{'T s':>11}"]
     for m in modes:

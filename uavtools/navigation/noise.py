@@ -66,6 +66,13 @@ class BeamNoise:
         ``L``, m (default 500).
     scale : float
         A factor on the ICAO amplitudes (1: bends at the CAT I limits; 0: none).
+
+    Examples
+    --------
+    >>> from uavtools.navigation import BeamNoise
+    >>> ddm = BeamNoise(seed=1).localizer_ddm(5000.0)
+    >>> ddm == BeamNoise(seed=1).localizer_ddm(5000.0), abs(ddm) < 0.1
+    (True, True)
     """
 
     seed: int = 0

@@ -39,7 +39,19 @@ __all__ = ["NavigationReceiver", "VorTrack"]
 @dataclass(frozen=True)
 class VorTrack:
     """A VOR course as a track to fly: the course deviation (rad), the distance right of the
-    course line (m, with the DME's range), the slant range (m) and whether the bearing is there."""
+    course line (m, with the DME's range), the slant range (m) and whether the bearing is there.
+
+    Attributes
+    ----------
+    deviation_rad : float
+        Course deviation, rad (> 0: right of the course line).
+    lateral_m : float
+        Distance right of the course line, m.
+    range_m : float
+        Slant range to the VOR's DME, m.
+    valid : bool
+        Whether a bearing is there.
+    """
 
     deviation_rad: float
     lateral_m: float

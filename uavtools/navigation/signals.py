@@ -68,7 +68,21 @@ class _Signal:
 @dataclass(frozen=True)
 class LocalizerSignal(_Signal):
     """Angle (rad, positive right of the centreline), DDM, indicator current (uA), dots, distance
-    right of the centreline (m), and whether the signal is there."""
+    right of the centreline (m), and whether the signal is there.
+
+    Attributes
+    ----------
+    angle_rad : float
+        Angle at the antenna from the course line, rad (> 0: right of the centreline).
+    ddm : float
+        Difference in depth of modulation (> 0: right, fly left).
+    current_uA, dots : float
+        The cockpit indicator: current (uA) and dots.
+    lateral_m : float
+        Distance right of the centreline, m.
+    valid : bool
+        Whether the signal is there (in coverage, in front of the antenna).
+    """
 
     angle_rad: float
     ddm: float
@@ -81,7 +95,23 @@ class LocalizerSignal(_Signal):
 @dataclass(frozen=True)
 class GlideSlopeSignal(_Signal):
     """Deviation above the path (rad), elevation angle at the reference point (rad), DDM, current
-    (uA), dots, height above the path (m) and whether the signal is there."""
+    (uA), dots, height above the path (m) and whether the signal is there.
+
+    Attributes
+    ----------
+    deviation_rad : float
+        Elevation angle minus the glide path angle, rad (> 0: above the path).
+    angle_rad : float
+        Elevation angle at the glide path's reference point, rad.
+    ddm : float
+        Difference in depth of modulation (> 0: above, fly down).
+    current_uA, dots : float
+        The cockpit indicator: current (uA) and dots.
+    vertical_m : float
+        Height above the glide path, m.
+    valid : bool
+        Whether the signal is there (in its sector).
+    """
 
     deviation_rad: float
     angle_rad: float
@@ -96,7 +126,21 @@ class GlideSlopeSignal(_Signal):
 class VorSignal(_Signal):
     """Radial and bearing to the station (rad, true, 0..2 pi), ``"TO"`` or ``"FROM"``, the course
     deviation (rad) and dots for the selected course, the elevation angle above the station (rad),
-    and whether a bearing is there (outside the cone of silence)."""
+    and whether a bearing is there (outside the cone of silence).
+
+    Attributes
+    ----------
+    radial_rad, bearing_to_rad : float
+        Bearing of the aircraft from the station and of the station from the aircraft, rad, true.
+    to_from : str
+        ``"TO"`` or ``"FROM"`` for the selected course.
+    deviation_rad, dots : float
+        Course deviation, rad (> 0: right of the course line) and dots.
+    elevation_rad : float
+        Elevation angle of the aircraft above the station, rad.
+    valid : bool
+        Whether a bearing is there (outside the cone of silence).
+    """
 
     radial_rad: float
     bearing_to_rad: float
@@ -132,7 +176,31 @@ def _runway_axes(runway: Runway, d):
 
 def runway_coordinates(runway: Runway, position: Sequence[float], planet: Planet = WGS84) -> tuple[float, float, float]:
     """``position`` in the runway's axes from its threshold: (m along the landing direction, m right
-    of the centreline, m up); an aircraft on the approach is at a negative distance along."""
+    of the centreline, m up); an aircraft on the approach is at a negative distance along.
+
+    Parameters
+    ----------
+    runway : Runway
+        The runway.
+    position : sequence of 3 float
+        The aircraft's latitude, longitude (rad) and height above the ellipsoid (m).
+    planet : Planet
+        The ellipsoid (:mod:`uavtools.earth`; default WGS84).
+
+    Returns
+    -------
+    along_m, right_m, up_m : float
+        The straight-line offset from the threshold in the runway's axes, m.
+
+    Examples
+    --------
+    >>> import math
+    >>> from uavtools.navigation import Runway, offset_position, runway_coordinates
+    >>> runway = Runway(math.radians(44.88), math.radians(-93.22), heading_rad=math.radians(90.0))
+    >>> position = offset_position(runway.threshold, 20.0, -1000.0, -50.0)
+    >>> [round(v, 3) for v in runway_coordinates(runway, position)]
+    [-1000.0, -20.0, 50.0]
+    """
     return _runway_axes(runway, _offset(runway.threshold, position, "runway threshold", planet))
 
 
@@ -149,7 +217,31 @@ def held(x: float, limit: float) -> float:
 
 
 def localizer(runway: Runway, position: Sequence[float], planet: Planet = WGS84) -> LocalizerSignal:
-    """The localizer's signal at ``position`` (latitude, longitude rad, height m on ``planet``)."""
+    """The localizer's signal at ``position`` (latitude, longitude rad, height m on ``planet``).
+
+    Parameters
+    ----------
+    runway : Runway
+        The runway whose localizer it is.
+    position : sequence of 3 float
+        The aircraft's latitude, longitude (rad) and height above the ellipsoid (m).
+    planet : Planet
+        The ellipsoid (:mod:`uavtools.earth`; default WGS84).
+
+    Returns
+    -------
+    LocalizerSignal
+
+    Examples
+    --------
+    >>> import math
+    >>> from uavtools.navigation import Runway, localizer, offset_position
+    >>> runway = Runway(math.radians(44.88), math.radians(-93.22), heading_rad=0.0)
+    >>> position = offset_position(runway.threshold, -3000.0, 50.0, -160.0)
+    >>> signal = localizer(runway, position)
+    >>> print(f"{signal.lateral_m:.1f} m right, {signal.dots:.2f} dots, valid {signal.valid}")
+    50.0 m right, 0.49 dots, valid True
+    """
     along, right, up = _runway_axes(runway, _offset(runway.threshold, position, "runway threshold", planet))
     ahead = runway.localizer_distance_m - along          # in front of the antenna, towards the approach
     angle = math.atan2(right, ahead)
@@ -162,7 +254,32 @@ def localizer(runway: Runway, position: Sequence[float], planet: Planet = WGS84)
 
 
 def glide_slope(runway: Runway, position: Sequence[float], planet: Planet = WGS84) -> GlideSlopeSignal:
-    """The glide slope's signal at ``position`` (latitude, longitude rad, height m on ``planet``)."""
+    """The glide slope's signal at ``position`` (latitude, longitude rad, height m on ``planet``).
+
+    Parameters
+    ----------
+    runway : Runway
+        The runway whose glide path it is.
+    position : sequence of 3 float
+        The aircraft's latitude, longitude (rad) and height above the ellipsoid (m).
+    planet : Planet
+        The ellipsoid (:mod:`uavtools.earth`; default WGS84).
+
+    Returns
+    -------
+    GlideSlopeSignal
+
+    Examples
+    --------
+    >>> import math
+    >>> from uavtools.navigation import Runway, glide_slope, offset_position
+    >>> runway = Runway(math.radians(44.88), math.radians(-93.22), heading_rad=0.0)
+    >>> signal = glide_slope(runway, offset_position(runway.threshold, -3000.0, 0.0, -200.0))
+    >>> print(f"{signal.vertical_m:.1f} m above the path, at {math.degrees(signal.angle_rad):.3f} deg")
+    27.1 m above the path, at 3.468 deg
+    >>> signal.dots > 0, signal.valid
+    (True, True)
+    """
     along, right, up = _runway_axes(runway, _offset(runway.threshold, position, "runway threshold", planet))
     ahead = runway.glide_path_distance_m - along         # from the reference point towards the approach
     horizontal = math.hypot(ahead, right)
@@ -184,7 +301,33 @@ def _wrap(angle: float) -> float:
 
 def vor_signal(station: Vor, position: Sequence[float], course_rad: float = 0.0,
                planet: Planet = WGS84) -> VorSignal:
-    """The VOR's signal at ``position`` for the selected course ``course_rad`` (true)."""
+    """The VOR's signal at ``position`` for the selected course ``course_rad`` (true).
+
+    Parameters
+    ----------
+    station : Vor
+        The VOR.
+    position : sequence of 3 float
+        The aircraft's latitude, longitude (rad) and height above the ellipsoid (m).
+    course_rad : float
+        The selected course, rad, true.
+    planet : Planet
+        The ellipsoid (:mod:`uavtools.earth`; default WGS84).
+
+    Returns
+    -------
+    VorSignal
+
+    Examples
+    --------
+    >>> import math
+    >>> from uavtools.navigation import Vor, offset_position, vor_signal
+    >>> vor = Vor(math.radians(45.0), math.radians(-93.0))
+    >>> position = offset_position(vor.position, 0.0, 10000.0, -1000.0)
+    >>> signal = vor_signal(vor, position, course_rad=math.radians(90.0))
+    >>> print(f"radial {math.degrees(signal.radial_rad):.1f} deg {signal.to_from}, {signal.dots:.2f} dots")
+    radial 90.0 deg FROM, 0.00 dots
+    """
     course = real_number("course", course_rad, low=-2 * math.pi, high=2 * math.pi, unit="rad")
     north, east, down = _offset(station.position, position, "VOR", planet)
     radial = math.atan2(east, north) % (2.0 * math.pi)
@@ -197,7 +340,30 @@ def vor_signal(station: Vor, position: Sequence[float], course_rad: float = 0.0,
 
 
 def dme_range_m(station: Dme, position: Sequence[float], planet: Planet = WGS84) -> float:
-    """The slant range from the DME to ``position``, m."""
+    """The slant range from the DME to ``position``, m.
+
+    Parameters
+    ----------
+    station : Dme
+        The DME.
+    position : sequence of 3 float
+        The aircraft's latitude, longitude (rad) and height above the ellipsoid (m).
+    planet : Planet
+        The ellipsoid (:mod:`uavtools.earth`; default WGS84).
+
+    Returns
+    -------
+    float
+        The straight-line distance, m.
+
+    Examples
+    --------
+    >>> import math
+    >>> from uavtools.navigation import Dme, dme_range_m, offset_position
+    >>> dme = Dme(math.radians(45.0), math.radians(-93.0))
+    >>> round(dme_range_m(dme, offset_position(dme.position, 3000.0, 4000.0, 0.0)), 3)
+    5000.0
+    """
     d = _offset(station.position, position, "DME", planet)
     return math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
 
@@ -207,7 +373,39 @@ def navaid_signals(runway: Runway, position: Sequence[float], vor: Optional[Vor]
     """Every signal at ``position``: the localizer, the glide slope, the DME at the localizer (a
     DME paired with the ILS), the horizontal distance to the threshold and the position in the
     runway's axes (:func:`runway_coordinates`), and the VOR with a DME if one is given; SI units
-    and rad."""
+    and rad.
+
+    Parameters
+    ----------
+    runway : Runway
+        The runway and its ILS.
+    position : sequence of 3 float
+        The aircraft's latitude, longitude (rad) and height above the ellipsoid (m).
+    vor : Vor, optional
+        A VOR (with a DME) to add.
+    course_rad : float
+        The VOR course selected, rad, true.
+    planet : Planet
+        The ellipsoid (:mod:`uavtools.earth`; default WGS84).
+
+    Returns
+    -------
+    dict
+        ``localizer`` and ``glide_slope`` (each signal as a dict), ``ils_dme_m``,
+        ``threshold_distance_m``, ``runway_along_m``, ``runway_right_m``, and with a VOR ``vor``
+        and ``vor_dme_m``.
+
+    Examples
+    --------
+    >>> import math
+    >>> from uavtools.navigation import Runway, navaid_signals, offset_position
+    >>> runway = Runway(math.radians(44.88), math.radians(-93.22), heading_rad=0.0)
+    >>> signals = navaid_signals(runway, offset_position(runway.threshold, -3000.0, 0.0, -157.0))
+    >>> sorted(signals)
+    ['glide_slope', 'ils_dme_m', 'localizer', 'runway_along_m', 'runway_right_m', 'threshold_distance_m']
+    >>> round(signals["ils_dme_m"], 1), round(signals["threshold_distance_m"], 1)
+    (6302.0, 3000.0)
+    """
     out = {"localizer": localizer(runway, position, planet).to_dict(),
            "glide_slope": glide_slope(runway, position, planet).to_dict()}
     c, s = math.cos(runway.heading_rad), math.sin(runway.heading_rad)

@@ -68,6 +68,20 @@ class Runway:
         on the centreline there, at the threshold's height.
     localizer_half_width_m : float
         Half the course sector at the threshold (ICAO: 105 m; default 0.155 / 0.00145 m).
+
+    Examples
+    --------
+    >>> import math
+    >>> from uavtools.navigation import Runway
+    >>> runway = Runway(math.radians(44.88), math.radians(-93.22), heading_rad=math.radians(300.0))
+    >>> round(math.degrees(runway.glide_path_rad), 3), runway.localizer_distance_m
+    (3.0, 3300.0)
+    >>> round(math.degrees(runway.localizer_half_sector_rad), 3)
+    1.855
+    >>> Runway(0.78, -1.63, heading_rad=0.0, glide_path_rad=0.0)
+    Traceback (most recent call last):
+        ...
+    uavtools.errors.InputError: runway glide path: must be above 0 and at most ...
     """
 
     latitude_rad: float
@@ -104,7 +118,25 @@ class Runway:
 
 @dataclass(frozen=True)
 class Vor:
-    """A VOR at a position (its radials true), with its cone of silence."""
+    """A VOR at a position (its radials true), with its cone of silence.
+
+    Parameters
+    ----------
+    latitude_rad, longitude_rad : float
+        The station, geodetic.
+    elevation_m : float
+        Its height above the ellipsoid.
+    cone_half_angle_rad : float
+        Half the cone of silence above it, from the vertical (default 50 deg).
+
+    Examples
+    --------
+    >>> import math
+    >>> from uavtools.navigation import Vor
+    >>> vor = Vor(math.radians(45.0), math.radians(-93.0), elevation_m=250.0)
+    >>> [round(v, 4) for v in vor.position]
+    [0.7854, -1.6232, 250.0]
+    """
 
     latitude_rad: float
     longitude_rad: float
@@ -122,7 +154,27 @@ class Vor:
 
 @dataclass(frozen=True)
 class Dme:
-    """A DME at a position."""
+    """A DME at a position.
+
+    Parameters
+    ----------
+    latitude_rad, longitude_rad : float
+        The station, geodetic.
+    elevation_m : float
+        Its height above the ellipsoid.
+
+    Examples
+    --------
+    >>> import math
+    >>> from uavtools.navigation import Dme
+    >>> dme = Dme(math.radians(45.0), math.radians(-93.0))
+    >>> round(dme.elevation_m, 1)
+    0.0
+    >>> Dme(math.radians(95.0), 0.0)
+    Traceback (most recent call last):
+        ...
+    uavtools.errors.InputError: dme latitude: must be a number in [-1.5708, 1.5708] rad, not 1.65806
+    """
 
     latitude_rad: float
     longitude_rad: float

@@ -43,12 +43,31 @@ def parse_link(text: str, field: str = "--link") -> LinkAddress:
     Parameters
     ----------
     text : str
+        The link, e.g. ``udp:127.0.0.1:14550``, ``udp:14550`` or ``serial:/dev/ttyUSB0:115200``.
     field : str
         What messages call it.
+
+    Returns
+    -------
+    LinkAddress
 
     Raises
     ------
     InputError
+        For text that is no such link (a host that is not an IP address, a port or baud rate out of
+        range).
+
+    Examples
+    --------
+    >>> from uavtools.pil import parse_link
+    >>> parse_link("udp:127.0.0.1:14550")
+    LinkAddress(kind='udp', host='127.0.0.1', port=14550, device='', baud=0)
+    >>> str(parse_link("serial:/dev/ttyUSB0:115200"))
+    'serial:/dev/ttyUSB0:115200'
+    >>> parse_link("tcp:1")
+    Traceback (most recent call last):
+        ...
+    uavtools.errors.InputError: --link: udp:HOST:PORT or serial:DEVICE:BAUD, not 'tcp:1'
     """
     if not isinstance(text, str):
         raise InputError(f"udp:HOST:PORT or serial:DEVICE:BAUD, not {text!r}", field=field)

@@ -32,7 +32,21 @@ PIL_PARAMETERS = ("aircraft", "link", "wire", "target", "references", "paced", "
 @dataclass
 class PilResult:
     """A PIL run: the trim, the log (with ``link_state`` per frame: 0 a fresh command, 1 the last
-    one held, 2 the failsafe) and the link's statistics (:meth:`LinkStatistics.to_dict`)."""
+    one held, 2 the failsafe) and the link's statistics (:meth:`LinkStatistics.to_dict`).
+
+    Attributes
+    ----------
+    trim : TrimResult
+        The point the run started from.
+    log : SimulationLog
+        The run, with ``link_state`` per frame.
+    link : dict
+        The link's statistics.
+    wire : str
+        ``umn`` or ``mavlink``.
+    paced : bool
+        Whether the run was paced to the wall clock (False: lock-step).
+    """
 
     trim: TrimResult
     log: SimulationLog

@@ -108,7 +108,22 @@ class ControllerConfig:
 
 @runtime_checkable
 class Controller(Protocol):
-    """The controller protocol (see the module notes)."""
+    """The controller protocol (see the module notes).
+
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> from uavtools.simulation import Controller
+    >>> class PitchDamper:
+    ...     def reset(self, config):
+    ...         self.q_trim = config.trim_state["q"]
+    ...     def step(self, t, sensors, references):
+    ...         return {"elevator": 0.05 * (sensors["q"] - self.q_trim)}
+    >>> isinstance(PitchDamper(), Controller)
+    True
+    >>> ut.simulate("UltraStick25e", controller=PitchDamper(), duration=1.0).status
+    'completed'
+    """
 
     def reset(self, config: ControllerConfig) -> None:
         ...

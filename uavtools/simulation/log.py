@@ -44,6 +44,24 @@ class SimulationLog:
         Why a run stopped early.
     metadata : dict
         Aircraft, seed, rates, environment settings.
+
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> log = ut.simulate("UltraStick25e", duration=1.0)
+    >>> log.names[:5]
+    ['time', 'phi', 'theta', 'psi', 'p']
+    >>> print(f"{len(log)} frames, last at {log['time'][-1]:.2f} s, V_s in {log.units['V_s']}")
+    50 frames, last at 0.98 s, V_s in m/s
+    >>> import pathlib, tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     log.save_csv(pathlib.Path(folder) / "run.csv")
+    ...     print((pathlib.Path(folder) / "run.csv").read_text().splitlines()[0][:40])
+    time [s],phi [rad],theta [rad],psi [rad]
+    >>> log["nosuch"]
+    Traceback (most recent call last):
+        ...
+    uavtools.simulation.log.UnknownSignalError: log has no signal 'nosuch'; signals: phi, theta, psi, ...
     """
 
     time: np.ndarray

@@ -130,6 +130,14 @@ def signal_catalog(plant, sensors: bool = True) -> list[_Channel]:
     -------
     list
         Channels with ``name``, ``unit`` and ``description``.
+
+    Examples
+    --------
+    >>> from uavtools.fdm import open_plant
+    >>> from uavtools.simulation import signal_catalog
+    >>> channels = signal_catalog(open_plant("UltraStick25e"))
+    >>> [(c.name, c.unit) for c in channels[:3]]
+    [('time', 's'), ('phi', 'rad'), ('theta', 'rad')]
     """
     out = [_Channel("time", "s", "frame time")]
     out += [_Channel(s.name, s.unit, s.description) for s in FrameReader(plant).logged]
@@ -224,6 +232,17 @@ def simulate(aircraft: Union[str, None] = None, trim: Optional[TrimResult] = Non
         signal or gust that starts after the run ends, a signal beyond an input's travel, a trim
         that did not converge, or a run whose log would not fit in the memory available
         (:func:`log_memory_bytes`).
+
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> from uavtools.simulation import Doublet
+    >>> result = ut.trim("UltraStick25e", ut.straight_and_level(17.0))
+    >>> log = ut.simulate(trim=result, inputs=Doublet("elevator", 0.5, 1.0, -0.05), duration=3.0)
+    >>> log.status, len(log), log.metadata["frame_rate_hz"]
+    ('completed', 150, 50.0)
+    >>> print(f"largest pitch rate {abs(log['q']).max():.3f} rad/s")
+    largest pitch rate 0.360 rad/s
     """
     settings = merged_settings(settings, options, caller="simulate", parameters=SIMULATE_PARAMETERS)
     _check_inputs(inputs, settings.duration)

@@ -106,6 +106,19 @@ class RunSettings:
         default as fast as possible.
     allow_unconverged_trim : bool
         Fly from a trim that did not converge (``TrimError.best``); refused otherwise.
+
+    Examples
+    --------
+    >>> from uavtools import RunSettings
+    >>> settings = RunSettings(duration=5.0, frame_rate=50.0)
+    >>> settings.frames, settings.jsbsim_rate_hz, settings.jsbsim_steps_per_frame
+    (250, 100.0, 2)
+    >>> settings.replace(duration=2.0).frames
+    100
+    >>> RunSettings(frame_rate=-1.0)
+    Traceback (most recent call last):
+        ...
+    uavtools.simulation.settings.SimulationError: frame_rate: must be a number in (0, 100000] Hz, not -1
     """
 
     duration: float = 10.0

@@ -25,7 +25,19 @@ __all__ = ["Signal", "Doublet", "Step", "ThreeTwoOneOne", "Sum", "sample"]
 
 class Signal:
     """Base class: ``values(times) -> {input: array}``; ``a + b`` sums signals; ``start_s`` is the
-    time it first acts."""
+    time it first acts.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from uavtools.simulation import Signal
+    >>> class Ramp(Signal):
+    ...     start = 0.0
+    ...     def values(self, times):
+    ...         return {"throttle": 0.01 * np.asarray(times)}
+    >>> (Ramp() + Ramp()).values([0.0, 1.0])
+    {'throttle': array([0.  , 0.02])}
+    """
 
     def values(self, times: np.ndarray) -> dict:
         raise NotImplementedError
@@ -52,7 +64,25 @@ def _check(name, input_, **numbers):
 
 @dataclass(frozen=True)
 class Doublet(Signal):
-    """+amplitude for ``duration/2`` from ``start``, then -amplitude for ``duration/2``."""
+    """+amplitude for ``duration/2`` from ``start``, then -amplitude for ``duration/2``.
+
+    Parameters
+    ----------
+    input : str
+        The control input it acts on.
+    start : float
+        When it starts, s.
+    duration : float
+        Its whole length, s (> 0).
+    amplitude : float
+        Added to the trim input (rad; throttle fraction).
+
+    Examples
+    --------
+    >>> from uavtools.simulation import Doublet
+    >>> Doublet("elevator", start=1.0, duration=1.0, amplitude=0.1).values([0.5, 1.0, 1.5, 2.0])
+    {'elevator': array([ 0. ,  0.1, -0.1,  0. ])}
+    """
 
     input: str
     start: float
@@ -72,7 +102,23 @@ class Doublet(Signal):
 
 @dataclass(frozen=True)
 class Step(Signal):
-    """``amplitude`` from ``start`` on."""
+    """``amplitude`` from ``start`` on.
+
+    Parameters
+    ----------
+    input : str
+        The control input it acts on.
+    start : float
+        When it starts, s.
+    amplitude : float
+        Added to the trim input (rad; throttle fraction).
+
+    Examples
+    --------
+    >>> from uavtools.simulation import Step
+    >>> Step("throttle", start=1.0, amplitude=0.1).values([0.0, 1.0, 2.0])
+    {'throttle': array([0. , 0.1, 0.1])}
+    """
 
     input: str
     start: float
@@ -87,7 +133,26 @@ class Step(Signal):
 
 @dataclass(frozen=True)
 class ThreeTwoOneOne(Signal):
-    """The 3-2-1-1 multistep: +A for 3 units, -A for 2, +A for 1, -A for 1 (unit ``unit_duration``)."""
+    """The 3-2-1-1 multistep: +A for 3 units, -A for 2, +A for 1, -A for 1 (unit ``unit_duration``).
+
+    Parameters
+    ----------
+    input : str
+        The control input it acts on.
+    start : float
+        When it starts, s.
+    unit_duration : float
+        The length of one unit, s (> 0).
+    amplitude : float
+        ``A``, added to the trim input (rad; throttle fraction).
+
+    Examples
+    --------
+    >>> from uavtools.simulation import ThreeTwoOneOne
+    >>> signal = ThreeTwoOneOne("aileron", start=0.0, unit_duration=0.5, amplitude=0.1)
+    >>> signal.values([0.0, 1.5, 2.5, 3.0, 3.5])
+    {'aileron': array([ 0.1, -0.1,  0.1, -0.1,  0. ])}
+    """
 
     input: str
     start: float
@@ -108,7 +173,22 @@ class ThreeTwoOneOne(Signal):
 
 @dataclass(frozen=True)
 class Sum(Signal):
-    """The sum of several signals (on the same or different inputs)."""
+    """The sum of several signals (on the same or different inputs).
+
+    Parameters
+    ----------
+    parts : sequence of Signal
+        One or more signals (``a + b`` makes the sum of two).
+
+    Examples
+    --------
+    >>> from uavtools.simulation import Doublet, Step
+    >>> both = Doublet("elevator", 0.0, 1.0, 0.1) + Step("elevator", 0.5, 0.02)
+    >>> type(both).__name__, both.start_s
+    ('Sum', 0.0)
+    >>> both.values([0.0, 0.5])
+    {'elevator': array([ 0.1 , -0.08])}
+    """
 
     parts: Sequence[Signal]
 

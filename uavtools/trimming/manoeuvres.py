@@ -77,24 +77,90 @@ _PSIDOT = """
 _BETA = """
     beta : float
         Sideslip angle, rad."""
-straight_and_level.__doc__ = _doc("Wings-level flight, gamma = 0.")
-climb.__doc__ = _doc("Straight climb (gamma > 0) or descent (gamma < 0).", _GAMMA)
-level_turn.__doc__ = _doc("Coordinated (beta = 0) level turn.", _PSIDOT)
-climbing_turn.__doc__ = _doc("Coordinated helical climb or descent.", _GAMMA + _PSIDOT)
+straight_and_level.__doc__ = _doc("Wings-level flight, gamma = 0.") + """
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> ut.straight_and_level(17.0, h=300.0)
+    {'V_s': 17.0, 'gamma': 0.0, 'h': 300.0}
+    >>> result = ut.trim("UltraStick25e", ut.straight_and_level(17.0, h=300.0))
+    >>> print(f"h {result.state['h']:.3f} m, level: {abs(result.state['gamma']) < 1e-9}")
+    h 300.000 m, level: True
+    """
+climb.__doc__ = _doc("Straight climb (gamma > 0) or descent (gamma < 0).", _GAMMA) + """
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> ut.climb(17.0, 0.05)
+    {'V_s': 17.0, 'gamma': 0.05}
+    >>> result = ut.trim("UltraStick25e", ut.climb(17.0, 0.05))
+    >>> print(f"gamma {result.state['gamma']:.4f} rad, throttle {result.inputs['throttle']:.3f}")
+    gamma 0.0500 rad, throttle 0.657
+    """
+level_turn.__doc__ = _doc("Coordinated (beta = 0) level turn.", _PSIDOT) + """
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> ut.level_turn(17.0, 0.2)
+    {'V_s': 17.0, 'gamma': 0.0, 'psidot': 0.2}
+    >>> result = ut.trim("UltraStick25e", ut.level_turn(17.0, 0.2))
+    >>> print(f"bank {result.state['phi']:.3f} rad, coordinated: {abs(result.state['beta']) < 1e-9}")
+    bank 0.333 rad, coordinated: True
+    """
+climbing_turn.__doc__ = _doc("Coordinated helical climb or descent.", _GAMMA + _PSIDOT) + """
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> ut.climbing_turn(17.0, 0.05, 0.2)
+    {'V_s': 17.0, 'gamma': 0.05, 'psidot': 0.2}
+    >>> ut.trim("UltraStick25e", ut.climbing_turn(17.0, 0.05, 0.2)).converged
+    True
+    """
 sideslip.__doc__ = _doc("Steady-heading sideslip: rudder against aileron, wing down, psidot = 0.",
-                        _BETA)
+                        _BETA) + """
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> ut.sideslip(17.0, 0.05)
+    {'V_s': 17.0, 'gamma': 0.0, 'beta': 0.05}
+    >>> result = ut.trim("UltraStick25e", ut.sideslip(17.0, 0.05))
+    >>> print(f"rudder {result.inputs['rudder']:.3f} rad, bank {result.state['phi']:.3f} rad")
+    rudder 0.019 rad, bank 0.066 rad
+    """
 pull_up.__doc__ = _doc(
     "Steady pull-up (> 0) or push-over (< 0) at the instant the flight path is level; give one of "
     "``thetadot`` and ``q``.", """
     thetadot : float, optional
         Pitch-attitude rate, rad/s.
     q : float, optional
-        Body pitch rate, rad/s.""")
+        Body pitch rate, rad/s.""") + """
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> ut.pull_up(17.0, q=0.1)
+    {'V_s': 17.0, 'gamma': 0.0, 'q': 0.1}
+    >>> ut.pull_up(17.0)
+    Traceback (most recent call last):
+        ...
+    uavtools.errors.InputError: pull_up: give exactly one of thetadot and q
+    """
 steady_roll.__doc__ = _doc(
     "Steady roll through wings level, gamma = 0; give one of ``phidot`` and ``p``.", """
     phidot : float, optional
         Bank-angle rate, rad/s.
     p : float, optional
-        Body roll rate, rad/s.""")
+        Body roll rate, rad/s.""") + """
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> ut.steady_roll(17.0, p=0.2)
+    {'V_s': 17.0, 'gamma': 0.0, 'p': 0.2}
+    """
 skidding_turn.__doc__ = _doc("FDC 'skidding turn': a level turn with a prescribed sideslip.",
-                             _PSIDOT + _BETA)
+                             _PSIDOT + _BETA) + """
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> ut.skidding_turn(17.0, 0.2, 0.02)
+    {'V_s': 17.0, 'gamma': 0.0, 'psidot': 0.2, 'beta': 0.02}
+    """

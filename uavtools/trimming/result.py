@@ -74,6 +74,25 @@ class TrimResult:
         another process carries it, not the live plant.
     plant : Plant or None
         The plant the trim ran on (reused by :func:`uavtools.linearize`; not pickled).
+
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> result = ut.trim("UltraStick25e", ut.straight_and_level(17.0))
+    >>> result.aircraft, result.planet, result.converged
+    ('UltraStick25e', 'flat', True)
+    >>> result.input_names[:3]
+    ('throttle', 'elevator', 'rudder')
+    >>> result.max_residual < 1e-8
+    True
+    >>> print(f"V_s {result.state['V_s']:.3f} {result.units()['V_s']}")
+    V_s 17.000 m/s
+    >>> import tempfile, pathlib, json
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     result.save_json(pathlib.Path(folder) / "trim.json")
+    ...     saved = json.loads((pathlib.Path(folder) / "trim.json").read_text())
+    >>> saved["converged"]
+    True
     """
 
     aircraft: str

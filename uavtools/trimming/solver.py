@@ -96,6 +96,23 @@ def trim(aircraft: Union[str, Session, Plant], target: Optional[Mapping[str, Opt
         The target is malformed, out of range or not square (before any solving).
     TrimError
         No trim within the bounds: carries the best point, its residuals and the active bounds.
+
+    Examples
+    --------
+    >>> import uavtools as ut
+    >>> result = ut.trim("UltraStick25e", ut.straight_and_level(17.0))
+    >>> result.converged, result.max_residual < 1e-8
+    (True, True)
+    >>> print(f"alpha {result.state['alpha']:.4f} rad, throttle {result.inputs['throttle']:.3f}, "
+    ...       f"elevator {result.inputs['elevator']:.4f} rad")
+    alpha 0.0551 rad, throttle 0.569, elevator -0.0972 rad
+
+    A target that over-determines the trim raises before any solving:
+
+    >>> ut.trim("UltraStick25e", {"V_s": 17.0, "alpha": 0.05})
+    Traceback (most recent call last):
+        ...
+    uavtools.trimming.target.TrimTargetError: alpha, V_s, gamma: this combination over-determines the trim ...
     """
     started = time.perf_counter()
     plant = plant_for(aircraft, root, planet)
@@ -139,6 +156,17 @@ def trim_plant(plant: Plant, target: Mapping[str, Optional[float]],
     Returns
     -------
     TrimResult
+
+    Examples
+    --------
+    >>> from uavtools.fdm import open_plant
+    >>> from uavtools.trimming import trim_plant
+    >>> plant = open_plant("UltraStick25e")
+    >>> for speed in (15.0, 20.0):
+    ...     result = trim_plant(plant, {"V_s": speed, "gamma": 0.0})
+    ...     print(f"{speed:.0f} m/s: alpha {result.state['alpha']:.4f} rad")
+    15 m/s: alpha 0.0772 rad
+    20 m/s: alpha 0.0334 rad
     """
     started = time.perf_counter() if started is None else started
     if time_limit_s is not None:

@@ -69,7 +69,26 @@ MAX_RATE_RAD_S = 2 * math.pi
 
 
 def target_fields(registry: ControlRegistry) -> tuple[str, ...]:
-    """Every field a target may name for an aircraft: the flight fields, then its inputs."""
+    """Every field a target may name for an aircraft: the flight fields, then its inputs.
+
+    Parameters
+    ----------
+    registry : ControlRegistry
+        The aircraft's inputs (``Plant.registry``).
+
+    Returns
+    -------
+    tuple of str
+        :data:`FLIGHT_FIELDS`, then the input names in registry order.
+
+    Examples
+    --------
+    >>> from uavtools.fdm import open_plant
+    >>> from uavtools.trimming import target_fields
+    >>> fields = target_fields(open_plant("UltraStick25e").registry)
+    >>> fields[:6], fields[-3:]
+    (('V_s', 'alpha', 'beta', 'gamma', 'phi', 'theta'), ('r_flap', 'aileron', 'flap'))
+    """
     return FLIGHT_FIELDS + tuple(registry.names)
 
 
@@ -192,6 +211,19 @@ def resolve_target(target: Mapping[str, Optional[float]], registry: ControlRegis
     TrimTargetError
         Unknown field, non-finite value, value out of range, forbidden combination, an input the
         aircraft lacks, or a target with more or fewer equations than unknowns.
+
+    Examples
+    --------
+    >>> from uavtools.fdm import open_plant
+    >>> from uavtools.trimming import resolve_target
+    >>> plant = open_plant("UltraStick25e")
+    >>> problem = resolve_target({"V_s": 17.0, "psidot": 0.2}, plant.registry, psi=0.0, h=100.0)
+    >>> problem.free_flight
+    ('phi', 'theta', 'p', 'q', 'r', 'alpha')
+    >>> problem.free_inputs
+    ('throttle', 'elevator', 'rudder', 'aileron')
+    >>> problem.rate_targets
+    {'phidot': 0.0, 'thetadot': 0.0, 'psidot': 0.2}
     """
     if not isinstance(target, Mapping):
         raise TrimTargetError([], f"target must be a mapping of field to value, not {type(target).__name__}")
