@@ -127,6 +127,16 @@ AIR_TOLERANCE = 1e-3
 RHO_SI = 515.378818                  # kg/m^3 per slug/ft^3
 #: FlightGear's telnet property server: only to see the start and the progress
 PROPERTIES = {"time_s": "/sim/time/elapsed-sec", "fdm_initialized": "/sim/fdm-initialized"}
+#: the view of the screenshot: FlightGear 2020.3's helicopter view (it looks at the model from the
+#: package's chase distance behind and the height its -set.xml gives above, level whatever the
+#: aircraft's pitch and bank). Selected over telnet once the flight runs: ``--prop:`` sets the
+#: property before the views exist, and 2020.3 then logs "Invalid /sim/current-view/view-number=1.
+#: views.size()=0" and stays in the cockpit view (inside the fuselage, whose faces point outwards)
+VIEW = {"/sim/current-view/view-number": 1}
+#: the start's date and local time: midsummer noon. ``--timeofday=noon`` keeps today's date, and
+#: FlightGear's default airport here is BIKF (64 N), where the December noon sun stands 2.6 deg high:
+#: the screenshot showed the model as a black silhouette lit by the ambient light alone
+START_DATE = "2020:06:21:12:00:00"
 
 
 def start_xvfb(display=None, timeout_s: float = 60.0):
@@ -189,6 +199,17 @@ def read_properties(port: int, paths, deadline_s: float = 20.0) -> dict:
 def set_properties(port: int, values: dict, deadline_s: float = 20.0) -> None:
     """One ``set`` per path."""
     _telnet(port, [f"set {path} {value!r}" for path, value in values.items()], deadline_s)
+
+
+def select_view(port: int):
+    """Select :data:`VIEW` over telnet and read it back; the view number FlightGear reports, or None
+    (not answered yet: tried again at the next look)."""
+    try:
+        set_properties(port, VIEW)
+        number = read_properties(port, {"view": next(iter(VIEW))})["view"]
+        return int(float(number)) if number.strip() else None
+    except (OSError, ValueError):
+        return None
 
 
 def thrust_property(aircraft: str):
@@ -447,15 +468,14 @@ def run_flightgear(args, log: Path, out: Path) -> tuple[str, list]:
                f"--aircraft={args.aircraft}", "--in-air", f"--altitude={altitude_ft:.0f}",
                f"--vc={speed_kt:.1f}", f"--heading={heading_deg:.1f}", "--disable-sound",
                "--disable-splash-screen", "--disable-terrasync", "--disable-real-weather-fetch",
-               "--wind=0@0", "--turbulence=0", "--timeofday=noon", "--geometry=800x600",
+               "--wind=0@0", "--turbulence=0", f"--start-date-lat={START_DATE}", "--geometry=800x600",
                "--prop:/environment/params/control-fdm-atmosphere=false",
-               "--prop:/sim/current-view/view-number=1",          # the chase view: the model shows
                f"--telnet=socket,bi,10,127.0.0.1,{args.port},tcp"]
     (out / "fgfs_command.txt").write_text(" ".join(command) + "\n")
     progress, status = [], "did not start"
     engage = ((args.autopilot_turn or 0.0, args.autopilot_climb or 0.0)
               if args.autopilot_turn is not None or args.autopilot_climb is not None else None)
-    engaged = None
+    engaged, view = None, None
     with open(out / "fgfs.log", "w") as fgfs_log:
         fgfs = subprocess.Popen(command, env=env, stdout=fgfs_log, stderr=subprocess.STDOUT,
                                 start_new_session=True, cwd=out)
@@ -469,6 +489,8 @@ def run_flightgear(args, log: Path, out: Path) -> tuple[str, list]:
                 t = _last_time(log)
                 if t >= 0.0 and (not progress or t > progress[-1]["sim_s"]):
                     progress.append({"wall_s": round(time.time() - started, 1), "sim_s": t})
+                if view is None and t >= 0.0:
+                    view = select_view(args.port)
                 if engage is not None and engaged is None and t >= ENGAGE_AFTER_S:
                     row = read_log(log)[-1]
                     engaged = engage_autopilot(args.port, row, *engage, thrust_property(args.aircraft)) \
@@ -488,7 +510,7 @@ def run_flightgear(args, log: Path, out: Path) -> tuple[str, list]:
                 except ProcessLookupError:
                     pass
             shutil.rmtree(fg_home, ignore_errors=True)
-    args.engaged = engaged
+    args.engaged, args.view = engaged, view
     return status, progress
 
 
@@ -497,7 +519,8 @@ def main(argv=None) -> int:
     parser.add_argument("aircraft", nargs="?", default="UltraStick25e")
     parser.add_argument("--seconds", type=float, default=60.0, help="hands-off flight, simulated s")
     parser.add_argument("--out", type=Path, default=None, help="folder for the logs, the screenshot, fgfs output")
-    parser.add_argument("--port", type=int, default=5501, help="telnet port on the loopback")
+    parser.add_argument("--port", type=int, default=int(os.environ.get("UAVTOOLS_FG_TELNET_PORT", "5501")),
+                        help="telnet port on the loopback (default: $UAVTOOLS_FG_TELNET_PORT or 5501)")
     parser.add_argument("--display", default=None,
                         help="X display to start Xvfb on (default: a free one, chosen by Xvfb)")
     parser.add_argument("--load-timeout", type=float, default=2400.0,
@@ -523,7 +546,8 @@ def main(argv=None) -> int:
     aero = logged_package(args.aircraft, out, log)
     status, progress = run_flightgear(args, log, out)
     report = {"aircraft": args.aircraft, "aero": aero, "status": status, "ok": False, "bounds": BOUNDS,
-              "progress": progress, "screenshot": str(out / "screenshot.png"), "log": str(out / "fgfs.log"),
+              "progress": progress, "view": getattr(args, "view", None), "screenshot": str(out / "screenshot.png"),
+              "log": str(out / "fgfs.log"),
               "flightgear_log": str(log)}
     if status == "flew" and getattr(args, "engaged", None) is not None:
         rows = read_log(log)

@@ -136,6 +136,36 @@ def test_the_elevator_animation_turns_the_trailing_edge_down_for_a_positive_posi
 
 
 @pytest.mark.parametrize("aircraft", AIRCRAFT)
+def test_the_model_is_drawn_in_ac3d_axes_and_the_chase_views_look_from_behind_and_above(aircraft):
+    """FlightGear reads an .ac file as x aft, y up, z left (the stock c172p's span runs along z):
+    the wing spans the file's z, the fin rises along its y. The views' offsets are x right, y up,
+    z aft: the chase distance behind (negative), the helicopter and chase views' eye above."""
+    from uavtools.describe import load_builtin
+    folder = ROOT / "aircraft" / aircraft
+    objects, name = {}, None
+    lines = (folder / "Models" / f"{aircraft}.ac").read_text().splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith("name "):
+            name = line.split('"')[1]
+        elif line.startswith("numvert "):
+            objects[name] = [[float(v) for v in row.split()] for row in lines[i + 1:i + 1 + int(line.split()[1])]]
+
+    def extent(part, axis):
+        return max(v[axis] for v in objects[part]) - min(v[axis] for v in objects[part])
+    span = load_builtin(aircraft).geometry.span.value
+    assert extent("wing", 2) == pytest.approx(span, abs=1e-4) and extent("wing", 1) < 0.2 * span
+    assert extent("vertical_tail", 1) > extent("vertical_tail", 2)
+    if "l_aileron" in objects:                                   # left is +z in the file
+        assert min(v[2] for v in objects["l_aileron"]) > 0
+    sim = parse_xml(folder / f"{aircraft}-set.xml").getroot().find("sim")
+    chase = float(sim.findtext("chase-distance-m"))
+    assert chase < 0
+    views = {int(v.get("n")): v.find("config") for v in sim.findall("view")}
+    for n in (1, 2, 5):
+        assert 0 < float(views[n].findtext("y-offset-m")) < -chase
+
+
+@pytest.mark.parametrize("aircraft", AIRCRAFT)
 def test_the_folder_loads_as_flightgear_loads_it(aircraft, tmp_path):
     """FlightGear hands JSBSim the aircraft folder alone: its Engines/ and Systems/ must do."""
     import shutil

@@ -6,7 +6,7 @@ Every generated aircraft folder is also a FlightGear package. ``scripts/flightge
 it in FlightGear 2020.3, headless (Xvfb with Mesa's software renderer, in its own D-Bus session):
 FlightGear starts the aircraft in the air, trims it with its own JSBSim and flies it hands off; the
 check then flies FlightGear's trimmed start again with the wheel's ``jsbsim`` program and compares
-bank, pitch, airspeed and height. At the end it takes a screenshot of the chase view with
+bank, pitch, airspeed and height. At the end it takes a screenshot of the helicopter view with
 ImageMagick's ``import``.
 
 When FlightGear (``fgfs``), ``Xvfb``, ``dbus-run-session`` and ``import`` are installed, this example
@@ -19,10 +19,11 @@ printed output says which of the two is shown.
 What to look at: the printed table, how closely FlightGear's hands-off flight follows the wheel's
 JSBSim from the same start (the check's bounds: 2 deg of bank, 0.4 deg of pitch, 0.1 m/s, 5 m);
 FlightGear's flight log is the same to the last digit from run to run. The screenshot shows the view
-the check selects (FlightGear's chase view, ``view-number=1``) over the airfield FlightGear starts
-at, 100 m up. The aircraft itself, 1.27 m of wing span, cannot be made out in it: the object below
-the runway in the middle is a building on the ground. FlightGear places its clouds at random, so the
-sky differs between runs.
+the check selects over telnet once the flight runs (FlightGear's helicopter view, ``view-number=1``:
+the package's chase distance, three spans, behind the aircraft and 0.3 of it above) over the
+airfield FlightGear starts at, 100 m up, at midsummer noon: the generated model (the wing from the
+description's span and chord, the fuselage and tails in fixed proportions, the control surfaces in
+orange) seen from behind. FlightGear places its clouds at random, so the sky differs between runs.
 """
 
 import json

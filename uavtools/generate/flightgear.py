@@ -17,7 +17,16 @@ The wing is the description's (span b, mean chord S/b, its quarter chord at the 
 description holds no fuselage or tail dimensions, so those are estimated from the wing with the
 proportions of :data:`VISUAL_PROPORTIONS` (a conventional high-wing airplane); they only shape the
 picture, never the flight model. Coordinates: the model's origin is the visual reference point (the
-CG), x aft, y right, z up, metres.
+CG), x aft, y right, z up, metres (FlightGear's model frame, that of the animations in
+``Models/<name>.xml``). The AC3D file is written in AC3D's own axes, x aft, y up, z left: FlightGear
+turns every ``.ac`` it loads from those into its model frame (SimGear's AC3D policy), as the stock
+aircraft are drawn (the c172p's span runs along the file's z, its fin along y).
+
+Views (``<name>-set.xml``): FlightGear's view offsets are in the view's axes, x right, y up, z aft.
+The cockpit view sits just above the front of the fuselage; the helicopter and the chase views (1,
+2 and 5 of FlightGear's defaults) look at the model from :data:`CHASE_SPANS` spans behind and
+:data:`CHASE_HEIGHT` of that above (FlightGear's own 5 m above would look almost straight down on
+a small airplane).
 """
 
 from __future__ import annotations
@@ -32,7 +41,17 @@ from lxml import etree
 from ..describe.model import AircraftDescription, propeller_of
 from .xmltree import comment, serialize, sub
 
-__all__ = ["flightgear_files", "VISUAL_PROPORTIONS", "visual_parts", "SURFACE_PROPERTIES"]
+__all__ = ["flightgear_files", "VISUAL_PROPORTIONS", "visual_parts", "SURFACE_PROPERTIES", "CHASE_SPANS",
+           "CHASE_MIN_M", "CHASE_HEIGHT", "CHASE_VIEWS"]
+
+#: the chase distance (``/sim/chase-distance-m``) in spans, at least :data:`CHASE_MIN_M` m
+CHASE_SPANS = 3.0
+CHASE_MIN_M = 3.0
+#: the chase views' eye above the aircraft, as a fraction of the chase distance (about 17 deg down)
+CHASE_HEIGHT = 0.3
+#: FlightGear 2020.3's default views that look at the model from the chase distance: helicopter,
+#: chase, chase without yaw
+CHASE_VIEWS = (1, 2, 5)
 
 #: fuselage and tail dimensions as fractions of the span b or the mean chord c (visual only)
 VISUAL_PROPORTIONS = {
@@ -169,7 +188,9 @@ def ac3d(d: AircraftDescription) -> bytes:
     for part in parts:
         vertices, faces = _geometry(part)
         lines += ["OBJECT poly", f'name "{part.name}"', f"numvert {len(vertices)}"]
-        lines += [" ".join(_num(v) for v in vertex) for vertex in vertices]
+        # the model's (x aft, y right, z up) in AC3D's axes (x aft, y up, z left): a rotation, so
+        # the faces keep their outward winding
+        lines += [" ".join(_num(v) for v in (x, z, -y)) for x, y, z in vertices]
         lines.append(f"numsurf {len(faces)}")
         for face in faces:
             lines += ["SURF 0x10", f"mat {part.material}", f"refs {len(face)}"]
@@ -236,16 +257,19 @@ def set_xml(d: AircraftDescription) -> etree._Element:
     sub(sim, "minimum-fg-version", "2020.3")
     model = sub(sim, "model")
     sub(model, "path", f"Aircraft/{d.name}/Models/{d.name}.xml")
-    comment(sim, "views: the cockpit at the front of the fuselage, the chase view behind")
-    view = sub(sim, "view")
+    comment(sim, "views (offsets in the view's axes: x right, y up, z aft): the cockpit just above the "
+                 "front of the fuselage; the helicopter and chase views behind and above the model")
+    view = sub(sim, "view", n="0")
     config = sub(view, "config")
     fuselage = parts["fuselage"]
-    sub(config, "x-offset-m", _num(fuselage.centre[0] - 0.6 * fuselage.half[0]), type="double")
-    sub(config, "y-offset-m", "0.00000", type="double")
-    sub(config, "z-offset-m", _num(fuselage.centre[2] + 1.2 * fuselage.half[2]), type="double")
+    sub(config, "x-offset-m", "0.00000", type="double")
+    sub(config, "y-offset-m", _num(fuselage.centre[2] + 1.2 * fuselage.half[2]), type="double")
+    sub(config, "z-offset-m", _num(fuselage.centre[0] - 0.6 * fuselage.half[0]), type="double")
     sub(config, "pitch-offset-deg", "-5", type="double")
-    chase = sub(sim, "chase-distance-m", _num(-max(4.0 * d.geometry.span.value, 3.0)), type="double")
-    del chase
+    chase_m = max(CHASE_SPANS * d.geometry.span.value, CHASE_MIN_M)
+    for n in CHASE_VIEWS:
+        sub(sub(sub(sim, "view", n=str(n)), "config"), "y-offset-m", _num(CHASE_HEIGHT * chase_m), type="double")
+    sub(sim, "chase-distance-m", _num(-chase_m), type="double")
     ic = d.initial_condition.values
     presets = sub(sim, "presets")
     comment(presets, "the start in the air at the cruise of the aircraft's initial condition "

@@ -17,16 +17,31 @@
     <model>
       <path>Aircraft/Aerosonde/Models/Aerosonde.xml</path>
     </model>
-    <!-- views: the cockpit at the front of the fuselage, the chase view behind -->
-    <view>
+    <!-- views (offsets in the view's axes: x right, y up, z aft): the cockpit just above the front of the fuselage; the helicopter and chase views behind and above the model -->
+    <view n="0">
       <config>
-        <x-offset-m type="double">0.05288</x-offset-m>
-        <y-offset-m type="double">0.00000</y-offset-m>
-        <z-offset-m type="double">0.14168</z-offset-m>
+        <x-offset-m type="double">0.00000</x-offset-m>
+        <y-offset-m type="double">0.14168</y-offset-m>
+        <z-offset-m type="double">0.05288</z-offset-m>
         <pitch-offset-deg type="double">-5</pitch-offset-deg>
       </config>
     </view>
-    <chase-distance-m type="double">-11.58240</chase-distance-m>
+    <view n="1">
+      <config>
+        <y-offset-m type="double">2.60604</y-offset-m>
+      </config>
+    </view>
+    <view n="2">
+      <config>
+        <y-offset-m type="double">2.60604</y-offset-m>
+      </config>
+    </view>
+    <view n="5">
+      <config>
+        <y-offset-m type="double">2.60604</y-offset-m>
+      </config>
+    </view>
+    <chase-distance-m type="double">-8.68680</chase-distance-m>
     <presets>
       <!-- the start in the air at the cruise of the aircraft's initial condition (FlightGear's own trim finishes it; - -in-air on the command line as well) -->
       <onground type="bool">false</onground>
