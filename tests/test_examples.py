@@ -16,6 +16,9 @@ EXAMPLES = PROJECT / "examples"
 #: the repository's own folders: a path the README names under one of them must exist
 REPOSITORY_FOLDERS = ("examples", "campaigns", "scripts", "checkcases", "benchmarks", "tests", "uavtools",
                       "aircraft_xml", "docs")
+#: named under those folders, but not files of the repository: what the docs build writes, and the
+#: JSBSim properties of the generated systems (``uavtools/log/V_s_mps``, a column of a script's CSV)
+NOT_REPOSITORY_FILES = ("docs/_build", "uavtools/log/")
 _PATH = re.compile(r"(?<![\w/.~-])((?:\.\./)?(?:" + "|".join(REPOSITORY_FOLDERS) + r")/[\w./*<>-]*)")
 
 
@@ -25,11 +28,13 @@ def _named_paths(text: str) -> set[str]:
         path = match.group(1).rstrip(".,")
         if any(c in path for c in "*<>") or "NAME" in path or path.endswith("/"):
             continue                       # a pattern or a placeholder, not a file
+        if path.startswith(NOT_REPOSITORY_FILES):
+            continue
         paths.add(path)
     return paths
 
 
-def test_every_repository_file_the_readme_names_exists():
+def test_every_repository_file_the_docs_name_exists():
     from test_doc_commands import doc_sources
     paths = set().union(*(_named_paths(path.read_text()) for path in doc_sources()))
     assert {"examples/rauf.csv", "benchmarks/trim_benchmark.py"} <= paths       # the scan finds them
