@@ -48,7 +48,10 @@ numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
 numpydoc_xref_param_type = False
 
-# a broken cross-reference is a warning, and -W makes it an error
+# with -W every warning is an error: a link between pages or to a heading that does not resolve
+# (MyST), a toctree entry, a docstring numpydoc cannot parse. Python cross-references inside the
+# docstrings (:func:, :class:) are not checked (nitpicky off: numpydoc's plain types, 'float' or
+# 'sequence of 3 float', would each be one); docs/check_site.py checks every link of the built site
 nitpicky = False
 
 intersphinx_mapping = {}

@@ -138,3 +138,35 @@ def test_every_public_function_and_class_of_a_subpackage_has_a_reference_page(mo
     undocumented = [name for name in listed.get(module, set())
                     if not (inspect.getdoc(getattr(package, name)) or "").strip()]
     assert not undocumented, f"{module}: no docstring: {undocumented}"
+
+
+def test_every_function_and_class_the_docs_cite_has_a_reference_page():
+    """A name the README or a guide writes out (``uavtools.control.sil.run_sil``) is one a user will
+    look up: it must be on a reference page, under that module or another that exports it."""
+    import importlib
+
+    from test_doc_commands import doc_sources
+
+    listed = {id(getattr(importlib.import_module(module), name))
+              for module, names in _reference_entries().items() for name in names}
+    cited = set()
+    for path in doc_sources():
+        cited.update(re.findall(r"`(uavtools(?:\.\w+)+)", path.read_text()))
+    missing = []
+    for name in sorted(cited):
+        module, _, attribute = name.rpartition(".")
+        try:
+            obj = getattr(importlib.import_module(module), attribute)
+        except (ImportError, AttributeError):
+            continue                              # a module, or a property of JSBSim, not an object
+        if (inspect.isclass(obj) or inspect.isfunction(obj)) and id(obj) not in listed:
+            missing.append(name)
+    assert len(cited) > 10 and not missing, f"cited in the docs, without a reference page: {missing}"
+
+
+def test_every_name_on_a_reference_page_has_a_docstring():
+    import importlib
+
+    undocumented = [f"{module}.{name}" for module, names in _reference_entries().items() for name in sorted(names)
+                    if not (inspect.getdoc(getattr(importlib.import_module(module), name)) or "").strip()]
+    assert not undocumented

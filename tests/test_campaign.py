@@ -175,6 +175,17 @@ def test_dask_gives_the_serial_bits(serial_run):
     assert _comparable(result.records) == _comparable(serial_run.records)
 
 
+def test_a_dask_run_reports_the_cluster_s_workers():
+    """Not this machine's cores: one worker on a 2-core machine is one."""
+    distributed = pytest.importorskip("distributed")
+    spec = {"campaign": {"name": "t"}, "case": {"kind": "trim"},
+            "dispersions": {"target.V_s": {"grid": [15.0, 17.0]}}}
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        result = campaign(spec, dask=cluster.scheduler_address)
+    assert (result.executor, result.workers, result.ran) == ("dask", 1, 2)
+
+
 def test_every_case_differs_in_its_seed(serial_run):
     seeds = [r["parameters"]["seed"] for r in serial_run.records]
     assert len(set(seeds)) == len(seeds)

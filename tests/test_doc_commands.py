@@ -2,7 +2,8 @@
 
 The blocks are taken from ``README.md``, ``examples/README.md`` and ``docs/**/*.md`` by their fence:
 
-* ```` ```sh ````: a shell script, run by bash with ``set -e`` from the project folder, must exit 0;
+* ```` ```sh ````: a shell script, run by bash with ``set -e -o pipefail`` from the project folder,
+  must exit 0;
 * ```` ```console ````: ``$ command`` lines (``\\`` continues a line), each followed by the output it
   prints; a shown line must equal the real one (runs of blanks count as one blank) and ``...``
   stands for any text (alone on a line: any lines), so a block shows only what does not depend on
@@ -133,7 +134,7 @@ def console_commands(text: str) -> list[tuple[str, str]]:
             commands[-1][1].append(line)
         else:
             raise AssertionError(f"console block: output before any '$ ' command: {line!r}")
-        continued = line.endswith("\\")
+        continued = (continued or line.startswith("$ ")) and line.endswith("\\")      # a command goes on
     return [(command, "\n".join(shown)) for command, shown in commands]
 
 
@@ -147,13 +148,24 @@ def workdirs(tmp_path_factory):
         if page not in folders:
             folder = tmp_path_factory.mktemp("doc_commands") / "project"
             folder.mkdir()
-            for entry in PROJECT.iterdir():
-                if not entry.name.startswith("."):
-                    (folder / entry.name).symlink_to(entry)
+            for name in _tracked_top_level():
+                (folder / name).symlink_to(PROJECT / name)
             folders[page] = folder
         return folders[page]
 
     return folder_for
+
+
+def _tracked_top_level() -> list[str]:
+    """The project's top-level entries that git tracks (so that what a reader's own earlier runs left
+    in the project, ``out/`` or ``results/``, cannot stand in for what a block should write); every
+    entry but the hidden ones where git is not there."""
+    try:
+        listed = subprocess.run(["git", "ls-files"], cwd=PROJECT, capture_output=True, text=True, check=True,
+                                timeout=60).stdout.split()
+    except (OSError, subprocess.SubprocessError):
+        return sorted(e.name for e in PROJECT.iterdir() if not e.name.startswith("."))
+    return sorted({path.split("/", 1)[0] for path in listed} - {".ci", ".gitignore"})
 
 
 def _environment() -> dict[str, str]:
@@ -206,6 +218,18 @@ def _check_requirements(block: Block) -> None:
         pytest.skip(f"{block.id} needs {', '.join(missing)}, not installed here")
 
 
+#: the fences a page may use: run (sh, console, python) or shown (text, toml, ...); MyST directives
+#: (``{toctree}``) read as ''
+KNOWN_FENCES = {"sh", "console", "python", "text", "toml", "json", "xml", "c", ""}
+
+
+def test_every_fence_is_one_the_test_knows():
+    """A block in another language (``bash``, ``pycon``) would silently not run."""
+    unknown = [f"{path.relative_to(PROJECT)}:{path.read_text().count(chr(10), 0, m.start()) + 1} {m.group(1)}"
+               for path in doc_sources() for m in _FENCE.finditer(path.read_text()) if m.group(1) not in KNOWN_FENCES]
+    assert not unknown
+
+
 def test_the_docs_have_blocks_to_run():
     blocks = all_blocks()
     assert {b.path.name for b in blocks} >= {"README.md", "getting-started.md"}
@@ -247,7 +271,7 @@ def test_block_runs_as_printed(block: Block, workdirs):
             command = _shell_line(line)
             if command is not None:
                 lines.append(command)
-        script = "set -e\n" + "\n".join(lines) + "\n"
+        script = "set -e -o pipefail\n" + "\n".join(lines) + "\n"
         result = _run(["bash", "-c", script], workdir)
         assert result.returncode == 0, f"{block.id}: exit {result.returncode}\n{result.stdout[-3000:]}"
     elif block.language == "console":

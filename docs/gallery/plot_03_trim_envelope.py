@@ -11,7 +11,7 @@ steady-flight envelope in airspeed and flight-path angle from trims with the thr
 and with the elevator at its stop.
 
 What to look at: the elevator and angle of attack fall steeply with speed at the slow end; the
-throttle has its minimum near 8.8 m/s (the minimum-power speed) and reaches 1 at 23.6 m/s in level
+throttle has its minimum near 8.7 m/s on the sweep's grid (the minimum-power speed) and reaches 1 at 23.6 m/s in level
 flight, 21.6 m/s at 5 deg and 19.6 m/s at 10 deg. On the envelope, the motor's surplus power is
 large: at full throttle the Ultra Stick climbs at up to 35 deg (at the slow end, where the elevator
 reaches its stop) and fastest, at about 5.6 m/s, near 12.5 m/s; with the motor off it glides at

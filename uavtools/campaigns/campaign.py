@@ -248,8 +248,8 @@ def campaign(spec, out: Union[str, Path, None] = None, *, workers: Optional[int]
         remove_stale_temporaries(folder / "cases")
     ordered = [records[c.case_id] for c in cases if c.case_id in records]
     missing = [c.case_id for c in cases if c.case_id not in records]
-    result = CampaignResult(spec, ordered, missing, folder, executor,
-                            1 if executor == "serial" else workers, ran, wall, report.reasons)
+    used = report.workers or (1 if executor == "serial" else workers)      # a cluster's own count
+    result = CampaignResult(spec, ordered, missing, folder, executor, used, ran, wall, report.reasons)
     if folder is not None:
         write_table(folder / "results.parquet", ordered)
         write_text_atomic(folder / "summary.json", strict_json.dumps(result.to_dict()) + "\n")

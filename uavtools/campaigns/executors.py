@@ -32,11 +32,13 @@ __all__ = ["run_serial", "run_processes", "run_dask", "ExecutorReport"]
 
 
 class ExecutorReport:
-    """What an executor could not run (chunks lost with a dead worker), and why."""
+    """What an executor could not run (chunks lost with a dead worker), and why; and, for a cluster,
+    how many workers it had (``workers``: None where the caller chose the number)."""
 
     def __init__(self):
         self.lost: list[Case] = []
         self.reasons: list[str] = []
+        self.workers: Optional[int] = None
 
     def lose(self, cases: Sequence[Case], reason: str) -> None:
         self.lost.extend(cases)
@@ -177,6 +179,7 @@ def run_dask(spec: CampaignSpec, chunks: Sequence[tuple], folder: Optional[str],
         except BaseException:
             client.cancel(list(futures))
             raise
+        report.workers = len(client.scheduler_info().get("workers", {})) or None
     finally:
         if own:
             client.close()

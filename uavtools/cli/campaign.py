@@ -62,7 +62,7 @@ def _cmd_campaign(args) -> int:
         print(f"  {'result (ok cases, SI)':<40} {'mean':>11} {'std':>11} {'min':>11} {'max':>11}")
         for name, m in summary["metrics"].items():
             print(f"  {name:<40} {m['mean']:>11.5g} {m['std']:>11.5g} {m['min']:>11.5g} {m['max']:>11.5g}")
-        print(f"  records, results.parquet, summary.json and plots in {result.folder}")
+        print(f"  records, results.parquet, summary.json{'' if args.no_plots else ' and plots'} in {result.folder}")
     if result.missing:
         print(f"uavtools: error: {len(result.missing)} cases not run ({'; '.join(result.reasons) or 'interrupted'}); "
               f"run again with --resume", file=sys.stderr)
