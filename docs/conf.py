@@ -73,4 +73,3 @@ sphinx_gallery_conf = {
 
 html_theme = "furo"
 html_title = f"uavtools {release}"
-html_static_path = ["_static"]
